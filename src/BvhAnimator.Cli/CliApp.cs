@@ -1,0 +1,127 @@
+using System.Reflection;
+
+namespace BvhAnimator.Cli;
+
+/// <summary>The command-line program: parses the arguments, runs a command, maps failures to exit codes.</summary>
+/// <remarks>Exit codes: 0 success, 1 bad input (one line on stderr), 2 bad usage.</remarks>
+internal static class CliApp
+{
+    public const int Success = 0;
+    public const int BadInput = 1;
+    public const int BadUsage = 2;
+
+    public static string Version
+    {
+        get
+        {
+            string? version = typeof(CliApp).Assembly.GetCustomAttribute<AssemblyInformationalVersionAttribute>()?.InformationalVersion;
+            version ??= typeof(CliApp).Assembly.GetName().Version?.ToString() ?? "0.0.0";
+            int plus = version.IndexOf('+', StringComparison.Ordinal);
+            return plus < 0 ? version : version[..plus];
+        }
+    }
+
+    public static int Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        try
+        {
+            if (args.Length == 0)
+            {
+                stderr.WriteLine("bvhanimator: error: no input file");
+                stderr.WriteLine(HelpText.TryHelp);
+                return BadUsage;
+            }
+
+            string first = args[0];
+            string[] rest = args[1..];
+            switch (first)
+            {
+                case "-h" or "--help" or "help":
+                    WriteText(stdout, rest.Length > 0 ? HelpText.ForCommand(rest[0]) : HelpText.Main);
+                    return Success;
+                case "--version":
+                    WriteText(stdout, $"bvhanimator {Version}\n");
+                    return Success;
+                case "info":
+                    return InfoCommand.Run(rest, stdin, stdout, stderr);
+                case "positions":
+                    return PositionsCommand.Run(rest, stdin, stdout, stderr);
+                default:
+                    return PositionsCommand.Run(args, stdin, stdout, stderr);
+            }
+        }
+        catch (UsageException e)
+        {
+            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            stderr.WriteLine(HelpText.TryHelp);
+            return BadUsage;
+        }
+        catch (BvhFormatException e)
+        {
+            stderr.WriteLine(e.Message);
+            return BadInput;
+        }
+        catch (CliErrorException e)
+        {
+            stderr.WriteLine(e.Message);
+            return BadInput;
+        }
+        catch (IOException e) when (IsBrokenPipe(e))
+        {
+            // The reader went away (for example "| head -1"): stop quietly.
+            return Success;
+        }
+    }
+
+    /// <summary>Opens the input: a path, or standard input for "-".</summary>
+    public static BvhData Load(string path, Stream stdin)
+    {
+        if (path == "-")
+        {
+            return BvhParser.Parse(stdin, "<stdin>");
+        }
+
+        if (Directory.Exists(path))
+        {
+            throw new CliErrorException($"{path}: error: is a folder, not a BVH file");
+        }
+
+        try
+        {
+            return BvhParser.ParseFile(path);
+        }
+        catch (FileNotFoundException)
+        {
+            throw new CliErrorException($"{path}: error: no such file");
+        }
+        catch (DirectoryNotFoundException)
+        {
+            throw new CliErrorException($"{path}: error: no such file (the folder does not exist)");
+        }
+        catch (UnauthorizedAccessException)
+        {
+            throw new CliErrorException($"{path}: error: cannot read the file (permission denied)");
+        }
+        catch (IOException e) when (!IsBrokenPipe(e))
+        {
+            throw new CliErrorException($"{path}: error: cannot read the file: {e.Message}");
+        }
+    }
+
+    public static void WriteWarnings(BvhData data, TextWriter stderr)
+    {
+        foreach (BvhWarning warning in data.Warnings)
+        {
+            stderr.WriteLine(warning.ToString());
+        }
+    }
+
+    private static void WriteText(Stream stdout, string text)
+    {
+        stdout.Write(System.Text.Encoding.UTF8.GetBytes(text));
+        stdout.Flush();
+    }
+
+    private static bool IsBrokenPipe(IOException e) =>
+        e.HResult == 32 || e.HResult == unchecked((int)0x800700E8) || e.Message.Contains("Broken pipe", StringComparison.OrdinalIgnoreCase);
+}

@@ -1,0 +1,74 @@
+namespace BvhAnimator.Cli;
+
+/// <summary>The --help texts.</summary>
+internal static class HelpText
+{
+    public const string TryHelp = "Try 'bvhanimator --help' for more information.";
+
+    public const string Main = """
+        bvhanimator: world positions and structure of BVH motion-capture files
+
+        Usage:
+          bvhanimator FILE.bvh [options]            every joint's world position, every frame
+          bvhanimator positions FILE.bvh [options]  the same
+          bvhanimator info FILE.bvh                 the hierarchy, frame count, frame time, duration
+          bvhanimator help COMMAND                  help for one command
+
+        FILE may be '-' for standard input.
+
+        Options for positions:
+          -f, --format text|csv|json    output format (default text)
+              --frames A:B              frames A to B-1 (0-based); also A:, :B, N; negatives count from the end
+          -t, --translation replace|add how position channels combine with OFFSET (default replace)
+          -p, --precision N             decimals, 0 to 15 (default 6)
+          -o, --output FILE             write to FILE (replaced only when the run succeeds)
+          -h, --help                    this help
+              --version                 the version
+
+        Exit codes: 0 success, 1 bad input, 2 bad usage.
+
+        Example:
+          bvhanimator data/bvh/opencollar_foot-top.bvh --format csv --frames 0 -o pose.csv
+
+        """;
+
+    public const string Positions = """
+        Usage: bvhanimator [positions] FILE.bvh [options]
+
+        Prints the world position of every joint and End Site (named <Parent>_End) for every frame,
+        in HIERARCHY order. Local transform M = T * R, R composed in the CHANNELS order; world
+        M' = parent M' * M.
+
+          -f, --format text|csv|json    text (default): a block per frame; csv: frame,time,joint,x,y,z;
+                                        json: one document with joint names once and every frame
+              --frames A:B              frames A to B-1 (0-based, end exclusive); A:, :B and N too;
+                                        negative numbers count from the end (-10: is the last ten)
+          -t, --translation replace|add replace (default): position channels replace the OFFSET's axes;
+                                        add: they are added to it (the old Biovision wording)
+          -p, --precision N             decimals per coordinate, 0 to 15 (default 6)
+          -o, --output FILE             write to FILE through a temporary file, renamed on success
+
+        Example:
+          bvhanimator walk.bvh --format csv --frames 0:100 -o walk.csv
+
+        """;
+
+    public const string Info = """
+        Usage: bvhanimator info FILE.bvh
+
+        Prints the hierarchy as an indented tree (kind, name, OFFSET, channels), the frame count,
+        frame time, duration and channel count, and a note when the translation convention changes
+        the result for this file (a joint with position channels and a non-zero OFFSET).
+
+        Example:
+          bvhanimator info walk.bvh
+
+        """;
+
+    public static string ForCommand(string command) => command switch
+    {
+        "positions" => Positions,
+        "info" => Info,
+        _ => throw new UsageException($"no help for '{command}'; the commands are positions and info"),
+    };
+}

@@ -1,0 +1,87 @@
+using System.Globalization;
+using System.Text;
+
+namespace BvhAnimator.Cli;
+
+/// <summary><c>bvhanimator info FILE</c>: the hierarchy as a tree, frame count, frame time, duration, and notes.</summary>
+internal static class InfoCommand
+{
+    public static int Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        var reader = new ArgumentReader(args);
+        string? input = null;
+        while (!reader.AtEnd)
+        {
+            string arg = reader.Next();
+            if (arg is "-h" or "--help")
+            {
+                stdout.Write(Encoding.UTF8.GetBytes(HelpText.Info));
+                return CliApp.Success;
+            }
+
+            if (arg != "-" && ArgumentReader.IsOption(arg))
+            {
+                throw new UsageException($"unknown option '{arg}' for info");
+            }
+
+            if (input is not null)
+            {
+                throw new UsageException($"info takes one file, but '{input}' and '{arg}' were given");
+            }
+
+            input = arg;
+        }
+
+        if (input is null)
+        {
+            throw new UsageException("info needs an input file");
+        }
+
+        BvhData data = CliApp.Load(input, stdin);
+        CliApp.WriteWarnings(data, stderr);
+        stdout.Write(Encoding.UTF8.GetBytes(Describe(data)));
+        stdout.Flush();
+        return CliApp.Success;
+    }
+
+    public static string Describe(BvhData data)
+    {
+        CultureInfo inv = CultureInfo.InvariantCulture;
+        var text = new StringBuilder();
+        int endSites = data.Joints.Count(j => j.IsEndSite);
+        string fps = data.FrameTime > 0.0 ? string.Create(inv, $" ({1.0 / data.FrameTime:0.##} fps)") : "";
+        text.Append(inv, $"File:        {data.SourceName}\n");
+        text.Append(inv, $"Frames:      {data.FrameCount}\n");
+        text.Append(inv, $"Frame time:  {data.FrameTime:R} s{fps}\n");
+        text.Append(inv, $"Duration:    {data.Duration:0.###} s\n");
+        text.Append(inv, $"Joints:      {data.Joints.Count - endSites} + {endSites} End Sites, {data.Roots.Count} root{(data.Roots.Count == 1 ? "" : "s")}\n");
+        text.Append(inv, $"Channels:    {data.ChannelCount} per frame\n");
+        text.Append('\n');
+        foreach (BvhJoint joint in data.Joints)
+        {
+            text.Append(' ', joint.Depth * 2);
+            string kind = joint.IsEndSite ? "End Site" : joint.IsRoot ? "ROOT" : "JOINT";
+            text.Append(inv, $"{kind} {joint.Name}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
+            if (joint.Channels.Count > 0)
+            {
+                text.Append("  channels ").AppendJoin(' ', joint.Channels.Select(c => c.ToBvhName()));
+            }
+
+            text.Append('\n');
+        }
+
+        List<BvhJoint> sensitive = [.. data.Joints.Where(j => j.HasPositionChannels && j.Offset != Vector3d.Zero)];
+        if (sensitive.Count > 0)
+        {
+            string names = string.Join(", ", sensitive.Take(5).Select(j => j.Name)) + (sensitive.Count > 5 ? $", and {sensitive.Count - 5} more" : "");
+            text.Append('\n');
+            text.Append(inv, $"Note: {sensitive.Count} joint{(sensitive.Count == 1 ? " has" : "s have")} position channels and a non-zero OFFSET ({names}).\n");
+            text.Append("      Their positions depend on --translation: 'replace' (the default) uses the channel values in place\n");
+            text.Append("      of the OFFSET, 'add' adds them to it, which doubles bones in files that store absolute positions.\n");
+        }
+
+        return text.ToString();
+    }
+
+    private static string Number(double value) => (value == 0.0 ? 0.0 : value).ToString("R", CultureInfo.InvariantCulture);
+}

@@ -1,0 +1,153 @@
+using System.Collections.ObjectModel;
+
+namespace BvhAnimator;
+
+/// <summary>A node of a BVH hierarchy: a <c>ROOT</c>, a <c>JOINT</c> or an <c>End Site</c>.</summary>
+/// <remarks>
+/// <para>
+/// A joint is built with its name, OFFSET and channels and linked with <see cref="AddChild"/> or
+/// <see cref="AddEndSite"/>. Once a <see cref="BvhSkeleton"/> holds it, it is frozen: its
+/// <see cref="Index"/>, <see cref="Depth"/> and <see cref="ChannelOffset"/> are set and it can no
+/// longer change.
+/// </para>
+/// <para>End Sites have no channels and are named <c>&lt;ParentName&gt;_End</c>.</para>
+/// </remarks>
+public sealed class BvhJoint
+{
+    private readonly List<BvhJoint> _children = [];
+    private readonly BvhChannel[] _channels;
+    private bool _frozen;
+
+    /// <summary>Creates a joint that is not yet part of a hierarchy.</summary>
+    /// <param name="name">The joint name (any text, including spaces, <c>:</c> and <c>.</c>).</param>
+    /// <param name="offset">The OFFSET: the joint's position in its parent's frame in the rest pose.</param>
+    /// <param name="channels">The channels in the order the CHANNELS line lists them (0 to 6, each at most once).</param>
+    /// <exception cref="ArgumentException">The name is empty, a channel is repeated or unknown, or the offset is not finite.</exception>
+    public BvhJoint(string name, Vector3d offset, IEnumerable<BvhChannel> channels)
+        : this(name, offset, [.. channels], isEndSite: false)
+    {
+    }
+
+    private BvhJoint(string name, Vector3d offset, BvhChannel[] channels, bool isEndSite)
+    {
+        ArgumentException.ThrowIfNullOrWhiteSpace(name);
+        if (!double.IsFinite(offset.X) || !double.IsFinite(offset.Y) || !double.IsFinite(offset.Z))
+        {
+            throw new ArgumentException("The offset must be finite.", nameof(offset));
+        }
+
+        int seen = 0;
+        foreach (BvhChannel channel in channels)
+        {
+            if (!Enum.IsDefined(channel))
+            {
+                throw new ArgumentException($"Unknown channel {(int)channel}.", nameof(channels));
+            }
+
+            int bit = 1 << (int)channel;
+            if ((seen & bit) != 0)
+            {
+                throw new ArgumentException($"The channel {channel.ToBvhName()} is listed twice.", nameof(channels));
+            }
+
+            seen |= bit;
+        }
+
+        Name = name;
+        Offset = offset;
+        _channels = channels;
+        IsEndSite = isEndSite;
+        Channels = new ReadOnlyCollection<BvhChannel>(_channels);
+        Children = _children.AsReadOnly();
+        HasPositionChannels = (seen & 0b000111) != 0;
+        RotationOrder = string.Concat(channels.Where(c => c.IsRotation()).Select(c => "XYZ"[c.Axis()]));
+    }
+
+    /// <summary>The name: for a ROOT or JOINT the rest of its line, trimmed; for an End Site <c>&lt;ParentName&gt;_End</c>.</summary>
+    public string Name { get; }
+
+    /// <summary>The OFFSET, in the file's length unit, in the parent's frame.</summary>
+    public Vector3d Offset { get; }
+
+    /// <summary>The channels in the order the CHANNELS line lists them; empty for End Sites.</summary>
+    public IReadOnlyList<BvhChannel> Channels { get; }
+
+    /// <summary>The rotation channels' axes in listed order, for example <c>ZXY</c>; empty when there are none.</summary>
+    /// <remarks>The local rotation is the product in this order: <c>ZXY</c> means <c>R = Rz * Rx * Ry</c>.</remarks>
+    public string RotationOrder { get; }
+
+    /// <summary>Whether any of the channels is a position channel.</summary>
+    public bool HasPositionChannels { get; }
+
+    /// <summary>Whether this node is an End Site (a leaf with an OFFSET and no channels).</summary>
+    public bool IsEndSite { get; }
+
+    /// <summary>Whether this node has no parent.</summary>
+    public bool IsRoot => Parent is null;
+
+    /// <summary>The parent, or <see langword="null"/> for a root.</summary>
+    public BvhJoint? Parent { get; private set; }
+
+    /// <summary>The children in file order, End Sites included.</summary>
+    public IReadOnlyList<BvhJoint> Children { get; }
+
+    /// <summary>The 0-based position in <see cref="BvhSkeleton.Joints"/> (HIERARCHY order, End Sites included); -1 until frozen.</summary>
+    public int Index { get; private set; } = -1;
+
+    /// <summary>The 0-based depth: 0 for a root; -1 until frozen.</summary>
+    public int Depth { get; private set; } = -1;
+
+    /// <summary>The 0-based column of this joint's first channel in a frame of motion data; -1 until frozen.</summary>
+    /// <remarks>For a node without channels, the column where its channels would start.</remarks>
+    public int ChannelOffset { get; private set; } = -1;
+
+    /// <summary>Adds <paramref name="child"/> as the last child.</summary>
+    /// <param name="child">A joint without a parent.</param>
+    /// <returns><paramref name="child"/>.</returns>
+    /// <exception cref="InvalidOperationException">This node is an End Site or frozen, or the child already has a parent.</exception>
+    public BvhJoint AddChild(BvhJoint child)
+    {
+        ArgumentNullException.ThrowIfNull(child);
+        ThrowIfFrozen();
+        if (IsEndSite)
+        {
+            throw new InvalidOperationException("An End Site cannot have children.");
+        }
+
+        if (child.Parent is not null || child._frozen || ReferenceEquals(child, this))
+        {
+            throw new InvalidOperationException($"The joint '{child.Name}' already belongs to a hierarchy.");
+        }
+
+        child.Parent = this;
+        _children.Add(child);
+        return child;
+    }
+
+    /// <summary>Adds an End Site named <c>&lt;ThisName&gt;_End</c> as the last child.</summary>
+    /// <param name="offset">The End Site's OFFSET.</param>
+    /// <returns>The new End Site.</returns>
+    public BvhJoint AddEndSite(Vector3d offset) => AddChild(new BvhJoint(Name + "_End", offset, [], isEndSite: true));
+
+    /// <summary>Returns the name.</summary>
+    /// <returns><see cref="Name"/>.</returns>
+    public override string ToString() => Name;
+
+    internal BvhChannel[] ChannelArray => _channels;
+
+    internal void Freeze(int index, int depth, int channelOffset)
+    {
+        _frozen = true;
+        Index = index;
+        Depth = depth;
+        ChannelOffset = channelOffset;
+    }
+
+    private void ThrowIfFrozen()
+    {
+        if (_frozen)
+        {
+            throw new InvalidOperationException($"The joint '{Name}' belongs to a skeleton and can no longer change.");
+        }
+    }
+}

@@ -1,0 +1,192 @@
+namespace BvhAnimator;
+
+/// <summary>Evaluates world transforms and positions of every node of a skeleton for one frame of motion.</summary>
+/// <remarks>
+/// <para>
+/// Per node, the local transform is <c>M = T * R</c>: <c>R</c> is the product of the rotation channels
+/// in the order the CHANNELS line lists them (<c>Zrotation Xrotation Yrotation</c> gives
+/// <c>R = Rz * Rx * Ry</c>), angles in degrees; <c>T</c> translates by the OFFSET, with position channels
+/// replacing or adding to their axes (<see cref="BvhTranslationMode"/>), and is applied after
+/// <c>R</c> wherever the position channels sit on the line. The world transform is
+/// <c>M' = parent M' * M</c>; a node's position is the translation of <c>M'</c>, so an End Site's
+/// position is its parent's <c>M'</c> applied to its OFFSET.
+/// </para>
+/// <para>
+/// Matrices follow <see cref="Matrix4d"/>'s column-vector convention. Buffers are indexed by
+/// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). Evaluation allocates nothing.
+/// An instance keeps a scratch buffer for <see cref="ComputePositions"/>, so use one instance per thread.
+/// </para>
+/// </remarks>
+public sealed class ForwardKinematics
+{
+    private readonly int[] _parents;
+    private readonly Vector3d[] _offsets;
+    private readonly int[] _channelStart;
+    private readonly BvhChannel[][] _channels;
+    private readonly Matrix4d[] _scratch;
+
+    /// <summary>Prepares evaluation of <paramref name="skeleton"/>.</summary>
+    /// <param name="skeleton">The hierarchy.</param>
+    /// <param name="translationMode">How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</param>
+    public ForwardKinematics(BvhSkeleton skeleton, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(skeleton);
+        if (!Enum.IsDefined(translationMode))
+        {
+            throw new ArgumentOutOfRangeException(nameof(translationMode), translationMode, "Unknown translation mode.");
+        }
+
+        Skeleton = skeleton;
+        TranslationMode = translationMode;
+        int count = skeleton.Joints.Count;
+        _parents = skeleton.ParentIndices;
+        _offsets = new Vector3d[count];
+        _channelStart = new int[count];
+        _channels = new BvhChannel[count][];
+        for (int i = 0; i < count; i++)
+        {
+            BvhJoint joint = skeleton.Joints[i];
+            _offsets[i] = joint.Offset;
+            _channelStart[i] = joint.ChannelOffset;
+            _channels[i] = joint.ChannelArray;
+        }
+
+        _scratch = new Matrix4d[count];
+    }
+
+    /// <summary>The skeleton evaluated.</summary>
+    public BvhSkeleton Skeleton { get; }
+
+    /// <summary>How position channels combine with OFFSETs.</summary>
+    public BvhTranslationMode TranslationMode { get; }
+
+    /// <summary>The number of nodes, End Sites included: the length of every output buffer.</summary>
+    public int NodeCount => _parents.Length;
+
+    /// <summary>Computes the local transform <c>M = T * R</c> of one node.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
+    /// <param name="index">The node's <see cref="BvhJoint.Index"/>.</param>
+    /// <returns>The node's transform relative to its parent.</returns>
+    public Matrix4d ComputeLocalMatrix(ReadOnlySpan<double> frame, int index)
+    {
+        CheckFrame(frame);
+        ArgumentOutOfRangeException.ThrowIfNegative(index);
+        ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, NodeCount);
+        return Local(frame, index);
+    }
+
+    /// <summary>Computes every node's world transform <c>M'</c> for one frame.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
+    /// <param name="worldMatrices">Receives <see cref="NodeCount"/> matrices, by <see cref="BvhJoint.Index"/>.</param>
+    /// <exception cref="ArgumentException">A buffer is too short.</exception>
+    public void ComputeWorldMatrices(ReadOnlySpan<double> frame, Span<Matrix4d> worldMatrices)
+    {
+        CheckFrame(frame);
+        if (worldMatrices.Length < NodeCount)
+        {
+            throw new ArgumentException($"The buffer holds {worldMatrices.Length} matrices; {NodeCount} are needed.", nameof(worldMatrices));
+        }
+
+        int[] parents = _parents;
+        for (int i = 0; i < parents.Length; i++)
+        {
+            Matrix4d local = Local(frame, i);
+            int parent = parents[i];
+            worldMatrices[i] = parent < 0 ? local : Matrix4d.MultiplyAffine(worldMatrices[parent], local);
+        }
+    }
+
+    /// <summary>Computes every node's world position for one frame.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
+    /// <param name="positions">Receives <see cref="NodeCount"/> positions, by <see cref="BvhJoint.Index"/>.</param>
+    /// <exception cref="ArgumentException">A buffer is too short.</exception>
+    public void ComputePositions(ReadOnlySpan<double> frame, Span<Vector3d> positions)
+    {
+        if (positions.Length < NodeCount)
+        {
+            throw new ArgumentException($"The buffer holds {positions.Length} positions; {NodeCount} are needed.", nameof(positions));
+        }
+
+        ComputeWorldMatrices(frame, _scratch);
+        for (int i = 0; i < _scratch.Length; i++)
+        {
+            positions[i] = _scratch[i].Translation;
+        }
+    }
+
+    private void CheckFrame(ReadOnlySpan<double> frame)
+    {
+        if (frame.Length < Skeleton.ChannelCount)
+        {
+            throw new ArgumentException($"A frame has {Skeleton.ChannelCount} values; {frame.Length} were given.", nameof(frame));
+        }
+    }
+
+    private Matrix4d Local(ReadOnlySpan<double> frame, int index)
+    {
+        Vector3d offset = _offsets[index];
+        double tx = offset.X;
+        double ty = offset.Y;
+        double tz = offset.Z;
+        bool add = TranslationMode == BvhTranslationMode.Add;
+
+        // R accumulates as R = R * R_axis in listed order; starts as the identity.
+        double r11 = 1.0, r12 = 0.0, r13 = 0.0;
+        double r21 = 0.0, r22 = 1.0, r23 = 0.0;
+        double r31 = 0.0, r32 = 0.0, r33 = 1.0;
+
+        BvhChannel[] channels = _channels[index];
+        int column = _channelStart[index];
+        for (int k = 0; k < channels.Length; k++)
+        {
+            double v = frame[column + k];
+            switch (channels[k])
+            {
+                case BvhChannel.XPosition:
+                    tx = add ? tx + v : v;
+                    break;
+                case BvhChannel.YPosition:
+                    ty = add ? ty + v : v;
+                    break;
+                case BvhChannel.ZPosition:
+                    tz = add ? tz + v : v;
+                    break;
+                case BvhChannel.XRotation:
+                {
+                    // R * Rx: columns 2 and 3 mix.
+                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (r12, r13) = ((r12 * c) + (r13 * s), (r13 * c) - (r12 * s));
+                    (r22, r23) = ((r22 * c) + (r23 * s), (r23 * c) - (r22 * s));
+                    (r32, r33) = ((r32 * c) + (r33 * s), (r33 * c) - (r32 * s));
+                    break;
+                }
+
+                case BvhChannel.YRotation:
+                {
+                    // R * Ry: columns 1 and 3 mix.
+                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (r11, r13) = ((r11 * c) - (r13 * s), (r11 * s) + (r13 * c));
+                    (r21, r23) = ((r21 * c) - (r23 * s), (r21 * s) + (r23 * c));
+                    (r31, r33) = ((r31 * c) - (r33 * s), (r31 * s) + (r33 * c));
+                    break;
+                }
+
+                default:
+                {
+                    // R * Rz: columns 1 and 2 mix.
+                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (r11, r12) = ((r11 * c) + (r12 * s), (r12 * c) - (r11 * s));
+                    (r21, r22) = ((r21 * c) + (r22 * s), (r22 * c) - (r21 * s));
+                    (r31, r32) = ((r31 * c) + (r32 * s), (r32 * c) - (r31 * s));
+                    break;
+                }
+            }
+        }
+
+        return new Matrix4d(
+            r11, r12, r13, tx,
+            r21, r22, r23, ty,
+            r31, r32, r33, tz,
+            0.0, 0.0, 0.0, 1.0);
+    }
+}

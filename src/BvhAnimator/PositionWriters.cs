@@ -1,0 +1,403 @@
+using System.Globalization;
+using System.Text;
+using System.Text.Encodings.Web;
+using System.Text.Json;
+
+namespace BvhAnimator;
+
+/// <summary>The output formats of <see cref="BvhPositionWriter"/>.</summary>
+public enum PositionFormat
+{
+    /// <summary>A readable block per frame: a heading, then one aligned line per node.</summary>
+    Text,
+
+    /// <summary>CSV with the header <c>frame,time,joint,x,y,z</c>, one row per node per frame.</summary>
+    Csv,
+
+    /// <summary>One JSON document: source, frame time, node names and parents once, then every frame's positions.</summary>
+    Json,
+}
+
+/// <summary>Writes world positions, frame by frame, as UTF-8 text.</summary>
+/// <remarks>
+/// <para>
+/// Rows follow HIERARCHY order (<see cref="BvhJoint.Index"/>), End Sites included; frames are numbered
+/// 0-based as in the file and <c>time = frame * FrameTime</c> seconds. Numbers are written with the
+/// invariant culture and a fixed number of decimals (<see cref="Precision"/>; times with at least 6);
+/// a value that rounds to zero is written without a minus sign.
+/// </para>
+/// <para>Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>.</para>
+/// </remarks>
+public abstract class BvhPositionWriter
+{
+    private readonly string[] _formats;
+
+    /// <summary>Sets up the writer.</summary>
+    /// <param name="output">The stream written to; it is flushed, not closed, by <see cref="Complete"/>.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    protected BvhPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision)
+    {
+        ArgumentNullException.ThrowIfNull(output);
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentOutOfRangeException.ThrowIfNegative(precision);
+        ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
+        Output = output;
+        Skeleton = skeleton;
+        FrameTime = frameTime;
+        Precision = precision;
+        _formats = [$"F{precision}", $"F{Math.Max(precision, 6)}"];
+    }
+
+    /// <summary>The hierarchy whose nodes are written.</summary>
+    public BvhSkeleton Skeleton { get; }
+
+    /// <summary>Seconds per frame.</summary>
+    public double FrameTime { get; }
+
+    /// <summary>Decimals per coordinate.</summary>
+    public int Precision { get; }
+
+    /// <summary>The stream written to.</summary>
+    protected Stream Output { get; }
+
+    /// <summary>Creates the writer for <paramref name="format"/>.</summary>
+    /// <param name="format">The format.</param>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="data">The file whose positions are written (its skeleton, frame time and source name).</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    /// <returns>A new writer.</returns>
+    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhData data, int precision = 6)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return Create(format, output, data.Skeleton, data.FrameTime, data.SourceName, precision);
+    }
+
+    /// <summary>Creates the writer for <paramref name="format"/>.</summary>
+    /// <param name="format">The format.</param>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="sourceName">The source's name (written by the JSON format).</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    /// <returns>A new writer.</returns>
+    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6) =>
+        format switch
+        {
+            PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision),
+            PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision),
+            PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision),
+            _ => throw new ArgumentOutOfRangeException(nameof(format), format, "Unknown position format."),
+        };
+
+    /// <summary>Writes one frame.</summary>
+    /// <param name="frame">The 0-based frame index in the file.</param>
+    /// <param name="positions">The world position of every node, by <see cref="BvhJoint.Index"/>.</param>
+    public abstract void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions);
+
+    /// <summary>Writes what follows the last frame and flushes the stream.</summary>
+    public abstract void Complete();
+
+    /// <summary>Formats a coordinate with <see cref="Precision"/> decimals into <paramref name="destination"/>.</summary>
+    /// <param name="value">The value.</param>
+    /// <param name="destination">At least 350 bytes.</param>
+    /// <returns>The number of bytes written.</returns>
+    protected int FormatCoordinate(double value, Span<byte> destination) => FormatFixed(value, _formats[0], destination);
+
+    /// <summary>Formats a time in seconds with at least 6 decimals into <paramref name="destination"/>.</summary>
+    /// <param name="seconds">The time.</param>
+    /// <param name="destination">At least 350 bytes.</param>
+    /// <returns>The number of bytes written.</returns>
+    protected int FormatTime(double seconds, Span<byte> destination) => FormatFixed(seconds, _formats[1], destination);
+
+    /// <summary>Checks that a frame's buffer has a position for every node.</summary>
+    /// <param name="positions">The buffer.</param>
+    protected void CheckPositions(ReadOnlySpan<Vector3d> positions)
+    {
+        if (positions.Length < Skeleton.Joints.Count)
+        {
+            throw new ArgumentException($"{Skeleton.Joints.Count} positions are needed; {positions.Length} were given.", nameof(positions));
+        }
+    }
+
+    private static int FormatFixed(double value, string format, Span<byte> destination)
+    {
+        if (!value.TryFormat(destination, out int written, format, CultureInfo.InvariantCulture))
+        {
+            throw new ArgumentException("The destination is too small.", nameof(destination));
+        }
+
+        // "-0.000000" and the like: a value that rounds to zero has no sign.
+        if (destination[0] == '-' && destination[1..written].IndexOfAnyExcept("0."u8) < 0)
+        {
+            destination[1..written].CopyTo(destination);
+            written--;
+        }
+
+        return written;
+    }
+}
+
+/// <summary>Buffers UTF-8 output and writes it in large blocks.</summary>
+internal sealed class Utf8Buffer(Stream output)
+{
+    private const int Size = 1 << 16;
+    private const int Reserve = 1024;
+    private readonly byte[] _bytes = new byte[Size];
+    private int _length;
+
+    /// <summary>Room for at least 1 KiB more.</summary>
+    public Span<byte> Free
+    {
+        get
+        {
+            if (Size - _length < Reserve)
+            {
+                Flush();
+            }
+
+            return _bytes.AsSpan(_length);
+        }
+    }
+
+    public void Advance(int count) => _length += count;
+
+    public void Append(ReadOnlySpan<byte> bytes)
+    {
+        while (bytes.Length > 0)
+        {
+            Span<byte> free = Free;
+            int n = Math.Min(free.Length, bytes.Length);
+            bytes[..n].CopyTo(free);
+            _length += n;
+            bytes = bytes[n..];
+        }
+    }
+
+    public void Append(byte b)
+    {
+        Free[0] = b;
+        _length++;
+    }
+
+    public void Flush()
+    {
+        output.Write(_bytes, 0, _length);
+        _length = 0;
+    }
+}
+
+/// <summary>CSV: <c>frame,time,joint,x,y,z</c>.</summary>
+/// <remarks>Joint names that contain a comma, a quote or a line end are quoted as RFC 4180 says.</remarks>
+public sealed class CsvPositionWriter : BvhPositionWriter
+{
+    private readonly Utf8Buffer _buffer;
+    private readonly byte[][] _names;
+
+    /// <summary>Creates the writer and writes the header line.</summary>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
+        : base(output, skeleton, frameTime, precision)
+    {
+        _buffer = new Utf8Buffer(output);
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(Quote(j.Name)))];
+        _buffer.Append("frame,time,joint,x,y,z\n"u8);
+    }
+
+    /// <inheritdoc/>
+    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    {
+        CheckPositions(positions);
+        Span<byte> prefix = stackalloc byte[400];
+        frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
+        prefix[length++] = (byte)',';
+        length += FormatTime(frame * FrameTime, prefix[length..]);
+        prefix[length++] = (byte)',';
+        prefix = prefix[..length];
+        for (int i = 0; i < _names.Length; i++)
+        {
+            _buffer.Append(prefix);
+            _buffer.Append(_names[i]);
+            Vector3d p = positions[i];
+            Span<byte> free = _buffer.Free;
+            int n = 0;
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.X, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Y, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Z, free[n..]);
+            free[n++] = (byte)'\n';
+            _buffer.Advance(n);
+        }
+    }
+
+    /// <inheritdoc/>
+    public override void Complete()
+    {
+        _buffer.Flush();
+        Output.Flush();
+    }
+
+    private static string Quote(string name) =>
+        name.AsSpan().IndexOfAny(",\"\r\n") < 0 ? name : $"\"{name.Replace("\"", "\"\"", StringComparison.Ordinal)}\"";
+}
+
+/// <summary>A readable block per frame: <c>Frame N (t = S s)</c>, then one aligned line per node.</summary>
+public sealed class TextPositionWriter : BvhPositionWriter
+{
+    private readonly Utf8Buffer _buffer;
+    private readonly byte[][] _paddedNames;
+    private readonly int _width;
+
+    /// <summary>Creates the writer.</summary>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
+        : base(output, skeleton, frameTime, precision)
+    {
+        _buffer = new Utf8Buffer(output);
+        int nameWidth = skeleton.Joints.Max(j => j.Name.Length);
+        _paddedNames = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes("  " + j.Name.PadRight(nameWidth)))];
+        _width = precision + 7;
+    }
+
+    /// <inheritdoc/>
+    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    {
+        CheckPositions(positions);
+        Span<byte> free = _buffer.Free;
+        int n = 0;
+        "Frame "u8.CopyTo(free);
+        n += 6;
+        frame.TryFormat(free[n..], out int written, default, CultureInfo.InvariantCulture);
+        n += written;
+        " (t = "u8.CopyTo(free[n..]);
+        n += 6;
+        n += FormatTime(frame * FrameTime, free[n..]);
+        " s)\n"u8.CopyTo(free[n..]);
+        n += 4;
+        _buffer.Advance(n);
+
+        Span<byte> number = stackalloc byte[400];
+        for (int i = 0; i < _paddedNames.Length; i++)
+        {
+            _buffer.Append(_paddedNames[i]);
+            Vector3d p = positions[i];
+            AppendColumn(p.X, number);
+            AppendColumn(p.Y, number);
+            AppendColumn(p.Z, number);
+            _buffer.Append((byte)'\n');
+        }
+
+        _buffer.Append((byte)'\n');
+    }
+
+    /// <inheritdoc/>
+    public override void Complete()
+    {
+        _buffer.Flush();
+        Output.Flush();
+    }
+
+    private void AppendColumn(double value, Span<byte> scratch)
+    {
+        int length = FormatCoordinate(value, scratch);
+        _buffer.Append((byte)' ');
+        for (int pad = length; pad < _width; pad++)
+        {
+            _buffer.Append((byte)' ');
+        }
+
+        _buffer.Append(scratch[..length]);
+    }
+}
+
+/// <summary>
+/// One JSON document: <c>{"source", "frameTime", "translation"?, "joints": [names], "parents": [indices],
+/// "frames": [{"frame", "time", "positions": [[x, y, z], ...]}, ...]}</c>, written with
+/// <see cref="Utf8JsonWriter"/>.
+/// </summary>
+/// <remarks>Coordinates are rounded to <see cref="BvhPositionWriter.Precision"/> decimals and written in their shortest form; a parent index of -1 marks a root.</remarks>
+public sealed class JsonPositionWriter : BvhPositionWriter
+{
+    private readonly Utf8JsonWriter _json;
+
+    /// <summary>Creates the writer and writes everything before the first frame.</summary>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="sourceName">The source's name.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
+        : base(output, skeleton, frameTime, precision)
+    {
+        _json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
+        _json.WriteStartObject();
+        _json.WriteString("source", sourceName);
+        _json.WriteNumber("frameTime", frameTime);
+        _json.WriteStartArray("joints");
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            _json.WriteStringValue(joint.Name);
+        }
+
+        _json.WriteEndArray();
+        _json.WriteStartArray("parents");
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            _json.WriteNumberValue(joint.Parent?.Index ?? -1);
+        }
+
+        _json.WriteEndArray();
+        _json.WriteStartArray("frames");
+    }
+
+    /// <inheritdoc/>
+    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    {
+        CheckPositions(positions);
+        _json.WriteStartObject();
+        _json.WriteNumber("frame", frame);
+        _json.WriteNumber("time", Round(frame * FrameTime, Math.Max(Precision, 6)));
+        _json.WriteStartArray("positions");
+        for (int i = 0; i < Skeleton.Joints.Count; i++)
+        {
+            Vector3d p = positions[i];
+            _json.WriteStartArray();
+            _json.WriteNumberValue(Round(p.X, Precision));
+            _json.WriteNumberValue(Round(p.Y, Precision));
+            _json.WriteNumberValue(Round(p.Z, Precision));
+            _json.WriteEndArray();
+        }
+
+        _json.WriteEndArray();
+        _json.WriteEndObject();
+        if (_json.BytesPending > 1 << 16)
+        {
+            _json.Flush();
+        }
+    }
+
+    /// <inheritdoc/>
+    public override void Complete()
+    {
+        _json.WriteEndArray();
+        _json.WriteEndObject();
+        _json.Flush();
+        Output.Write("\n"u8);
+        Output.Flush();
+    }
+
+    private static double Round(double value, int decimals)
+    {
+        double rounded = Math.Round(value, Math.Min(decimals, 15), MidpointRounding.ToEven);
+        return rounded == 0.0 ? 0.0 : rounded;
+    }
+}
