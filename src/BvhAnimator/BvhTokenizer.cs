@@ -130,8 +130,15 @@ internal sealed class BvhTokenizer : IDisposable
 
     /// <summary>Reads the token at the read position: bytes up to the next space, tab, line end or end of input.</summary>
     /// <returns>The token, empty at whitespace or the end of input; valid until the next call.</returns>
+    /// <remarks>A brace is a token by itself, so <c>}}</c> reads as two tokens.</remarks>
     public ReadOnlySpan<byte> ReadToken()
     {
+        if (Peek() is '{' or '}')
+        {
+            _tokenStart = _pos++;
+            return new ReadOnlySpan<byte>(_buffer, _tokenStart, 1);
+        }
+
         int start = _pos;
         int i = _pos;
         while (true)
