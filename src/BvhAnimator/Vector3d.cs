@@ -34,8 +34,29 @@ public readonly struct Vector3d(double x, double y, double z) : IEquatable<Vecto
     /// <summary>The unit vector along +Z.</summary>
     public static Vector3d UnitZ => new(0.0, 0.0, 1.0);
 
-    /// <summary>The Euclidean length.</summary>
-    public double Length => Math.Sqrt(LengthSquared);
+    /// <summary>The Euclidean length, without overflow or underflow for very large or very small components.</summary>
+    public double Length
+    {
+        get
+        {
+            double squared = LengthSquared;
+            if (squared is > 1e-290 and < 1e290)
+            {
+                return Math.Sqrt(squared);
+            }
+
+            double scale = Math.Max(Math.Abs(X), Math.Max(Math.Abs(Y), Math.Abs(Z)));
+            if (scale == 0.0 || !double.IsFinite(scale))
+            {
+                return double.IsNaN(X + Y + Z) ? double.NaN : scale;
+            }
+
+            double x = X / scale;
+            double y = Y / scale;
+            double z = Z / scale;
+            return scale * Math.Sqrt((x * x) + (y * y) + (z * z));
+        }
+    }
 
     /// <summary>The squared Euclidean length.</summary>
     public double LengthSquared => (X * X) + (Y * Y) + (Z * Z);
