@@ -100,6 +100,15 @@ internal static class BvhNumber
         return true;
     }
 
-    private static bool Fallback(ReadOnlySpan<byte> s, out double value) =>
-        double.TryParse(s, Style, CultureInfo.InvariantCulture, out value);
+    private static bool Fallback(ReadOnlySpan<byte> s, out double value)
+    {
+        // double.TryParse ignores trailing NUL characters; in a BVH file they are garbage.
+        if (s.Contains((byte)0))
+        {
+            value = 0.0;
+            return false;
+        }
+
+        return double.TryParse(s, Style, CultureInfo.InvariantCulture, out value);
+    }
 }

@@ -361,7 +361,7 @@ internal sealed class BvhReader : IDisposable
 
         if (count > MaxChannelsPerJoint)
         {
-            _tokens.Fail(countAt, $"a joint has at most {MaxChannelsPerJoint} channels, but CHANNELS declares {count}");
+            _tokens.Fail(countAt, $"a joint has at most {MaxChannelsPerJoint} channels, but CHANNELS declares {Encoding.ASCII.GetString(countToken)}");
         }
 
         var channels = new List<BvhChannel>(MaxChannelsPerJoint);
@@ -434,7 +434,7 @@ internal sealed class BvhReader : IDisposable
 
         if (frames > int.MaxValue)
         {
-            _tokens.Fail(at, $"the frame count {frames} is too large (at most {int.MaxValue})");
+            _tokens.Fail(at, $"the frame count {Encoding.ASCII.GetString(value)} is too large (at most {int.MaxValue})");
         }
 
         DeclaredFrameCount = (int)frames;
