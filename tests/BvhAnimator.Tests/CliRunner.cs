@@ -21,18 +21,8 @@ internal static class CliRunner
     /// <summary>Runs under <paramref name="culture"/> as the current culture and UI culture.</summary>
     public static CliResult RunInCulture(string culture, params string[] args)
     {
-        CultureInfo savedCulture = CultureInfo.CurrentCulture;
-        CultureInfo savedUi = CultureInfo.CurrentUICulture;
-        try
-        {
-            CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.GetCultureInfo(culture);
-            return Run(args);
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = savedCulture;
-            CultureInfo.CurrentUICulture = savedUi;
-        }
+        using var scope = new CultureScope(culture);
+        return Run(args);
     }
 }
 

@@ -340,27 +340,19 @@ public class MatrixTests
     [Fact]
     public void ToString_GermanCurrentCulture_UsesInvariantDecimalPoint()
     {
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        try
-        {
-            CultureInfo.CurrentCulture = new CultureInfo("de-DE");
-            Assert.Equal("1,5", 1.5.ToString(CultureInfo.CurrentCulture)); // the swap took effect
+        using var scope = new CultureScope(new CultureInfo("de-DE"));
+        Assert.Equal("1,5", 1.5.ToString(CultureInfo.CurrentCulture)); // the swap took effect
 
-            string text = MatrixUtils.Translate(1.5, -2, 3).ToString();
+        string text = MatrixUtils.Translate(1.5, -2, 3).ToString();
 
-            string expected =
-                "[ 1.000000  0.000000  0.000000  1.500000]\n" +
-                "[ 0.000000  1.000000  0.000000 -2.000000]\n" +
-                "[ 0.000000  0.000000  1.000000  3.000000]\n" +
-                "[ 0.000000  0.000000  0.000000  1.000000]";
-            Assert.Equal(expected, text);
-            Assert.DoesNotContain(',', text);
-            Assert.Equal("[1.25    0    0    0]", MatrixUtils.Scale(1.25).ToString("0.##", null).Split('\n')[0]);
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-        }
+        string expected =
+            "[ 1.000000  0.000000  0.000000  1.500000]\n" +
+            "[ 0.000000  1.000000  0.000000 -2.000000]\n" +
+            "[ 0.000000  0.000000  1.000000  3.000000]\n" +
+            "[ 0.000000  0.000000  0.000000  1.000000]";
+        Assert.Equal(expected, text);
+        Assert.DoesNotContain(',', text);
+        Assert.Equal("[1.25    0    0    0]", MatrixUtils.Scale(1.25).ToString("0.##", null).Split('\n')[0]);
     }
 
     // ---- System.Numerics interop ----

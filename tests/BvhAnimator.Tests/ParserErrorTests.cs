@@ -1,4 +1,3 @@
-using System.Globalization;
 using System.Text;
 using Xunit.Sdk;
 
@@ -547,19 +546,11 @@ public sealed class ParserErrorTests
     [InlineData("tr-TR")]
     public void Parse_CommaInFrameValue_IsErrorUnderAnyCulture(string cultureName)
     {
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        try
-        {
-            CultureInfo.CurrentCulture = CultureInfo.GetCultureInfo(cultureName);
+        using var scope = new CultureScope(cultureName);
 
-            BvhFormatException error = AssertError(WithLine(Small, 14, "1 1,5 3"), 14, 3, "expected a number for value 2 of frame 0, found '1,5'");
+        BvhFormatException error = AssertError(WithLine(Small, 14, "1 1,5 3"), 14, 3, "expected a number for value 2 of frame 0, found '1,5'");
 
-            Assert.Contains("(BVH numbers use '.' for decimals and no thousands separators)", error.Reason, StringComparison.Ordinal);
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-        }
+        Assert.Contains("(BVH numbers use '.' for decimals and no thousands separators)", error.Reason, StringComparison.Ordinal);
     }
 
     [Theory]
@@ -592,17 +583,9 @@ public sealed class ParserErrorTests
     [Fact]
     public void Parse_LowercaseMotionInOpenJointUnderTurkishCulture_NamesItInvariantly()
     {
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        try
-        {
-            CultureInfo.CurrentCulture = CultureInfo.GetCultureInfo("tr-TR");
+        using var scope = new CultureScope("tr-TR");
 
-            AssertError(WithLine(WithLine(Small, 10, ""), 11, "motion"), 11, 1, "before MOTION");
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-        }
+        AssertError(WithLine(WithLine(Small, 10, ""), 11, "motion"), 11, 1, "before MOTION");
     }
 
     // ---------------------------------------------------------------- line ends, tabs, BOM and long lines
@@ -799,7 +782,7 @@ public sealed class ParserErrorTests
     internal static BvhFormatException AssertError(string text, int line, int column, string phrase) =>
         AssertError(() => BvhParser.Parse(text, Source), line, column, phrase);
 
-    /// <summary>Parses raw bytes through <see cref="BvhParser.Parse(Stream, string)"/> and asserts the error.</summary>
+    /// <summary>Parses raw bytes through <see cref="BvhParser.Parse(Stream, string, BvhParseOptions)"/> and asserts the error.</summary>
     internal static BvhFormatException AssertError(byte[] bytes, int line, int column, string phrase)
     {
         using var stream = new MemoryStream(bytes, writable: false);

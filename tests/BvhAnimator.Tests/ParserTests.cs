@@ -735,24 +735,13 @@ public sealed class ParserTests
     public void Parse_UnderOtherCurrentCulture_GivesIdenticalValues(string cultureName)
     {
         BvhData expected = BvhParser.Parse(ClassicExample, "culture.bvh");
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        CultureInfo savedUi = CultureInfo.CurrentUICulture;
-        try
-        {
-            var culture = CultureInfo.GetCultureInfo(cultureName);
-            Assert.Equal(",", culture.NumberFormat.NumberDecimalSeparator);
-            CultureInfo.CurrentCulture = culture;
-            CultureInfo.CurrentUICulture = culture;
+        var culture = CultureInfo.GetCultureInfo(cultureName);
+        Assert.Equal(",", culture.NumberFormat.NumberDecimalSeparator);
+        using var scope = new CultureScope(culture);
 
-            BvhData data = BvhParser.Parse(ClassicExample, "culture.bvh");
+        BvhData data = BvhParser.Parse(ClassicExample, "culture.bvh");
 
-            AssertSameData(expected, data);
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-            CultureInfo.CurrentUICulture = savedUi;
-        }
+        AssertSameData(expected, data);
     }
 
     [Theory]
@@ -783,33 +772,25 @@ public sealed class ParserTests
             1 2 3 4 5 6 7
             """;
 
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        try
-        {
-            var turkish = CultureInfo.GetCultureInfo("tr-TR");
-            Assert.NotEqual("HIERARCHY", "hierarchy".ToUpper(turkish));
-            Assert.NotEqual("hierarchy", "HIERARCHY".ToLower(turkish));
-            CultureInfo.CurrentCulture = turkish;
+        var turkish = CultureInfo.GetCultureInfo("tr-TR");
+        Assert.NotEqual("HIERARCHY", "hierarchy".ToUpper(turkish));
+        Assert.NotEqual("hierarchy", "HIERARCHY".ToLower(turkish));
+        using var scope = new CultureScope(turkish);
 
-            BvhData data = BvhParser.Parse(text, "turkish.bvh");
+        BvhData data = BvhParser.Parse(text, "turkish.bvh");
 
-            Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
-            Assert.Equal(
-                [
-                    BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition,
-                    BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation,
-                ],
-                data.Root.Channels);
-            Assert.Equal([BvhChannel.XRotation], data.Joints[1].Channels);
-            Assert.True(data.Joints[2].IsEndSite);
-            Assert.Equal(1, data.FrameCount);
-            Assert.Equal(0.5, data.FrameTime);
-            Assert.Equal([1.0, 2, 3, 4, 5, 6, 7], data.GetFrame(0).ToArray());
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-        }
+        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
+        Assert.Equal(
+            [
+                BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition,
+                BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation,
+            ],
+            data.Root.Channels);
+        Assert.Equal([BvhChannel.XRotation], data.Joints[1].Channels);
+        Assert.True(data.Joints[2].IsEndSite);
+        Assert.Equal(1, data.FrameCount);
+        Assert.Equal(0.5, data.FrameTime);
+        Assert.Equal([1.0, 2, 3, 4, 5, 6, 7], data.GetFrame(0).ToArray());
     }
 
     // ---------------------------------------------------------------- several roots

@@ -96,19 +96,11 @@ public class VectorTests
     [Fact]
     public void ToString_GermanCurrentCulture_UsesInvariantDecimalPoint()
     {
-        CultureInfo saved = CultureInfo.CurrentCulture;
-        try
-        {
-            CultureInfo.CurrentCulture = new CultureInfo("de-DE");
-            Assert.Equal("1,5", 1.5.ToString(CultureInfo.CurrentCulture)); // the swap took effect
+        using var scope = new CultureScope(new CultureInfo("de-DE"));
+        Assert.Equal("1,5", 1.5.ToString(CultureInfo.CurrentCulture)); // the swap took effect
 
-            Assert.Equal("(1.5, -2.25, 3)", new Vector3d(1.5, -2.25, 3).ToString());
-            Assert.Equal("(0.1, 0.30000000000000004, 1E-300)", new Vector3d(0.1, 0.1 + 0.2, 1e-300).ToString());
-            Assert.Equal("(1.50, -2.25, 3.00)", new Vector3d(1.5, -2.25, 3).ToString("F2", null));
-        }
-        finally
-        {
-            CultureInfo.CurrentCulture = saved;
-        }
+        Assert.Equal("(1.5, -2.25, 3)", new Vector3d(1.5, -2.25, 3).ToString());
+        Assert.Equal("(0.1, 0.30000000000000004, 1E-300)", new Vector3d(0.1, 0.1 + 0.2, 1e-300).ToString());
+        Assert.Equal("(1.50, -2.25, 3.00)", new Vector3d(1.5, -2.25, 3).ToString("F2", null));
     }
 }
