@@ -74,11 +74,12 @@ internal static class CliApp
     }
 
     /// <summary>Opens the input: a path, or standard input for "-".</summary>
-    public static BvhData Load(string path, Stream stdin)
+    public static BvhData Load(string path, Stream stdin, bool lenient = false)
     {
+        BvhParseOptions options = lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
         if (path == "-")
         {
-            return BvhParser.Parse(stdin, "<stdin>");
+            return BvhParser.Parse(stdin, "<stdin>", options);
         }
 
         if (Directory.Exists(path))
@@ -88,7 +89,7 @@ internal static class CliApp
 
         try
         {
-            return BvhParser.ParseFile(path);
+            return BvhParser.ParseFile(path, options);
         }
         catch (FileNotFoundException)
         {

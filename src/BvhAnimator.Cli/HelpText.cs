@@ -22,6 +22,7 @@ internal static class HelpText
           -t, --translation replace|add how position channels combine with OFFSET (default replace)
           -p, --precision N             decimals, 0 to 15 (default 6)
           -o, --output FILE             write to FILE (replaced only when the run succeeds)
+              --lenient                 salvage damaged motion data, reporting each problem as a warning
           -h, --help                    this help
               --version                 the version
 
@@ -47,6 +48,9 @@ internal static class HelpText
                                         add: they are added to it (the old Biovision wording)
           -p, --precision N             decimals per coordinate, 0 to 15 (default 6)
           -o, --output FILE             write to FILE through a temporary file, renamed on success
+              --lenient                 salvage damaged motion data: bad or missing values take the
+                                        previous frame's, extra values are ignored, a short file keeps
+                                        the frames it has; each problem is a warning on stderr
 
         Example:
           bvhanimator walk.bvh --format csv --frames 0:100 -o walk.csv
@@ -54,7 +58,7 @@ internal static class HelpText
         """;
 
     public const string Info = """
-        Usage: bvhanimator info FILE.bvh
+        Usage: bvhanimator info FILE.bvh [--lenient]
 
         Prints the hierarchy as an indented tree (kind, name, OFFSET, channels), the frame count,
         frame time, duration and channel count, and a note when the translation convention changes

@@ -10,6 +10,7 @@ internal static class InfoCommand
     {
         var reader = new ArgumentReader(args);
         string? input = null;
+        bool lenient = false;
         while (!reader.AtEnd)
         {
             string arg = reader.Next();
@@ -17,6 +18,13 @@ internal static class InfoCommand
             {
                 stdout.Write(Encoding.UTF8.GetBytes(HelpText.Info));
                 return CliApp.Success;
+            }
+
+            if (arg == "--lenient")
+            {
+                reader.RejectInlineValue(arg);
+                lenient = true;
+                continue;
             }
 
             if (arg != "-" && ArgumentReader.IsOption(arg))
@@ -37,12 +45,14 @@ internal static class InfoCommand
             throw new UsageException("info needs an input file");
         }
 
-        BvhData data = CliApp.Load(input, stdin);
+        BvhData data = CliApp.Load(input, stdin, lenient);
         CliApp.WriteWarnings(data, stderr);
         stdout.Write(Encoding.UTF8.GetBytes(Describe(data)));
         stdout.Flush();
         return CliApp.Success;
     }
+
+    private const int MaxIndentDepth = 32;
 
     public static string Describe(BvhData data)
     {
@@ -59,7 +69,16 @@ internal static class InfoCommand
         text.Append('\n');
         foreach (BvhJoint joint in data.Joints)
         {
-            text.Append(' ', joint.Depth * 2);
+            // Indent by depth, but keep lines short for absurdly deep chains.
+            if (joint.Depth <= MaxIndentDepth)
+            {
+                text.Append(' ', joint.Depth * 2);
+            }
+            else
+            {
+                text.Append(' ', MaxIndentDepth * 2).Append(inv, $"[depth {joint.Depth}] ");
+            }
+
             string kind = joint.IsEndSite ? "End Site" : joint.IsRoot ? "ROOT" : "JOINT";
             text.Append(inv, $"{kind} {joint.Name}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
             if (joint.Channels.Count > 0)

@@ -12,6 +12,7 @@ internal static class PositionsCommand
         FrameRange frames = FrameRange.All;
         BvhTranslationMode translation = BvhTranslationMode.Replace;
         int precision = 6;
+        bool lenient = false;
         while (!reader.AtEnd)
         {
             string arg = reader.Next();
@@ -35,6 +36,10 @@ internal static class PositionsCommand
                 case "-o" or "--output":
                     output = reader.TakeValue(arg);
                     break;
+                case "--lenient":
+                    reader.RejectInlineValue(arg);
+                    lenient = true;
+                    break;
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))
                     {
@@ -56,7 +61,7 @@ internal static class PositionsCommand
             throw new UsageException("no input file");
         }
 
-        BvhData data = CliApp.Load(input, stdin);
+        BvhData data = CliApp.Load(input, stdin, lenient);
         CliApp.WriteWarnings(data, stderr);
         (int start, int end) = frames.Resolve(data.FrameCount);
 

@@ -22,38 +22,41 @@ public static class BvhParser
     /// <summary>Parses BVH text held in a string.</summary>
     /// <param name="text">The whole file's text.</param>
     /// <param name="sourceName">The name used in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
     /// <returns>The parsed file.</returns>
     /// <exception cref="BvhFormatException">The text is not valid BVH.</exception>
-    public static BvhData Parse(string text, string sourceName = "<text>")
+    public static BvhData Parse(string text, string sourceName = "<text>", BvhParseOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(text);
         using var stream = new MemoryStream(Encoding.UTF8.GetBytes(text), writable: false);
-        return Parse(stream, sourceName);
+        return Parse(stream, sourceName, options);
     }
 
     /// <summary>Parses a BVH file from disk.</summary>
     /// <param name="path">The file's path; it is also the source name in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
     /// <returns>The parsed file.</returns>
     /// <exception cref="BvhFormatException">The file is not valid BVH.</exception>
     /// <exception cref="IOException">The file cannot be read.</exception>
     /// <exception cref="UnauthorizedAccessException">The file may not be read.</exception>
-    public static BvhData ParseFile(string path)
+    public static BvhData ParseFile(string path, BvhParseOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(path);
         using var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, bufferSize: 1, FileOptions.SequentialScan);
-        return Parse(stream, path);
+        return Parse(stream, path, options);
     }
 
     /// <summary>Parses UTF-8 (or ASCII) BVH text from a stream, which is read to the end and left open.</summary>
     /// <param name="stream">The stream.</param>
     /// <param name="sourceName">The name used in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
     /// <returns>The parsed file.</returns>
     /// <exception cref="BvhFormatException">The text is not valid BVH.</exception>
-    public static BvhData Parse(Stream stream, string sourceName = "<stream>")
+    public static BvhData Parse(Stream stream, string sourceName = "<stream>", BvhParseOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(stream);
         ArgumentNullException.ThrowIfNull(sourceName);
-        using var reader = new BvhReader(stream, sourceName, leaveOpen: true);
+        using var reader = new BvhReader(stream, sourceName, leaveOpen: true, options);
         reader.ReadHeader();
         BvhSkeleton skeleton = reader.Skeleton!;
         int channels = skeleton.ChannelCount;
@@ -101,12 +104,13 @@ public static class BvhParser
     /// <summary>Parses BVH text from a reader, which is read to the end and left open.</summary>
     /// <param name="reader">The reader.</param>
     /// <param name="sourceName">The name used in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
     /// <returns>The parsed file.</returns>
     /// <exception cref="BvhFormatException">The text is not valid BVH.</exception>
-    public static BvhData Parse(TextReader reader, string sourceName = "<reader>")
+    public static BvhData Parse(TextReader reader, string sourceName = "<reader>", BvhParseOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(reader);
         using var stream = new TextReaderStream(reader);
-        return Parse(stream, sourceName);
+        return Parse(stream, sourceName, options);
     }
 }

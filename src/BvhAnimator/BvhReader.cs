@@ -15,13 +15,18 @@ internal sealed class BvhReader : IDisposable
     private const int MaxChannelsPerJoint = 6;
 
     private readonly BvhTokenizer _tokens;
+    private readonly BvhParseOptions _options;
     private readonly List<BvhWarning> _warnings = [];
+    private readonly Dictionary<string, int> _nameLines = new(StringComparer.Ordinal);
+    private double[] _previous = [];
     private int _framesRead;
     private int _framesLine;
+    private int _warningsDropped;
 
-    public BvhReader(Stream stream, string sourceName, bool leaveOpen)
+    public BvhReader(Stream stream, string sourceName, bool leaveOpen, BvhParseOptions? options = null)
     {
         _tokens = new BvhTokenizer(stream, sourceName, leaveOpen);
+        _options = options ?? BvhParseOptions.Default;
     }
 
     public string SourceName => _tokens.SourceName;
@@ -32,7 +37,14 @@ internal sealed class BvhReader : IDisposable
 
     public double FrameTime { get; private set; }
 
-    public IReadOnlyList<BvhWarning> Warnings => _warnings;
+    /// <summary>The warnings so far, with a last one counting those beyond <see cref="BvhParseOptions.MaxWarnings"/>.</summary>
+    public IReadOnlyList<BvhWarning> Warnings =>
+        _warningsDropped == 0
+            ? _warnings
+            : [.. _warnings, new BvhWarning(SourceName, _tokens.Line, 1, $"{_warningsDropped} more warning{(_warningsDropped == 1 ? "" : "s")} not listed")];
+
+    /// <summary>The number of frames read so far.</summary>
+    public int FramesRead => _framesRead;
 
     public void ReadHeader()
     {
@@ -66,6 +78,7 @@ internal sealed class BvhReader : IDisposable
     }
 
     /// <summary>Reads the next frame's values into <paramref name="values"/>; false after the declared frames.</summary>
+    /// <remarks>In lenient mode, false also when the file ends early (with a warning).</remarks>
     public bool ReadFrame(Span<double> values)
     {
         if (_framesRead >= DeclaredFrameCount)
@@ -83,24 +96,33 @@ internal sealed class BvhReader : IDisposable
         int c = _tokens.SkipWhitespace();
         if (c < 0)
         {
-            _tokens.Fail(
+            Problem(
                 _tokens.Position(),
                 $"the file ends after {_framesRead} frame{(_framesRead == 1 ? "" : "s")}, but Frames: on line {_framesLine} declares {DeclaredFrameCount}");
+            return false;
+        }
+
+        if (_options.Lenient && _previous.Length != channels)
+        {
+            _previous = new double[channels];
         }
 
         for (int i = 0; i < channels; i++)
         {
             if (i > 0 && _tokens.AtLineEnd())
             {
-                _tokens.Fail(
+                Problem(
                     _tokens.Position(),
                     $"frame {_framesRead} has {i} value{(i == 1 ? "" : "s")}, expected {channels} (one per channel)");
+                _previous.AsSpan(i).CopyTo(values[i..]);
+                break;
             }
 
             ReadOnlySpan<byte> token = _tokens.ReadToken();
             if (!BvhNumber.TryParse(token, out double value) || !double.IsFinite(value))
             {
                 NotANumber(token, $"value {i + 1} of frame {_framesRead}");
+                value = _previous[i];
             }
 
             values[i] = value;
@@ -109,12 +131,21 @@ internal sealed class BvhReader : IDisposable
         if (!_tokens.AtLineEnd())
         {
             ReadOnlySpan<byte> extra = _tokens.ReadToken();
-            _tokens.Fail(
+            Problem(
                 _tokens.TokenPosition(),
                 $"frame {_framesRead} has more than {channels} values (one per channel); found {BvhTokenizer.Describe(extra)}");
+            _tokens.SkipLine();
+        }
+        else
+        {
+            _tokens.ConsumeLineEnd();
         }
 
-        _tokens.ConsumeLineEnd();
+        if (_options.Lenient)
+        {
+            values.CopyTo(_previous);
+        }
+
         _framesRead++;
         return true;
     }
@@ -136,11 +167,7 @@ internal sealed class BvhReader : IDisposable
             _tokens.SkipLine();
         }
 
-        _warnings.Add(new BvhWarning(
-            SourceName,
-            first.Line,
-            first.Column,
-            $"{extraLines} more line{(extraLines == 1 ? "" : "s")} after the {DeclaredFrameCount} frame{(DeclaredFrameCount == 1 ? "" : "s")} that Frames: declares; ignored"));
+        Warn(first, $"{extraLines} more line{(extraLines == 1 ? "" : "s")} after the {DeclaredFrameCount} frame{(DeclaredFrameCount == 1 ? "" : "s")} that Frames: declares; ignored");
     }
 
     public void Dispose() => _tokens.Dispose();
@@ -265,6 +292,16 @@ internal sealed class BvhReader : IDisposable
             _tokens.Fail(_tokens.TokenPosition(), $"the {keyword} name {BvhTokenizer.Describe(nameBytes)} is not valid UTF-8 text");
         }
 
+        if (string.IsNullOrWhiteSpace(name))
+        {
+            _tokens.Fail(_tokens.TokenPosition(), $"{keyword} needs a name, found only white space");
+        }
+
+        if (!_nameLines.TryAdd(name, _tokens.Line))
+        {
+            Warn(_tokens.TokenPosition(), $"the joint name '{name}' is used again (first on line {_nameLines[name]}); FindJoint returns the first");
+        }
+
         var joint = new OpenJoint(keyword == "ROOT" ? "ROOT" : "JOINT", name, _tokens.Line, isEndSite: false);
         if (!braceOnNameLine)
         {
@@ -332,7 +369,7 @@ internal sealed class BvhReader : IDisposable
             ReadOnlySpan<byte> token = _tokens.ReadToken();
             if (!BvhNumber.TryParse(token, out xyz[i]) || !double.IsFinite(xyz[i]))
             {
-                NotANumber(token, $"the OFFSET's {"XYZ"[i]}");
+                NotANumber(token, $"the OFFSET's {"XYZ"[i]}", salvageable: false);
             }
         }
 
@@ -478,7 +515,7 @@ internal sealed class BvhReader : IDisposable
 
         if (!BvhNumber.TryParse(value, out double frameTime) || !double.IsFinite(frameTime))
         {
-            NotANumber(value, "the frame time");
+            NotANumber(value, "the frame time", salvageable: false);
         }
 
         if (frameTime < 0.0)
@@ -488,7 +525,7 @@ internal sealed class BvhReader : IDisposable
 
         if (frameTime == 0.0)
         {
-            _warnings.Add(new BvhWarning(SourceName, at.Line, at.Column, "the frame time is 0; every frame's time will be 0 s"));
+            Warn(at, "the frame time is 0; every frame's time will be 0 s");
         }
 
         FrameTime = frameTime;
@@ -516,13 +553,45 @@ internal sealed class BvhReader : IDisposable
         }
     }
 
-    private void NotANumber(ReadOnlySpan<byte> token, string what)
+    /// <summary>A value that is not a finite number: an error, or in lenient mode (motion data only) a warning.</summary>
+    private void NotANumber(ReadOnlySpan<byte> token, string what, bool salvageable = true)
     {
         (int Line, int Column) at = _tokens.TokenPosition();
         string hint = token.IndexOf((byte)',') >= 0
             ? " (BVH numbers use '.' for decimals and no thousands separators)"
             : BvhNumber.TryParse(token, out _) ? " (numbers must be finite)" : "";
-        _tokens.Fail(at, $"expected a number for {what}, found {BvhTokenizer.Describe(token)}{hint}");
+        string reason = $"expected a number for {what}, found {BvhTokenizer.Describe(token)}{hint}";
+        if (salvageable)
+        {
+            Problem(at, reason + (_options.Lenient ? "; the previous frame's value is used" : ""));
+        }
+        else
+        {
+            _tokens.Fail(at, reason);
+        }
+    }
+
+    /// <summary>Damage in the motion data: an error, or in lenient mode a warning.</summary>
+    private void Problem((int Line, int Column) at, string reason)
+    {
+        if (!_options.Lenient)
+        {
+            _tokens.Fail(at, reason);
+        }
+
+        Warn(at, reason);
+    }
+
+    private void Warn((int Line, int Column) at, string message)
+    {
+        if (_warnings.Count < _options.MaxWarnings)
+        {
+            _warnings.Add(new BvhWarning(SourceName, at.Line, at.Column, message));
+        }
+        else
+        {
+            _warningsDropped++;
+        }
     }
 
     private string Utf16Hint() =>
