@@ -216,6 +216,29 @@ public sealed class HostileInputTests
         Assert.Contains("[depth 5000] JOINT J4999  offset (0, 1, 0)", result.Stdout, StringComparison.Ordinal);
     }
 
+    [Fact]
+    public void Parse_RealFileCutAtEveryByte_FailsWithPositionOrParsesWhenComplete()
+    {
+        byte[] whole = File.ReadAllBytes(TestPaths.DataFile("opencollar_foot-top.bvh"));
+        int lastLineStart = Array.LastIndexOf(whole, (byte)'\n', whole.Length - 2) + 1;
+        for (int length = 0; length < whole.Length; length++)
+        {
+            byte[] cut = whole[..length];
+            try
+            {
+                BvhData data = BvhParser.Parse(new MemoryStream(cut), "cut.bvh");
+
+                // Only a cut inside the last frame line can still hold every value (a shorter last number).
+                Assert.True(length > lastLineStart, $"a file cut to {length} bytes parsed");
+                Assert.Equal(2, data.FrameCount);
+            }
+            catch (BvhFormatException e)
+            {
+                Assert.True(e.Line >= 1 && e.Column >= 1, $"cut at {length}: {e.Message}");
+            }
+        }
+    }
+
     /// <summary>A stream that cannot seek or report its length, like a pipe.</summary>
     private sealed class ForwardOnlyStream(byte[] bytes) : MemoryStream(bytes)
     {
