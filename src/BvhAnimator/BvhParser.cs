@@ -56,9 +56,8 @@ public static class BvhParser
     {
         ArgumentNullException.ThrowIfNull(stream);
         ArgumentNullException.ThrowIfNull(sourceName);
-        using var reader = new BvhReader(stream, sourceName, leaveOpen: true, options);
-        reader.ReadHeader();
-        BvhSkeleton skeleton = reader.Skeleton!;
+        using var reader = BvhReader.Create(stream, sourceName, options, leaveOpen: true);
+        BvhSkeleton skeleton = reader.Skeleton;
         int channels = skeleton.ChannelCount;
 
         // Size the buffer from what the input can hold, never from the declared count alone.
@@ -69,11 +68,13 @@ public static class BvhParser
             capacityFrames = Math.Min(capacityFrames, Math.Min(bound, Array.MaxLength / channels));
         }
 
-        double[] motion = channels == 0 ? [] : new double[capacityFrames * channels];
+        double[] motion = new double[capacityFrames * channels];
+
+        // Without channels, frames hold no values: the declared count is all there is.
         int frames = channels == 0 ? reader.DeclaredFrameCount : 0;
         while (channels > 0)
         {
-            if (channels > 0 && (long)(frames + 1) * channels > motion.Length)
+            if ((long)(frames + 1) * channels > motion.Length)
             {
                 long grown = Math.Min(Math.Max(motion.Length * 2L, channels * 16L), (long)Array.MaxLength / channels * channels);
                 if (grown <= motion.Length)
@@ -84,7 +85,7 @@ public static class BvhParser
                 Array.Resize(ref motion, (int)grown);
             }
 
-            if (!reader.ReadFrame(motion.AsSpan(frames * channels, channels)))
+            if (!reader.ReadFrame(motion.AsSpan(frames * channels)))
             {
                 break;
             }
@@ -92,7 +93,7 @@ public static class BvhParser
             frames++;
         }
 
-        reader.ReadTrailer();
+        reader.Finish();
         if (motion.Length != frames * channels)
         {
             Array.Resize(ref motion, frames * channels);

@@ -3,14 +3,23 @@ using System.Text;
 namespace BvhAnimator;
 
 /// <summary>
-/// Reads a BVH file forward: first the HIERARCHY and MOTION header, then one frame at a time.
+/// Reads a BVH file forward, in the spirit of <c>Utf8JsonReader</c>: the HIERARCHY and MOTION header
+/// when it is opened, then one frame at a time, in constant memory whatever the file's length.
 /// </summary>
 /// <remarks>
-/// The structural grammar is walked with an explicit stack, so hierarchy depth cannot overflow the
-/// call stack. Each frame must sit on one line. Every error goes through
-/// <see cref="BvhTokenizer.Fail"/> and carries the source name, line and column.
+/// <para>
+/// Use it to stream files too long to hold (<see cref="BvhParser"/> uses it to build a whole
+/// <see cref="BvhData"/>). Frame values are in channel order (<see cref="BvhJoint.ChannelOffset"/>),
+/// positions in the file's unit and angles in degrees. Frames are numbered from 0.
+/// </para>
+/// <para>
+/// Errors throw <see cref="BvhFormatException"/> with the source name, line and column; in lenient
+/// mode damaged motion data becomes <see cref="Warnings"/> instead. Each frame must sit on one line.
+/// The hierarchy is walked with an explicit stack, so its depth cannot overflow the call stack.
+/// An instance is not thread-safe.
+/// </para>
 /// </remarks>
-internal sealed class BvhReader : IDisposable
+public sealed class BvhReader : IDisposable
 {
     private const int MaxChannelsPerJoint = 6;
 
@@ -22,19 +31,27 @@ internal sealed class BvhReader : IDisposable
     private int _framesRead;
     private int _framesLine;
     private int _warningsDropped;
+    private bool _finished;
 
-    public BvhReader(Stream stream, string sourceName, bool leaveOpen, BvhParseOptions? options = null)
+    private BvhReader(Stream stream, string sourceName, bool leaveOpen, BvhParseOptions? options)
     {
         _tokens = new BvhTokenizer(stream, sourceName, leaveOpen);
         _options = options ?? BvhParseOptions.Default;
     }
 
+    /// <summary>The file name or other name of the source, used in messages.</summary>
     public string SourceName => _tokens.SourceName;
 
-    public BvhSkeleton? Skeleton { get; private set; }
+    /// <summary>The hierarchy, read when the reader was opened.</summary>
+    public BvhSkeleton Skeleton { get; private set; } = null!;
 
+    /// <summary>The number of values in each frame.</summary>
+    public int ChannelCount => Skeleton.ChannelCount;
+
+    /// <summary>The frame count that <c>Frames:</c> declares; the file may hold fewer (an error, or in lenient mode a warning).</summary>
     public int DeclaredFrameCount { get; private set; }
 
+    /// <summary>Seconds per frame, from <c>Frame Time:</c>.</summary>
     public double FrameTime { get; private set; }
 
     /// <summary>The warnings so far, with a last one counting those beyond <see cref="BvhParseOptions.MaxWarnings"/>.</summary>
@@ -46,7 +63,45 @@ internal sealed class BvhReader : IDisposable
     /// <summary>The number of frames read so far.</summary>
     public int FramesRead => _framesRead;
 
-    public void ReadHeader()
+    /// <summary>Opens a file and reads its header.</summary>
+    /// <param name="path">The file's path; it is also the source name in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
+    /// <returns>A reader positioned at the first frame.</returns>
+    /// <exception cref="BvhFormatException">The header is not valid BVH.</exception>
+    /// <exception cref="IOException">The file cannot be read.</exception>
+    /// <exception cref="UnauthorizedAccessException">The file may not be read.</exception>
+    public static BvhReader Open(string path, BvhParseOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(path);
+        var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, bufferSize: 1, FileOptions.SequentialScan);
+        return Create(stream, path, options, leaveOpen: false);
+    }
+
+    /// <summary>Reads the header from a stream of UTF-8 (or ASCII) text.</summary>
+    /// <param name="stream">The stream, read forward only.</param>
+    /// <param name="sourceName">The name used in messages.</param>
+    /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
+    /// <param name="leaveOpen">Whether disposing the reader leaves the stream open.</param>
+    /// <returns>A reader positioned at the first frame.</returns>
+    /// <exception cref="BvhFormatException">The header is not valid BVH.</exception>
+    public static BvhReader Create(Stream stream, string sourceName = "<stream>", BvhParseOptions? options = null, bool leaveOpen = false)
+    {
+        ArgumentNullException.ThrowIfNull(stream);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        var reader = new BvhReader(stream, sourceName, leaveOpen, options);
+        try
+        {
+            reader.ReadHeader();
+            return reader;
+        }
+        catch
+        {
+            reader.Dispose();
+            throw;
+        }
+    }
+
+    private void ReadHeader()
     {
         ExpectKeyword("HIERARCHY", "the file to start with HIERARCHY");
         var roots = new List<BvhJoint>();
@@ -77,16 +132,25 @@ internal sealed class BvhReader : IDisposable
         ReadMotionHeader();
     }
 
-    /// <summary>Reads the next frame's values into <paramref name="values"/>; false after the declared frames.</summary>
-    /// <remarks>In lenient mode, false also when the file ends early (with a warning).</remarks>
+    /// <summary>Reads the next frame's values into the first <see cref="ChannelCount"/> elements of <paramref name="values"/>.</summary>
+    /// <param name="values">At least <see cref="ChannelCount"/> elements.</param>
+    /// <returns><see langword="false"/> after the declared frames (or, in lenient mode, when the file ends early); the rest of the file has then been checked for warnings.</returns>
+    /// <exception cref="BvhFormatException">The frame is malformed, or the file ends before the declared frames.</exception>
     public bool ReadFrame(Span<double> values)
     {
-        if (_framesRead >= DeclaredFrameCount)
+        if (values.Length < ChannelCount)
         {
+            throw new ArgumentException($"A frame has {ChannelCount} values; the buffer holds {values.Length}.", nameof(values));
+        }
+
+        if (_framesRead >= DeclaredFrameCount || _finished)
+        {
+            Finish();
             return false;
         }
 
-        int channels = values.Length;
+        int channels = ChannelCount;
+        values = values[..channels];
         if (channels == 0)
         {
             _framesRead++;
@@ -99,6 +163,7 @@ internal sealed class BvhReader : IDisposable
             Problem(
                 _tokens.Position(),
                 $"the file ends after {_framesRead} frame{(_framesRead == 1 ? "" : "s")}, but Frames: on line {_framesLine} declares {DeclaredFrameCount}");
+            Finish();
             return false;
         }
 
@@ -150,8 +215,21 @@ internal sealed class BvhReader : IDisposable
         return true;
     }
 
+    /// <summary>Closes the reader and, unless it was created with leaveOpen, its stream.</summary>
+    public void Dispose() => _tokens.Dispose();
+
+    /// <summary>Checks the rest of the file for warnings, once.</summary>
+    internal void Finish()
+    {
+        if (!_finished)
+        {
+            _finished = true;
+            ReadTrailer();
+        }
+    }
+
     /// <summary>After the declared frames: warns about anything left in the file.</summary>
-    public void ReadTrailer()
+    private void ReadTrailer()
     {
         int c = _tokens.SkipWhitespace();
         if (c < 0)
@@ -169,8 +247,6 @@ internal sealed class BvhReader : IDisposable
 
         Warn(first, $"{extraLines} more line{(extraLines == 1 ? "" : "s")} after the {DeclaredFrameCount} frame{(DeclaredFrameCount == 1 ? "" : "s")} that Frames: declares; ignored");
     }
-
-    public void Dispose() => _tokens.Dispose();
 
     private BvhJoint ReadJointTree()
     {
