@@ -100,6 +100,48 @@ internal static class BvhNumber
         return true;
     }
 
+    /// <summary>
+    /// Parses the whitespace-separated numbers of one line (spaces and tabs between them) into
+    /// <paramref name="values"/>; the fast path of frame reading.
+    /// </summary>
+    /// <returns>The number of values stored, or -1 when the line is not exactly that many finite numbers.</returns>
+    public static int ParseLine(ReadOnlySpan<byte> line, Span<double> values)
+    {
+        int count = 0;
+        int i = 0;
+        while (true)
+        {
+            while (i < line.Length && (line[i] == ' ' || line[i] == '\t'))
+            {
+                i++;
+            }
+
+            if (i == line.Length)
+            {
+                return count;
+            }
+
+            if (count == values.Length)
+            {
+                return -1;
+            }
+
+            int end = i;
+            while (end < line.Length && line[end] != ' ' && line[end] != '\t')
+            {
+                end++;
+            }
+
+            if (!TryParse(line[i..end], out double value) || !double.IsFinite(value))
+            {
+                return -1;
+            }
+
+            values[count++] = value;
+            i = end;
+        }
+    }
+
     private static bool Fallback(ReadOnlySpan<byte> s, out double value)
     {
         // double.TryParse ignores trailing NUL characters; in a BVH file they are garbage.

@@ -172,6 +172,17 @@ public sealed class BvhReader : IDisposable
             _previous = new double[channels];
         }
 
+        if (_tokens.TryReadNumberLine(values))
+        {
+            if (_options.Lenient)
+            {
+                values.CopyTo(_previous);
+            }
+
+            _framesRead++;
+            return true;
+        }
+
         for (int i = 0; i < channels; i++)
         {
             if (i > 0 && _tokens.AtLineEnd())

@@ -211,6 +211,46 @@ internal sealed class BvhTokenizer : IDisposable
         return new ReadOnlySpan<byte>(_buffer, start, length);
     }
 
+    /// <summary>
+    /// The fast path for a frame: when the line at the read position is exactly
+    /// <paramref name="values"/>.Length finite numbers, stores them and consumes the line and its end.
+    /// </summary>
+    /// <returns><see langword="false"/> (consuming nothing) when the line needs the careful path.</returns>
+    public bool TryReadNumberLine(Span<double> values)
+    {
+        int lineEnd;
+        while (true)
+        {
+            int found = _buffer.AsSpan(_pos, _end - _pos).IndexOfAny((byte)'\n', (byte)'\r');
+            if (found >= 0)
+            {
+                lineEnd = _pos + found;
+                break;
+            }
+
+            int before = _end - _pos;
+            if (!Fill(_pos))
+            {
+                lineEnd = _end;
+                break;
+            }
+
+            if (_end - _pos == before)
+            {
+                return false;
+            }
+        }
+
+        if (BvhNumber.ParseLine(_buffer.AsSpan(_pos, lineEnd - _pos), values) != values.Length)
+        {
+            return false;
+        }
+
+        _pos = lineEnd;
+        ConsumeLineEnd();
+        return true;
+    }
+
     /// <summary>Skips everything up to and including the next line end.</summary>
     public void SkipLine()
     {

@@ -14,7 +14,7 @@ namespace BvhAnimator;
 /// <para>
 /// Matrices follow <see cref="Matrix4d"/>'s column-vector convention. Buffers are indexed by
 /// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). Evaluation allocates nothing.
-/// An instance keeps a scratch buffer for <see cref="ComputePositions"/>, so use one instance per thread.
+/// An instance keeps a scratch buffer of world transforms (3x4 affine rows), so use one instance per thread.
 /// </para>
 /// </remarks>
 public sealed class ForwardKinematics
@@ -23,7 +23,9 @@ public sealed class ForwardKinematics
     private readonly Vector3d[] _offsets;
     private readonly int[] _channelStart;
     private readonly BvhChannel[][] _channels;
-    private readonly Matrix4d[] _scratch;
+    private const int AffineSize = 12;
+
+    private readonly double[] _world;
 
     /// <summary>Prepares evaluation of <paramref name="skeleton"/>.</summary>
     /// <param name="skeleton">The hierarchy.</param>
@@ -51,7 +53,7 @@ public sealed class ForwardKinematics
             _channels[i] = joint.ChannelArray;
         }
 
-        _scratch = new Matrix4d[count];
+        _world = new double[count * AffineSize];
     }
 
     /// <summary>The skeleton evaluated.</summary>
@@ -72,7 +74,9 @@ public sealed class ForwardKinematics
         CheckFrame(frame);
         ArgumentOutOfRangeException.ThrowIfNegative(index);
         ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, NodeCount);
-        return Local(frame, index);
+        Span<double> local = stackalloc double[AffineSize];
+        Local(frame, index, local);
+        return ToMatrix(local);
     }
 
     /// <summary>Computes every node's world transform <c>M'</c> for one frame.</summary>
@@ -81,18 +85,15 @@ public sealed class ForwardKinematics
     /// <exception cref="ArgumentException">A buffer is too short.</exception>
     public void ComputeWorldMatrices(ReadOnlySpan<double> frame, Span<Matrix4d> worldMatrices)
     {
-        CheckFrame(frame);
         if (worldMatrices.Length < NodeCount)
         {
             throw new ArgumentException($"The buffer holds {worldMatrices.Length} matrices; {NodeCount} are needed.", nameof(worldMatrices));
         }
 
-        int[] parents = _parents;
-        for (int i = 0; i < parents.Length; i++)
+        Evaluate(frame);
+        for (int i = 0; i < NodeCount; i++)
         {
-            Matrix4d local = Local(frame, i);
-            int parent = parents[i];
-            worldMatrices[i] = parent < 0 ? local : Matrix4d.MultiplyAffine(worldMatrices[parent], local);
+            worldMatrices[i] = ToMatrix(_world.AsSpan(i * AffineSize, AffineSize));
         }
     }
 
@@ -107,12 +108,19 @@ public sealed class ForwardKinematics
             throw new ArgumentException($"The buffer holds {positions.Length} positions; {NodeCount} are needed.", nameof(positions));
         }
 
-        ComputeWorldMatrices(frame, _scratch);
-        for (int i = 0; i < _scratch.Length; i++)
+        Evaluate(frame);
+        double[] world = _world;
+        for (int i = 0, w = 0; i < positions.Length && i < NodeCount; i++, w += AffineSize)
         {
-            positions[i] = _scratch[i].Translation;
+            positions[i] = new Vector3d(world[w + 3], world[w + 7], world[w + 11]);
         }
     }
+
+    private static Matrix4d ToMatrix(ReadOnlySpan<double> a) => new(
+        a[0], a[1], a[2], a[3],
+        a[4], a[5], a[6], a[7],
+        a[8], a[9], a[10], a[11],
+        0.0, 0.0, 0.0, 1.0);
 
     private void CheckFrame(ReadOnlySpan<double> frame)
     {
@@ -122,7 +130,40 @@ public sealed class ForwardKinematics
         }
     }
 
-    private Matrix4d Local(ReadOnlySpan<double> frame, int index)
+    /// <summary>World transforms of every node into <see cref="_world"/>, as 3x4 affine rows.</summary>
+    private void Evaluate(ReadOnlySpan<double> frame)
+    {
+        CheckFrame(frame);
+        int[] parents = _parents;
+        Span<double> world = _world;
+        Span<double> local = stackalloc double[AffineSize];
+        for (int i = 0; i < parents.Length; i++)
+        {
+            Span<double> w = world.Slice(i * AffineSize, AffineSize);
+            int parent = parents[i];
+            if (parent < 0)
+            {
+                Local(frame, i, w);
+                continue;
+            }
+
+            Local(frame, i, local);
+            ReadOnlySpan<double> p = world.Slice(parent * AffineSize, AffineSize);
+            for (int row = 0; row < 12; row += 4)
+            {
+                double a = p[row];
+                double b = p[row + 1];
+                double c = p[row + 2];
+                w[row] = (a * local[0]) + (b * local[4]) + (c * local[8]);
+                w[row + 1] = (a * local[1]) + (b * local[5]) + (c * local[9]);
+                w[row + 2] = (a * local[2]) + (b * local[6]) + (c * local[10]);
+                w[row + 3] = (a * local[3]) + (b * local[7]) + (c * local[11]) + p[row + 3];
+            }
+        }
+    }
+
+    /// <summary>The local transform <c>[R | t]</c> of node <paramref name="index"/> as 3x4 affine rows.</summary>
+    private void Local(ReadOnlySpan<double> frame, int index, Span<double> m)
     {
         Vector3d offset = _offsets[index];
         double tx = offset.X;
@@ -183,10 +224,8 @@ public sealed class ForwardKinematics
             }
         }
 
-        return new Matrix4d(
-            r11, r12, r13, tx,
-            r21, r22, r23, ty,
-            r31, r32, r33, tz,
-            0.0, 0.0, 0.0, 1.0);
+        m[0] = r11; m[1] = r12; m[2] = r13; m[3] = tx;
+        m[4] = r21; m[5] = r22; m[6] = r23; m[7] = ty;
+        m[8] = r31; m[9] = r32; m[10] = r33; m[11] = tz;
     }
 }

@@ -143,25 +143,21 @@ public static class MatrixUtils
     /// <returns>The sine and the cosine.</returns>
     public static (double Sin, double Cos) SinCosDegrees(double degrees)
     {
-        double r = Math.IEEERemainder(degrees, 360.0); // exact, in [-180, 180]
-        if (r == 0.0)
+        // Reduce to [-180, 180] exactly (IEEERemainder is exact); most angles already are.
+        double r = Math.Abs(degrees) <= 180.0 ? degrees : Math.IEEERemainder(degrees, 360.0);
+        if (r == Math.Floor(r))
         {
-            return (0.0, 1.0);
-        }
-
-        if (r == 90.0)
-        {
-            return (1.0, 0.0);
-        }
-
-        if (r == -90.0)
-        {
-            return (-1.0, 0.0);
-        }
-
-        if (r == 180.0 || r == -180.0)
-        {
-            return (0.0, -1.0);
+            switch (r)
+            {
+                case 0.0:
+                    return (0.0, 1.0);
+                case 90.0:
+                    return (1.0, 0.0);
+                case -90.0:
+                    return (-1.0, 0.0);
+                case 180.0 or -180.0:
+                    return (0.0, -1.0);
+            }
         }
 
         return Math.SinCos(r * (Math.PI / 180.0));
