@@ -73,23 +73,39 @@ internal static class CliApp
         }
     }
 
-    /// <summary>Opens the input: a path, or standard input for "-".</summary>
-    public static BvhData Load(string path, Stream stdin, bool lenient = false)
-    {
-        BvhParseOptions options = lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
-        if (path == "-")
-        {
-            return BvhParser.Parse(stdin, "<stdin>", options);
-        }
+    /// <summary>Parses a whole input: a path, or standard input for "-".</summary>
+    public static BvhData Load(string path, Stream stdin, bool lenient = false) =>
+        WithFileErrors(path, () => path == "-"
+            ? BvhParser.Parse(stdin, "<stdin>", Options(lenient))
+            : BvhParser.ParseFile(path, Options(lenient)));
 
-        if (Directory.Exists(path))
+    /// <summary>Opens an input for streaming: a path, or standard input for "-".</summary>
+    public static BvhReader Open(string path, Stream stdin, bool lenient = false) =>
+        WithFileErrors(path, () => path == "-"
+            ? BvhReader.Create(stdin, "<stdin>", Options(lenient), leaveOpen: true)
+            : BvhReader.Open(path, Options(lenient)));
+
+    public static void WriteWarnings(IEnumerable<BvhWarning> warnings, TextWriter stderr)
+    {
+        foreach (BvhWarning warning in warnings)
+        {
+            stderr.WriteLine(warning.ToString());
+        }
+    }
+
+    private static BvhParseOptions Options(bool lenient) => lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
+
+    /// <summary>Turns the ways a file can fail to open into one-line messages.</summary>
+    private static T WithFileErrors<T>(string path, Func<T> open)
+    {
+        if (path != "-" && Directory.Exists(path))
         {
             throw new CliErrorException($"{path}: error: is a folder, not a BVH file");
         }
 
         try
         {
-            return BvhParser.ParseFile(path, options);
+            return open();
         }
         catch (FileNotFoundException)
         {
@@ -106,14 +122,6 @@ internal static class CliApp
         catch (IOException e) when (!IsBrokenPipe(e))
         {
             throw new CliErrorException($"{path}: error: cannot read the file: {e.Message}");
-        }
-    }
-
-    public static void WriteWarnings(BvhData data, TextWriter stderr)
-    {
-        foreach (BvhWarning warning in data.Warnings)
-        {
-            stderr.WriteLine(warning.ToString());
         }
     }
 

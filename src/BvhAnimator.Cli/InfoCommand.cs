@@ -46,7 +46,7 @@ internal static class InfoCommand
         }
 
         BvhData data = CliApp.Load(input, stdin, lenient);
-        CliApp.WriteWarnings(data, stderr);
+        CliApp.WriteWarnings(data.Warnings, stderr);
         stdout.Write(Encoding.UTF8.GetBytes(Describe(data)));
         stdout.Flush();
         return CliApp.Success;

@@ -1,44 +1,201 @@
+using System.Text;
+
 namespace BvhAnimator.Cli;
 
-/// <summary><c>bvhanimator [positions] FILE [options]</c>: every node's world position for every selected frame.</summary>
+/// <summary><c>bvhanimator [positions] FILE... [options]</c>: every node's world position for every selected frame.</summary>
+/// <remarks>
+/// Streams: memory stays constant whatever the file's length. One input goes to standard output or
+/// <c>-o FILE</c>; several inputs (or a folder) go to <c>-o FOLDER</c>, one output per input, processed
+/// in parallel.
+/// </remarks>
 internal static class PositionsCommand
 {
     public static int Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
     {
+        var options = PositionsOptions.Parse(args);
+        if (options.Help)
+        {
+            stdout.Write(Encoding.UTF8.GetBytes(HelpText.Positions));
+            return CliApp.Success;
+        }
+
+        List<string> inputs = ExpandInputs(options.Inputs);
+        bool many = inputs.Count > 1 || options.Inputs.Any(Directory.Exists);
+        if (!many)
+        {
+            using var progress = ProgressLine.Create(stderr, inputs[0]);
+            RunOne(inputs[0], options, options.Output, stdin, stdout, stderr, options.Threads, progress);
+            return CliApp.Success;
+        }
+
+        return RunMany(inputs, options, stderr);
+    }
+
+    private static void RunOne(string input, PositionsOptions options, string? output, Stream stdin, Stream stdout, TextWriter stderr, int threads, ProgressLine? progress)
+    {
+        using BvhReader reader = CliApp.Open(input, stdin, options.Lenient);
+        (int start, int end) = options.Frames.Resolve(reader.DeclaredFrameCount);
+        progress?.SetTotal(reader.DeclaredFrameCount);
+        using var target = OutputTarget.Open(output, stdout);
+        var writer = BvhPositionWriter.Create(options.Format, target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, options.Precision);
+        try
+        {
+            PositionExport.Write(reader, writer, options.Translation, start, end, threads, progress);
+        }
+        finally
+        {
+            progress?.Clear();
+            CliApp.WriteWarnings(reader.Warnings, stderr);
+        }
+
+        target.Commit();
+    }
+
+    private static int RunMany(List<string> inputs, PositionsOptions options, TextWriter stderr)
+    {
+        if (options.Output is null || !Directory.Exists(options.Output))
+        {
+            throw new UsageException(options.Output is null
+                ? $"{inputs.Count} inputs need -o FOLDER for their outputs"
+                : $"-o '{options.Output}' must be an existing folder when there are several inputs");
+        }
+
+        if (inputs.Contains("-"))
+        {
+            throw new UsageException("standard input ('-') cannot be one of several inputs");
+        }
+
+        string extension = options.Format switch
+        {
+            PositionFormat.Json => ".json",
+            PositionFormat.Text => ".txt",
+            _ => ".csv",
+        };
+        IGrouping<string, string>? duplicates = inputs.GroupBy(i => Path.GetFileNameWithoutExtension(i), StringComparer.Ordinal).FirstOrDefault(g => g.Count() > 1);
+        if (duplicates is not null)
+        {
+            throw new UsageException($"two inputs would write the same output '{duplicates.Key}{extension}': {string.Join(", ", duplicates)}");
+        }
+
+        int failed = 0;
+        int done = 0;
+        using var progress = ProgressLine.Create(stderr, $"{inputs.Count} files");
+        progress?.SetTotal(inputs.Count);
+        var messages = new Lock();
+        int workers = options.Threads == 0 ? Environment.ProcessorCount : options.Threads;
+        Parallel.ForEach(inputs, new ParallelOptions { MaxDegreeOfParallelism = workers }, input =>
+        {
+            string output = Path.Combine(options.Output, Path.GetFileNameWithoutExtension(input) + extension);
+            using var errors = new StringWriter();
+            try
+            {
+                RunOne(input, options, output, Stream.Null, Stream.Null, errors, threads: 1, progress: null);
+            }
+            catch (Exception e) when (e is BvhFormatException or CliErrorException or UsageException)
+            {
+                errors.WriteLine(e is UsageException ? $"{input}: error: {e.Message}" : e.Message);
+                Interlocked.Increment(ref failed);
+            }
+
+            lock (messages)
+            {
+                progress?.Clear();
+                stderr.Write(errors.ToString());
+                progress?.Report(++done);
+            }
+        });
+
+        progress?.Clear();
+        stderr.WriteLine($"{inputs.Count - failed} of {inputs.Count} files written to {options.Output}{(failed > 0 ? $"; {failed} failed" : "")}");
+        return failed > 0 ? CliApp.BadInput : CliApp.Success;
+    }
+
+    /// <summary>Files as given, and the <c>.bvh</c> files of folders (sorted, not recursive).</summary>
+    private static List<string> ExpandInputs(IReadOnlyList<string> inputs)
+    {
+        var files = new List<string>();
+        foreach (string input in inputs)
+        {
+            if (Directory.Exists(input))
+            {
+                string[] found = [.. Directory.EnumerateFiles(input)
+                    .Where(f => f.EndsWith(".bvh", StringComparison.OrdinalIgnoreCase))
+                    .Order(StringComparer.Ordinal)];
+                if (found.Length == 0)
+                {
+                    throw new CliErrorException($"{input}: error: the folder holds no .bvh files");
+                }
+
+                files.AddRange(found);
+            }
+            else
+            {
+                files.Add(input);
+            }
+        }
+
+        return files;
+    }
+}
+
+/// <summary>The options of the positions command.</summary>
+internal sealed class PositionsOptions
+{
+    public List<string> Inputs { get; } = [];
+
+    public string? Output { get; private set; }
+
+    public PositionFormat Format { get; private set; } = PositionFormat.Text;
+
+    public FrameRange Frames { get; private set; } = FrameRange.All;
+
+    public BvhTranslationMode Translation { get; private set; } = BvhTranslationMode.Replace;
+
+    public int Precision { get; private set; } = 6;
+
+    public bool Lenient { get; private set; }
+
+    public int Threads { get; private set; }
+
+    public bool Help { get; private set; }
+
+    public static PositionsOptions Parse(string[] args)
+    {
+        var options = new PositionsOptions();
         var reader = new ArgumentReader(args);
-        string? input = null;
-        string? output = null;
-        PositionFormat format = PositionFormat.Text;
-        FrameRange frames = FrameRange.All;
-        BvhTranslationMode translation = BvhTranslationMode.Replace;
-        int precision = 6;
-        bool lenient = false;
+        bool wide = false;
         while (!reader.AtEnd)
         {
             string arg = reader.Next();
             switch (arg)
             {
                 case "-h" or "--help":
-                    stdout.Write(System.Text.Encoding.UTF8.GetBytes(HelpText.Positions));
-                    return CliApp.Success;
+                    options.Help = true;
+                    return options;
                 case "-f" or "--format":
-                    format = ParseFormat(reader.TakeValue(arg));
+                    options.Format = ParseFormat(reader.TakeValue(arg));
+                    break;
+                case "--layout":
+                    wide = ParseLayout(reader.TakeValue(arg));
                     break;
                 case "--frames":
-                    frames = FrameRange.Parse(reader.TakeValue(arg));
+                    options.Frames = FrameRange.Parse(reader.TakeValue(arg));
                     break;
                 case "-t" or "--translation":
-                    translation = ParseTranslation(reader.TakeValue(arg));
+                    options.Translation = ParseTranslation(reader.TakeValue(arg));
                     break;
                 case "-p" or "--precision":
-                    precision = reader.TakeInt(arg, 0, 15);
+                    options.Precision = reader.TakeInt(arg, 0, 15);
                     break;
                 case "-o" or "--output":
-                    output = reader.TakeValue(arg);
+                    options.Output = reader.TakeValue(arg);
+                    break;
+                case "-j" or "--threads":
+                    options.Threads = reader.TakeInt(arg, 0, 1024);
                     break;
                 case "--lenient":
                     reader.RejectInlineValue(arg);
-                    lenient = true;
+                    options.Lenient = true;
                     break;
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))
@@ -46,47 +203,30 @@ internal static class PositionsCommand
                         throw new UsageException($"unknown option '{arg}'");
                     }
 
-                    if (input is not null)
-                    {
-                        throw new UsageException($"one input file is expected, but '{input}' and '{arg}' were given");
-                    }
-
-                    input = arg;
+                    options.Inputs.Add(arg);
                     break;
             }
         }
 
-        if (input is null)
+        if (options.Inputs.Count == 0)
         {
             throw new UsageException("no input file");
         }
 
-        BvhData data = CliApp.Load(input, stdin, lenient);
-        CliApp.WriteWarnings(data, stderr);
-        (int start, int end) = frames.Resolve(data.FrameCount);
-
-        using var target = OutputTarget.Open(output, stdout);
-        WritePositions(data, format, translation, precision, start, end, target.Stream);
-        target.Commit();
-        return CliApp.Success;
-    }
-
-    /// <summary>Evaluates and writes frames <c>[start, end)</c>.</summary>
-    public static void WritePositions(BvhData data, PositionFormat format, BvhTranslationMode translation, int precision, int start, int end, Stream output)
-    {
-        var kinematics = new ForwardKinematics(data.Skeleton, translation);
-        var writer = BvhPositionWriter.Create(format, output, data, precision);
-        var positions = new Vector3d[kinematics.NodeCount];
-        for (int frame = start; frame < end; frame++)
+        if (wide)
         {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
-            writer.WriteFrame(frame, positions);
+            if (options.Format != PositionFormat.Csv)
+            {
+                throw new UsageException("--layout wide goes with --format csv");
+            }
+
+            options.Format = PositionFormat.WideCsv;
         }
 
-        writer.Complete();
+        return options;
     }
 
-    public static PositionFormat ParseFormat(string text) => text.ToUpperInvariant() switch
+    private static PositionFormat ParseFormat(string text) => text.ToUpperInvariant() switch
     {
         "TEXT" => PositionFormat.Text,
         "CSV" => PositionFormat.Csv,
@@ -94,7 +234,14 @@ internal static class PositionsCommand
         _ => throw new UsageException($"--format takes text, csv or json, not '{text}'"),
     };
 
-    public static BvhTranslationMode ParseTranslation(string text) => text.ToUpperInvariant() switch
+    private static bool ParseLayout(string text) => text.ToUpperInvariant() switch
+    {
+        "LONG" => false,
+        "WIDE" => true,
+        _ => throw new UsageException($"--layout takes long or wide, not '{text}'"),
+    };
+
+    private static BvhTranslationMode ParseTranslation(string text) => text.ToUpperInvariant() switch
     {
         "REPLACE" => BvhTranslationMode.Replace,
         "ADD" => BvhTranslationMode.Add,

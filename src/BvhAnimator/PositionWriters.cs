@@ -14,6 +14,9 @@ public enum PositionFormat
     /// <summary>CSV with the header <c>frame,time,joint,x,y,z</c>, one row per node per frame.</summary>
     Csv,
 
+    /// <summary>CSV with one row per frame: <c>frame,time,&lt;node&gt;.x,&lt;node&gt;.y,&lt;node&gt;.z,...</c> for every node in HIERARCHY order.</summary>
+    WideCsv,
+
     /// <summary>One JSON document: source, frame time, node names and parents once, then every frame's positions.</summary>
     Json,
 }
@@ -87,6 +90,7 @@ public abstract class BvhPositionWriter
         {
             PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision),
             PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision),
+            PositionFormat.WideCsv => new WideCsvPositionWriter(output, skeleton, frameTime, precision),
             PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision),
             _ => throw new ArgumentOutOfRangeException(nameof(format), format, "Unknown position format."),
         };
@@ -103,13 +107,13 @@ public abstract class BvhPositionWriter
     /// <param name="value">The value.</param>
     /// <param name="destination">At least 350 bytes.</param>
     /// <returns>The number of bytes written.</returns>
-    protected int FormatCoordinate(double value, Span<byte> destination) => FormatFixed(value, _formats[0], destination);
+    protected int FormatCoordinate(double value, Span<byte> destination) => FixedFormatter.Format(value, Precision, destination);
 
     /// <summary>Formats a time in seconds with at least 6 decimals into <paramref name="destination"/>.</summary>
     /// <param name="seconds">The time.</param>
     /// <param name="destination">At least 350 bytes.</param>
     /// <returns>The number of bytes written.</returns>
-    protected int FormatTime(double seconds, Span<byte> destination) => FormatFixed(seconds, _formats[1], destination);
+    protected int FormatTime(double seconds, Span<byte> destination) => FixedFormatter.Format(seconds, Math.Max(Precision, 6), destination);
 
     /// <summary>Checks that a frame's buffer has a position for every node.</summary>
     /// <param name="positions">The buffer.</param>
@@ -121,30 +125,55 @@ public abstract class BvhPositionWriter
         }
     }
 
-    private static int FormatFixed(double value, string format, Span<byte> destination)
-    {
-        if (!value.TryFormat(destination, out int written, format, CultureInfo.InvariantCulture))
-        {
-            throw new ArgumentException("The destination is too small.", nameof(destination));
-        }
+    /// <summary>Whether frames can be formatted apart, in any order and on several threads, with <see cref="FormatFrame"/>.</summary>
+    internal virtual bool CanFormatFramesApart => false;
 
-        // "-0.000000" and the like: a value that rounds to zero has no sign.
-        if (destination[0] == '-' && destination[1..written].IndexOfAnyExcept("0."u8) < 0)
-        {
-            destination[1..written].CopyTo(destination);
-            written--;
-        }
+    /// <summary>Formats one frame into <paramref name="sink"/>; thread-safe where <see cref="CanFormatFramesApart"/>.</summary>
+    internal virtual void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink) => throw new NotSupportedException();
 
-        return written;
-    }
+    /// <summary>Writes bytes made by <see cref="FormatFrame"/>, in frame order.</summary>
+    internal virtual void WriteFormatted(ReadOnlySpan<byte> bytes) => throw new NotSupportedException();
 }
 
-/// <summary>Buffers UTF-8 output and writes it in large blocks.</summary>
-internal sealed class Utf8Buffer(Stream output)
+/// <summary>A writer whose frames are formatted independently of each other (so also in parallel).</summary>
+public abstract class FrameFormattingWriter : BvhPositionWriter
+{
+    private readonly Utf8Buffer _buffer;
+
+    private protected FrameFormattingWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision)
+        : base(output, skeleton, frameTime, precision)
+    {
+        _buffer = new Utf8Buffer(output);
+    }
+
+    /// <inheritdoc/>
+    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    {
+        CheckPositions(positions);
+        FormatFrame(frame, positions, _buffer);
+    }
+
+    /// <inheritdoc/>
+    public override void Complete()
+    {
+        _buffer.Flush();
+        Output.Flush();
+    }
+
+    internal override bool CanFormatFramesApart => true;
+
+    internal override void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);
+
+    /// <summary>Writes text before the first frame (a header).</summary>
+    private protected void WriteHeader(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);
+}
+
+/// <summary>Collects UTF-8 output: written to a stream in large blocks, or kept in memory when there is no stream.</summary>
+internal sealed class Utf8Buffer(Stream? output)
 {
     private const int Size = 1 << 16;
     private const int Reserve = 1024;
-    private readonly byte[] _bytes = new byte[Size];
+    private byte[] _bytes = new byte[Size];
     private int _length;
 
     /// <summary>Room for at least 1 KiB more.</summary>
@@ -152,14 +181,24 @@ internal sealed class Utf8Buffer(Stream output)
     {
         get
         {
-            if (Size - _length < Reserve)
+            if (_bytes.Length - _length < Reserve)
             {
-                Flush();
+                if (output is null)
+                {
+                    Array.Resize(ref _bytes, _bytes.Length * 2);
+                }
+                else
+                {
+                    Flush();
+                }
             }
 
             return _bytes.AsSpan(_length);
         }
     }
+
+    /// <summary>The bytes held (in memory mode, everything since the last <see cref="Clear"/>).</summary>
+    public ReadOnlySpan<byte> Written => _bytes.AsSpan(0, _length);
 
     public void Advance(int count) => _length += count;
 
@@ -181,18 +220,19 @@ internal sealed class Utf8Buffer(Stream output)
         _length++;
     }
 
+    public void Clear() => _length = 0;
+
     public void Flush()
     {
-        output.Write(_bytes, 0, _length);
+        output?.Write(_bytes, 0, _length);
         _length = 0;
     }
 }
 
-/// <summary>CSV: <c>frame,time,joint,x,y,z</c>.</summary>
+/// <summary>CSV: <c>frame,time,joint,x,y,z</c>, one row per node per frame.</summary>
 /// <remarks>Joint names that contain a comma, a quote or a line end are quoted as RFC 4180 says.</remarks>
-public sealed class CsvPositionWriter : BvhPositionWriter
+public sealed class CsvPositionWriter : FrameFormattingWriter
 {
-    private readonly Utf8Buffer _buffer;
     private readonly byte[][] _names;
 
     /// <summary>Creates the writer and writes the header line.</summary>
@@ -203,16 +243,13 @@ public sealed class CsvPositionWriter : BvhPositionWriter
     public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        _buffer = new Utf8Buffer(output);
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(Quote(j.Name)))];
-        _buffer.Append("frame,time,joint,x,y,z\n"u8);
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
+        WriteHeader("frame,time,joint,x,y,z\n"u8);
     }
 
-    /// <inheritdoc/>
-    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
-        CheckPositions(positions);
-        Span<byte> prefix = stackalloc byte[400];
+        Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
         frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
         prefix[length++] = (byte)',';
         length += FormatTime(frame * FrameTime, prefix[length..]);
@@ -220,10 +257,10 @@ public sealed class CsvPositionWriter : BvhPositionWriter
         prefix = prefix[..length];
         for (int i = 0; i < _names.Length; i++)
         {
-            _buffer.Append(prefix);
-            _buffer.Append(_names[i]);
+            sink.Append(prefix);
+            sink.Append(_names[i]);
             Vector3d p = positions[i];
-            Span<byte> free = _buffer.Free;
+            Span<byte> free = sink.Free;
             int n = 0;
             free[n++] = (byte)',';
             n += FormatCoordinate(p.X, free[n..]);
@@ -232,25 +269,71 @@ public sealed class CsvPositionWriter : BvhPositionWriter
             free[n++] = (byte)',';
             n += FormatCoordinate(p.Z, free[n..]);
             free[n++] = (byte)'\n';
-            _buffer.Advance(n);
+            sink.Advance(n);
         }
     }
+}
 
-    /// <inheritdoc/>
-    public override void Complete()
+/// <summary>CSV with one row per frame: <c>frame,time,&lt;node&gt;.x,&lt;node&gt;.y,&lt;node&gt;.z,...</c>, nodes in HIERARCHY order.</summary>
+/// <remarks>The layout data-frame libraries load directly; header names are quoted as RFC 4180 says when needed.</remarks>
+public sealed class WideCsvPositionWriter : FrameFormattingWriter
+{
+    /// <summary>Creates the writer and writes the header line.</summary>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    public WideCsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
+        : base(output, skeleton, frameTime, precision)
     {
-        _buffer.Flush();
-        Output.Flush();
+        var header = new StringBuilder("frame,time");
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            foreach (string axis in new[] { ".x", ".y", ".z" })
+            {
+                header.Append(',').Append(CsvText.Quote(joint.Name + axis));
+            }
+        }
+
+        WriteHeader(Encoding.UTF8.GetBytes(header.Append('\n').ToString()));
     }
 
-    private static string Quote(string name) =>
-        name.AsSpan().IndexOfAny(",\"\r\n") < 0 ? name : $"\"{name.Replace("\"", "\"\"", StringComparison.Ordinal)}\"";
+    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
+    {
+        Span<byte> free = sink.Free;
+        frame.TryFormat(free, out int n, default, CultureInfo.InvariantCulture);
+        free[n++] = (byte)',';
+        n += FormatTime(frame * FrameTime, free[n..]);
+        sink.Advance(n);
+        int count = Skeleton.Joints.Count;
+        for (int i = 0; i < count; i++)
+        {
+            Vector3d p = positions[i];
+            free = sink.Free;
+            n = 0;
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.X, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Y, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Z, free[n..]);
+            sink.Advance(n);
+        }
+
+        sink.Append((byte)'\n');
+    }
+}
+
+/// <summary>CSV quoting.</summary>
+internal static class CsvText
+{
+    public static string Quote(string text) =>
+        text.AsSpan().IndexOfAny(",\"\r\n") < 0 ? text : $"\"{text.Replace("\"", "\"\"", StringComparison.Ordinal)}\"";
 }
 
 /// <summary>A readable block per frame: <c>Frame N (t = S s)</c>, then one aligned line per node.</summary>
-public sealed class TextPositionWriter : BvhPositionWriter
+public sealed class TextPositionWriter : FrameFormattingWriter
 {
-    private readonly Utf8Buffer _buffer;
     private readonly byte[][] _paddedNames;
     private readonly int _width;
 
@@ -262,17 +345,14 @@ public sealed class TextPositionWriter : BvhPositionWriter
     public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        _buffer = new Utf8Buffer(output);
         int nameWidth = skeleton.Joints.Max(j => j.Name.Length);
         _paddedNames = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes("  " + j.Name.PadRight(nameWidth)))];
         _width = precision + 7;
     }
 
-    /// <inheritdoc/>
-    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
-        CheckPositions(positions);
-        Span<byte> free = _buffer.Free;
+        Span<byte> free = sink.Free;
         int n = 0;
         "Frame "u8.CopyTo(free);
         n += 6;
@@ -283,39 +363,30 @@ public sealed class TextPositionWriter : BvhPositionWriter
         n += FormatTime(frame * FrameTime, free[n..]);
         " s)\n"u8.CopyTo(free[n..]);
         n += 4;
-        _buffer.Advance(n);
+        sink.Advance(n);
 
-        Span<byte> number = stackalloc byte[400];
+        Span<byte> number = stackalloc byte[FixedFormatter.MaxLength];
         for (int i = 0; i < _paddedNames.Length; i++)
         {
-            _buffer.Append(_paddedNames[i]);
+            sink.Append(_paddedNames[i]);
             Vector3d p = positions[i];
-            AppendColumn(p.X, number);
-            AppendColumn(p.Y, number);
-            AppendColumn(p.Z, number);
-            _buffer.Append((byte)'\n');
+            AppendColumn(sink, p.X, number);
+            AppendColumn(sink, p.Y, number);
+            AppendColumn(sink, p.Z, number);
+            sink.Append((byte)'\n');
         }
 
-        _buffer.Append((byte)'\n');
+        sink.Append((byte)'\n');
     }
 
-    /// <inheritdoc/>
-    public override void Complete()
-    {
-        _buffer.Flush();
-        Output.Flush();
-    }
-
-    private void AppendColumn(double value, Span<byte> scratch)
+    private void AppendColumn(Utf8Buffer sink, double value, Span<byte> scratch)
     {
         int length = FormatCoordinate(value, scratch);
-        _buffer.Append((byte)' ');
-        for (int pad = length; pad < _width; pad++)
-        {
-            _buffer.Append((byte)' ');
-        }
-
-        _buffer.Append(scratch[..length]);
+        int pad = Math.Max(0, _width - length);
+        Span<byte> free = sink.Free;
+        free[..(pad + 1)].Fill((byte)' ');
+        sink.Advance(pad + 1);
+        sink.Append(scratch[..length]);
     }
 }
 

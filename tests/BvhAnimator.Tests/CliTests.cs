@@ -234,9 +234,17 @@ public sealed class CliTests
     }
 
     [Fact]
-    public void Run_Folder_ExitsOne()
+    public void Run_FolderWithoutBvhFiles_ExitsOne()
     {
-        CliResult result = CliRunner.Run(TestPaths.DataDir);
+        CliResult result = CliRunner.Run(TestPaths.DataDir, "-o", Path.GetTempPath());
+        Assert.Equal(1, result.ExitCode);
+        Assert.Equal($"{TestPaths.DataDir}: error: the folder holds no .bvh files", result.Stderr.Trim());
+    }
+
+    [Fact]
+    public void Info_Folder_ExitsOne()
+    {
+        CliResult result = CliRunner.Run("info", TestPaths.DataDir);
         Assert.Equal(1, result.ExitCode);
         Assert.Contains("is a folder", result.Stderr, StringComparison.Ordinal);
     }

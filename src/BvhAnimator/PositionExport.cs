@@ -1,0 +1,172 @@
+namespace BvhAnimator;
+
+/// <summary>Streams a BVH file's world positions to a writer: read, evaluate, format and write, frame by frame.</summary>
+/// <remarks>
+/// <para>
+/// Memory stays constant whatever the file's length: frames are read in blocks, and at most a few
+/// blocks are in flight. With more than one thread, and a writer whose frames format apart
+/// (text and both CSV layouts), blocks are evaluated and formatted in parallel while the calling
+/// thread reads the next ones and writes finished ones in frame order; the output is byte-identical
+/// to the single-threaded path.
+/// </para>
+/// <para>Frames <c>[start, end)</c> are written (0-based); frames before <c>start</c> are read and checked but not evaluated.</para>
+/// </remarks>
+public static class PositionExport
+{
+    private const int FramesPerBlock = 256;
+
+    /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
+    /// <param name="reader">A reader positioned at its first frame.</param>
+    /// <param name="writer">The writer; <see cref="BvhPositionWriter.Complete"/> is called at the end.</param>
+    /// <param name="translationMode">How position channels combine with OFFSETs.</param>
+    /// <param name="start">The first frame written, 0-based.</param>
+    /// <param name="end">One past the last frame written; frames past the file's end are not an error.</param>
+    /// <param name="threads">Threads to use; 0 means one per core, 1 means the calling thread only.</param>
+    /// <param name="progress">Told the number of frames read so far, now and then.</param>
+    /// <returns>The number of frames written.</returns>
+    /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
+    public static int Write(
+        BvhReader reader,
+        BvhPositionWriter writer,
+        BvhTranslationMode translationMode = BvhTranslationMode.Replace,
+        int start = 0,
+        int end = int.MaxValue,
+        int threads = 0,
+        IProgress<int>? progress = null)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(writer);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        ArgumentOutOfRangeException.ThrowIfNegative(threads);
+        int workers = threads == 0 ? Environment.ProcessorCount : threads;
+        int written = workers > 1 && writer.CanFormatFramesApart
+            ? WriteParallel(reader, writer, translationMode, start, end, workers, progress)
+            : WriteSequential(reader, writer, translationMode, start, end, progress);
+        if (reader.FramesRead >= reader.DeclaredFrameCount)
+        {
+            reader.Finish(); // every frame was read: check what follows them for warnings
+        }
+
+        writer.Complete();
+        return written;
+    }
+
+    private static int WriteSequential(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, IProgress<int>? progress)
+    {
+        var kinematics = new ForwardKinematics(reader.Skeleton, mode);
+        double[] values = new double[reader.ChannelCount];
+        var positions = new Vector3d[kinematics.NodeCount];
+        int written = 0;
+        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
+        {
+            if (frame >= start)
+            {
+                kinematics.ComputePositions(values, positions);
+                writer.WriteFrame(frame, positions);
+                written++;
+            }
+
+            if ((frame & 1023) == 1023)
+            {
+                progress?.Report(frame + 1);
+            }
+        }
+
+        progress?.Report(reader.FramesRead);
+        return written;
+    }
+
+    private static int WriteParallel(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, int workers, IProgress<int>? progress)
+    {
+        int channels = reader.ChannelCount;
+        var pending = new Queue<Task<Block>>();
+        var free = new Stack<Block>();
+        int written = 0;
+        int frame = 0;
+        bool more = true;
+        try
+        {
+            while (more || pending.Count > 0)
+            {
+                // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
+                if (more && pending.Count < workers * 2)
+                {
+                    Block block = free.Count > 0 ? free.Pop() : new Block(channels, reader.Skeleton, mode);
+                    block.Count = 0;
+                    block.FirstFrame = -1;
+                    while (block.Count < FramesPerBlock && frame < end)
+                    {
+                        if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
+                        {
+                            more = false;
+                            break;
+                        }
+
+                        if (frame >= start)
+                        {
+                            block.FirstFrame = block.Count == 0 ? frame : block.FirstFrame;
+                            block.Count++;
+                        }
+
+                        frame++;
+                    }
+
+                    more &= frame < end;
+                    if (block.Count > 0)
+                    {
+                        pending.Enqueue(Task.Run(() => block.Format(writer)));
+                    }
+                    else
+                    {
+                        free.Push(block);
+                    }
+
+                    progress?.Report(reader.FramesRead);
+                    continue;
+                }
+
+                Block done = pending.Dequeue().GetAwaiter().GetResult();
+                writer.WriteFormatted(done.Output.Written);
+                written += done.Count;
+                free.Push(done);
+            }
+        }
+        finally
+        {
+            // On failure let the workers finish before their buffers are dropped.
+            foreach (Task<Block> task in pending)
+            {
+                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
+            }
+        }
+
+        return written;
+    }
+
+    /// <summary>A run of consecutive frames with everything needed to evaluate and format them on another thread.</summary>
+    private sealed class Block(int channels, BvhSkeleton skeleton, BvhTranslationMode mode)
+    {
+        private readonly ForwardKinematics _kinematics = new(skeleton, mode);
+        private readonly Vector3d[] _positions = new Vector3d[skeleton.Joints.Count];
+
+        public double[] Values { get; } = new double[FramesPerBlock * channels];
+
+        public Utf8Buffer Output { get; } = new(output: null);
+
+        public int FirstFrame { get; set; }
+
+        public int Count { get; set; }
+
+        public Block Format(BvhPositionWriter writer)
+        {
+            Output.Clear();
+            for (int i = 0; i < Count; i++)
+            {
+                _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
+                writer.FormatFrame(FirstFrame + i, _positions, Output);
+            }
+
+            return this;
+        }
+    }
+}
