@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Runtime.CompilerServices;
 
 namespace BvhAnimator;
 
@@ -21,6 +22,7 @@ internal static class BvhNumber
 
     /// <summary>Parses a whole token as a finite or non-finite double.</summary>
     /// <returns><see langword="false"/> when the token is not a number.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public static bool TryParse(ReadOnlySpan<byte> s, out double value)
     {
         int i = 0;
@@ -105,6 +107,7 @@ internal static class BvhNumber
     /// <paramref name="values"/>; the fast path of frame reading.
     /// </summary>
     /// <returns>The number of values stored, or -1 when the line is not exactly that many finite numbers.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public static int ParseLine(ReadOnlySpan<byte> line, Span<double> values)
     {
         int count = 0;

@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using System.Text;
 
 namespace BvhAnimator;
@@ -216,6 +217,7 @@ internal sealed class BvhTokenizer : IDisposable
     /// <paramref name="values"/>.Length finite numbers, stores them and consumes the line and its end.
     /// </summary>
     /// <returns><see langword="false"/> (consuming nothing) when the line needs the careful path.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public bool TryReadNumberLine(Span<double> values)
     {
         int lineEnd;

@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Runtime.CompilerServices;
 
 namespace BvhAnimator;
 
@@ -24,6 +25,7 @@ internal static class FixedFormatter
 
     /// <summary>Formats <paramref name="value"/> with <paramref name="decimals"/> (0 to 15) decimals.</summary>
     /// <returns>The number of bytes written to <paramref name="destination"/> (at least <see cref="MaxLength"/> long).</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public static int Format(double value, int decimals, Span<byte> destination)
     {
         double scaled = Math.Abs(value) * s_scales[decimals];
@@ -42,6 +44,7 @@ internal static class FixedFormatter
         return Slow(value, decimals, destination);
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private static int WriteScaled(long n, bool negative, int decimals, Span<byte> destination)
     {
         long power = s_powers[decimals];

@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace BvhAnimator;
 
 /// <summary>Evaluates world transforms and positions of every node of a skeleton for one frame of motion.</summary>
@@ -101,6 +103,7 @@ public sealed class ForwardKinematics
     /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
     /// <param name="positions">Receives <see cref="NodeCount"/> positions, by <see cref="BvhJoint.Index"/>.</param>
     /// <exception cref="ArgumentException">A buffer is too short.</exception>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public void ComputePositions(ReadOnlySpan<double> frame, Span<Vector3d> positions)
     {
         if (positions.Length < NodeCount)
@@ -131,6 +134,7 @@ public sealed class ForwardKinematics
     }
 
     /// <summary>World transforms of every node into <see cref="_world"/>, as 3x4 affine rows.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private void Evaluate(ReadOnlySpan<double> frame)
     {
         CheckFrame(frame);
@@ -163,6 +167,7 @@ public sealed class ForwardKinematics
     }
 
     /// <summary>The local transform <c>[R | t]</c> of node <paramref name="index"/> as 3x4 affine rows.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private void Local(ReadOnlySpan<double> frame, int index, Span<double> m)
     {
         Vector3d offset = _offsets[index];

@@ -1,3 +1,5 @@
+using System.Runtime.CompilerServices;
+
 namespace BvhAnimator;
 
 /// <summary>
@@ -141,6 +143,7 @@ public static class MatrixUtils
     /// </summary>
     /// <param name="degrees">The angle in degrees.</param>
     /// <returns>The sine and the cosine.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public static (double Sin, double Cos) SinCosDegrees(double degrees)
     {
         // Reduce to [-180, 180] exactly (IEEERemainder is exact); most angles already are.

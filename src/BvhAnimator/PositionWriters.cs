@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Runtime.CompilerServices;
 using System.Text;
 using System.Text.Encodings.Web;
 using System.Text.Json;
@@ -247,6 +248,7 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
         WriteHeader("frame,time,joint,x,y,z\n"u8);
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
@@ -298,6 +300,7 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         WriteHeader(Encoding.UTF8.GetBytes(header.Append('\n').ToString()));
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> free = sink.Free;
@@ -350,6 +353,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
         _width = precision + 7;
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> free = sink.Free;
@@ -379,6 +383,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
         sink.Append((byte)'\n');
     }
 
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private void AppendColumn(Utf8Buffer sink, double value, Span<byte> scratch)
     {
         int length = FormatCoordinate(value, scratch);
