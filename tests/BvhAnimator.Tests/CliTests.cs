@@ -355,6 +355,72 @@ public sealed class CliTests
         Assert.Equal(CliRunner.RunInCulture("", "info", s_kneel).Stdout, CliRunner.RunInCulture(culture, "info", s_kneel).Stdout);
     }
 
+    [Fact]
+    public void Run_WideLayout_WritesOneRowPerFrame()
+    {
+        CliResult result = CliRunner.Run(s_footTop, "--format", "csv", "--layout", "wide", "--precision", "2");
+        Assert.Equal(0, result.ExitCode);
+        string[] lines = result.Stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries);
+        BvhData data = BvhParser.ParseFile(s_footTop);
+        Assert.Equal(1 + data.FrameCount, lines.Length);
+        Assert.StartsWith("frame,time,hip.x,hip.y,hip.z,abdomen.x,", lines[0], StringComparison.Ordinal);
+        Assert.StartsWith("0,0.000000,0.00,43.53,0.00,0.00,46.95,0.00,", lines[1], StringComparison.Ordinal);
+        Assert.Equal(2 + (3 * data.Joints.Count), lines[1].Split(',').Length);
+    }
+
+    [Fact]
+    public void Run_WideLayoutWithoutCsv_IsAUsageError()
+    {
+        Assert.Equal(2, CliRunner.Run(s_footTop, "--layout", "wide").ExitCode);
+        Assert.Equal(2, CliRunner.Run(s_footTop, "-f", "csv", "--layout", "tall").ExitCode);
+    }
+
+    [Theory]
+    [InlineData("1")]
+    [InlineData("2")]
+    [InlineData("3")]
+    public void Run_ThreadsOption_GivesTheSameBytes(string threads)
+    {
+        byte[] expected = CliRunner.Run(s_kneel, "-f", "csv", "-j", "1").StdoutBytes;
+        Assert.Equal(expected, CliRunner.Run(s_kneel, "-f", "csv", "--threads", threads).StdoutBytes);
+    }
+
+    [Fact]
+    public void Run_SeveralInputsAndAFolder_WriteOneOutputEachInTheOutputFolder()
+    {
+        string dir = Directory.CreateTempSubdirectory("bvhanimator-many-").FullName;
+        try
+        {
+            string inputs = Path.Combine(dir, "in");
+            string outputs = Path.Combine(dir, "out");
+            Directory.CreateDirectory(inputs);
+            Directory.CreateDirectory(outputs);
+            File.Copy(s_footTop, Path.Combine(inputs, "a.bvh"));
+            File.Copy(s_kneel, Path.Combine(inputs, "b.BVH"));
+            File.WriteAllText(Path.Combine(inputs, "notes.txt"), "not a BVH file");
+            File.WriteAllText(Path.Combine(inputs, "bad.bvh"), "HIERARCHY\nROOT\n");
+
+            CliResult result = CliRunner.Run(inputs, TestPaths.DataFile("dme_cmu_rest_1frame.bvh"), "-f", "csv", "-o", outputs);
+            Assert.Equal(1, result.ExitCode);
+            Assert.Contains("bad.bvh(2,5): error: ROOT needs a name on the same line", result.Stderr, StringComparison.Ordinal);
+            Assert.EndsWith("3 of 4 files written to " + outputs + "; 1 failed", result.Stderr.Trim(), StringComparison.Ordinal);
+            Assert.Equal(["a.csv", "b.csv", "dme_cmu_rest_1frame.csv"], Directory.GetFiles(outputs).Select(Path.GetFileName).Order(StringComparer.Ordinal));
+            Assert.Equal(CliRunner.Run(s_kneel, "-f", "csv").StdoutBytes, File.ReadAllBytes(Path.Combine(outputs, "b.csv")));
+        }
+        finally
+        {
+            Directory.Delete(dir, recursive: true);
+        }
+    }
+
+    [Fact]
+    public void Run_SeveralInputsWithoutOutputFolder_IsAUsageError()
+    {
+        CliResult result = CliRunner.Run(s_footTop, s_kneel);
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains("2 inputs need -o FOLDER", result.Stderr, StringComparison.Ordinal);
+    }
+
     private static string WriteTemp(string text)
     {
         string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-test-{Guid.NewGuid():N}.bvh");
