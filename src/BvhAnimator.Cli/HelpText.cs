@@ -11,6 +11,7 @@ internal static class HelpText
         Usage:
           bvhanimator FILE.bvh [options]            every joint's world position, every frame
           bvhanimator positions FILE.bvh [options]  the same
+          bvhanimator FILE... FOLDER... -o DIR      many files in parallel, one output each in DIR
           bvhanimator info FILE.bvh                 the hierarchy, frame count, frame time, duration
           bvhanimator help COMMAND                  help for one command
 
@@ -18,11 +19,13 @@ internal static class HelpText
 
         Options for positions:
           -f, --format text|csv|json    output format (default text)
+              --layout long|wide        csv: one row per joint per frame (long), or per frame (wide)
               --frames A:B              frames A to B-1 (0-based); also A:, :B, N; negatives count from the end
           -t, --translation replace|add how position channels combine with OFFSET (default replace)
           -p, --precision N             decimals, 0 to 15 (default 6)
           -o, --output FILE             write to FILE (replaced only when the run succeeds)
               --lenient                 salvage damaged motion data, reporting each problem as a warning
+          -j, --threads N               threads, 0 = one per core (default); the output does not change
           -h, --help                    this help
               --version                 the version
 
@@ -35,6 +38,7 @@ internal static class HelpText
 
     public const string Positions = """
         Usage: bvhanimator [positions] FILE.bvh [options]
+               bvhanimator [positions] FILE... FOLDER... -o DIR [options]
 
         Prints the world position of every joint and End Site (named <Parent>_End) for every frame,
         in HIERARCHY order. Local transform M = T * R, R composed in the CHANNELS order; world
@@ -42,12 +46,18 @@ internal static class HelpText
 
           -f, --format text|csv|json    text (default): a block per frame; csv: frame,time,joint,x,y,z;
                                         json: one document with joint names once and every frame
+              --layout long|wide        with csv: long (default) one row per joint per frame; wide one
+                                        row per frame: frame,time,<joint>.x,<joint>.y,<joint>.z,...
               --frames A:B              frames A to B-1 (0-based, end exclusive); A:, :B and N too;
                                         negative numbers count from the end (-10: is the last ten)
           -t, --translation replace|add replace (default): position channels replace the OFFSET's axes;
                                         add: they are added to it (the old Biovision wording)
           -p, --precision N             decimals per coordinate, 0 to 15 (default 6)
-          -o, --output FILE             write to FILE through a temporary file, renamed on success
+          -o, --output FILE             write to FILE through a temporary file, renamed on success;
+                                        with several inputs or a folder, an existing folder for the
+                                        outputs (NAME.bvh becomes NAME.csv, .txt or .json)
+          -j, --threads N               threads, 0 = one per core (default), 1 = no parallelism;
+                                        the output is byte-identical whatever N
               --lenient                 salvage damaged motion data: bad or missing values take the
                                         previous frame's, extra values are ignored, a short file keeps
                                         the frames it has; each problem is a warning on stderr

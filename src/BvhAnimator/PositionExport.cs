@@ -14,6 +14,7 @@ namespace BvhAnimator;
 public static class PositionExport
 {
     private const int FramesPerBlock = 256;
+    private const long MinParallelWork = 200_000; // node-frames, about 3,000 frames of a 66-node skeleton
 
     /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
     /// <param name="reader">A reader positioned at its first frame.</param>
@@ -21,7 +22,7 @@ public static class PositionExport
     /// <param name="translationMode">How position channels combine with OFFSETs.</param>
     /// <param name="start">The first frame written, 0-based.</param>
     /// <param name="end">One past the last frame written; frames past the file's end are not an error.</param>
-    /// <param name="threads">Threads to use; 0 means one per core, 1 means the calling thread only.</param>
+    /// <param name="threads">Threads to use: 1 means the calling thread only; 0 (automatic) means one per core when the selection is long enough to gain from it (about 200,000 node-frames), else 1.</param>
     /// <param name="progress">Told the number of frames read so far, now and then.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
@@ -38,7 +39,9 @@ public static class PositionExport
         ArgumentNullException.ThrowIfNull(writer);
         ArgumentOutOfRangeException.ThrowIfNegative(start);
         ArgumentOutOfRangeException.ThrowIfNegative(threads);
-        int workers = threads == 0 ? Environment.ProcessorCount : threads;
+        // Automatic: parallel only when there is enough work to pay for starting the threads.
+        long work = (long)Math.Max(0, Math.Min(end, reader.DeclaredFrameCount) - start) * reader.Skeleton.Joints.Count;
+        int workers = threads != 0 ? threads : work < MinParallelWork ? 1 : Environment.ProcessorCount;
         int written = workers > 1 && writer.CanFormatFramesApart
             ? WriteParallel(reader, writer, translationMode, start, end, workers, progress)
             : WriteSequential(reader, writer, translationMode, start, end, progress);
