@@ -1,0 +1,344 @@
+using System.Globalization;
+
+namespace BvhAnimator;
+
+/// <summary>A double-precision quaternion <c>w + xi + yj + zk</c>, used for rotations.</summary>
+/// <remarks>
+/// <para>
+/// Components are listed in the order <c>(w, x, y, z)</c>, <c>w</c> the scalar part, in the constructor and in
+/// <see cref="ToString()"/>. A unit quaternion <c>(cos(θ/2), sin(θ/2) * u)</c> is the right-handed rotation by
+/// <c>θ</c> about the unit axis <c>u</c>, the same rotation as <see cref="MatrixUtils.RotateAroundAxis(Vector3d, double)"/>;
+/// <c>q</c> and <c>-q</c> are the same rotation.
+/// </para>
+/// <para>
+/// Rotations follow <see cref="Matrix4d"/>'s column-vector convention: <c>a * b</c> (the Hamilton product)
+/// applies <c>b</c> first, exactly as the matrix product <c>a.ToMatrix() * b.ToMatrix()</c> does.
+/// Angles in the public API are in degrees; Euler angles follow <see cref="EulerOrder"/>.
+/// </para>
+/// </remarks>
+public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
+{
+    /// <summary>Below this angle (in radians, between the two quaternions in 4D) <see cref="Slerp"/> interpolates linearly.</summary>
+    private const double SlerpLinearThreshold = 1e-6;
+
+    /// <summary>Creates a quaternion from its components, scalar part first.</summary>
+    /// <param name="w">The scalar part.</param>
+    /// <param name="x">The <c>i</c> component.</param>
+    /// <param name="y">The <c>j</c> component.</param>
+    /// <param name="z">The <c>k</c> component.</param>
+    public QuaternionD(double w, double x, double y, double z)
+    {
+        W = w;
+        X = x;
+        Y = y;
+        Z = z;
+    }
+
+    /// <summary>The scalar part.</summary>
+    public double W { get; }
+
+    /// <summary>The <c>i</c> component (X of the vector part).</summary>
+    public double X { get; }
+
+    /// <summary>The <c>j</c> component (Y of the vector part).</summary>
+    public double Y { get; }
+
+    /// <summary>The <c>k</c> component (Z of the vector part).</summary>
+    public double Z { get; }
+
+    /// <summary>The identity rotation <c>(1, 0, 0, 0)</c>.</summary>
+    public static QuaternionD Identity { get; } = new(1.0, 0.0, 0.0, 0.0);
+
+    /// <summary>The Euclidean norm <c>√(w² + x² + y² + z²)</c>; 1 for a rotation.</summary>
+    public double Length => Math.Sqrt(Dot(this, this));
+
+    /// <summary>The rotation by <paramref name="degrees"/> about <paramref name="axis"/>.</summary>
+    /// <param name="axis">The axis direction; any non-zero, finite length.</param>
+    /// <param name="degrees">The angle in degrees, counter-clockwise when the axis points at the viewer (right-handed).</param>
+    /// <returns>The unit quaternion <c>(cos(θ/2), sin(θ/2) * axis / |axis|)</c>; for the coordinate axes the same rotation as
+    /// <see cref="MatrixUtils.RotateX(double)"/>, <see cref="MatrixUtils.RotateY(double)"/> and <see cref="MatrixUtils.RotateZ(double)"/>.</returns>
+    /// <exception cref="ArgumentException"><paramref name="axis"/> is zero or not finite.</exception>
+    public static QuaternionD FromAxisAngle(Vector3d axis, double degrees)
+    {
+        double length = axis.Length;
+        if (length == 0.0 || !double.IsFinite(length))
+        {
+            throw new ArgumentException("The axis must be a non-zero, finite vector.", nameof(axis));
+        }
+
+        (double s, double c) = MatrixUtils.SinCosDegrees(degrees * 0.5);
+        double k = s / length;
+        return new QuaternionD(c, axis.X * k, axis.Y * k, axis.Z * k);
+    }
+
+    /// <summary>The rotation of Euler angles in degrees.</summary>
+    /// <param name="order">The order of the angles.</param>
+    /// <param name="first">The first angle in degrees, about <c>order.Axis(0)</c>.</param>
+    /// <param name="second">The second angle in degrees, about <c>order.Axis(1)</c>.</param>
+    /// <param name="third">The third angle in degrees, about <c>order.Axis(2)</c>.</param>
+    /// <returns>The unit quaternion of <c>R_first(first) * R_second(second) * R_third(third)</c>, with <see cref="W"/> ≥ 0;
+    /// equal (to rounding) to <see cref="FromMatrix"/> of <see cref="EulerAngles.ToMatrix(EulerOrder, double, double, double)"/>.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
+    public static QuaternionD FromEuler(EulerOrder order, double first, double second, double third)
+    {
+        QuaternionD q = AboutAxis(order.Axis(0), first) * AboutAxis(order.Axis(1), second) * AboutAxis(order.Axis(2), third);
+        return Canonical(q.NormalizedOrIdentity());
+    }
+
+    /// <summary>The rotation of the upper 3x3 block of a matrix, by Shepperd's method.</summary>
+    /// <param name="rotation">A matrix whose upper 3x3 block is a rotation; the rest is ignored.</param>
+    /// <returns>The unit quaternion of the rotation, with <see cref="W"/> ≥ 0.</returns>
+    /// <remarks>
+    /// Shepperd's method takes the square root of the largest of <c>4w²</c>, <c>4x²</c>, <c>4y²</c> and <c>4z²</c>
+    /// (read off the diagonal) and the other three components from the off-diagonal sums and differences, so it
+    /// never divides by a small number, even for rotations by 180 degrees. The result is normalized, which absorbs
+    /// small departures of the block from orthonormality.
+    /// </remarks>
+    public static QuaternionD FromMatrix(in Matrix4d rotation)
+    {
+        double m00 = rotation.M11;
+        double m11 = rotation.M22;
+        double m22 = rotation.M33;
+        double trace = m00 + m11 + m22;
+        QuaternionD q;
+        if (trace >= m00 && trace >= m11 && trace >= m22)
+        {
+            double w = 0.5 * Math.Sqrt(1.0 + trace);
+            double k = 0.25 / w;
+            q = new QuaternionD(w, (rotation.M32 - rotation.M23) * k, (rotation.M13 - rotation.M31) * k, (rotation.M21 - rotation.M12) * k);
+        }
+        else if (m00 >= m11 && m00 >= m22)
+        {
+            double x = 0.5 * Math.Sqrt(1.0 + m00 - m11 - m22);
+            double k = 0.25 / x;
+            q = new QuaternionD((rotation.M32 - rotation.M23) * k, x, (rotation.M12 + rotation.M21) * k, (rotation.M13 + rotation.M31) * k);
+        }
+        else if (m11 >= m22)
+        {
+            double y = 0.5 * Math.Sqrt(1.0 - m00 + m11 - m22);
+            double k = 0.25 / y;
+            q = new QuaternionD((rotation.M13 - rotation.M31) * k, (rotation.M12 + rotation.M21) * k, y, (rotation.M23 + rotation.M32) * k);
+        }
+        else
+        {
+            double z = 0.5 * Math.Sqrt(1.0 - m00 - m11 + m22);
+            double k = 0.25 / z;
+            q = new QuaternionD((rotation.M21 - rotation.M12) * k, (rotation.M13 + rotation.M31) * k, (rotation.M23 + rotation.M32) * k, z);
+        }
+
+        return Canonical(q.NormalizedOrIdentity());
+    }
+
+    /// <summary>The rotation matrix of this quaternion.</summary>
+    /// <returns>The rotation in the upper 3x3 block, the last row and column those of the identity. A quaternion that is
+    /// not of unit length gives the rotation of <c>q / |q|</c>; the zero quaternion gives the identity.</returns>
+    public Matrix4d ToMatrix()
+    {
+        double n = Dot(this, this);
+        double s = n > 0.0 ? 2.0 / n : 0.0;
+        double xs = X * s;
+        double ys = Y * s;
+        double zs = Z * s;
+        double wx = W * xs;
+        double wy = W * ys;
+        double wz = W * zs;
+        double xx = X * xs;
+        double xy = X * ys;
+        double xz = X * zs;
+        double yy = Y * ys;
+        double yz = Y * zs;
+        double zz = Z * zs;
+        return new Matrix4d(
+            1.0 - (yy + zz), xy - wz, xz + wy, 0.0,
+            xy + wz, 1.0 - (xx + zz), yz - wx, 0.0,
+            xz - wy, yz + wx, 1.0 - (xx + yy), 0.0,
+            0.0, 0.0, 0.0, 1.0);
+    }
+
+    /// <summary>The Euler angles of this rotation, in degrees.</summary>
+    /// <param name="order">The order of the angles.</param>
+    /// <returns>The angles as <see cref="EulerAngles.FromMatrix(in Matrix4d, EulerOrder)"/> returns them for <see cref="ToMatrix"/>:
+    /// the inverse of <see cref="FromEuler"/> up to the choice of equivalent angles.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
+    public (double First, double Second, double Third) ToEuler(EulerOrder order) => EulerAngles.FromMatrix(ToMatrix(), order);
+
+    /// <summary>The Hamilton product: the composition that applies <paramref name="b"/> first, then <paramref name="a"/>.</summary>
+    /// <param name="a">The rotation applied second.</param>
+    /// <param name="b">The rotation applied first.</param>
+    /// <returns><c>a * b</c>, with <c>(a * b).Rotate(v) == a.Rotate(b.Rotate(v))</c>.</returns>
+    public static QuaternionD operator *(QuaternionD a, QuaternionD b) => new(
+        (a.W * b.W) - (a.X * b.X) - (a.Y * b.Y) - (a.Z * b.Z),
+        (a.W * b.X) + (a.X * b.W) + (a.Y * b.Z) - (a.Z * b.Y),
+        (a.W * b.Y) - (a.X * b.Z) + (a.Y * b.W) + (a.Z * b.X),
+        (a.W * b.Z) + (a.X * b.Y) - (a.Y * b.X) + (a.Z * b.W));
+
+    /// <summary>Negates every component; the result is the same rotation.</summary>
+    /// <param name="q">The quaternion.</param>
+    /// <returns><c>(-w, -x, -y, -z)</c>.</returns>
+    public static QuaternionD operator -(QuaternionD q) => new(-q.W, -q.X, -q.Y, -q.Z);
+
+    /// <summary>Exact component-wise equality.</summary>
+    /// <param name="a">The first quaternion.</param>
+    /// <param name="b">The second quaternion.</param>
+    /// <returns><see langword="true"/> when all four components are equal; <c>q</c> and <c>-q</c> are not.</returns>
+    public static bool operator ==(QuaternionD a, QuaternionD b) => a.Equals(b);
+
+    /// <summary>Exact component-wise inequality.</summary>
+    /// <param name="a">The first quaternion.</param>
+    /// <param name="b">The second quaternion.</param>
+    /// <returns><see langword="true"/> when any component differs.</returns>
+    public static bool operator !=(QuaternionD a, QuaternionD b) => !a.Equals(b);
+
+    /// <summary>The conjugate <c>(w, -x, -y, -z)</c>; for a unit quaternion, the inverse rotation.</summary>
+    /// <returns>The conjugate.</returns>
+    public QuaternionD Conjugate() => new(W, -X, -Y, -Z);
+
+    /// <summary>Returns this quaternion scaled to length 1.</summary>
+    /// <returns>The unit quaternion in the same direction, the same rotation.</returns>
+    /// <exception cref="InvalidOperationException">The quaternion is zero or not finite.</exception>
+    public QuaternionD Normalized()
+    {
+        double length = Length;
+        if (length == 0.0 || !double.IsFinite(length))
+        {
+            throw new InvalidOperationException("A zero or non-finite quaternion cannot be normalized.");
+        }
+
+        return Scale(this, 1.0 / length);
+    }
+
+    /// <summary>The 4D dot product <c>a.w b.w + a.x b.x + a.y b.y + a.z b.z</c>.</summary>
+    /// <param name="a">The first quaternion.</param>
+    /// <param name="b">The second quaternion.</param>
+    /// <returns>The dot product; for unit quaternions the cosine of half the angle between the rotations, up to sign.</returns>
+    public static double Dot(QuaternionD a, QuaternionD b) => (a.W * b.W) + (a.X * b.X) + (a.Y * b.Y) + (a.Z * b.Z);
+
+    /// <summary>Rotates a vector: <c>q v q*</c>.</summary>
+    /// <param name="v">The vector (or point; the rotation is about the origin).</param>
+    /// <returns>The rotated vector, equal to <c>ToMatrix().TransformDirection(v)</c>. A quaternion that is not of unit length
+    /// rotates as <c>q / |q|</c>; the zero quaternion leaves the vector unchanged.</returns>
+    public Vector3d Rotate(Vector3d v)
+    {
+        double n = Dot(this, this);
+        double s = n > 0.0 ? 2.0 / n : 0.0;
+        var u = new Vector3d(X, Y, Z);
+
+        // v' = v + w t + u × t with t = (2 / |q|²) (u × v).
+        Vector3d t = Vector3d.Cross(u, v) * s;
+        return v + (t * W) + Vector3d.Cross(u, t);
+    }
+
+    /// <summary>Spherical linear interpolation along the shorter arc, at constant angular speed.</summary>
+    /// <param name="a">The rotation at <paramref name="t"/> = 0; a unit quaternion.</param>
+    /// <param name="b">The rotation at <paramref name="t"/> = 1; a unit quaternion.</param>
+    /// <param name="t">The interpolation parameter, usually 0 to 1.</param>
+    /// <returns>
+    /// <paramref name="a"/> itself at <paramref name="t"/> = 0; at <paramref name="t"/> = 1, <paramref name="b"/> itself, or
+    /// <c>-b</c> when <c>Dot(a, b) &lt; 0</c> (the same rotation); otherwise a unit quaternion.
+    /// </returns>
+    /// <remarks>
+    /// When <c>Dot(a, b) &lt; 0</c>, <c>-b</c> is used so that the interpolation takes the short way (at most 180 degrees of
+    /// rotation). The angle between the quaternions is computed as <c>2 atan2(|a - b|, |a + b|)</c>, which stays accurate
+    /// for nearly equal inputs, and below 1e-6 radians the result is the normalized linear interpolation, so equal or
+    /// nearly equal inputs never give NaN.
+    /// </remarks>
+    public static QuaternionD Slerp(QuaternionD a, QuaternionD b, double t)
+    {
+        bool flip = Dot(a, b) < 0.0;
+        QuaternionD target = flip ? -b : b;
+        if (t == 0.0)
+        {
+            return a;
+        }
+
+        if (t == 1.0)
+        {
+            return target;
+        }
+
+        QuaternionD difference = Add(a, Scale(target, -1.0));
+        QuaternionD sum = Add(a, target);
+        double angle = 2.0 * Math.Atan2(difference.Length, sum.Length);
+        double wa;
+        double wb;
+        if (angle < SlerpLinearThreshold)
+        {
+            wa = 1.0 - t;
+            wb = t;
+        }
+        else
+        {
+            double sinAngle = Math.Sin(angle);
+            wa = Math.Sin((1.0 - t) * angle) / sinAngle;
+            wb = Math.Sin(t * angle) / sinAngle;
+        }
+
+        return Add(Scale(a, wa), Scale(target, wb)).NormalizedOrIdentity();
+    }
+
+    /// <summary>Whether every component differs from <paramref name="other"/>'s by at most <paramref name="tolerance"/>.</summary>
+    /// <param name="other">The quaternion to compare with.</param>
+    /// <param name="tolerance">The largest allowed absolute difference per component.</param>
+    /// <returns><see langword="true"/> when the quaternions are equal within the tolerance; <c>q</c> and <c>-q</c> are not,
+    /// see <see cref="IsSameRotation"/>.</returns>
+    public bool ApproximatelyEquals(QuaternionD other, double tolerance = 1e-9) =>
+        Math.Abs(W - other.W) <= tolerance && Math.Abs(X - other.X) <= tolerance &&
+        Math.Abs(Y - other.Y) <= tolerance && Math.Abs(Z - other.Z) <= tolerance;
+
+    /// <summary>Whether this and <paramref name="other"/> are the same rotation within a tolerance, <c>q</c> and <c>-q</c> included.</summary>
+    /// <param name="other">The quaternion to compare with.</param>
+    /// <param name="tolerance">The largest allowed absolute difference per component, after negating one side if needed.</param>
+    /// <returns><see langword="true"/> when <see cref="ApproximatelyEquals"/> holds for <paramref name="other"/> or for <c>-other</c>.</returns>
+    public bool IsSameRotation(QuaternionD other, double tolerance = 1e-9) =>
+        ApproximatelyEquals(other, tolerance) || ApproximatelyEquals(-other, tolerance);
+
+    /// <inheritdoc/>
+    public bool Equals(QuaternionD other) => W.Equals(other.W) && X.Equals(other.X) && Y.Equals(other.Y) && Z.Equals(other.Z);
+
+    /// <inheritdoc/>
+    public override bool Equals(object? obj) => obj is QuaternionD other && Equals(other);
+
+    /// <inheritdoc/>
+    public override int GetHashCode() => HashCode.Combine(W, X, Y, Z);
+
+    /// <summary>Formats as <c>(w, x, y, z)</c> with the invariant culture and round-trip precision.</summary>
+    /// <returns>The formatted quaternion, scalar part first.</returns>
+    public override string ToString() => ToString("R", CultureInfo.InvariantCulture);
+
+    /// <summary>Formats as <c>(w, x, y, z)</c>, each component with <paramref name="format"/>.</summary>
+    /// <param name="format">A numeric format string for each component, for example <c>F6</c>.</param>
+    /// <param name="formatProvider">The culture; <see langword="null"/> means the invariant culture.</param>
+    /// <returns>The formatted quaternion, scalar part first.</returns>
+    public string ToString(string? format, IFormatProvider? formatProvider)
+    {
+        formatProvider ??= CultureInfo.InvariantCulture;
+        return string.Create(
+            formatProvider,
+            $"({W.ToString(format, formatProvider)}, {X.ToString(format, formatProvider)}, {Y.ToString(format, formatProvider)}, {Z.ToString(format, formatProvider)})");
+    }
+
+    private static QuaternionD AboutAxis(int axis, double degrees)
+    {
+        (double s, double c) = MatrixUtils.SinCosDegrees(degrees * 0.5);
+        return axis switch
+        {
+            0 => new QuaternionD(c, s, 0.0, 0.0),
+            1 => new QuaternionD(c, 0.0, s, 0.0),
+            _ => new QuaternionD(c, 0.0, 0.0, s),
+        };
+    }
+
+    private static QuaternionD Add(QuaternionD a, QuaternionD b) => new(a.W + b.W, a.X + b.X, a.Y + b.Y, a.Z + b.Z);
+
+    private static QuaternionD Scale(QuaternionD q, double s) => new(q.W * s, q.X * s, q.Y * s, q.Z * s);
+
+    /// <summary>The same rotation with W ≥ 0 and no negative zeros.</summary>
+    private static QuaternionD Canonical(QuaternionD q) =>
+        q.W < 0.0 ? new QuaternionD(-q.W + 0.0, -q.X + 0.0, -q.Y + 0.0, -q.Z + 0.0) : new QuaternionD(q.W + 0.0, q.X + 0.0, q.Y + 0.0, q.Z + 0.0);
+
+    private QuaternionD NormalizedOrIdentity()
+    {
+        double length = Length;
+        return length == 0.0 ? Identity : Scale(this, 1.0 / length);
+    }
+}
