@@ -46,6 +46,12 @@ internal static class CliApp
                     return InfoCommand.Run(rest, stdin, stdout, stderr);
                 case "positions":
                     return PositionsCommand.Run(rest, stdin, stdout, stderr);
+                case "sample":
+                    return AnimationCommands.Sample(rest, stdin, stdout, stderr);
+                case "matrices":
+                    return AnimationCommands.Matrices(rest, stdin, stdout, stderr);
+                case "convert":
+                    return AnimationCommands.Convert(rest, stdin, stdout, stderr);
                 default:
                     return PositionsCommand.Run(args, stdin, stdout, stderr);
             }

@@ -13,6 +13,9 @@ internal static class HelpText
           bvhanimator positions FILE.bvh [options]  the same
           bvhanimator FILE... FOLDER... -o DIR      many files in parallel, one output each in DIR
           bvhanimator info FILE.bvh                 the hierarchy, frame count, frame time, duration
+          bvhanimator sample FILE.bvh --time T      positions at any time, between frames too
+          bvhanimator matrices FILE.bvh             every joint's world 4x4 matrix, every frame
+          bvhanimator convert IN.bvh -o OUT.bvh     rewrite: frames, frame rate, rotation order, scale, axes
           bvhanimator help COMMAND                  help for one command
 
         FILE may be '-' for standard input.
@@ -79,10 +82,67 @@ internal static class HelpText
 
         """;
 
+    public const string Sample = """
+        Usage: bvhanimator sample FILE.bvh --time T[,T2,...] [options]
+
+        Prints every joint's world position at playback time T seconds (several: --time 0.5,1,1.5),
+        between frames too: per joint, local translations linearly and rotations by quaternion SLERP.
+        Samples are numbered from 0 and carry their time.
+
+              --time T[,T2,...]         playback times in seconds
+              --interpolate slerp|nearest   slerp (default) or the nearest frame
+              --speed S                 playback speed (2 = twice as fast); take time = T * S
+              --end clamp|loop|error    past the last frame: hold it (default), loop, or fail
+          -f, --format text|csv|json    as for positions; also -p, -t, -o, --lenient
+
+        Example:
+          bvhanimator sample walk.bvh --time 1.25 --format csv
+
+        """;
+
+    public const string Matrices = """
+        Usage: bvhanimator matrices FILE.bvh [options]
+
+        Prints every joint's (and End Site's) world matrix M' = parent M' * M per frame, 16 elements
+        row by row (column vectors: the translation is m14, m24, m34).
+
+          -f, --format csv|json         csv (default): frame,time,joint,m11,...,m44; json: one document
+              --frames A:B              as for positions; also -p, -t, -o, --lenient
+
+        Example:
+          bvhanimator matrices walk.bvh --frames 0 -f json
+
+        """;
+
+    public const string Convert = """
+        Usage: bvhanimator convert IN.bvh -o OUT.bvh [edits]
+
+        Rewrites a BVH file; every edit keeps the world positions (after the scale or axis change).
+        Edits apply in this order:
+
+              --frames A:B              keep frames A to B-1
+              --fps N                   resample to N frames per second (--interpolate slerp|nearest)
+              --axes y-up-to-z-up|z-up-to-y-up|unity
+                                        change of axes; unity = Unity's left-handed frame (x' = -x)
+              --rotation-order ORDER    every joint's rotations in one Euler order (XYZ ... ZYX)
+              --scale S                 multiply every length by S
+              --to-translation add|replace
+                                        rewrite position channels to the other convention
+          -t, --translation replace|add the convention the input follows (default replace)
+              --decimals N              decimals written, 0 to 15 (default 6)
+
+        Example:
+          bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30
+
+        """;
+
     public static string ForCommand(string command) => command switch
     {
         "positions" => Positions,
         "info" => Info,
-        _ => throw new UsageException($"no help for '{command}'; the commands are positions and info"),
+        "sample" => Sample,
+        "matrices" => Matrices,
+        "convert" => Convert,
+        _ => throw new UsageException($"no help for '{command}'; the commands are positions, info, sample, matrices and convert"),
     };
 }

@@ -33,6 +33,25 @@ internal static class PositionsCommand
 
     private static void RunOne(string input, PositionsOptions options, string? output, Stream stdin, Stream stdout, TextWriter stderr, int threads, ProgressLine? progress)
     {
+        if (options.Fps is double fps)
+        {
+            // Resampling needs frames on both sides of each time: the whole take is loaded.
+            BvhData data = CliApp.Load(input, stdin, options.Lenient);
+            CliApp.WriteWarnings(data.Warnings, stderr);
+            if (data.FrameCount == 0)
+            {
+                throw new CliErrorException($"{input}: error: the file has no frames to resample");
+            }
+
+            int count = (int)Math.Floor(((data.FrameCount - 1) * data.FrameTime * fps) + 1e-9) + 1;
+            (int first, int last) = options.Frames.Resolve(count);
+            using var resampledTarget = OutputTarget.Open(output, stdout);
+            CommonOptions common = CommonOptionsFor(options);
+            AnimationCommands.WriteResampled(data, common, fps, first, last, resampledTarget.Stream);
+            resampledTarget.Commit();
+            return;
+        }
+
         using BvhReader reader = CliApp.Open(input, stdin, options.Lenient);
         (int start, int end) = options.Frames.Resolve(reader.DeclaredFrameCount);
         progress?.SetTotal(reader.DeclaredFrameCount);
@@ -110,6 +129,14 @@ internal static class PositionsCommand
         return failed > 0 ? CliApp.BadInput : CliApp.Success;
     }
 
+    private static CommonOptions CommonOptionsFor(PositionsOptions options) => new()
+    {
+        Format = options.Format,
+        Translation = options.Translation,
+        Interpolation = options.Interpolation,
+        Precision = options.Precision,
+    };
+
     /// <summary>Files as given, and the <c>.bvh</c> files of folders (sorted, not recursive).</summary>
     private static List<string> ExpandInputs(IReadOnlyList<string> inputs)
     {
@@ -157,6 +184,10 @@ internal sealed class PositionsOptions
 
     public int Threads { get; private set; }
 
+    public double? Fps { get; private set; }
+
+    public InterpolationMode Interpolation { get; private set; } = InterpolationMode.Slerp;
+
     public bool Help { get; private set; }
 
     public static PositionsOptions Parse(string[] args)
@@ -196,6 +227,21 @@ internal sealed class PositionsOptions
                 case "--lenient":
                     reader.RejectInlineValue(arg);
                     options.Lenient = true;
+                    break;
+                case "--fps":
+                    string fps = reader.TakeValue(arg);
+                    options.Fps = double.TryParse(fps, System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture, out double rate) && rate > 0.0 && double.IsFinite(rate)
+                        ? rate
+                        : throw new UsageException($"--fps takes a positive number, not '{fps}'");
+                    break;
+                case "--interpolate":
+                    string mode = reader.TakeValue(arg);
+                    options.Interpolation = mode.ToUpperInvariant() switch
+                    {
+                        "SLERP" => InterpolationMode.Slerp,
+                        "NEAREST" => InterpolationMode.Nearest,
+                        _ => throw new UsageException($"--interpolate takes slerp or nearest, not '{mode}'"),
+                    };
                     break;
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))

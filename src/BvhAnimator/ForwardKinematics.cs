@@ -99,6 +99,22 @@ public sealed class ForwardKinematics
         }
     }
 
+    /// <summary>
+    /// The world-to-object transform of one node for one frame: the inverse of its world transform
+    /// <c>M'</c>, mapping world coordinates into the joint's own frame of reference (the course's
+    /// object space).
+    /// </summary>
+    /// <param name="frame">One frame's values.</param>
+    /// <param name="index">The node's <see cref="BvhJoint.Index"/>.</param>
+    /// <returns><c>M'^-1</c>; <c>ComputeWorldToObject(frame, i).TransformPoint(position of i)</c> is the origin.</returns>
+    public Matrix4d ComputeWorldToObject(ReadOnlySpan<double> frame, int index)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(index);
+        ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, NodeCount);
+        Evaluate(frame);
+        return ToMatrix(_world.AsSpan(index * AffineSize, AffineSize)).RigidInverse();
+    }
+
     /// <summary>Computes every node's world position for one frame.</summary>
     /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
     /// <param name="positions">Receives <see cref="NodeCount"/> positions, by <see cref="BvhJoint.Index"/>.</param>

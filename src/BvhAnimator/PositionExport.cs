@@ -166,7 +166,7 @@ public static class PositionExport
             for (int i = 0; i < Count; i++)
             {
                 _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
-                writer.FormatFrame(FirstFrame + i, _positions, Output);
+                writer.FormatFrame(FirstFrame + i, (FirstFrame + i) * writer.FrameTime, _positions, Output);
             }
 
             return this;

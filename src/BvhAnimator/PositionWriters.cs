@@ -30,7 +30,7 @@ public enum PositionFormat
 /// invariant culture and a fixed number of decimals (<see cref="Precision"/>; times with at least 6);
 /// a value that rounds to zero is written without a minus sign.
 /// </para>
-/// <para>Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>.</para>
+/// <para>Call <see cref="WriteFrame(int, ReadOnlySpan{Vector3d})"/> for each frame in order, then <see cref="Complete"/>.</para>
 /// </remarks>
 public abstract class BvhPositionWriter
 {
@@ -99,7 +99,13 @@ public abstract class BvhPositionWriter
     /// <summary>Writes one frame.</summary>
     /// <param name="frame">The 0-based frame index in the file.</param>
     /// <param name="positions">The world position of every node, by <see cref="BvhJoint.Index"/>.</param>
-    public abstract void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions);
+    public void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions) => WriteFrame(frame, frame * FrameTime, positions);
+
+    /// <summary>Writes one frame with an explicit time, for poses sampled between frames.</summary>
+    /// <param name="frame">The 0-based frame (or sample) number written.</param>
+    /// <param name="time">The time written, in seconds.</param>
+    /// <param name="positions">The world position of every node, by <see cref="BvhJoint.Index"/>.</param>
+    public abstract void WriteFrame(int frame, double time, ReadOnlySpan<Vector3d> positions);
 
     /// <summary>Writes what follows the last frame and flushes the stream.</summary>
     public abstract void Complete();
@@ -130,7 +136,7 @@ public abstract class BvhPositionWriter
     internal virtual bool CanFormatFramesApart => false;
 
     /// <summary>Formats one frame into <paramref name="sink"/>; thread-safe where <see cref="CanFormatFramesApart"/>.</summary>
-    internal virtual void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink) => throw new NotSupportedException();
+    internal virtual void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink) => throw new NotSupportedException();
 
     /// <summary>Writes bytes made by <see cref="FormatFrame"/>, in frame order.</summary>
     internal virtual void WriteFormatted(ReadOnlySpan<byte> bytes) => throw new NotSupportedException();
@@ -148,10 +154,10 @@ public abstract class FrameFormattingWriter : BvhPositionWriter
     }
 
     /// <inheritdoc/>
-    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    public override void WriteFrame(int frame, double time, ReadOnlySpan<Vector3d> positions)
     {
         CheckPositions(positions);
-        FormatFrame(frame, positions, _buffer);
+        FormatFrame(frame, time, positions, _buffer);
     }
 
     /// <inheritdoc/>
@@ -249,12 +255,12 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
     }
 
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
+    internal override void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
         frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
         prefix[length++] = (byte)',';
-        length += FormatTime(frame * FrameTime, prefix[length..]);
+        length += FormatTime(time, prefix[length..]);
         prefix[length++] = (byte)',';
         prefix = prefix[..length];
         for (int i = 0; i < _names.Length; i++)
@@ -301,12 +307,12 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
     }
 
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
+    internal override void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> free = sink.Free;
         frame.TryFormat(free, out int n, default, CultureInfo.InvariantCulture);
         free[n++] = (byte)',';
-        n += FormatTime(frame * FrameTime, free[n..]);
+        n += FormatTime(time, free[n..]);
         sink.Advance(n);
         int count = Skeleton.Joints.Count;
         for (int i = 0; i < count; i++)
@@ -354,7 +360,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
     }
 
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    internal override void FormatFrame(int frame, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
+    internal override void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
         Span<byte> free = sink.Free;
         int n = 0;
@@ -364,7 +370,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
         n += written;
         " (t = "u8.CopyTo(free[n..]);
         n += 6;
-        n += FormatTime(frame * FrameTime, free[n..]);
+        n += FormatTime(time, free[n..]);
         " s)\n"u8.CopyTo(free[n..]);
         n += 4;
         sink.Advance(n);
@@ -436,12 +442,12 @@ public sealed class JsonPositionWriter : BvhPositionWriter
     }
 
     /// <inheritdoc/>
-    public override void WriteFrame(int frame, ReadOnlySpan<Vector3d> positions)
+    public override void WriteFrame(int frame, double time, ReadOnlySpan<Vector3d> positions)
     {
         CheckPositions(positions);
         _json.WriteStartObject();
         _json.WriteNumber("frame", frame);
-        _json.WriteNumber("time", Round(frame * FrameTime, Math.Max(Precision, 6)));
+        _json.WriteNumber("time", Round(time, Math.Max(Precision, 6)));
         _json.WriteStartArray("positions");
         for (int i = 0; i < Skeleton.Joints.Count; i++)
         {

@@ -1,0 +1,346 @@
+using System.Globalization;
+using System.Text;
+
+namespace BvhAnimator.Cli;
+
+/// <summary><c>sample</c>, <c>matrices</c> and <c>convert</c>: poses at any time, world matrices, and BVH rewriting.</summary>
+internal static class AnimationCommands
+{
+    /// <summary><c>bvhanimator sample FILE --time T [--time T2 ...] [options]</c>: positions at any playback time.</summary>
+    public static int Sample(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        var times = new List<double>();
+        var common = new CommonOptions();
+        var reader = new ArgumentReader(args);
+        while (!reader.AtEnd)
+        {
+            string arg = reader.Next();
+            if (arg is "-h" or "--help")
+            {
+                stdout.Write(Encoding.UTF8.GetBytes(HelpText.Sample));
+                return CliApp.Success;
+            }
+
+            if (arg is "--time" or "-T")
+            {
+                string text = reader.TakeValue(arg);
+                foreach (string part in text.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries))
+                {
+                    times.Add(ParseNumber(arg, part, allowNegative: true));
+                }
+
+                continue;
+            }
+
+            common.Take(arg, reader, allowFormat: true);
+        }
+
+        string input = common.Input ?? throw new UsageException("sample needs an input file");
+        if (times.Count == 0)
+        {
+            throw new UsageException("sample needs --time SECONDS (several: --time 0.5,1,1.5)");
+        }
+
+        BvhData data = CliApp.Load(input, stdin, common.Lenient);
+        CliApp.WriteWarnings(data.Warnings, stderr);
+        if (data.FrameCount == 0)
+        {
+            throw new CliErrorException($"{input}: error: the file has no frames to sample");
+        }
+
+        var sampler = new PoseSampler(data, common.Translation) { Interpolation = common.Interpolation, End = common.End, Speed = common.Speed };
+        using var target = OutputTarget.Open(common.Output, stdout);
+        var writer = BvhPositionWriter.Create(common.Format, target.Stream, data.Skeleton, data.FrameTime, data.SourceName, common.Precision);
+        var positions = new Vector3d[sampler.NodeCount];
+        for (int i = 0; i < times.Count; i++)
+        {
+            try
+            {
+                sampler.SamplePositions(times[i], positions);
+            }
+            catch (ArgumentOutOfRangeException)
+            {
+                throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--time {times[i]:R} is outside the take (0 to {sampler.LastFrameTime:R} s at speed {common.Speed:R}); use --end clamp or loop"));
+            }
+
+            writer.WriteFrame(i, times[i], positions);
+        }
+
+        writer.Complete();
+        target.Commit();
+        return CliApp.Success;
+    }
+
+    /// <summary>Positions resampled at <paramref name="fps"/>: the positions command's <c>--fps</c>.</summary>
+    public static void WriteResampled(BvhData data, CommonOptions common, double fps, int start, int end, Stream output)
+    {
+        var sampler = new PoseSampler(data, common.Translation) { Interpolation = common.Interpolation };
+        var writer = BvhPositionWriter.Create(common.Format, output, data.Skeleton, 1.0 / fps, data.SourceName, common.Precision);
+        var positions = new Vector3d[sampler.NodeCount];
+        int count = (int)Math.Floor((sampler.LastFrameTime * fps) + 1e-9) + 1;
+        for (int k = start; k < Math.Min(end, count); k++)
+        {
+            sampler.SamplePositions(k / fps, positions);
+            writer.WriteFrame(k, positions);
+        }
+
+        writer.Complete();
+    }
+
+    /// <summary><c>bvhanimator matrices FILE [options]</c>: every node's world 4x4 matrix per frame.</summary>
+    public static int Matrices(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        var common = new CommonOptions { Format = PositionFormat.Csv };
+        var reader = new ArgumentReader(args);
+        while (!reader.AtEnd)
+        {
+            string arg = reader.Next();
+            if (arg is "-h" or "--help")
+            {
+                stdout.Write(Encoding.UTF8.GetBytes(HelpText.Matrices));
+                return CliApp.Success;
+            }
+
+            common.Take(arg, reader, allowFormat: true);
+        }
+
+        string input = common.Input ?? throw new UsageException("matrices needs an input file");
+        if (common.Format is not (PositionFormat.Csv or PositionFormat.Json))
+        {
+            throw new UsageException("matrices writes --format csv or json");
+        }
+
+        using BvhReader bvh = CliApp.Open(input, stdin, common.Lenient);
+        (int start, int end) = common.Frames.Resolve(bvh.DeclaredFrameCount);
+        using var target = OutputTarget.Open(common.Output, stdout);
+        var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, common.Format == PositionFormat.Json, common.Precision);
+        var kinematics = new ForwardKinematics(bvh.Skeleton, common.Translation);
+        double[] values = new double[bvh.ChannelCount];
+        var world = new Matrix4d[kinematics.NodeCount];
+        for (int frame = 0; frame < end && bvh.ReadFrame(values); frame++)
+        {
+            if (frame >= start)
+            {
+                kinematics.ComputeWorldMatrices(values, world);
+                writer.WriteFrame(frame, frame * bvh.FrameTime, world);
+            }
+        }
+
+        writer.Complete();
+        CliApp.WriteWarnings(bvh.Warnings, stderr);
+        target.Commit();
+        return CliApp.Success;
+    }
+
+    /// <summary><c>bvhanimator convert IN -o OUT [edits]</c>: rewrites a BVH file.</summary>
+    public static int Convert(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        var common = new CommonOptions();
+        var reader = new ArgumentReader(args);
+        double? fps = null;
+        double? scale = null;
+        EulerOrder? order = null;
+        BvhTranslationMode? toTranslation = null;
+        Matrix4d? basis = null;
+        int decimals = 6;
+        while (!reader.AtEnd)
+        {
+            string arg = reader.Next();
+            switch (arg)
+            {
+                case "-h" or "--help":
+                    stdout.Write(Encoding.UTF8.GetBytes(HelpText.Convert));
+                    return CliApp.Success;
+                case "--fps":
+                    fps = ParseNumber(arg, reader.TakeValue(arg), allowNegative: false);
+                    break;
+                case "--scale":
+                    scale = ParseNumber(arg, reader.TakeValue(arg), allowNegative: true);
+                    break;
+                case "--rotation-order":
+                    string text = reader.TakeValue(arg);
+                    order = EulerOrders.TryParse(text, out EulerOrder parsed) ? parsed : throw new UsageException($"--rotation-order takes XYZ, XZY, YXZ, YZX, ZXY or ZYX, not '{text}'");
+                    break;
+                case "--to-translation":
+                    toTranslation = CommonOptions.ParseTranslation(arg, reader.TakeValue(arg));
+                    break;
+                case "--axes":
+                    basis = ParseAxes(reader.TakeValue(arg));
+                    break;
+                case "--decimals":
+                    decimals = reader.TakeInt(arg, 0, 15);
+                    break;
+                default:
+                    common.Take(arg, reader, allowFormat: false);
+                    break;
+            }
+        }
+
+        string input = common.Input ?? throw new UsageException("convert needs an input file");
+        if (common.Output is null or "-")
+        {
+            throw new UsageException("convert needs -o OUT.bvh");
+        }
+
+        BvhData data = CliApp.Load(input, stdin, common.Lenient);
+        CliApp.WriteWarnings(data.Warnings, stderr);
+        (int start, int end) = common.Frames.Resolve(data.FrameCount);
+        BvhTranslationMode mode = common.Translation;
+        if (start != 0 || end != data.FrameCount)
+        {
+            data = BvhEdit.Slice(data, start, end);
+        }
+
+        if (fps is double rate)
+        {
+            data = BvhEdit.Resample(data, rate, common.Interpolation);
+        }
+
+        if (basis is Matrix4d b)
+        {
+            data = BvhEdit.ChangeBasis(data, b, mode);
+            mode = BvhTranslationMode.Replace;
+        }
+
+        if (order is EulerOrder o)
+        {
+            data = BvhEdit.ChangeRotationOrder(data, o);
+        }
+
+        if (scale is double s)
+        {
+            data = BvhEdit.Scale(data, s);
+        }
+
+        if (toTranslation is BvhTranslationMode to && to != mode)
+        {
+            data = BvhEdit.ConvertTranslation(data, mode, to);
+        }
+
+        using var target = OutputTarget.Open(common.Output, stdout);
+        BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = decimals });
+        target.Commit();
+        return CliApp.Success;
+    }
+
+    private static Matrix4d ParseAxes(string text) => text.ToUpperInvariant() switch
+    {
+        "Y-UP-TO-Z-UP" => BvhEdit.YUpToZUp,
+        "Z-UP-TO-Y-UP" => BvhEdit.ZUpToYUp,
+        "UNITY" or "LEFT-HANDED" => BvhEdit.RightToLeftHanded,
+        _ => throw new UsageException($"--axes takes y-up-to-z-up, z-up-to-y-up or unity, not '{text}'"),
+    };
+
+    private static double ParseNumber(string option, string text, bool allowNegative)
+    {
+        if (!double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || !double.IsFinite(value) || (!allowNegative && value <= 0.0))
+        {
+            throw new UsageException($"{option} takes a {(allowNegative ? "" : "positive ")}number, not '{text}'");
+        }
+
+        return value;
+    }
+}
+
+/// <summary>Options shared by the commands that read one BVH file.</summary>
+internal sealed class CommonOptions
+{
+    public string? Input { get; private set; }
+
+    public string? Output { get; private set; }
+
+    public PositionFormat Format { get; set; } = PositionFormat.Text;
+
+    public FrameRange Frames { get; private set; } = FrameRange.All;
+
+    public BvhTranslationMode Translation { get; set; } = BvhTranslationMode.Replace;
+
+    public InterpolationMode Interpolation { get; set; } = InterpolationMode.Slerp;
+
+    public PlaybackEnd End { get; private set; } = PlaybackEnd.Clamp;
+
+    public double Speed { get; private set; } = 1.0;
+
+    public int Precision { get; set; } = 6;
+
+    public bool Lenient { get; private set; }
+
+    public static BvhTranslationMode ParseTranslation(string option, string text) => text.ToUpperInvariant() switch
+    {
+        "REPLACE" => BvhTranslationMode.Replace,
+        "ADD" => BvhTranslationMode.Add,
+        _ => throw new UsageException($"{option} takes replace or add, not '{text}'"),
+    };
+
+    /// <summary>Takes one argument (and its value) that every such command understands.</summary>
+    public void Take(string arg, ArgumentReader reader, bool allowFormat)
+    {
+        switch (arg)
+        {
+            case "-f" or "--format" when allowFormat:
+                string format = reader.TakeValue(arg);
+                Format = format.ToUpperInvariant() switch
+                {
+                    "TEXT" => PositionFormat.Text,
+                    "CSV" => PositionFormat.Csv,
+                    "JSON" => PositionFormat.Json,
+                    _ => throw new UsageException($"--format takes text, csv or json, not '{format}'"),
+                };
+                break;
+            case "--frames":
+                Frames = FrameRange.Parse(reader.TakeValue(arg));
+                break;
+            case "-t" or "--translation":
+                Translation = ParseTranslation(arg, reader.TakeValue(arg));
+                break;
+            case "--interpolate":
+                string mode = reader.TakeValue(arg);
+                Interpolation = mode.ToUpperInvariant() switch
+                {
+                    "SLERP" => InterpolationMode.Slerp,
+                    "NEAREST" => InterpolationMode.Nearest,
+                    _ => throw new UsageException($"--interpolate takes slerp or nearest, not '{mode}'"),
+                };
+                break;
+            case "--end":
+                string end = reader.TakeValue(arg);
+                End = end.ToUpperInvariant() switch
+                {
+                    "CLAMP" => PlaybackEnd.Clamp,
+                    "LOOP" => PlaybackEnd.Loop,
+                    "ERROR" => PlaybackEnd.Error,
+                    _ => throw new UsageException($"--end takes clamp, loop or error, not '{end}'"),
+                };
+                break;
+            case "--speed":
+                string speed = reader.TakeValue(arg);
+                Speed = double.TryParse(speed, NumberStyles.Float, CultureInfo.InvariantCulture, out double s) && s > 0.0 && double.IsFinite(s)
+                    ? s
+                    : throw new UsageException($"--speed takes a positive number, not '{speed}'");
+                break;
+            case "-p" or "--precision":
+                Precision = reader.TakeInt(arg, 0, 15);
+                break;
+            case "-o" or "--output":
+                Output = reader.TakeValue(arg);
+                break;
+            case "--lenient":
+                reader.RejectInlineValue(arg);
+                Lenient = true;
+                break;
+            default:
+                if (arg != "-" && ArgumentReader.IsOption(arg))
+                {
+                    throw new UsageException($"unknown option '{arg}'");
+                }
+
+                if (Input is not null)
+                {
+                    throw new UsageException($"one input file is expected, but '{Input}' and '{arg}' were given");
+                }
+
+                Input = arg;
+                break;
+        }
+    }
+}
