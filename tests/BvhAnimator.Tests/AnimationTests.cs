@@ -204,6 +204,47 @@ public sealed class AnimationTests
         Assert.StartsWith("1,0.050000,hip,", hip[1], StringComparison.Ordinal);
     }
 
+    [Fact]
+    public void ComputePositions_TwoRoots_EachIsItsOwnSkeletonWithChannelsInFileOrder()
+    {
+        const string Text = """
+            HIERARCHY
+            ROOT A
+            {
+              OFFSET 0 0 0
+              CHANNELS 3 Xposition Yposition Zposition
+              End Site
+              {
+                OFFSET 0 1 0
+              }
+            }
+            ROOT B
+            {
+              OFFSET 5 0 0
+              CHANNELS 1 Zrotation
+              End Site
+              {
+                OFFSET 0 2 0
+              }
+            }
+            MOTION
+            Frames: 1
+            Frame Time: 0.1
+            1 2 3 90
+            """;
+        BvhData data = BvhParser.Parse(Text);
+        var fk = new ForwardKinematics(data.Skeleton);
+        var p = new Vector3d[fk.NodeCount];
+        fk.ComputePositions(data.GetFrame(0), p);
+        Approx.Equal(new Vector3d(1, 2, 3), p[0], 1e-12, "A");
+        Approx.Equal(new Vector3d(1, 3, 3), p[1], 1e-12, "A_End");
+        Approx.Equal(new Vector3d(5, 0, 0), p[2], 1e-12, "B (OFFSET, no position channels)");
+        Approx.Equal(new Vector3d(3, 0, 0), p[3], 1e-12, "B_End: (5,0,0) + Rz(90)(0,2,0)");
+        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(data));
+        Assert.Equal(2, back.Roots.Count);
+        Assert.Equal(data.Motion.ToArray(), back.Motion.ToArray());
+    }
+
     private static BvhData FirstFrames(BvhData data, int count) => BvhEdit.Slice(data, 0, Math.Min(count, data.FrameCount));
 
     private static void AssertSamePositions(BvhData expected, BvhData actual, Func<Vector3d, Vector3d> map, double tolerance, string what, BvhTranslationMode actualMode = BvhTranslationMode.Replace)

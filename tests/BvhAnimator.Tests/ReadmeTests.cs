@@ -14,6 +14,8 @@ public sealed partial class ReadmeTests
     [InlineData("text")]
     [InlineData("csv")]
     [InlineData("info")]
+    [InlineData("sample")]
+    [InlineData("matrices")]
     public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
     {
         string[] block = Block(name);
