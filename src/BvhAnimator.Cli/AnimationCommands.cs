@@ -272,6 +272,10 @@ internal sealed class CommonOptions
         _ => throw new UsageException($"{option} takes replace or add, not '{text}'"),
     };
 
+    private static readonly string[] Known =
+        ["--format", "-f", "--frames", "--translation", "-t", "--interpolate", "--end", "--speed", "--precision", "-p", "--output", "-o", "--lenient", "--time",
+         "--fps", "--scale", "--rotation-order", "--to-translation", "--axes", "--decimals", "--help", "-h"];
+
     /// <summary>Takes one argument (and its value) that every such command understands.</summary>
     public void Take(string arg, ArgumentReader reader, bool allowFormat)
     {
@@ -331,7 +335,7 @@ internal sealed class CommonOptions
             default:
                 if (arg != "-" && ArgumentReader.IsOption(arg))
                 {
-                    throw new UsageException($"unknown option '{arg}'");
+                    throw Suggest.UnknownOption(arg, Known);
                 }
 
                 if (Input is not null)

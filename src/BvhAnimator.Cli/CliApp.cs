@@ -52,7 +52,16 @@ internal static class CliApp
                     return AnimationCommands.Matrices(rest, stdin, stdout, stderr);
                 case "convert":
                     return AnimationCommands.Convert(rest, stdin, stdout, stderr);
+                case "render":
+                    return RenderCommand.Run(rest, stdin, stdout, stderr);
                 default:
+                    // Not a command: a file. A word close to a command name that is no file is a typo.
+                    if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
+                        && Suggest.Closest(first, Suggest.Commands) is string command)
+                    {
+                        throw new UsageException($"unknown command '{first}'; did you mean '{command}'?");
+                    }
+
                     return PositionsCommand.Run(args, stdin, stdout, stderr);
             }
         }

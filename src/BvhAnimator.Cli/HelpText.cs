@@ -16,6 +16,8 @@ internal static class HelpText
           bvhanimator sample FILE.bvh --time T      positions at any time, between frames too
           bvhanimator matrices FILE.bvh             every joint's world 4x4 matrix, every frame
           bvhanimator convert IN.bvh -o OUT.bvh     rewrite: frames, frame rate, rotation order, scale, axes
+          bvhanimator render FILE.bvh -o pose.svg   a picture of one pose (--frame N, --view ...)
+          bvhanimator render FILE.bvh -o take.html  one self-contained page that plays the take
           bvhanimator help COMMAND                  help for one command
 
         FILE may be '-' for standard input.
@@ -136,13 +138,39 @@ internal static class HelpText
 
         """;
 
+    public const string Render = """
+        Usage: bvhanimator render FILE.bvh -o pose.svg [--frame N] [options]
+               bvhanimator render FILE.bvh -o take.html [options]
+
+        Draws the skeleton: a sphere at each joint, a bone to its parent, a larger head, a ground grid,
+        framed on the whole take. An .svg is one pose; an .html is one self-contained page (no network)
+        that plays the take, with play/pause, a frame slider, speed, orbit by dragging and joint names
+        on hover.
+
+          -o, --output FILE             .svg or .html (or give --format svg|html)
+              --frame N                 the pose drawn in an SVG, 0-based (default 0; negative from the end)
+              --view front|side|top|three-quarter
+                                        the camera (default front: looking along -Z, Y up)
+              --yaw D --pitch D         or any camera: degrees about +Y, and of elevation (90 looks down)
+              --width W --height H      pixels (default 800 x 800)
+              --labels                  joint names in the SVG
+              --no-grid                 no ground grid
+          -t, --translation replace|add as for positions; also --lenient
+
+        Examples:
+          bvhanimator render walk.bvh --frame 40 --view three-quarter -o pose.svg
+          bvhanimator render walk.bvh -o walk.html
+
+        """;
+
     public static string ForCommand(string command) => command switch
     {
+        "render" => Render,
         "positions" => Positions,
         "info" => Info,
         "sample" => Sample,
         "matrices" => Matrices,
         "convert" => Convert,
-        _ => throw new UsageException($"no help for '{command}'; the commands are positions, info, sample, matrices and convert"),
+        _ => throw new UsageException($"no help for '{command}'; the commands are positions, info, sample, matrices, convert and render"),
     };
 }

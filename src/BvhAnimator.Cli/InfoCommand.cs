@@ -29,7 +29,7 @@ internal static class InfoCommand
 
             if (arg != "-" && ArgumentReader.IsOption(arg))
             {
-                throw new UsageException($"unknown option '{arg}' for info");
+                throw Suggest.UnknownOption(arg, ["--lenient", "--help", "-h"]);
             }
 
             if (input is not null)

@@ -190,6 +190,9 @@ internal sealed class PositionsOptions
 
     public bool Help { get; private set; }
 
+    private static readonly string[] Known =
+        ["--format", "-f", "--layout", "--frames", "--translation", "-t", "--precision", "-p", "--output", "-o", "--threads", "-j", "--lenient", "--fps", "--interpolate", "--help", "-h"];
+
     public static PositionsOptions Parse(string[] args)
     {
         var options = new PositionsOptions();
@@ -213,7 +216,7 @@ internal sealed class PositionsOptions
                     options.Frames = FrameRange.Parse(reader.TakeValue(arg));
                     break;
                 case "-t" or "--translation":
-                    options.Translation = ParseTranslation(reader.TakeValue(arg));
+                    options.Translation = CommonOptions.ParseTranslation(arg, reader.TakeValue(arg));
                     break;
                 case "-p" or "--precision":
                     options.Precision = reader.TakeInt(arg, 0, 15);
@@ -246,7 +249,7 @@ internal sealed class PositionsOptions
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))
                     {
-                        throw new UsageException($"unknown option '{arg}'");
+                        throw Suggest.UnknownOption(arg, Known);
                     }
 
                     options.Inputs.Add(arg);
@@ -285,12 +288,5 @@ internal sealed class PositionsOptions
         "LONG" => false,
         "WIDE" => true,
         _ => throw new UsageException($"--layout takes long or wide, not '{text}'"),
-    };
-
-    private static BvhTranslationMode ParseTranslation(string text) => text.ToUpperInvariant() switch
-    {
-        "REPLACE" => BvhTranslationMode.Replace,
-        "ADD" => BvhTranslationMode.Add,
-        _ => throw new UsageException($"--translation takes replace or add, not '{text}'"),
     };
 }

@@ -420,25 +420,32 @@ public sealed class JsonPositionWriter : BvhPositionWriter
     public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        _json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
-        _json.WriteStartObject();
-        _json.WriteString("source", sourceName);
-        _json.WriteNumber("frameTime", frameTime);
-        _json.WriteStartArray("joints");
+        _json = StartDocument(output, skeleton, frameTime, sourceName);
+    }
+
+    /// <summary>Starts the JSON document both JSON writers share: source, frame time, joint names and parents, then opens "frames".</summary>
+    internal static Utf8JsonWriter StartDocument(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName)
+    {
+        var json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
+        json.WriteStartObject();
+        json.WriteString("source", sourceName);
+        json.WriteNumber("frameTime", frameTime);
+        json.WriteStartArray("joints");
         foreach (BvhJoint joint in skeleton.Joints)
         {
-            _json.WriteStringValue(joint.Name);
+            json.WriteStringValue(joint.Name);
         }
 
-        _json.WriteEndArray();
-        _json.WriteStartArray("parents");
+        json.WriteEndArray();
+        json.WriteStartArray("parents");
         foreach (BvhJoint joint in skeleton.Joints)
         {
-            _json.WriteNumberValue(joint.Parent?.Index ?? -1);
+            json.WriteNumberValue(joint.Parent?.Index ?? -1);
         }
 
-        _json.WriteEndArray();
-        _json.WriteStartArray("frames");
+        json.WriteEndArray();
+        json.WriteStartArray("frames");
+        return json;
     }
 
     /// <inheritdoc/>

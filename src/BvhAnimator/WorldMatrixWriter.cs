@@ -1,6 +1,5 @@
 using System.Globalization;
 using System.Text;
-using System.Text.Encodings.Web;
 using System.Text.Json;
 
 namespace BvhAnimator;
@@ -40,25 +39,7 @@ public sealed class WorldMatrixWriter
         _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
         if (json)
         {
-            _json = new Utf8JsonWriter(output, new JsonWriterOptions { Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
-            _json.WriteStartObject();
-            _json.WriteString("source", sourceName);
-            _json.WriteNumber("frameTime", frameTime);
-            _json.WriteStartArray("joints");
-            foreach (BvhJoint joint in skeleton.Joints)
-            {
-                _json.WriteStringValue(joint.Name);
-            }
-
-            _json.WriteEndArray();
-            _json.WriteStartArray("parents");
-            foreach (BvhJoint joint in skeleton.Joints)
-            {
-                _json.WriteNumberValue(joint.Parent?.Index ?? -1);
-            }
-
-            _json.WriteEndArray();
-            _json.WriteStartArray("frames");
+            _json = JsonPositionWriter.StartDocument(output, skeleton, frameTime, sourceName);
         }
         else
         {
