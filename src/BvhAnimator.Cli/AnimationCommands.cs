@@ -272,7 +272,7 @@ internal sealed class CommonOptions
         _ => throw new UsageException($"{option} takes replace or add, not '{text}'"),
     };
 
-    private static readonly string[] Known =
+    private static readonly string[] s_known =
         ["--format", "-f", "--frames", "--translation", "-t", "--interpolate", "--end", "--speed", "--precision", "-p", "--output", "-o", "--lenient", "--time",
          "--fps", "--scale", "--rotation-order", "--to-translation", "--axes", "--decimals", "--help", "-h"];
 
@@ -335,7 +335,7 @@ internal sealed class CommonOptions
             default:
                 if (arg != "-" && ArgumentReader.IsOption(arg))
                 {
-                    throw Suggest.UnknownOption(arg, Known);
+                    throw Suggest.UnknownOption(arg, s_known);
                 }
 
                 if (Input is not null)

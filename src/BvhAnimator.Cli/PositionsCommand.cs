@@ -190,7 +190,7 @@ internal sealed class PositionsOptions
 
     public bool Help { get; private set; }
 
-    private static readonly string[] Known =
+    private static readonly string[] s_known =
         ["--format", "-f", "--layout", "--frames", "--translation", "-t", "--precision", "-p", "--output", "-o", "--threads", "-j", "--lenient", "--fps", "--interpolate", "--help", "-h"];
 
     public static PositionsOptions Parse(string[] args)
@@ -249,7 +249,7 @@ internal sealed class PositionsOptions
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))
                     {
-                        throw Suggest.UnknownOption(arg, Known);
+                        throw Suggest.UnknownOption(arg, s_known);
                     }
 
                     options.Inputs.Add(arg);
