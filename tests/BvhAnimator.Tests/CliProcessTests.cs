@@ -20,6 +20,26 @@ public sealed class CliProcessTests
         Assert.Equal("rc=0", stderr.Trim());
     }
 
+    [Fact]
+    public void Process_StdoutSharedWithOtherCommands_AppendsInOrder()
+    {
+        string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-shared-{Guid.NewGuid():N}.txt");
+        try
+        {
+            (int code, _, string stderr) = CliProcess.Bash($"(echo first; $CLI '{s_kneel}' -f csv --frames 0 | head -1; $CLI --version; echo last) > '{path}'");
+            Assert.True(code == 0, stderr);
+            string[] lines = File.ReadAllLines(path);
+            Assert.Equal("first", lines[0]);
+            Assert.Equal("frame,time,joint,x,y,z", lines[1]);
+            Assert.StartsWith("bvhanimator ", lines[2], StringComparison.Ordinal);
+            Assert.Equal("last", lines[3]);
+        }
+        finally
+        {
+            File.Delete(path);
+        }
+    }
+
     [Theory]
     [InlineData("DOTNET_SYSTEM_GLOBALIZATION_INVARIANT", "1", "de_DE.UTF-8")]
     [InlineData("DOTNET_SYSTEM_GLOBALIZATION_INVARIANT", "0", "de_DE.UTF-8")]
