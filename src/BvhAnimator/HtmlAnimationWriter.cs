@@ -98,7 +98,7 @@ public static class HtmlAnimationWriter
 
         var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
         var positions = new Vector3d[kinematics.NodeCount];
-        (Vector3d min, Vector3d max) = Bounds(data, kinematics, positions);
+        (Vector3d min, Vector3d max) = Bounds(data, kinematics);
         var view = SkeletonView.FitTake(data, options.View, options.Width, options.Height, options.Margin, options.TranslationMode);
         string title = options.Title ?? DefaultTitle(data.SourceName);
 
@@ -172,40 +172,14 @@ public static class HtmlAnimationWriter
         return name.Length > 0 ? name : "BVH animation";
     }
 
-    /// <summary>The bounding box of every finite coordinate of every node in every frame; zero when there is none.</summary>
-    private static (Vector3d Min, Vector3d Max) Bounds(BvhData data, ForwardKinematics kinematics, Vector3d[] positions)
+    /// <summary>The bounding box of every finite coordinate of every node in every frame; zero on an axis without any.</summary>
+    private static (Vector3d Min, Vector3d Max) Bounds(BvhData data, ForwardKinematics kinematics)
     {
-        double minX = double.PositiveInfinity, minY = double.PositiveInfinity, minZ = double.PositiveInfinity;
-        double maxX = double.NegativeInfinity, maxY = double.NegativeInfinity, maxZ = double.NegativeInfinity;
-        for (int frame = 0; frame < data.FrameCount; frame++)
-        {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
-            foreach (Vector3d p in positions)
-            {
-                if (double.IsFinite(p.X))
-                {
-                    minX = Math.Min(minX, p.X);
-                    maxX = Math.Max(maxX, p.X);
-                }
-
-                if (double.IsFinite(p.Y))
-                {
-                    minY = Math.Min(minY, p.Y);
-                    maxY = Math.Max(maxY, p.Y);
-                }
-
-                if (double.IsFinite(p.Z))
-                {
-                    minZ = Math.Min(minZ, p.Z);
-                    maxZ = Math.Max(maxZ, p.Z);
-                }
-            }
-        }
-
+        (Vector3d min, Vector3d max, _) = TakeBounds.Measure(data, kinematics, stride: 1);
         static (double, double) OrZero(double lo, double hi) => lo <= hi ? (lo, hi) : (0.0, 0.0);
-        (minX, maxX) = OrZero(minX, maxX);
-        (minY, maxY) = OrZero(minY, maxY);
-        (minZ, maxZ) = OrZero(minZ, maxZ);
+        (double minX, double maxX) = OrZero(min.X, max.X);
+        (double minY, double maxY) = OrZero(min.Y, max.Y);
+        (double minZ, double maxZ) = OrZero(min.Z, max.Z);
         return (new Vector3d(minX, minY, minZ), new Vector3d(maxX, maxY, maxZ));
     }
 

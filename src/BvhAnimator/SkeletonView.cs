@@ -23,11 +23,11 @@ public readonly struct SkeletonView
     /// <param name="yaw">Degrees about +Y; 0 is the front view.</param>
     /// <param name="pitch">Degrees of elevation, -90 to 90; 90 looks straight down.</param>
     public SkeletonView(double yaw, double pitch)
-        : this(yaw, pitch, Vector3d.Zero, 1.0, 0.0, 0.0, 0.0)
+        : this(yaw, pitch, Vector3d.Zero, 1.0, 0.0, 0.0)
     {
     }
 
-    private SkeletonView(double yaw, double pitch, Vector3d center, double scale, double width, double height, double minDepth)
+    private SkeletonView(double yaw, double pitch, Vector3d center, double scale, double width, double height)
     {
         Yaw = yaw;
         Pitch = Math.Clamp(pitch, -90.0, 90.0);
@@ -39,7 +39,6 @@ public readonly struct SkeletonView
         Scale = scale;
         Width = width;
         Height = height;
-        MinDepth = minDepth;
     }
 
     /// <summary>Degrees about +Y.</summary>
@@ -69,9 +68,6 @@ public readonly struct SkeletonView
     /// <summary>The direction the camera looks, in world coordinates.</summary>
     public Vector3d Forward => _forward;
 
-    /// <summary>The smallest depth of the framed points (for shading near to far).</summary>
-    public double MinDepth { get; }
-
     /// <summary>The named views: <c>front</c>, <c>side</c>, <c>top</c>, and <c>three-quarter</c> (yaw 35, pitch 20).</summary>
     /// <param name="name">The view's name, any case.</param>
     /// <returns>The camera.</returns>
@@ -97,7 +93,6 @@ public readonly struct SkeletonView
         double minX = double.PositiveInfinity, maxX = double.NegativeInfinity;
         double minY = double.PositiveInfinity, maxY = double.NegativeInfinity;
         double minZ = double.PositiveInfinity, maxZ = double.NegativeInfinity;
-        double minDepth = double.PositiveInfinity;
         foreach (Vector3d p in points)
         {
             if (!double.IsFinite(p.X) || !double.IsFinite(p.Y) || !double.IsFinite(p.Z))
@@ -111,20 +106,21 @@ public readonly struct SkeletonView
             maxY = Math.Max(maxY, p.Y);
             minZ = Math.Min(minZ, p.Z);
             maxZ = Math.Max(maxZ, p.Z);
-            minDepth = Math.Min(minDepth, Vector3d.Dot(p, _forward));
         }
 
-        if (double.IsInfinity(minX))
-        {
-            return new SkeletonView(Yaw, Pitch, Vector3d.Zero, 1.0, width, height, 0.0);
-        }
+        return double.IsInfinity(minX)
+            ? new SkeletonView(Yaw, Pitch, Vector3d.Zero, 1.0, width, height)
+            : FitBox(new Vector3d(minX, minY, minZ), new Vector3d(maxX, maxY, maxZ), width, height, margin);
+    }
 
-        // The projected extent of the bounding box: its 8 corners.
-        var center = new Vector3d((minX + maxX) / 2.0, (minY + maxY) / 2.0, (minZ + maxZ) / 2.0);
+    /// <summary>Frames the box <c>[min, max]</c>: its centre at the image centre, its projected corners inside the margin.</summary>
+    private SkeletonView FitBox(Vector3d min, Vector3d max, double width, double height, double margin)
+    {
+        Vector3d center = (min + max) / 2.0;
         double halfRight = 0.0, halfUp = 0.0;
         for (int corner = 0; corner < 8; corner++)
         {
-            var p = new Vector3d((corner & 1) == 0 ? minX : maxX, (corner & 2) == 0 ? minY : maxY, (corner & 4) == 0 ? minZ : maxZ);
+            var p = new Vector3d((corner & 1) == 0 ? min.X : max.X, (corner & 2) == 0 ? min.Y : max.Y, (corner & 4) == 0 ? min.Z : max.Z);
             halfRight = Math.Max(halfRight, Math.Abs(Vector3d.Dot(p - center, _right)));
             halfUp = Math.Max(halfUp, Math.Abs(Vector3d.Dot(p - center, _up)));
         }
@@ -132,7 +128,7 @@ public readonly struct SkeletonView
         double scale = Math.Min(
             (width - (2.0 * margin)) / Math.Max(2.0 * halfRight, 1e-9),
             (height - (2.0 * margin)) / Math.Max(2.0 * halfUp, 1e-9));
-        return new SkeletonView(Yaw, Pitch, center, scale, width, height, minDepth);
+        return new SkeletonView(Yaw, Pitch, center, scale, width, height);
     }
 
     /// <summary>
@@ -149,17 +145,8 @@ public readonly struct SkeletonView
     public static SkeletonView FitTake(BvhData data, SkeletonView view, double width, double height, double margin, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        var kinematics = new ForwardKinematics(data.Skeleton, translationMode);
-        var positions = new Vector3d[kinematics.NodeCount];
-        var points = new List<Vector3d>();
-        int stride = Math.Max(1, (data.FrameCount + 1999) / 2000);
-        for (int frame = 0; frame < data.FrameCount; frame += stride)
-        {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
-            points.AddRange(positions);
-        }
-
-        return view.Fit(points, width, height, margin);
+        (Vector3d min, Vector3d max, bool any) = TakeBounds.Measure(data, new ForwardKinematics(data.Skeleton, translationMode), TakeBounds.SampleStride(data));
+        return any ? view.FitBox(min, max, width, height, margin) : new SkeletonView(view.Yaw, view.Pitch, Vector3d.Zero, 1.0, width, height);
     }
 
     /// <summary>Projects a world point to image pixels: x to the right, y down, origin top-left.</summary>

@@ -163,7 +163,7 @@ public static class SvgRenderer
         SkeletonView view = FrameView(data, options);
         var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
         var positions = new Vector3d[kinematics.NodeCount];
-        (Vector3d min, Vector3d max, bool any) = MeasureTake(data, kinematics, positions);
+        (Vector3d min, Vector3d max, bool any) = TakeBounds.Measure(data, kinematics, TakeBounds.SampleStride(data));
         int head = FindHead(data, kinematics, positions);
         kinematics.ComputePositions(data.GetFrame(frame), positions);
 
@@ -172,35 +172,6 @@ public static class SvgRenderer
         boneWidth = double.IsFinite(boneWidth) ? Math.Clamp(boneWidth, MinBoneWidth, MaxBoneWidth) : MinBoneWidth;
         List<Segment> grid = options.Grid && any ? GridLines(min, max, view) : [];
         return new Scene(data, frame, options, view, positions, head, boneWidth, grid);
-    }
-
-    /// <summary>The bounding box of every node over the take, sampled as <see cref="SkeletonView.FitTake"/> samples it.</summary>
-    private static (Vector3d Min, Vector3d Max, bool Any) MeasureTake(BvhData data, ForwardKinematics kinematics, Vector3d[] positions)
-    {
-        double minX = double.PositiveInfinity, minY = double.PositiveInfinity, minZ = double.PositiveInfinity;
-        double maxX = double.NegativeInfinity, maxY = double.NegativeInfinity, maxZ = double.NegativeInfinity;
-        int stride = Math.Max(1, (data.FrameCount + 1999) / 2000);
-        for (int frame = 0; frame < data.FrameCount; frame += stride)
-        {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
-            foreach (Vector3d p in positions)
-            {
-                if (!IsFinite(p))
-                {
-                    continue;
-                }
-
-                minX = Math.Min(minX, p.X);
-                minY = Math.Min(minY, p.Y);
-                minZ = Math.Min(minZ, p.Z);
-                maxX = Math.Max(maxX, p.X);
-                maxY = Math.Max(maxY, p.Y);
-                maxZ = Math.Max(maxZ, p.Z);
-            }
-        }
-
-        bool any = !double.IsInfinity(minX);
-        return (new Vector3d(minX, minY, minZ), new Vector3d(maxX, maxY, maxZ), any);
     }
 
     /// <summary>The first non-End-Site joint named like "head", else the End Site highest in frame 0, else -1.</summary>
