@@ -62,7 +62,7 @@ internal static class InfoCommand
         string fps = data.FrameTime > 0.0 ? string.Create(inv, $" ({1.0 / data.FrameTime:0.##} fps)") : "";
         text.Append(inv, $"File:        {data.SourceName}\n");
         text.Append(inv, $"Frames:      {data.FrameCount}\n");
-        text.Append(inv, $"Frame time:  {data.FrameTime:R} s{fps}\n");
+        text.Append(inv, $"Frame time:  {data.FrameTime:0.#########} s{fps}\n");
         text.Append(inv, $"Duration:    {data.Duration:0.###} s\n");
         text.Append(inv, $"Joints:      {data.Joints.Count - endSites} + {endSites} End Sites, {data.Roots.Count} root{(data.Roots.Count == 1 ? "" : "s")}\n");
         text.Append(inv, $"Channels:    {data.ChannelCount} per frame\n");

@@ -106,6 +106,9 @@ public sealed class BvhWriteOptions
 /// </remarks>
 public static class BvhWriter
 {
+    /// <summary>Indentation stops growing past this depth, keeping output linear in size for absurd chains.</summary>
+    private const int MaxIndentDepth = 64;
+
     private static readonly BvhWriteOptions s_defaultOptions = new();
     private static readonly UTF8Encoding s_strictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
 
@@ -367,8 +370,6 @@ public static class BvhWriter
 
         sink.Flush();
     }
-
-    private const int MaxIndentDepth = 64;
 
     private static void AppendIndent(Utf8Buffer sink, byte[] indent, int depth)
     {
