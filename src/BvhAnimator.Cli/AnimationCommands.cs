@@ -126,6 +126,11 @@ internal static class AnimationCommands
             }
         }
 
+        if (bvh.FramesRead >= bvh.DeclaredFrameCount)
+        {
+            bvh.ReadFrame(values); // past the last frame: checks what follows it, for warnings
+        }
+
         writer.Complete();
         CliApp.WriteWarnings(bvh.Warnings, stderr);
         target.Commit();

@@ -86,6 +86,17 @@ internal static class CliApp
             // The reader went away (for example "| head -1"): stop quietly.
             return Success;
         }
+        catch (IOException e)
+        {
+            // Writing failed (a full disk, a quota): the output file, if any, was left untouched.
+            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            return BadInput;
+        }
+        catch (UnauthorizedAccessException e)
+        {
+            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            return BadInput;
+        }
     }
 
     /// <summary>Parses a whole input: a path, or standard input for "-".</summary>

@@ -62,7 +62,7 @@ internal sealed class OutputTarget : IDisposable
         Stream.Flush();
         if (_file is not null)
         {
-            _file.Flush(flushToDisk: false);
+            _file.Flush(flushToDisk: true);
             _file.Dispose();
             File.Move(_tempPath!, _path!, overwrite: true);
         }

@@ -64,7 +64,8 @@ public static class BvhParser
         long capacityFrames = reader.DeclaredFrameCount;
         if (channels > 0)
         {
-            long bound = stream.CanSeek ? ((stream.Length - stream.Position) / (2L * channels)) + 1 : 4096;
+            // The tokenizer has read ahead of the header by up to one block: count that block in.
+            long bound = stream.CanSeek ? ((stream.Length - stream.Position + BvhTokenizer.BlockSize) / (2L * channels)) + 1 : 4096;
             capacityFrames = Math.Min(capacityFrames, Math.Min(bound, Array.MaxLength / channels));
         }
 

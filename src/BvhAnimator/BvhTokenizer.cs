@@ -13,7 +13,7 @@ namespace BvhAnimator;
 /// </remarks>
 internal sealed class BvhTokenizer : IDisposable
 {
-    private const int BlockSize = 1 << 16;
+    public const int BlockSize = 1 << 16;
     private const int EndOfInput = -1;
 
     private readonly Stream _stream;
@@ -230,16 +230,10 @@ internal sealed class BvhTokenizer : IDisposable
                 break;
             }
 
-            int before = _end - _pos;
             if (!Fill(_pos))
             {
                 lineEnd = _end;
                 break;
-            }
-
-            if (_end - _pos == before)
-            {
-                return false;
             }
         }
 

@@ -58,7 +58,7 @@ public sealed class PoseSampler
         _data = data;
         _kinematics = new ForwardKinematics(data.Skeleton, translationMode);
         _world = new Matrix4d[_kinematics.NodeCount];
-        _parents = [.. data.Joints.Select(j => j.Parent?.Index ?? -1)];
+        _parents = data.Skeleton.ParentIndices;
     }
 
     /// <summary>Between frames: nearest frame or SLERP (the default).</summary>

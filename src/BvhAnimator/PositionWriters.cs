@@ -34,8 +34,6 @@ public enum PositionFormat
 /// </remarks>
 public abstract class BvhPositionWriter
 {
-    private readonly string[] _formats;
-
     /// <summary>Sets up the writer.</summary>
     /// <param name="output">The stream written to; it is flushed, not closed, by <see cref="Complete"/>.</param>
     /// <param name="skeleton">The hierarchy whose nodes are written.</param>
@@ -51,7 +49,6 @@ public abstract class BvhPositionWriter
         Skeleton = skeleton;
         FrameTime = frameTime;
         Precision = precision;
-        _formats = [$"F{precision}", $"F{Math.Max(precision, 6)}"];
     }
 
     /// <summary>The hierarchy whose nodes are written.</summary>
@@ -402,7 +399,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
 }
 
 /// <summary>
-/// One JSON document: <c>{"source", "frameTime", "translation"?, "joints": [names], "parents": [indices],
+/// One JSON document: <c>{"source", "frameTime", "joints": [names], "parents": [indices],
 /// "frames": [{"frame", "time", "positions": [[x, y, z], ...]}, ...]}</c>, written with
 /// <see cref="Utf8JsonWriter"/>.
 /// </summary>
@@ -484,7 +481,8 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         Output.Flush();
     }
 
-    private static double Round(double value, int decimals)
+    /// <summary>Rounds for JSON output: at most 15 decimals, halves to even, and no negative zero.</summary>
+    internal static double Round(double value, int decimals)
     {
         double rounded = Math.Round(value, Math.Min(decimals, 15), MidpointRounding.ToEven);
         return rounded == 0.0 ? 0.0 : rounded;

@@ -63,15 +63,14 @@ public sealed class WorldMatrixWriter
         {
             _json.WriteStartObject();
             _json.WriteNumber("frame", frame);
-            _json.WriteNumber("time", Math.Round(time, Math.Max(_precision, 6)));
+            _json.WriteNumber("time", JsonPositionWriter.Round(time, Math.Max(_precision, 6)));
             _json.WriteStartArray("matrices");
             for (int i = 0; i < _names.Length; i++)
             {
                 _json.WriteStartArray();
                 for (int e = 0; e < 16; e++)
                 {
-                    double rounded = Math.Round(world[i][e / 4, e % 4], _precision);
-                    _json.WriteNumberValue(rounded == 0.0 ? 0.0 : rounded);
+                    _json.WriteNumberValue(JsonPositionWriter.Round(world[i][e / 4, e % 4], _precision));
                 }
 
                 _json.WriteEndArray();

@@ -194,6 +194,23 @@ public sealed class AnimationTests
     }
 
     [Fact]
+    public void Cli_MatricesOnFileWithExtraLines_Warns()
+    {
+        string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-extra-{Guid.NewGuid():N}.bvh");
+        try
+        {
+            File.WriteAllText(path, TwoFrames + "\n3 0 0 0\n");
+            CliResult result = CliRunner.Run("matrices", path);
+            Assert.Equal(0, result.ExitCode);
+            Assert.Equal($"{path}(17,1): warning: 1 more line after the 2 frames that Frames: declares; ignored", result.Stderr.Trim());
+        }
+        finally
+        {
+            File.Delete(path);
+        }
+    }
+
+    [Fact]
     public void Cli_PositionsFps_ResamplesTheTake()
     {
         string kneel = TestPaths.DataFile("opencollar_kneel.bvh");

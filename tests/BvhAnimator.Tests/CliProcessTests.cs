@@ -21,6 +21,14 @@ public sealed class CliProcessTests
     }
 
     [Fact]
+    public void Process_FullDisk_IsAOneLineErrorWithExitOne()
+    {
+        (int code, _, string stderr) = CliProcess.Bash($"$CLI '{s_kneel}' -f csv > /dev/full");
+        Assert.Equal(1, code);
+        Assert.Equal("bvhanimator: error: No space left on device", stderr.Trim());
+    }
+
+    [Fact]
     public void Process_StdoutSharedWithOtherCommands_AppendsInOrder()
     {
         string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-shared-{Guid.NewGuid():N}.txt");
