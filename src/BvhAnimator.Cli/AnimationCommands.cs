@@ -270,6 +270,21 @@ internal sealed class CommonOptions
 
     public bool Lenient { get; private set; }
 
+    public static PositionFormat ParseFormat(string text) => text.ToUpperInvariant() switch
+    {
+        "TEXT" => PositionFormat.Text,
+        "CSV" => PositionFormat.Csv,
+        "JSON" => PositionFormat.Json,
+        _ => throw new UsageException($"--format takes text, csv or json, not '{text}'"),
+    };
+
+    public static InterpolationMode ParseInterpolation(string text) => text.ToUpperInvariant() switch
+    {
+        "SLERP" => InterpolationMode.Slerp,
+        "NEAREST" => InterpolationMode.Nearest,
+        _ => throw new UsageException($"--interpolate takes slerp or nearest, not '{text}'"),
+    };
+
     public static BvhTranslationMode ParseTranslation(string option, string text) => text.ToUpperInvariant() switch
     {
         "REPLACE" => BvhTranslationMode.Replace,
@@ -287,14 +302,7 @@ internal sealed class CommonOptions
         switch (arg)
         {
             case "-f" or "--format" when allowFormat:
-                string format = reader.TakeValue(arg);
-                Format = format.ToUpperInvariant() switch
-                {
-                    "TEXT" => PositionFormat.Text,
-                    "CSV" => PositionFormat.Csv,
-                    "JSON" => PositionFormat.Json,
-                    _ => throw new UsageException($"--format takes text, csv or json, not '{format}'"),
-                };
+                Format = ParseFormat(reader.TakeValue(arg));
                 break;
             case "--frames":
                 Frames = FrameRange.Parse(reader.TakeValue(arg));
@@ -303,13 +311,7 @@ internal sealed class CommonOptions
                 Translation = ParseTranslation(arg, reader.TakeValue(arg));
                 break;
             case "--interpolate":
-                string mode = reader.TakeValue(arg);
-                Interpolation = mode.ToUpperInvariant() switch
-                {
-                    "SLERP" => InterpolationMode.Slerp,
-                    "NEAREST" => InterpolationMode.Nearest,
-                    _ => throw new UsageException($"--interpolate takes slerp or nearest, not '{mode}'"),
-                };
+                Interpolation = ParseInterpolation(reader.TakeValue(arg));
                 break;
             case "--end":
                 string end = reader.TakeValue(arg);

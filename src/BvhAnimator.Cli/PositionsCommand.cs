@@ -207,7 +207,7 @@ internal sealed class PositionsOptions
                     options.Help = true;
                     return options;
                 case "-f" or "--format":
-                    options.Format = ParseFormat(reader.TakeValue(arg));
+                    options.Format = CommonOptions.ParseFormat(reader.TakeValue(arg));
                     break;
                 case "--layout":
                     wide = ParseLayout(reader.TakeValue(arg));
@@ -238,13 +238,7 @@ internal sealed class PositionsOptions
                         : throw new UsageException($"--fps takes a positive number, not '{fps}'");
                     break;
                 case "--interpolate":
-                    string mode = reader.TakeValue(arg);
-                    options.Interpolation = mode.ToUpperInvariant() switch
-                    {
-                        "SLERP" => InterpolationMode.Slerp,
-                        "NEAREST" => InterpolationMode.Nearest,
-                        _ => throw new UsageException($"--interpolate takes slerp or nearest, not '{mode}'"),
-                    };
+                    options.Interpolation = CommonOptions.ParseInterpolation(reader.TakeValue(arg));
                     break;
                 default:
                     if (arg != "-" && ArgumentReader.IsOption(arg))
@@ -274,14 +268,6 @@ internal sealed class PositionsOptions
 
         return options;
     }
-
-    private static PositionFormat ParseFormat(string text) => text.ToUpperInvariant() switch
-    {
-        "TEXT" => PositionFormat.Text,
-        "CSV" => PositionFormat.Csv,
-        "JSON" => PositionFormat.Json,
-        _ => throw new UsageException($"--format takes text, csv or json, not '{text}'"),
-    };
 
     private static bool ParseLayout(string text) => text.ToUpperInvariant() switch
     {

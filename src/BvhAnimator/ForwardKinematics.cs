@@ -28,6 +28,7 @@ public sealed class ForwardKinematics
     private const int AffineSize = 12;
 
     private readonly double[] _world;
+    private readonly bool _add;
 
     /// <summary>Prepares evaluation of <paramref name="skeleton"/>.</summary>
     /// <param name="skeleton">The hierarchy.</param>
@@ -42,6 +43,7 @@ public sealed class ForwardKinematics
 
         Skeleton = skeleton;
         TranslationMode = translationMode;
+        _add = translationMode == BvhTranslationMode.Add;
         int count = skeleton.Joints.Count;
         _parents = skeleton.ParentIndices;
         _offsets = new Vector3d[count];
@@ -190,7 +192,7 @@ public sealed class ForwardKinematics
         double tx = offset.X;
         double ty = offset.Y;
         double tz = offset.Z;
-        bool add = TranslationMode == BvhTranslationMode.Add;
+        bool add = _add;
 
         // R accumulates as R = R * R_axis in listed order; starts as the identity.
         double r11 = 1.0, r12 = 0.0, r13 = 0.0;
