@@ -62,7 +62,10 @@ internal sealed class OutputTarget : IDisposable
         Stream.Flush();
         if (_file is not null)
         {
-            _file.Flush(flushToDisk: true);
+            // No fsync: it costs a third of the run on multi-hundred-megabyte outputs. The rename is
+            // atomic against any failure of this process; ext4's replace-by-rename heuristic also
+            // flushes the data before the rename on a crash of the machine.
+            _file.Flush(flushToDisk: false);
             _file.Dispose();
             File.Move(_tempPath!, _path!, overwrite: true);
         }
