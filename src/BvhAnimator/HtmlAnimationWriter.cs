@@ -10,23 +10,8 @@ using System.Text.Json;
 namespace BvhAnimator;
 
 /// <summary>How <see cref="HtmlAnimationWriter"/> lays out its page.</summary>
-public sealed class HtmlRenderOptions
+public sealed class HtmlRenderOptions : SkeletonRenderOptions
 {
-    /// <summary>The canvas width in pixels; 800 by default.</summary>
-    public double Width { get; init; } = 800;
-
-    /// <summary>The canvas height in pixels; 800 by default.</summary>
-    public double Height { get; init; } = 800;
-
-    /// <summary>Pixels left free on every side when the take is framed; 40 by default.</summary>
-    public double Margin { get; init; } = 40;
-
-    /// <summary>The initial camera direction (only its yaw and pitch are used); the front view by default.</summary>
-    public SkeletonView View { get; init; } = SkeletonView.Named("front");
-
-    /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>
-    public BvhTranslationMode TranslationMode { get; init; } = BvhTranslationMode.Replace;
-
     /// <summary>The page title; the file name of <see cref="BvhData.SourceName"/> when <see langword="null"/>.</summary>
     public string? Title { get; init; }
 }
@@ -88,13 +73,13 @@ public static class HtmlAnimationWriter
     /// <param name="data">The take.</param>
     /// <param name="options">The canvas size, margin, initial camera, translation mode and title.</param>
     /// <param name="output">Where the page goes; left open.</param>
-    /// <exception cref="ArgumentOutOfRangeException">The width or height is not positive, or the margin is negative or not finite.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">The size is under 1 pixel or not finite, or the margin is negative, not finite or half the size or more.</exception>
     public static void Write(BvhData data, HtmlRenderOptions options, Stream output)
     {
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(options);
         ArgumentNullException.ThrowIfNull(output);
-        CheckOptions(options);
+        options.Validate();
 
         var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
         var positions = new Vector3d[kinematics.NodeCount];
@@ -147,24 +132,6 @@ public static class HtmlAnimationWriter
     /// <returns>The coordinate, within half a step of the original.</returns>
     internal static double Dequantize(short stored, double min, double max) =>
         min + ((stored + 32768) / QuantizationSteps * (max - min));
-
-    private static void CheckOptions(HtmlRenderOptions options)
-    {
-        if (!double.IsFinite(options.Width) || options.Width < 1.0)
-        {
-            throw new ArgumentOutOfRangeException(nameof(options), options.Width, "The width must be a finite number of pixels, at least 1.");
-        }
-
-        if (!double.IsFinite(options.Height) || options.Height < 1.0)
-        {
-            throw new ArgumentOutOfRangeException(nameof(options), options.Height, "The height must be a finite number of pixels, at least 1.");
-        }
-
-        if (!double.IsFinite(options.Margin) || options.Margin < 0.0)
-        {
-            throw new ArgumentOutOfRangeException(nameof(options), options.Margin, "The margin must be a finite, non-negative number of pixels.");
-        }
-    }
 
     private static string DefaultTitle(string sourceName)
     {

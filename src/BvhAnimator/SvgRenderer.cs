@@ -6,26 +6,8 @@ namespace BvhAnimator;
 
 /// <summary>What <see cref="SvgRenderer"/> draws, and how large.</summary>
 /// <remarks>Sizes are in pixels. The image is framed on the whole take, so every frame of a take uses the same camera.</remarks>
-public sealed class SvgRenderOptions
+public sealed class SvgRenderOptions : SkeletonRenderOptions
 {
-    /// <summary>The image width in pixels; 800 by default.</summary>
-    public double Width { get; init; } = 800;
-
-    /// <summary>The image height in pixels; 800 by default.</summary>
-    public double Height { get; init; } = 800;
-
-    /// <summary>Pixels left free on every side of the take's bounding box; 40 by default.</summary>
-    public double Margin { get; init; } = 40;
-
-    /// <summary>
-    /// The camera direction (yaw and pitch in degrees, see <see cref="SkeletonView"/>); the front view by default.
-    /// Only its direction is used: the renderer frames the take itself with <see cref="SkeletonView.FitTake"/>.
-    /// </summary>
-    public SkeletonView View { get; init; } = SkeletonView.Named("front");
-
-    /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>
-    public BvhTranslationMode TranslationMode { get; init; } = BvhTranslationMode.Replace;
-
     /// <summary>Whether to draw a ground grid on the floor (the lowest height over the take); on by default.</summary>
     public bool Grid { get; init; } = true;
 
@@ -97,7 +79,7 @@ public static class SvgRenderer
     {
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(options);
-        Validate(options);
+        options.Validate();
         return SkeletonView.FitTake(data, options.View, options.Width, options.Height, options.Margin, options.TranslationMode);
     }
 
@@ -139,22 +121,9 @@ public static class SvgRenderer
         return writer.ToString();
     }
 
-    private static void Validate(SvgRenderOptions options)
-    {
-        if (!double.IsFinite(options.Width) || options.Width <= 0.0 || !double.IsFinite(options.Height) || options.Height <= 0.0)
-        {
-            throw new ArgumentException($"The image size must be finite and positive, not {options.Width} x {options.Height}.", nameof(options));
-        }
-
-        if (!double.IsFinite(options.Margin) || options.Margin < 0.0 || 2.0 * options.Margin >= Math.Min(options.Width, options.Height))
-        {
-            throw new ArgumentException($"The margin must be finite, non-negative and less than half the image size, not {options.Margin}.", nameof(options));
-        }
-    }
-
     private static Scene Prepare(BvhData data, int frame, SvgRenderOptions options)
     {
-        Validate(options);
+        options.Validate();
         if ((uint)frame >= (uint)data.FrameCount)
         {
             throw new ArgumentOutOfRangeException(nameof(frame), frame, $"The frame index must be in [0, {data.FrameCount}).");

@@ -329,9 +329,9 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        Assert.Throws<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 0 }));
-        Assert.Throws<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Height = double.NaN }));
-        Assert.Throws<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 100, Margin = 50 }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 0 }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Height = double.NaN }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 100, Margin = 50 }));
     }
 
     [Fact]
