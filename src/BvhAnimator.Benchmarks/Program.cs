@@ -207,7 +207,7 @@ namespace BvhAnimator.Benchmarks
         private static string BuildCli(string root)
         {
             Progress("building src/BvhAnimator.Cli (Release)");
-            ProcessResult build = ProcessRunner.Run("dotnet", ["build", "src/BvhAnimator.Cli", "-c", "Release", "-getProperty:TargetPath"], root);
+            ProcessResult build = ProcessRunner.Run("dotnet", ["build", "src/BvhAnimator.Cli", "-c", "Release", "-target:Build", "-getProperty:TargetPath"], root);
             string[] lines = build.StandardOutput.Split('\n', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries);
             if (build.ExitCode != 0 || lines.Length == 0 || !File.Exists(lines[^1]))
             {
