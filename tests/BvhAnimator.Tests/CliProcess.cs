@@ -25,13 +25,40 @@ internal static class CliProcess
             start.Environment[key] = value;
         }
 
+        return Wait(start, script);
+    }
+
+    /// <summary>
+    /// Runs the program directly (no shell) with <paramref name="args"/> in <paramref name="workingDirectory"/>,
+    /// so that relative paths resolve there without changing this process's current folder.
+    /// </summary>
+    public static (int ExitCode, string Stdout, string Stderr) Run(string workingDirectory, IEnumerable<string> args)
+    {
+        var start = new ProcessStartInfo("dotnet")
+        {
+            RedirectStandardOutput = true,
+            RedirectStandardError = true,
+            UseShellExecute = false,
+            WorkingDirectory = workingDirectory,
+        };
+        start.ArgumentList.Add(CliDll);
+        foreach (string arg in args)
+        {
+            start.ArgumentList.Add(arg);
+        }
+
+        return Wait(start, string.Join(' ', args));
+    }
+
+    private static (int ExitCode, string Stdout, string Stderr) Wait(ProcessStartInfo start, string what)
+    {
         using Process process = Process.Start(start)!;
         Task<string> stdout = process.StandardOutput.ReadToEndAsync();
         Task<string> stderr = process.StandardError.ReadToEndAsync();
         if (!process.WaitForExit(TimeSpan.FromMinutes(2)))
         {
             process.Kill(entireProcessTree: true);
-            throw new TimeoutException($"'{script}' did not finish in 2 minutes");
+            throw new TimeoutException($"'{what}' did not finish in 2 minutes");
         }
 
         return (process.ExitCode, stdout.Result, stderr.Result);

@@ -3,14 +3,14 @@ using System.Runtime.Versioning;
 namespace BvhAnimator.Tests;
 
 /// <summary>The CLI as a real process: closed pipes, process cultures and invariant mode, permissions, exit codes.</summary>
-/// <remarks>Runs through bash, so on Unix only.</remarks>
+/// <remarks>Runs through bash: each test is skipped, with the reason, where there is none (Windows among them).</remarks>
 [UnsupportedOSPlatform("windows")]
 public sealed class CliProcessTests
 {
     private static readonly string s_perfume = TestPaths.DataFile("perfume_A_test.bvh");
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 
-    [Fact]
+    [BashFact]
     public void Process_ClosedPipe_EndsQuietlyWithExitZero()
     {
         // 1300 frames of CSV (about 2 MB) into "head -1": the pipe closes long before the end.
@@ -20,7 +20,7 @@ public sealed class CliProcessTests
         Assert.Equal("rc=0", stderr.Trim());
     }
 
-    [Fact]
+    [DevFullFact]
     public void Process_FullDisk_IsAOneLineErrorWithExitOne()
     {
         (int code, _, string stderr) = CliProcess.Bash($"$CLI '{s_kneel}' -f csv > /dev/full");
@@ -28,7 +28,7 @@ public sealed class CliProcessTests
         Assert.Equal("bvhanimator: error: No space left on device", stderr.Trim());
     }
 
-    [Fact]
+    [BashFact]
     public void Process_StdoutSharedWithOtherCommands_AppendsInOrder()
     {
         string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-shared-{Guid.NewGuid():N}.txt");
@@ -48,7 +48,7 @@ public sealed class CliProcessTests
         }
     }
 
-    [Theory]
+    [BashTheory]
     [InlineData("DOTNET_SYSTEM_GLOBALIZATION_INVARIANT", "1", "de_DE.UTF-8")]
     [InlineData("DOTNET_SYSTEM_GLOBALIZATION_INVARIANT", "0", "de_DE.UTF-8")]
     [InlineData("DOTNET_SYSTEM_GLOBALIZATION_INVARIANT", "0", "tr_TR.UTF-8")]
@@ -70,7 +70,7 @@ public sealed class CliProcessTests
         }
     }
 
-    [Fact]
+    [BashFact]
     public void Process_UserErrors_ExitWithCodesAndNoStackTrace()
     {
         (int missing, _, string missingErr) = CliProcess.Bash("$CLI no-such-file.bvh");
@@ -81,12 +81,15 @@ public sealed class CliProcessTests
         Assert.DoesNotContain("   at ", missingErr + usageErr, StringComparison.Ordinal);
     }
 
-    [Fact]
+    [UnprivilegedFact]
     public void Process_UnreadableInputAndReadOnlyOutputFolder_AreCleanErrors()
     {
         string dir = Directory.CreateTempSubdirectory("bvhanimator-perm-").FullName;
         try
         {
+            // Everything the other user reads is copied here: the checkout may sit where it cannot enter.
+            string readable = Path.Combine(dir, "kneel.bvh");
+            File.Copy(s_kneel, readable);
             string secret = Path.Combine(dir, "secret.bvh");
             File.Copy(s_kneel, secret);
             File.SetUnixFileMode(secret, UnixFileMode.UserWrite);
@@ -107,7 +110,7 @@ public sealed class CliProcessTests
                     File.Copy(file, Path.Combine(app, Path.GetFileName(file)));
                 }
 
-                run = $"setpriv --reuid=65534 --regid=65534 --clear-groups env HOME=/tmp dotnet '{Path.Combine(app, "BvhAnimator.Cli.dll")}'";
+                run = $"{ProcessSupport.AsNobody} dotnet '{Path.Combine(app, "BvhAnimator.Cli.dll")}'";
             }
 
             (int readCode, _, string readErr) = CliProcess.Bash($"{run} '{secret}'");
@@ -115,7 +118,7 @@ public sealed class CliProcessTests
             Assert.Equal($"{secret}: error: cannot read the file (permission denied)", readErr.Trim());
 
             string target = Path.Combine(readOnly, "out.csv");
-            (int writeCode, _, string writeErr) = CliProcess.Bash($"{run} '{s_kneel}' -o '{target}'");
+            (int writeCode, _, string writeErr) = CliProcess.Bash($"{run} '{readable}' -o '{target}'");
             Assert.Equal(1, writeCode);
             Assert.Equal($"{target}: error: cannot write to the folder '{readOnly}' (permission denied)", writeErr.Trim());
             Assert.Empty(Directory.GetFileSystemEntries(readOnly));

@@ -8,15 +8,21 @@ namespace BvhAnimator.Tests;
 /// <summary>
 /// Mutation fuzzing: inputs made from the files in <c>data/</c> by bit flips, byte insertions and
 /// deletions, truncations, duplicated lines and digits swapped for letters must either parse or raise
-/// <see cref="BvhFormatException"/>, never another exception, and never take more than a second.
+/// <see cref="BvhFormatException"/>, never another exception, and never hang.
 /// </summary>
 /// <remarks>
 /// Deterministic (fixed seed). 20,000 inputs by default; set <c>BVHANIMATOR_FUZZ_ITERATIONS</c>
 /// (for example to 1000000) for a longer run, and <c>BVHANIMATOR_FUZZ_SEED</c> to vary the seed.
+/// The time bound only catches a runaway input (a loop or a quadratic blow-up): it is far above what a
+/// loaded 2-core machine takes on the slowest input (tens of milliseconds), and the slowest time is
+/// printed, not asserted.
 /// </remarks>
 public sealed class FuzzTests(ITestOutputHelper output)
 {
     private const int FramesPerSeed = 4;
+
+    /// <summary>More than tenfold what the slowest input takes on a loaded 2-core machine in a Debug build.</summary>
+    private const double RunawaySeconds = 10.0;
 
     private static readonly byte[][] s_tokens =
     [
@@ -28,7 +34,7 @@ public sealed class FuzzTests(ITestOutputHelper output)
     ];
 
     [Fact]
-    public void Parse_MutatedRealFiles_ParseOrRaiseFormatExceptionQuickly()
+    public void Parse_MutatedRealFiles_ParseOrRaiseFormatException()
     {
         int iterations = EnvInt("BVHANIMATOR_FUZZ_ITERATIONS", 20_000);
         int seed = EnvInt("BVHANIMATOR_FUZZ_SEED", 20261213);
@@ -65,7 +71,7 @@ public sealed class FuzzTests(ITestOutputHelper output)
 
                 double seconds = clock.Elapsed.TotalSeconds;
                 slowest = Math.Max(slowest, seconds);
-                Assert.True(seconds < 1.0, $"input {i} (seed {seed}) took {seconds:F2} s");
+                Assert.True(seconds < RunawaySeconds, $"input {i} (seed {seed}) took {seconds:F2} s: a runaway parse");
             }
         }
 

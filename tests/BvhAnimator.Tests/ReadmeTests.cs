@@ -29,24 +29,13 @@ public sealed partial class ReadmeTests
             command = command[..pipe.Index];
         }
 
+        // The README's paths are relative to the clone: run there as a process, leaving this process's
+        // current folder alone (other tests run beside this one).
         string[] args = command.Split(' ', StringSplitOptions.RemoveEmptyEntries);
-        string savedDirectory = Environment.CurrentDirectory;
-        CliResult result;
-        lock (CurrentDirectoryLock.Instance)
-        {
-            try
-            {
-                Environment.CurrentDirectory = TestPaths.RepoRoot;
-                result = CliRunner.Run(args);
-            }
-            finally
-            {
-                Environment.CurrentDirectory = savedDirectory;
-            }
-        }
+        (int exitCode, string stdout, string stderr) = CliProcess.Run(TestPaths.RepoRoot, args);
 
-        Assert.Equal(0, result.ExitCode);
-        string[] lines = result.Stdout.ReplaceLineEndings("\n").Split('\n');
+        Assert.True(exitCode == 0, stderr);
+        string[] lines = stdout.ReplaceLineEndings("\n").Split('\n');
         string[] expected = block[1..];
         Assert.Equal(expected, head is int n ? lines[..n] : lines[..expected.Length]);
     }
@@ -90,10 +79,4 @@ public sealed partial class ReadmeTests
 
     [GeneratedRegex(@"\s*\|\s*head\s+-(\d+)\s*$")]
     private static partial Regex HeadPipe();
-}
-
-/// <summary>Serialises tests that change the process's current directory.</summary>
-internal sealed class CurrentDirectoryLock
-{
-    public static readonly CurrentDirectoryLock Instance = new();
 }
