@@ -173,30 +173,6 @@ internal static class Chromium
     }
 }
 
-/// <summary>A fact that needs a Chromium browser; skipped, with the reason, when there is none.</summary>
-public sealed class ChromiumFactAttribute : FactAttribute
-{
-    public ChromiumFactAttribute()
-    {
-        if (Chromium.Executable is null)
-        {
-            Skip = Chromium.SkipReason;
-        }
-    }
-}
-
-/// <summary>A theory that needs a Chromium browser; skipped, with the reason, when there is none.</summary>
-public sealed class ChromiumTheoryAttribute : TheoryAttribute
-{
-    public ChromiumTheoryAttribute()
-    {
-        if (Chromium.Executable is null)
-        {
-            Skip = Chromium.SkipReason;
-        }
-    }
-}
-
 /// <summary>An 8-bit RGB or RGBA PNG image decoded with the BCL only (zlib inflate and the five PNG filters).</summary>
 internal sealed class PngImage
 {

@@ -75,27 +75,3 @@ internal static class ProcessSupport
         }
     }
 }
-
-/// <summary>A fact that runs the CLI through bash; skipped, with the reason, where there is none.</summary>
-public sealed class BashFactAttribute : FactAttribute
-{
-    public BashFactAttribute() => Skip = ProcessSupport.WhyNoBash;
-}
-
-/// <summary>A theory that runs the CLI through bash; skipped, with the reason, where there is none.</summary>
-public sealed class BashTheoryAttribute : TheoryAttribute
-{
-    public BashTheoryAttribute() => Skip = ProcessSupport.WhyNoBash;
-}
-
-/// <summary>A fact that runs the CLI as a user without root's rights; skipped, with the reason, where it cannot.</summary>
-public sealed class UnprivilegedFactAttribute : FactAttribute
-{
-    public UnprivilegedFactAttribute() => Skip = ProcessSupport.WhyNoOtherUser;
-}
-
-/// <summary>A fact that writes to <c>/dev/full</c>; skipped, with the reason, where there is none.</summary>
-public sealed class DevFullFactAttribute : FactAttribute
-{
-    public DevFullFactAttribute() => Skip = ProcessSupport.WhyNoDevFull;
-}

@@ -34,27 +34,3 @@ internal static class TestPaths
         throw new InvalidOperationException("BvhAnimator.sln not found above " + AppContext.BaseDirectory);
     }
 }
-
-/// <summary>A fact that needs <c>../shared/data</c>; skipped, with the reason, when it is absent.</summary>
-public sealed class SharedDataFactAttribute : FactAttribute
-{
-    public SharedDataFactAttribute()
-    {
-        if (!TestPaths.HasSharedData)
-        {
-            Skip = $"the shared data set is absent ({TestPaths.SharedDataDir}); set BVHANIMATOR_SHARED_DATA to run this";
-        }
-    }
-}
-
-/// <summary>A theory that needs <c>../shared/data</c>; skipped, with the reason, when it is absent.</summary>
-public sealed class SharedDataTheoryAttribute : TheoryAttribute
-{
-    public SharedDataTheoryAttribute()
-    {
-        if (!TestPaths.HasSharedData)
-        {
-            Skip = $"the shared data set is absent ({TestPaths.SharedDataDir}); set BVHANIMATOR_SHARED_DATA to run this";
-        }
-    }
-}

@@ -1,0 +1,83 @@
+using System.Runtime.CompilerServices;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>
+/// Tests that need something a machine may lack (the shared data set, bash, another user, a device,
+/// Chromium). Each is skipped where it is missing, and the reason goes into the display name as well
+/// as the skip reason: at its default verbosity <c>dotnet test</c> prints the names of skipped tests,
+/// not their reasons.
+/// </summary>
+internal static class ConditionalFacts
+{
+    public static void SkipIf(FactAttribute fact, string? reason, string? member)
+    {
+        if (reason is not null)
+        {
+            fact.Skip = reason;
+            fact.DisplayName = $"{member} (skipped: {reason})";
+        }
+    }
+
+    public static string? WhyNoSharedData => TestPaths.HasSharedData
+        ? null
+        : $"the shared data set is absent ({TestPaths.SharedDataDir}); set BVHANIMATOR_SHARED_DATA to run this";
+
+    public static string? WhyNoChromium => Chromium.Executable is null ? Chromium.SkipReason : null;
+}
+
+/// <summary>A fact that needs <c>../shared/data</c>; skipped, with the reason, when it is absent.</summary>
+public sealed class SharedDataFactAttribute : FactAttribute
+{
+    public SharedDataFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ConditionalFacts.WhyNoSharedData, member);
+}
+
+/// <summary>A theory that needs <c>../shared/data</c>; skipped, with the reason, when it is absent.</summary>
+public sealed class SharedDataTheoryAttribute : TheoryAttribute
+{
+    public SharedDataTheoryAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ConditionalFacts.WhyNoSharedData, member);
+}
+
+/// <summary>A fact that needs a Chromium browser; skipped, with the reason, when there is none.</summary>
+public sealed class ChromiumFactAttribute : FactAttribute
+{
+    public ChromiumFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ConditionalFacts.WhyNoChromium, member);
+}
+
+/// <summary>A theory that needs a Chromium browser; skipped, with the reason, when there is none.</summary>
+public sealed class ChromiumTheoryAttribute : TheoryAttribute
+{
+    public ChromiumTheoryAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ConditionalFacts.WhyNoChromium, member);
+}
+
+/// <summary>A fact that runs the CLI through bash; skipped, with the reason, where there is none.</summary>
+public sealed class BashFactAttribute : FactAttribute
+{
+    public BashFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash, member);
+}
+
+/// <summary>A theory that runs the CLI through bash; skipped, with the reason, where there is none.</summary>
+public sealed class BashTheoryAttribute : TheoryAttribute
+{
+    public BashTheoryAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash, member);
+}
+
+/// <summary>A fact that runs the CLI as a user without root's rights; skipped, with the reason, where it cannot.</summary>
+public sealed class UnprivilegedFactAttribute : FactAttribute
+{
+    public UnprivilegedFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoOtherUser, member);
+}
+
+/// <summary>A fact that writes to <c>/dev/full</c>; skipped, with the reason, where there is none.</summary>
+public sealed class DevFullFactAttribute : FactAttribute
+{
+    public DevFullFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoDevFull, member);
+}
