@@ -49,7 +49,7 @@ internal static class AnimationCommands
         }
 
         var sampler = new PoseSampler(data, common.Translation) { Interpolation = common.Interpolation, End = common.End, Speed = common.Speed };
-        using var target = OutputTarget.Open(common.Output, stdout);
+        using var target = OutputTarget.Open(common.Output, stdout, input);
         var writer = BvhPositionWriter.Create(common.Format, target.Stream, data.Skeleton, data.FrameTime, data.SourceName, common.Precision);
         var positions = new Vector3d[sampler.NodeCount];
         for (int i = 0; i < times.Count; i++)
@@ -112,7 +112,7 @@ internal static class AnimationCommands
 
         using BvhReader bvh = CliApp.Open(input, stdin, common.Lenient);
         (int start, int end) = common.Frames.Resolve(bvh.DeclaredFrameCount);
-        using var target = OutputTarget.Open(common.Output, stdout);
+        using var target = OutputTarget.Open(common.Output, stdout, input);
         var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, common.Format == PositionFormat.Json, common.Precision);
         var kinematics = new ForwardKinematics(bvh.Skeleton, common.Translation);
         double[] values = new double[bvh.ChannelCount];
@@ -222,7 +222,8 @@ internal static class AnimationCommands
             data = BvhEdit.ConvertTranslation(data, mode, to);
         }
 
-        using var target = OutputTarget.Open(common.Output, stdout);
+        // The whole input is in memory by now: convert may write over it (input: null).
+        using var target = OutputTarget.Open(common.Output, stdout, input: null);
         BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = decimals });
         target.Commit();
         return CliApp.Success;

@@ -124,6 +124,11 @@ internal static class CliApp
     /// <summary>Turns the ways a file can fail to open into one-line messages.</summary>
     private static T WithFileErrors<T>(string path, Func<T> open)
     {
+        if (path.Length == 0)
+        {
+            throw new UsageException("an input file name cannot be an empty string");
+        }
+
         if (path != "-" && Directory.Exists(path))
         {
             throw new CliErrorException($"{path}: error: is a folder, not a BVH file");

@@ -1,97 +1,74 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Cli;
 
 /// <summary>
-/// Where a command writes: standard output, or a file written through a temporary file in the same
-/// folder that replaces the target only when <see cref="Commit"/> is called, so a failure never leaves
-/// a truncated or half-overwritten file.
+/// Where a command writes: standard output, or a file written through <see cref="SafeFileOutput"/>
+/// (a regular file is replaced atomically on <see cref="Commit"/>, a FIFO or device is written in place,
+/// a symbolic link's target is replaced), so a failure never leaves a truncated or half-overwritten file.
 /// </summary>
 internal sealed class OutputTarget : IDisposable
 {
-    private readonly string? _path;
-    private readonly string? _tempPath;
-    private readonly FileStream? _file;
-    private bool _committed;
+    private readonly SafeFileOutput? _file;
 
-    private OutputTarget(Stream stream, string? path, string? tempPath, FileStream? file)
+    private OutputTarget(Stream stream, SafeFileOutput? file)
     {
         Stream = stream;
-        _path = path;
-        _tempPath = tempPath;
         _file = file;
     }
 
     public Stream Stream { get; }
 
-    public static OutputTarget Open(string? path, Stream stdout)
+    /// <summary>Opens <paramref name="path"/> (standard output for null or "-").</summary>
+    /// <param name="path">The <c>-o</c> value.</param>
+    /// <param name="stdout">Standard output.</param>
+    /// <param name="input">
+    /// The input being read, which the output may not be (refused as a usage error); null for a command
+    /// that reads its whole input before writing (convert) and may therefore write in place.
+    /// </param>
+    public static OutputTarget Open(string? path, Stream stdout, string? input)
     {
         if (path is null || path == "-")
         {
-            return new OutputTarget(stdout, null, null, null);
+            return new OutputTarget(stdout, null);
         }
 
-        string full = Path.GetFullPath(path);
-        string? folder = Path.GetDirectoryName(full);
-        if (Directory.Exists(full))
+        if (path.Length == 0)
         {
-            throw new CliErrorException($"{path}: error: the output path is a folder");
+            throw new UsageException("-o needs a file name, not an empty string");
         }
 
-        if (folder is null || !Directory.Exists(folder))
+        if (input is not null && input != "-" && SafeFileOutput.IsSameFile(input, path))
         {
-            throw new CliErrorException($"{path}: error: the output folder '{folder}' does not exist");
+            throw new UsageException($"the output '{path}' is the input '{input}'; write to another file");
         }
 
-        string temp = Path.Combine(folder, $".{Path.GetFileName(full)}.{Environment.ProcessId}.{Guid.NewGuid():N}.tmp");
         try
         {
-            var file = new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, bufferSize: 1 << 16);
-            return new OutputTarget(file, full, temp, file);
+            var file = SafeFileOutput.Open(path);
+            return new OutputTarget(file.Stream, file);
         }
-        catch (UnauthorizedAccessException)
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
-            throw new CliErrorException($"{path}: error: cannot write to the folder '{folder}' (permission denied)");
-        }
-        catch (IOException e)
-        {
-            throw new CliErrorException($"{path}: error: cannot create the output file: {e.Message}");
+            throw new CliErrorException($"{path}: error: {e.Message}");
         }
     }
 
     public void Commit()
     {
-        Stream.Flush();
-        if (_file is not null)
+        if (_file is null)
         {
-            // No fsync: it costs a third of the run on multi-hundred-megabyte outputs. The rename is
-            // atomic against any failure of this process; ext4's replace-by-rename heuristic also
-            // flushes the data before the rename on a crash of the machine.
-            _file.Flush(flushToDisk: false);
-            _file.Dispose();
-            File.Move(_tempPath!, _path!, overwrite: true);
+            Stream.Flush();
+            return;
         }
 
-        _committed = true;
+        // No fsync: it costs a third of the run on multi-hundred-megabyte outputs. The rename is
+        // atomic against any failure of this process; ext4's replace-by-rename heuristic also
+        // flushes the data before the rename on a crash of the machine.
+        _file.Commit(flushToDisk: false);
     }
 
-    public void Dispose()
-    {
-        if (_file is not null && !_committed)
-        {
-            _file.Dispose();
-            try
-            {
-                File.Delete(_tempPath!);
-            }
-            catch (IOException)
-            {
-                // Best effort: the target itself was never touched.
-            }
-            catch (UnauthorizedAccessException)
-            {
-                // Same.
-            }
-        }
-    }
+    public void Dispose() => _file?.Dispose();
 }
 
 /// <summary>A failure to report as one line on stderr with exit code 1 (bad input or an unusable file).</summary>

@@ -45,7 +45,7 @@ internal static class PositionsCommand
 
             int count = (int)Math.Floor(((data.FrameCount - 1) * data.FrameTime * fps) + 1e-9) + 1;
             (int first, int last) = options.Frames.Resolve(count);
-            using var resampledTarget = OutputTarget.Open(output, stdout);
+            using var resampledTarget = OutputTarget.Open(output, stdout, input);
             CommonOptions common = CommonOptionsFor(options);
             AnimationCommands.WriteResampled(data, common, fps, first, last, resampledTarget.Stream);
             resampledTarget.Commit();
@@ -55,7 +55,7 @@ internal static class PositionsCommand
         using BvhReader reader = CliApp.Open(input, stdin, options.Lenient);
         (int start, int end) = options.Frames.Resolve(reader.DeclaredFrameCount);
         progress?.SetTotal(reader.DeclaredFrameCount);
-        using var target = OutputTarget.Open(output, stdout);
+        using var target = OutputTarget.Open(output, stdout, input);
         var writer = BvhPositionWriter.Create(options.Format, target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, options.Precision);
         try
         {

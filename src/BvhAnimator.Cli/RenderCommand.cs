@@ -125,7 +125,7 @@ internal static class RenderCommand
         }
 
         SkeletonView camera = yaw is not null || pitch is not null ? new SkeletonView(yaw ?? 0.0, pitch ?? 0.0) : SkeletonView.Named(view);
-        using var target = OutputTarget.Open(output, stdout);
+        using var target = OutputTarget.Open(output, stdout, input);
         if (format == "svg")
         {
             int n = frame ?? 0;

@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
@@ -140,50 +141,31 @@ public static class BvhWriter
     /// Writes <paramref name="data"/> to a file atomically: to a temporary file in the same folder, which
     /// then replaces <paramref name="path"/> in one rename. Readers see the old file or the complete new
     /// one, never a part; on failure the temporary file is deleted and an existing file is left as it was.
+    /// A replaced file keeps its permission bits (and owner where the process may change it); a symbolic
+    /// link is followed and its target replaced; a FIFO or a device is written in place, never replaced.
     /// </summary>
     /// <param name="data">The file to write.</param>
     /// <param name="path">The file's path; an existing file is replaced. Its folder must exist.</param>
     /// <param name="options">The layout; the defaults (6 decimals, tab indent, LF line ends) when null.</param>
     /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
     /// <exception cref="ArgumentException">
-    /// The path is empty or names a folder, a joint name would not read back, or a motion value is not
-    /// finite; nothing has been written then.
+    /// The path is empty, a joint name would not read back, or a motion value is not finite; nothing has
+    /// been written then.
     /// </exception>
     /// <exception cref="DirectoryNotFoundException">The folder does not exist.</exception>
-    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
-    /// <exception cref="UnauthorizedAccessException">The file or folder may not be written.</exception>
+    /// <exception cref="IOException">The path names a folder, or the file cannot be written or replaced.</exception>
+    /// <exception cref="UnauthorizedAccessException">
+    /// The file, or for a new file its folder, may not be written (an existing file is refused when the
+    /// caller could not open it for writing, even where the folder would allow replacing it).
+    /// </exception>
     public static void WriteFile(BvhData data, string path, BvhWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
         ArgumentException.ThrowIfNullOrEmpty(path);
         byte[]?[] names = Check(data);
-        options ??= s_defaultOptions;
-
-        string fullPath = Path.GetFullPath(path);
-        string fileName = Path.GetFileName(fullPath);
-        string? folder = Path.GetDirectoryName(fullPath);
-        if (fileName.Length == 0 || folder is null)
-        {
-            throw new ArgumentException($"The path '{path}' does not name a file.", nameof(path));
-        }
-
-        // Hidden, unique and in the same folder, so that the final rename stays on one file system.
-        string temporary = Path.Combine(folder, "." + fileName + "." + Path.GetRandomFileName() + ".tmp");
-        try
-        {
-            using (var stream = new FileStream(temporary, FileMode.CreateNew, FileAccess.Write, FileShare.None, bufferSize: 1))
-            {
-                WriteCore(data, names, stream, options);
-                stream.Flush(flushToDisk: true);
-            }
-
-            File.Move(temporary, fullPath, overwrite: true);
-        }
-        catch
-        {
-            TryDelete(temporary);
-            throw;
-        }
+        using var output = SafeFileOutput.Open(path);
+        WriteCore(data, names, output.Stream, options ?? s_defaultOptions);
+        output.Commit(flushToDisk: true);
     }
 
     /// <summary>Writes <paramref name="data"/> as BVH text into a string.</summary>
@@ -427,20 +409,4 @@ public static class BvhWriter
         BvhChannel.ZRotation => "Zrotation"u8,
         _ => throw new ArgumentOutOfRangeException(nameof(channel), channel, "Not a BVH channel."),
     };
-
-    private static void TryDelete(string path)
-    {
-        try
-        {
-            File.Delete(path);
-        }
-        catch (IOException)
-        {
-            // Best effort: the original exception is the one that matters.
-        }
-        catch (UnauthorizedAccessException)
-        {
-            // As above.
-        }
-    }
 }
