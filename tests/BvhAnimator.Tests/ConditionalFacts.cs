@@ -81,3 +81,17 @@ public sealed class DevFullFactAttribute : FactAttribute
     public DevFullFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoDevFull, member);
 }
+
+/// <summary>A fact that makes a device node (root's <c>mknod</c>) in a temp folder; skipped, with the reason, where it cannot.</summary>
+public sealed class DeviceNodeFactAttribute : FactAttribute
+{
+    public DeviceNodeFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, OutputSupport.WhyNoDeviceNode, member);
+}
+
+/// <summary>A fact that mounts a tiny tmpfs in a private mount namespace (root's <c>unshare -m</c>); skipped, with the reason, where it cannot.</summary>
+public sealed class TinyFileSystemFactAttribute : FactAttribute
+{
+    public TinyFileSystemFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, OutputSupport.WhyNoTinyFileSystem, member);
+}
