@@ -95,3 +95,10 @@ public sealed class TinyFileSystemFactAttribute : FactAttribute
     public TinyFileSystemFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, OutputSupport.WhyNoTinyFileSystem, member);
 }
+
+/// <summary>A fact that needs root (to give a file another owner); skipped, with the reason, otherwise.</summary>
+public sealed class RootFactAttribute : FactAttribute
+{
+    public RootFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, OutputSupport.WhyNotRoot, member);
+}

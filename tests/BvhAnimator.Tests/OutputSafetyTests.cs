@@ -154,6 +154,20 @@ public sealed class OutputSafetyTests : IDisposable
         Assert.NotEqual("old", File.ReadAllText(output));
     }
 
+    [RootFact]
+    public void Positions_ExistingFileOfAnotherUser_KeepsItsOwnerAndGroup()
+    {
+        string output = Path.Combine(_dir, "theirs.csv");
+        File.WriteAllText(output, "old");
+        Assert.Equal(0, CliProcess.Bash($"chown 65534:65534 '{output}'").ExitCode);
+
+        CliResult result = CliRunner.Run(s_kneel, "-o", output);
+
+        Assert.True(result.ExitCode == 0, result.Stderr);
+        Assert.Equal("65534:65534\n", CliProcess.Bash($"stat -c %u:%g '{output}'").Stdout);
+        Assert.NotEqual("old", File.ReadAllText(output));
+    }
+
     [BashFact]
     public void WriteFile_ExistingFileWithMode0640_KeepsTheMode()
     {

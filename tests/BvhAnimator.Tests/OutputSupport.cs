@@ -11,6 +11,9 @@ internal static class OutputSupport
         "mkdir small && unshare -m sh -c 'mount -t tmpfs -o size=1m none small && touch small/x'",
         "mounting a tmpfs in a private mount namespace (unshare -m) needs root, and the tests do not run as root"));
 
+    /// <summary>Why the tests do not run as root on Unix, or null.</summary>
+    public static string? WhyNotRoot => ProcessSupport.WhyNoBash ?? (CliProcess.IsRoot ? null : "only root can give a file another owner, and the tests do not run as root");
+
     /// <summary>Why no device node can be made and written in a temp folder, or null.</summary>
     public static string? WhyNoDeviceNode => s_deviceNode.Value;
 
