@@ -125,6 +125,21 @@ public sealed class OutputSafetyTests : IDisposable
     }
 
     [BashFact]
+    public void Positions_OutputIsAnOpenFileDescriptor_WritesIntoTheSharedFile()
+    {
+        // /dev/fd/1 (not /dev/stdout: a failing run must never replace the system's own) names the shell's file.
+        string shared = Path.Combine(_dir, "shared.txt");
+        (int code, _, string stderr) = CliProcess.Bash($"(echo first; $CLI '{s_kneel}' -f csv --frames 0 -o /dev/fd/1; echo last) > '{shared}'");
+
+        Assert.True(code == 0, stderr);
+        string[] lines = File.ReadAllLines(shared);
+        Assert.Equal("first", lines[0]);
+        Assert.Equal("frame,time,joint,x,y,z", lines[1]);
+        Assert.Equal("last", lines[^1]);
+        Assert.Equal([shared], Directory.GetFileSystemEntries(_dir));
+    }
+
+    [BashFact]
     public void Positions_OutputIsASymlink_ReplacesItsTargetAndKeepsTheLink()
     {
         string target = Path.Combine(_dir, "real.csv");

@@ -6,7 +6,7 @@ namespace BvhAnimator.Internal;
 /// <c>ulimit -f</c>) as an <see cref="ArgumentOutOfRangeException"/>, which callers would take for a bug
 /// in their own arguments.
 /// </summary>
-internal sealed class OutputFileStream(FileStream file, string name) : Stream
+internal sealed class OutputFileStream(Stream file, string name) : Stream
 {
     public override bool CanRead => false;
 
@@ -53,7 +53,17 @@ internal sealed class OutputFileStream(FileStream file, string name) : Stream
     /// <summary>Flushes to the file (and with <paramref name="flushToDisk"/> to the disk) and closes it.</summary>
     internal void FlushAndClose(bool flushToDisk)
     {
-        Guard(() => file.Flush(flushToDisk));
+        Guard(() =>
+        {
+            if (file is FileStream disk)
+            {
+                disk.Flush(flushToDisk);
+            }
+            else
+            {
+                file.Flush();
+            }
+        });
         file.Dispose();
     }
 

@@ -19,13 +19,13 @@ internal sealed class SafeFileOutput : IDisposable
     /// <summary>The longest file name (in UTF-8 bytes) most file systems take (NAME_MAX).</summary>
     internal const int MaxNameBytes = 255;
 
-    private readonly FileStream _file;
+    private readonly Stream _file;
     private readonly OutputFileStream _stream;
     private readonly string _target;
     private readonly string? _temporary;
     private bool _done;
 
-    private SafeFileOutput(FileStream file, string path, string target, string? temporary)
+    private SafeFileOutput(Stream file, string path, string target, string? temporary)
     {
         _file = file;
         _stream = new OutputFileStream(file, path);
@@ -51,9 +51,22 @@ internal sealed class SafeFileOutput : IDisposable
             throw new IOException("the output path is a folder");
         }
 
-        if (status is { Exists: true, IsRegular: false } || IsSystemPath(full))
+        if (status is { Exists: true, IsRegular: false } || (status is null && IsDeviceFallback(full)))
         {
-            return OpenInPlace(path, full, bufferSize);
+            return OpenInPlace(path, full, FileMode.Open, bufferSize);
+        }
+
+        if (OpenFileLink(full) is int descriptor && File.Exists(full))
+        {
+            // /dev/stdout, /dev/fd/N: a file this process already has open (here a regular one, where the
+            // shell's redirection put it). Standard output and error are written at the offset they share
+            // with the shell and other commands; another descriptor after what its file holds.
+            return descriptor switch
+            {
+                1 => new SafeFileOutput(Console.OpenStandardOutput(), path, full, null),
+                2 => new SafeFileOutput(Console.OpenStandardError(), path, full, null),
+                _ => OpenInPlace(path, full, FileMode.Append, bufferSize),
+            };
         }
 
         // A regular file or a new one: through every symbolic link to the file that is replaced.
@@ -178,21 +191,42 @@ internal sealed class SafeFileOutput : IDisposable
         return status is { Exists: false } && errno is not (2 or 20) ? null : status; // 2 = ENOENT, 20 = ENOTDIR
     }
 
-    /// <summary>
-    /// An existing path under /dev or /proc: a device, or (/dev/stdout, /dev/fd/N) a file this process
-    /// already has open, which is written through, like the shell's <c>&gt;</c> does, never replaced.
-    /// Without statx this is also how devices are told apart.
-    /// </summary>
-    private static bool IsSystemPath(string full) =>
-        !OperatingSystem.IsWindows() && (full.StartsWith("/dev/", StringComparison.Ordinal) || full.StartsWith("/proc/", StringComparison.Ordinal))
+    /// <summary>Without statx: device nodes are told apart by where they live.</summary>
+    private static bool IsDeviceFallback(string full) =>
+        !OperatingSystem.IsWindows() && full.StartsWith("/dev/", StringComparison.Ordinal) && !full.StartsWith("/dev/shm/", StringComparison.Ordinal)
         && File.Exists(full);
 
-    /// <summary>Like the shell's <c>&gt;</c>: a FIFO or a device is opened and written, never replaced.</summary>
-    private static SafeFileOutput OpenInPlace(string path, string full, int bufferSize)
+    /// <summary>
+    /// The descriptor that /dev/stdout, /dev/stderr, /dev/fd/N or /proc/self/fd/N names (-1 for another
+    /// process's), or null for any other path.
+    /// </summary>
+    private static int? OpenFileLink(string full)
+    {
+        if (OperatingSystem.IsWindows())
+        {
+            return null;
+        }
+
+        if (full is "/dev/stdout" or "/dev/stderr")
+        {
+            return full == "/dev/stdout" ? 1 : 2;
+        }
+
+        string? number = full.StartsWith("/dev/fd/", StringComparison.Ordinal) ? full["/dev/fd/".Length..]
+            : full.StartsWith("/proc/self/fd/", StringComparison.Ordinal) ? full["/proc/self/fd/".Length..]
+            : full.StartsWith("/proc/", StringComparison.Ordinal) && full.Contains("/fd/", StringComparison.Ordinal) ? ""
+            : null;
+        return number is null ? null
+            : int.TryParse(number, System.Globalization.NumberStyles.None, System.Globalization.CultureInfo.InvariantCulture, out int fd) ? fd
+            : -1;
+    }
+
+    /// <summary>Like the shell's <c>&gt;</c>: a FIFO, a device or an open file's link is opened and written, never replaced.</summary>
+    private static SafeFileOutput OpenInPlace(string path, string full, FileMode mode, int bufferSize)
     {
         try
         {
-            var file = new FileStream(full, FileMode.Open, FileAccess.Write, FileShare.ReadWrite, bufferSize);
+            var file = new FileStream(full, mode, FileAccess.Write, FileShare.ReadWrite, bufferSize);
             return new SafeFileOutput(file, path, full, null);
         }
         catch (UnauthorizedAccessException)
