@@ -57,13 +57,16 @@ internal static class AnimationCommands
             try
             {
                 sampler.SamplePositions(times[i], positions);
+                writer.WriteFrame(i, times[i], positions);
             }
             catch (ArgumentOutOfRangeException)
             {
                 throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--time {times[i]:R} is outside the take (0 to {sampler.LastFrameTime:R} s at speed {common.Speed:R}); use --end clamp or loop"));
             }
-
-            writer.WriteFrame(i, times[i], positions);
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, i);
+            }
         }
 
         writer.Complete();
@@ -121,8 +124,15 @@ internal static class AnimationCommands
         {
             if (frame >= start)
             {
-                kinematics.ComputeWorldMatrices(values, world);
-                writer.WriteFrame(frame, frame * bvh.FrameTime, world);
+                try
+                {
+                    kinematics.ComputeWorldMatrices(values, world);
+                    writer.WriteFrame(frame, frame * bvh.FrameTime, world);
+                }
+                catch (BvhOverflowException e)
+                {
+                    throw e.At(bvh.SourceName, frame);
+                }
             }
         }
 

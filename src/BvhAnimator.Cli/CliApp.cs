@@ -81,6 +81,11 @@ internal static class CliApp
             stderr.WriteLine(e.Message);
             return BadInput;
         }
+        catch (BvhOverflowException e)
+        {
+            stderr.WriteLine(e.Message);
+            return BadInput;
+        }
         catch (IOException e) when (IsBrokenPipe(e))
         {
             // The reader went away (for example "| head -1"): stop quietly.

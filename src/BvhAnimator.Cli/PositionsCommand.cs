@@ -110,9 +110,9 @@ internal static class PositionsCommand
             {
                 RunOne(input, options, output, Stream.Null, Stream.Null, errors, threads: 1, progress: null);
             }
-            catch (Exception e) when (e is BvhFormatException or CliErrorException or UsageException or IOException or UnauthorizedAccessException)
+            catch (Exception e) when (e is BvhFormatException or CliErrorException or BvhOverflowException or UsageException or IOException or UnauthorizedAccessException)
             {
-                errors.WriteLine(e is BvhFormatException or CliErrorException ? e.Message : $"{input}: error: {e.Message}");
+                errors.WriteLine(e is BvhFormatException or CliErrorException or BvhOverflowException ? e.Message : $"{input}: error: {e.Message}");
                 Interlocked.Increment(ref failed);
             }
 

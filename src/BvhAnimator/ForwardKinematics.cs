@@ -18,6 +18,11 @@ namespace BvhAnimator;
 /// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). Evaluation allocates nothing.
 /// An instance keeps a scratch buffer of world transforms (3x4 affine rows), so use one instance per thread.
 /// </para>
+/// <para>
+/// A world position that overflows a double (an OFFSET near 1e308, say) throws
+/// <see cref="BvhOverflowException"/> naming the joint: every writer evaluates through here, so
+/// nothing infinite or NaN is ever written. The check costs one addition per coordinate.
+/// </para>
 /// </remarks>
 public sealed class ForwardKinematics
 {
@@ -159,6 +164,7 @@ public sealed class ForwardKinematics
         int[] parents = _parents;
         Span<double> world = _world;
         Span<double> local = stackalloc double[AffineSize];
+        double sum = 0.0; // of every translation: infinite or NaN when any is (rotations stay within [-1, 1])
         for (int i = 0; i < parents.Length; i++)
         {
             Span<double> w = world.Slice(i * AffineSize, AffineSize);
@@ -166,6 +172,7 @@ public sealed class ForwardKinematics
             if (parent < 0)
             {
                 Local(frame, i, w);
+                sum += w[3] + w[7] + w[11];
                 continue;
             }
 
@@ -180,6 +187,56 @@ public sealed class ForwardKinematics
                 w[row + 1] = (a * local[1]) + (b * local[5]) + (c * local[9]);
                 w[row + 2] = (a * local[2]) + (b * local[6]) + (c * local[10]);
                 w[row + 3] = (a * local[3]) + (b * local[7]) + (c * local[11]) + p[row + 3];
+            }
+
+            sum += w[3] + w[7] + w[11];
+        }
+
+        if (!double.IsFinite(sum))
+        {
+            ThrowIfNotFinite(world);
+        }
+    }
+
+    /// <summary>Throws <see cref="BvhOverflowException"/> for the first node whose world transform is not finite.</summary>
+    private void ThrowIfNotFinite(ReadOnlySpan<double> world)
+    {
+        for (int i = 0; i < NodeCount; i++)
+        {
+            foreach (double v in world.Slice(i * AffineSize, AffineSize))
+            {
+                if (!double.IsFinite(v))
+                {
+                    throw new BvhOverflowException(null, -1, Skeleton.Joints[i].Name, "world position");
+                }
+            }
+        }
+
+        // Only the sum overflowed: every value is finite.
+    }
+
+    /// <summary>
+    /// The check <see cref="ComputePositions"/> makes, for world matrices composed elsewhere (the
+    /// sampler's interpolated poses): throws <see cref="BvhOverflowException"/> for the first node whose translation is not finite.
+    /// </summary>
+    internal void CheckFinite(ReadOnlySpan<Matrix4d> world)
+    {
+        double sum = 0.0;
+        for (int i = 0; i < NodeCount; i++)
+        {
+            sum += world[i].M14 + world[i].M24 + world[i].M34;
+        }
+
+        if (double.IsFinite(sum))
+        {
+            return;
+        }
+
+        for (int i = 0; i < NodeCount; i++)
+        {
+            if (!double.IsFinite(world[i].M14) || !double.IsFinite(world[i].M24) || !double.IsFinite(world[i].M34))
+            {
+                throw new BvhOverflowException(null, -1, Skeleton.Joints[i].Name, "world position");
             }
         }
     }

@@ -80,6 +80,14 @@ public static class HtmlAnimationWriter
         ArgumentNullException.ThrowIfNull(options);
         ArgumentNullException.ThrowIfNull(output);
         options.Validate();
+        try
+        {
+            BvhOverflowException.CheckTime(Math.Max(0, data.FrameCount - 1) * data.FrameTime, data.FrameCount - 1); // the page shows times
+        }
+        catch (BvhOverflowException e)
+        {
+            throw e.At(data.SourceName, data.FrameCount - 1);
+        }
 
         var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
         var positions = new Vector3d[kinematics.NodeCount];
@@ -170,7 +178,7 @@ public static class HtmlAnimationWriter
 
         for (int frame = 0; frame < data.FrameCount; frame++)
         {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
+            TakeBounds.ComputePositions(data, kinematics, frame, positions);
             foreach (Vector3d p in positions)
             {
                 // ChunkBytes is a multiple of 6, so a node's three values never straddle two chunks.

@@ -93,6 +93,17 @@ public sealed class PoseSampler
         }
 
         int last = _data.FrameCount - 1;
+        if (End == PlaybackEnd.Loop && _data.FrameTime > 0.0)
+        {
+            // Wrap in seconds first (the remainder is exact), so that a huge time cannot overflow u.
+            double periodSeconds = _data.FrameCount * _data.FrameTime / Speed;
+            if (double.IsFinite(periodSeconds) && periodSeconds > 0.0)
+            {
+                time %= periodSeconds;
+                time = time < 0.0 ? time + periodSeconds : time;
+            }
+        }
+
         double u = _data.FrameTime > 0.0 ? time * Speed / _data.FrameTime : 0.0;
         double nearest = Math.Round(u);
         if (Math.Abs(u - nearest) < SnapFrames)
@@ -107,7 +118,7 @@ public sealed class PoseSampler
             case PlaybackEnd.Loop:
                 double period = _data.FrameCount;
                 double wrapped = u - (Math.Floor(u / period) * period);
-                return wrapped >= period ? 0.0 : wrapped;
+                return wrapped >= period || !double.IsFinite(wrapped) ? 0.0 : wrapped;
             default:
                 if (u < 0.0 || u > last)
                 {
@@ -153,6 +164,8 @@ public sealed class PoseSampler
             int parent = _parents[i];
             worldMatrices[i] = parent < 0 ? local : worldMatrices[parent] * local;
         }
+
+        _kinematics.CheckFinite(worldMatrices);
     }
 
     /// <summary>Computes every node's world position at playback time <paramref name="time"/>.</summary>

@@ -64,8 +64,16 @@ public static class PositionExport
         {
             if (frame >= start)
             {
-                kinematics.ComputePositions(values, positions);
-                writer.WriteFrame(frame, positions);
+                try
+                {
+                    kinematics.ComputePositions(values, positions);
+                    writer.WriteFrame(frame, positions);
+                }
+                catch (BvhOverflowException e)
+                {
+                    throw e.At(reader.SourceName, frame);
+                }
+
                 written++;
             }
 
@@ -117,7 +125,7 @@ public static class PositionExport
                     more &= frame < end;
                     if (block.Count > 0)
                     {
-                        pending.Enqueue(Task.Run(() => block.Format(writer)));
+                        pending.Enqueue(Task.Run(() => block.Format(writer, reader.SourceName)));
                     }
                     else
                     {
@@ -160,13 +168,24 @@ public static class PositionExport
 
         public int Count { get; set; }
 
-        public Block Format(BvhPositionWriter writer)
+        public Block Format(BvhPositionWriter writer, string sourceName)
         {
             Output.Clear();
             for (int i = 0; i < Count; i++)
             {
-                _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
-                writer.FormatFrame(FirstFrame + i, (FirstFrame + i) * writer.FrameTime, _positions, Output);
+                int frame = FirstFrame + i;
+                double time = frame * writer.FrameTime;
+                try
+                {
+                    _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
+                    BvhOverflowException.CheckTime(time, frame);
+                }
+                catch (BvhOverflowException e)
+                {
+                    throw e.At(sourceName, frame);
+                }
+
+                writer.FormatFrame(frame, time, _positions, Output);
             }
 
             return this;

@@ -154,6 +154,7 @@ public abstract class FrameFormattingWriter : BvhPositionWriter
     public override void WriteFrame(int frame, double time, ReadOnlySpan<Vector3d> positions)
     {
         CheckPositions(positions);
+        BvhOverflowException.CheckTime(time, frame);
         FormatFrame(frame, time, positions, _buffer);
     }
 
@@ -403,7 +404,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
 /// "frames": [{"frame", "time", "positions": [[x, y, z], ...]}, ...]}</c>, written with
 /// <see cref="Utf8JsonWriter"/>.
 /// </summary>
-/// <remarks>Coordinates are rounded to <see cref="BvhPositionWriter.Precision"/> decimals and written in their shortest form; a parent index of -1 marks a root.</remarks>
+/// <remarks>Coordinates have the digits the text and CSV formats give at <see cref="BvhPositionWriter.Precision"/> decimals (correctly rounded), trailing zeros dropped; a parent index of -1 marks a root.</remarks>
 public sealed class JsonPositionWriter : BvhPositionWriter
 {
     private readonly Utf8JsonWriter _json;
@@ -451,15 +452,15 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         CheckPositions(positions);
         _json.WriteStartObject();
         _json.WriteNumber("frame", frame);
-        _json.WriteNumber("time", Round(time, Math.Max(Precision, 6)));
+        WriteTime(_json, frame, time, Precision);
         _json.WriteStartArray("positions");
         for (int i = 0; i < Skeleton.Joints.Count; i++)
         {
             Vector3d p = positions[i];
             _json.WriteStartArray();
-            _json.WriteNumberValue(Round(p.X, Precision));
-            _json.WriteNumberValue(Round(p.Y, Precision));
-            _json.WriteNumberValue(Round(p.Z, Precision));
+            WriteFixed(_json, p.X, Precision, Skeleton.Joints[i].Name);
+            WriteFixed(_json, p.Y, Precision, Skeleton.Joints[i].Name);
+            WriteFixed(_json, p.Z, Precision, Skeleton.Joints[i].Name);
             _json.WriteEndArray();
         }
 
@@ -481,10 +482,41 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         Output.Flush();
     }
 
-    /// <summary>Rounds for JSON output: at most 15 decimals, halves to even, and no negative zero.</summary>
-    internal static double Round(double value, int decimals)
+    /// <summary>Writes <c>"time": seconds</c> with the decimals of the text and CSV formats (at least 6).</summary>
+    internal static void WriteTime(Utf8JsonWriter json, int frame, double time, int precision)
     {
-        double rounded = Math.Round(value, Math.Min(decimals, 15), MidpointRounding.ToEven);
-        return rounded == 0.0 ? 0.0 : rounded;
+        BvhOverflowException.CheckTime(time, frame);
+        json.WritePropertyName("time"u8);
+        WriteFixed(json, time, Math.Max(precision, 6), jointName: null);
+    }
+
+    /// <summary>
+    /// Writes a number with the very digits the text and CSV formats give (<see cref="FixedFormatter"/>,
+    /// correctly rounded like <c>"F" + decimals</c>), trailing zeros dropped: the shortest form of that value.
+    /// </summary>
+    /// <exception cref="BvhOverflowException">The value is not finite (JSON has no infinity).</exception>
+    internal static void WriteFixed(Utf8JsonWriter json, double value, int decimals, string? jointName)
+    {
+        if (!double.IsFinite(value))
+        {
+            throw new BvhOverflowException(null, -1, jointName, jointName is null ? "time" : "world position");
+        }
+
+        Span<byte> digits = stackalloc byte[FixedFormatter.MaxLength];
+        int length = FixedFormatter.Format(value, decimals, digits);
+        if (decimals > 0)
+        {
+            while (digits[length - 1] == (byte)'0')
+            {
+                length--;
+            }
+
+            if (digits[length - 1] == (byte)'.')
+            {
+                length--;
+            }
+        }
+
+        json.WriteRawValue(digits[..length], skipInputValidation: true);
     }
 }

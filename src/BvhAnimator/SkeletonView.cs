@@ -116,7 +116,7 @@ public readonly struct SkeletonView
     /// <summary>Frames the box <c>[min, max]</c>: its centre at the image centre, its projected corners inside the margin.</summary>
     private SkeletonView FitBox(Vector3d min, Vector3d max, double width, double height, double margin)
     {
-        Vector3d center = (min + max) / 2.0;
+        Vector3d center = TakeBounds.Center(min, max);
         double halfRight = 0.0, halfUp = 0.0;
         for (int corner = 0; corner < 8; corner++)
         {

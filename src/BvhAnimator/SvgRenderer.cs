@@ -134,7 +134,7 @@ public static class SvgRenderer
         var positions = new Vector3d[kinematics.NodeCount];
         (Vector3d min, Vector3d max, bool any) = TakeBounds.Measure(data, kinematics, TakeBounds.SampleStride(data));
         int head = FindHead(data, kinematics, positions);
-        kinematics.ComputePositions(data.GetFrame(frame), positions);
+        TakeBounds.ComputePositions(data, kinematics, frame, positions);
 
         double heightPixels = any ? (max.Y - min.Y) * view.Scale : 0.0;
         double boneWidth = BoneWidthPerHeight * heightPixels;
@@ -154,7 +154,7 @@ public static class SvgRenderer
             }
         }
 
-        kinematics.ComputePositions(data.GetFrame(0), positions);
+        TakeBounds.ComputePositions(data, kinematics, 0, positions);
         int best = -1;
         double bestY = double.NegativeInfinity;
         foreach (BvhJoint joint in data.Joints)
@@ -183,8 +183,9 @@ public static class SvgRenderer
 
         double step = NiceStep(size / GridDivisions);
         double half = (size / 2.0) + (GridMarginSteps * step);
-        double centerX = (min.X + max.X) / 2.0;
-        double centerZ = (min.Z + max.Z) / 2.0;
+        Vector3d center = TakeBounds.Center(min, max);
+        double centerX = center.X;
+        double centerZ = center.Z;
         double firstX = Math.Ceiling((centerX - half) / step);
         double lastX = Math.Floor((centerX + half) / step);
         double firstZ = Math.Ceiling((centerZ - half) / step);

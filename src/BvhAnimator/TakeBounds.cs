@@ -7,7 +7,7 @@ internal static class TakeBounds
     private const int MaxSampledFrames = 2000;
 
     /// <summary>The stride that samples at most 2,000 frames: <c>ceil(FrameCount / 2000)</c>.</summary>
-    public static int SampleStride(BvhData data) => Math.Max(1, (data.FrameCount + MaxSampledFrames - 1) / MaxSampledFrames);
+    public static int SampleStride(BvhData data) => (int)Math.Max(1L, ((long)data.FrameCount + MaxSampledFrames - 1) / MaxSampledFrames);
 
     /// <summary>The box over frames <c>0, stride, 2 * stride, ...</c>, per axis over finite coordinates.</summary>
     /// <returns>Min and max; <c>Any</c> is false (and the box empty, min above max) when no coordinate was finite.</returns>
@@ -16,9 +16,9 @@ internal static class TakeBounds
         var positions = new Vector3d[kinematics.NodeCount];
         double minX = double.PositiveInfinity, minY = double.PositiveInfinity, minZ = double.PositiveInfinity;
         double maxX = double.NegativeInfinity, maxY = double.NegativeInfinity, maxZ = double.NegativeInfinity;
-        for (int frame = 0; frame < data.FrameCount; frame += stride)
+        for (long frame = 0; frame < data.FrameCount; frame += stride)
         {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
+            ComputePositions(data, kinematics, (int)frame, positions);
             foreach (Vector3d p in positions)
             {
                 if (double.IsFinite(p.X))
@@ -42,6 +42,27 @@ internal static class TakeBounds
         }
 
         bool any = minX <= maxX && minY <= maxY && minZ <= maxZ;
+        if (any && !(double.IsFinite(maxX - minX) && double.IsFinite(maxY - minY) && double.IsFinite(maxZ - minZ)))
+        {
+            throw new BvhOverflowException(data.SourceName, -1, null, "size of the take's bounding box");
+        }
+
         return (new Vector3d(minX, minY, minZ), new Vector3d(maxX, maxY, maxZ), any);
     }
+
+    /// <summary>A frame's positions, an overflow reported with the file and frame.</summary>
+    public static void ComputePositions(BvhData data, ForwardKinematics kinematics, int frame, Span<Vector3d> positions)
+    {
+        try
+        {
+            kinematics.ComputePositions(data.GetFrame(frame), positions);
+        }
+        catch (BvhOverflowException e)
+        {
+            throw e.At(data.SourceName, frame);
+        }
+    }
+
+    /// <summary>The centre of <c>[min, max]</c>, per axis <c>min / 2 + max / 2</c>: finite wherever both ends are.</summary>
+    public static Vector3d Center(Vector3d min, Vector3d max) => (min / 2.0) + (max / 2.0);
 }

@@ -63,14 +63,14 @@ public sealed class WorldMatrixWriter
         {
             _json.WriteStartObject();
             _json.WriteNumber("frame", frame);
-            _json.WriteNumber("time", JsonPositionWriter.Round(time, Math.Max(_precision, 6)));
+            JsonPositionWriter.WriteTime(_json, frame, time, _precision);
             _json.WriteStartArray("matrices");
             for (int i = 0; i < _names.Length; i++)
             {
                 _json.WriteStartArray();
                 for (int e = 0; e < 16; e++)
                 {
-                    _json.WriteNumberValue(JsonPositionWriter.Round(world[i][e / 4, e % 4], _precision));
+                    JsonPositionWriter.WriteFixed(_json, world[i][e / 4, e % 4], _precision, _skeleton.Joints[i].Name);
                 }
 
                 _json.WriteEndArray();
@@ -86,6 +86,7 @@ public sealed class WorldMatrixWriter
             return;
         }
 
+        BvhOverflowException.CheckTime(time, frame);
         Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
         frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
         prefix[length++] = (byte)',';
