@@ -26,7 +26,7 @@ internal static class AnimationCommands
                 string text = reader.TakeValue(arg);
                 foreach (string part in text.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries))
                 {
-                    times.Add(ParseNumber(arg, part, allowNegative: true));
+                    times.Add(OptionRanges.Finite(arg, part));
                 }
 
                 continue;
@@ -75,16 +75,23 @@ internal static class AnimationCommands
     }
 
     /// <summary>Positions resampled at <paramref name="fps"/>: the positions command's <c>--fps</c>.</summary>
-    public static void WriteResampled(BvhData data, CommonOptions common, double fps, int start, int end, Stream output)
+    /// <remarks><paramref name="count"/> is <see cref="BvhEdit.ResampledFrameCount"/>; samples stream, one at a time.</remarks>
+    public static void WriteResampled(BvhData data, CommonOptions common, double fps, int count, int start, int end, Stream output)
     {
         var sampler = new PoseSampler(data, common.Translation) { Interpolation = common.Interpolation };
         var writer = BvhPositionWriter.Create(common.Format, output, data.Skeleton, 1.0 / fps, data.SourceName, common.Precision);
         var positions = new Vector3d[sampler.NodeCount];
-        int count = (int)Math.Floor((sampler.LastFrameTime * fps) + 1e-9) + 1;
         for (int k = start; k < Math.Min(end, count); k++)
         {
-            sampler.SamplePositions(k / fps, positions);
-            writer.WriteFrame(k, positions);
+            try
+            {
+                sampler.SamplePositions(k / fps, positions);
+                writer.WriteFrame(k, positions);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, k);
+            }
         }
 
         writer.Complete();
@@ -167,10 +174,10 @@ internal static class AnimationCommands
                     stdout.Write(Encoding.UTF8.GetBytes(HelpText.Convert));
                     return CliApp.Success;
                 case "--fps":
-                    fps = ParseNumber(arg, reader.TakeValue(arg), allowNegative: false);
+                    fps = OptionRanges.Number(arg, reader.TakeValue(arg), OptionRanges.MinFps, OptionRanges.MaxFps);
                     break;
                 case "--scale":
-                    scale = ParseNumber(arg, reader.TakeValue(arg), allowNegative: true);
+                    scale = OptionRanges.Scale(arg, reader.TakeValue(arg));
                     break;
                 case "--rotation-order":
                     string text = reader.TakeValue(arg);
@@ -183,7 +190,7 @@ internal static class AnimationCommands
                     basis = ParseAxes(reader.TakeValue(arg));
                     break;
                 case "--decimals":
-                    decimals = reader.TakeInt(arg, 0, 15);
+                    decimals = reader.TakeInt(arg, 0, OptionRanges.MaxPrecision);
                     break;
                 default:
                     common.Take(arg, reader, allowFormat: false);
@@ -201,41 +208,75 @@ internal static class AnimationCommands
         CliApp.WriteWarnings(data.Warnings, stderr);
         (int start, int end) = common.Frames.Resolve(data.FrameCount);
         BvhTranslationMode mode = common.Translation;
-        if (start != 0 || end != data.FrameCount)
+        try
         {
-            data = BvhEdit.Slice(data, start, end);
-        }
+            if (start != 0 || end != data.FrameCount)
+            {
+                data = BvhEdit.Slice(data, start, end);
+            }
 
-        if (fps is double rate)
-        {
-            data = BvhEdit.Resample(data, rate, common.Interpolation);
-        }
+            if (fps is double rate)
+            {
+                long frames = BvhEdit.ResampledFrameCount(data, rate);
+                if (frames > BvhEdit.MaxResampledFrames || frames * data.ChannelCount > BvhEdit.MaxResampledValues)
+                {
+                    throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {rate:R} would make {frames} frames of {data.ChannelCount} channels; convert makes at most {BvhEdit.MaxResampledFrames} frames and {BvhEdit.MaxResampledValues} values"));
+                }
 
-        if (basis is Matrix4d b)
-        {
-            data = BvhEdit.ChangeBasis(data, b, mode);
-            mode = BvhTranslationMode.Replace;
-        }
+                data = BvhEdit.Resample(data, rate, common.Interpolation);
+            }
 
-        if (order is EulerOrder o)
-        {
-            data = BvhEdit.ChangeRotationOrder(data, o);
-        }
+            if (basis is Matrix4d b)
+            {
+                data = BvhEdit.ChangeBasis(data, b, mode);
+                mode = BvhTranslationMode.Replace;
+            }
 
-        if (scale is double s)
-        {
-            data = BvhEdit.Scale(data, s);
-        }
+            if (order is EulerOrder o)
+            {
+                data = BvhEdit.ChangeRotationOrder(data, o);
+            }
 
-        if (toTranslation is BvhTranslationMode to && to != mode)
+            if (scale is double s)
+            {
+                data = BvhEdit.Scale(data, s);
+            }
+
+            if (toTranslation is BvhTranslationMode to && to != mode)
+            {
+                data = BvhEdit.ConvertTranslation(data, mode, to);
+                mode = to;
+            }
+
+            ThrowIfPositionsOverflow(data, mode);
+        }
+        catch (BvhOverflowException e)
         {
-            data = BvhEdit.ConvertTranslation(data, mode, to);
+            throw e.At(data.SourceName, -1);
         }
 
         using var target = OutputTarget.Open(common.Output, stdout);
         BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = decimals });
         target.Commit();
         return CliApp.Success;
+    }
+
+    /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite world positions (a scale can overflow).</summary>
+    private static void ThrowIfPositionsOverflow(BvhData data, BvhTranslationMode mode)
+    {
+        var kinematics = new ForwardKinematics(data.Skeleton, mode);
+        var positions = new Vector3d[kinematics.NodeCount];
+        for (int frame = 0; frame < data.FrameCount; frame++)
+        {
+            try
+            {
+                kinematics.ComputePositions(data.GetFrame(frame), positions);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, frame);
+            }
+        }
     }
 
     private static Matrix4d ParseAxes(string text) => text.ToUpperInvariant() switch
@@ -245,16 +286,6 @@ internal static class AnimationCommands
         "UNITY" or "LEFT-HANDED" => BvhEdit.RightToLeftHanded,
         _ => throw new UsageException($"--axes takes y-up-to-z-up, z-up-to-y-up or unity, not '{text}'"),
     };
-
-    private static double ParseNumber(string option, string text, bool allowNegative)
-    {
-        if (!double.TryParse(text, NumberStyles.Float, CultureInfo.InvariantCulture, out double value) || !double.IsFinite(value) || (!allowNegative && value <= 0.0))
-        {
-            throw new UsageException($"{option} takes a {(allowNegative ? "" : "positive ")}number, not '{text}'");
-        }
-
-        return value;
-    }
 }
 
 /// <summary>Options shared by the commands that read one BVH file.</summary>
@@ -334,13 +365,10 @@ internal sealed class CommonOptions
                 };
                 break;
             case "--speed":
-                string speed = reader.TakeValue(arg);
-                Speed = double.TryParse(speed, NumberStyles.Float, CultureInfo.InvariantCulture, out double s) && s > 0.0 && double.IsFinite(s)
-                    ? s
-                    : throw new UsageException($"--speed takes a positive number, not '{speed}'");
+                Speed = OptionRanges.Number(arg, reader.TakeValue(arg), OptionRanges.MinSpeed, OptionRanges.MaxSpeed);
                 break;
             case "-p" or "--precision":
-                Precision = reader.TakeInt(arg, 0, 15);
+                Precision = reader.TakeInt(arg, 0, OptionRanges.MaxPrecision);
                 break;
             case "-o" or "--output":
                 Output = reader.TakeValue(arg);

@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Text;
 
 namespace BvhAnimator.Cli;
@@ -43,11 +44,17 @@ internal static class PositionsCommand
                 throw new CliErrorException($"{input}: error: the file has no frames to resample");
             }
 
-            int count = (int)Math.Floor(((data.FrameCount - 1) * data.FrameTime * fps) + 1e-9) + 1;
+            long frames = BvhEdit.ResampledFrameCount(data, fps);
+            if (frames > int.MaxValue)
+            {
+                throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {frames} frames of '{input}', more than {int.MaxValue}"));
+            }
+
+            int count = (int)frames;
             (int first, int last) = options.Frames.Resolve(count);
             using var resampledTarget = OutputTarget.Open(output, stdout);
             CommonOptions common = CommonOptionsFor(options);
-            AnimationCommands.WriteResampled(data, common, fps, first, last, resampledTarget.Stream);
+            AnimationCommands.WriteResampled(data, common, fps, count, first, last, resampledTarget.Stream);
             resampledTarget.Commit();
             return;
         }
@@ -219,23 +226,20 @@ internal sealed class PositionsOptions
                     options.Translation = CommonOptions.ParseTranslation(arg, reader.TakeValue(arg));
                     break;
                 case "-p" or "--precision":
-                    options.Precision = reader.TakeInt(arg, 0, 15);
+                    options.Precision = reader.TakeInt(arg, 0, OptionRanges.MaxPrecision);
                     break;
                 case "-o" or "--output":
                     options.Output = reader.TakeValue(arg);
                     break;
                 case "-j" or "--threads":
-                    options.Threads = reader.TakeInt(arg, 0, 1024);
+                    options.Threads = OptionRanges.EffectiveThreads(reader.TakeInt(arg, 0, OptionRanges.MaxThreadsOption));
                     break;
                 case "--lenient":
                     reader.RejectInlineValue(arg);
                     options.Lenient = true;
                     break;
                 case "--fps":
-                    string fps = reader.TakeValue(arg);
-                    options.Fps = double.TryParse(fps, System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture, out double rate) && rate > 0.0 && double.IsFinite(rate)
-                        ? rate
-                        : throw new UsageException($"--fps takes a positive number, not '{fps}'");
+                    options.Fps = OptionRanges.Number(arg, reader.TakeValue(arg), OptionRanges.MinFps, OptionRanges.MaxFps);
                     break;
                 case "--interpolate":
                     options.Interpolation = CommonOptions.ParseInterpolation(reader.TakeValue(arg));

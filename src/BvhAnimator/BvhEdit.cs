@@ -19,6 +19,33 @@ public static class BvhEdit
     /// </summary>
     public static Matrix4d RightToLeftHanded => MatrixUtils.Scale(-1.0, 1.0, 1.0);
 
+    /// <summary>The most frames <see cref="Resample"/> makes.</summary>
+    public const int MaxResampledFrames = 10_000_000;
+
+    /// <summary>The most values (frames times channels, 128 MiB of doubles) <see cref="Resample"/> makes.</summary>
+    public const long MaxResampledValues = 1L << 24;
+
+    /// <summary>The number of frames resampling to <paramref name="fps"/> gives, <c>floor(lastFrameTime * fps + 1e-9) + 1</c>, without overflow.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="fps">The new frame rate, positive and finite.</param>
+    /// <returns>The count (0 for a take without frames; <see cref="long.MaxValue"/> when it would not fit).</returns>
+    public static long ResampledFrameCount(BvhData data, double fps)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        if (!(fps > 0.0) || !double.IsFinite(fps))
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive and finite.");
+        }
+
+        if (data.FrameCount == 0)
+        {
+            return 0;
+        }
+
+        double count = Math.Floor(((data.FrameCount - 1) * data.FrameTime * fps) + 1e-9) + 1.0;
+        return count < 9e18 ? (long)count : long.MaxValue;
+    }
+
     /// <summary>Frames <c>[start, end)</c> (0-based, end clamped to the take).</summary>
     /// <param name="data">The take.</param>
     /// <param name="start">The first frame kept.</param>
@@ -40,6 +67,7 @@ public static class BvhEdit
     /// <param name="fps">The new frame rate.</param>
     /// <param name="interpolation">Nearest frame, or SLERP (rotations) and linear (positions) per joint.</param>
     /// <returns>Frames at <c>k / fps</c> seconds, up to the last frame's time.</returns>
+    /// <exception cref="ArgumentOutOfRangeException">The result would exceed <see cref="MaxResampledFrames"/> frames or <see cref="MaxResampledValues"/> values (checked before anything is allocated).</exception>
     /// <remarks>A joint whose three rotation channels form an Euler order is interpolated through quaternions and written back in its own order; one with fewer rotation channels has its angles interpolated linearly.</remarks>
     public static BvhData Resample(BvhData data, double fps, InterpolationMode interpolation = InterpolationMode.Slerp)
     {
@@ -54,9 +82,14 @@ public static class BvhEdit
             throw new ArgumentException("A take without frames cannot be resampled.", nameof(data));
         }
 
-        double last = (data.FrameCount - 1) * data.FrameTime;
-        int count = (int)Math.Min(int.MaxValue / Math.Max(1, data.ChannelCount), Math.Floor((last * fps) + 1e-9) + 1);
+        long frames = ResampledFrameCount(data, fps);
         int channels = data.ChannelCount;
+        if (frames > MaxResampledFrames || frames * channels > MaxResampledValues)
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, $"Resampling makes {frames} frames of {channels} channels; at most {MaxResampledFrames} frames and {MaxResampledValues} values are made.");
+        }
+
+        int count = (int)frames;
         double[] motion = new double[(long)count * channels];
         double[] scratch = new double[channels];
         for (int k = 0; k < count; k++)
@@ -84,6 +117,7 @@ public static class BvhEdit
     /// <param name="data">The take.</param>
     /// <param name="factor">The scale factor, finite and non-zero.</param>
     /// <returns>The take with every world position multiplied by <paramref name="factor"/>.</returns>
+    /// <exception cref="BvhOverflowException">A scaled OFFSET is not finite.</exception>
     public static BvhData Scale(BvhData data, double factor)
     {
         ArgumentNullException.ThrowIfNull(data);
@@ -298,7 +332,7 @@ public static class BvhEdit
         }
     }
 
-    /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth).</summary>
+    /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
     private static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
     {
         var copies = new BvhJoint[skeleton.Joints.Count];
@@ -306,6 +340,11 @@ public static class BvhEdit
         foreach (BvhJoint joint in skeleton.Joints)
         {
             Vector3d newOffset = offset(joint, joint.Index);
+            if (!double.IsFinite(newOffset.X) || !double.IsFinite(newOffset.Y) || !double.IsFinite(newOffset.Z))
+            {
+                throw new BvhOverflowException(null, -1, joint.Name, "edited OFFSET");
+            }
+
             if (joint.IsEndSite)
             {
                 copies[joint.Index] = copies[joint.Parent!.Index].AddEndSite(newOffset);
