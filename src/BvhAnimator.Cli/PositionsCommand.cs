@@ -108,7 +108,7 @@ internal static class PositionsCommand
         using var progress = ProgressLine.Create(stderr, $"{inputs.Count} files");
         progress?.SetTotal(inputs.Count);
         var messages = new Lock();
-        int workers = options.Threads == 0 ? Environment.ProcessorCount : options.Threads;
+        int workers = options.Threads == 0 ? Environment.ProcessorCount : options.Threads; // at most 4 per core (OptionRanges)
         Parallel.ForEach(inputs, new ParallelOptions { MaxDegreeOfParallelism = workers }, input =>
         {
             string output = Path.Combine(options.Output, Path.GetFileNameWithoutExtension(input) + extension);

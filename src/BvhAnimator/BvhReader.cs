@@ -48,6 +48,9 @@ public sealed class BvhReader : IDisposable
     /// <summary>The number of values in each frame.</summary>
     public int ChannelCount => Skeleton.ChannelCount;
 
+    /// <summary>The most frames a file without channels may declare: its frames hold nothing, so nothing else bounds them.</summary>
+    public const int MaxFramesWithoutChannels = 100_000;
+
     /// <summary>The frame count that <c>Frames:</c> declares; the file may hold fewer (an error, or in lenient mode a warning).</summary>
     public int DeclaredFrameCount { get; private set; }
 
@@ -559,6 +562,12 @@ public sealed class BvhReader : IDisposable
         if (frames > int.MaxValue)
         {
             _tokens.Fail(at, $"the frame count {Encoding.ASCII.GetString(value)} is too large (at most {int.MaxValue})");
+        }
+
+        if (ChannelCount == 0 && frames > MaxFramesWithoutChannels)
+        {
+            // Nothing to read per frame, so nothing bounds the count: every frame would be the same pose.
+            _tokens.Fail(at, $"the file has no channels, so its {frames} frames would all be the same pose; a file without channels may declare at most {MaxFramesWithoutChannels}");
         }
 
         DeclaredFrameCount = (int)frames;

@@ -4,7 +4,7 @@ namespace BvhAnimator;
 /// <remarks>
 /// <para>
 /// Memory stays constant whatever the file's length: frames are read in blocks, and at most a few
-/// blocks are in flight. With more than one thread, and a writer whose frames format apart
+/// blocks are in flight (about 64 MiB together, whatever the thread count). With more than one thread, and a writer whose frames format apart
 /// (text and both CSV layouts), blocks are evaluated and formatted in parallel while the calling
 /// thread reads the next ones and writes finished ones in frame order; the output is byte-identical
 /// to the single-threaded path.
@@ -13,7 +13,9 @@ namespace BvhAnimator;
 /// </remarks>
 public static class PositionExport
 {
-    private const int FramesPerBlock = 256;
+    private const int MaxFramesPerBlock = 256;
+    private const long BlockBytes = 1 << 20; // a block's values and formatted text, estimated
+    private const long InFlightBytes = 64 << 20; // every block in flight together
     private const long MinParallelWork = 200_000; // node-frames, about 3,000 frames of a 66-node skeleton
 
     /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
@@ -90,6 +92,7 @@ public static class PositionExport
     private static int WriteParallel(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, int workers, IProgress<int>? progress)
     {
         int channels = reader.ChannelCount;
+        (int framesPerBlock, int window) = BlockShape(reader.Skeleton, channels, writer.Precision, workers);
         var pending = new Queue<Task<Block>>();
         var free = new Stack<Block>();
         int written = 0;
@@ -100,12 +103,12 @@ public static class PositionExport
             while (more || pending.Count > 0)
             {
                 // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
-                if (more && pending.Count < workers * 2)
+                if (more && pending.Count < window)
                 {
-                    Block block = free.Count > 0 ? free.Pop() : new Block(channels, reader.Skeleton, mode);
+                    Block block = free.Count > 0 ? free.Pop() : new Block(channels, framesPerBlock, reader.Skeleton, mode);
                     block.Count = 0;
                     block.FirstFrame = -1;
-                    while (block.Count < FramesPerBlock && frame < end)
+                    while (block.Count < framesPerBlock && frame < end)
                     {
                         if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
                         {
@@ -154,13 +157,28 @@ public static class PositionExport
         return written;
     }
 
+    /// <summary>
+    /// Frames per block and blocks in flight: a block holds about <see cref="BlockBytes"/> (its values and
+    /// an estimate of its text), and all in flight about <see cref="InFlightBytes"/>, whatever the thread
+    /// count, so memory is bounded for any skeleton and any <c>threads</c>.
+    /// </summary>
+    private static (int FramesPerBlock, int Window) BlockShape(BvhSkeleton skeleton, int channels, int precision, int workers)
+    {
+        long nameBytes = skeleton.Joints.Max(j => (long)j.Name.Length) * 3; // UTF-8, worst case per char
+        long frameBytes = (channels * 8L) + (skeleton.Joints.Count * (nameBytes + (3L * (precision + 24)) + 48));
+        int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, frameBytes), 1L, MaxFramesPerBlock);
+        long blockBytes = framesPerBlock * frameBytes;
+        int window = (int)Math.Clamp(InFlightBytes / Math.Max(1L, blockBytes), 2L, 2L * workers);
+        return (framesPerBlock, window);
+    }
+
     /// <summary>A run of consecutive frames with everything needed to evaluate and format them on another thread.</summary>
-    private sealed class Block(int channels, BvhSkeleton skeleton, BvhTranslationMode mode)
+    private sealed class Block(int channels, int capacity, BvhSkeleton skeleton, BvhTranslationMode mode)
     {
         private readonly ForwardKinematics _kinematics = new(skeleton, mode);
         private readonly Vector3d[] _positions = new Vector3d[skeleton.Joints.Count];
 
-        public double[] Values { get; } = new double[FramesPerBlock * channels];
+        public double[] Values { get; } = new double[capacity * channels];
 
         public Utf8Buffer Output { get; } = new(output: null);
 
