@@ -30,7 +30,7 @@ internal static class HelpText
           -p, --precision N             decimals, 0 to 15 (default 6)
           -o, --output FILE             write to FILE (replaced only when the run succeeds)
               --lenient                 salvage damaged motion data, reporting each problem as a warning
-          -j, --threads N               threads, 0 = one per core (default); the output does not change
+          -j, --threads N               threads, 0 = one per core (default), at most 4 per core used
           -h, --help                    this help
               --version                 the version
 
@@ -62,7 +62,8 @@ internal static class HelpText
                                         with several inputs or a folder, an existing folder for the
                                         outputs (NAME.bvh becomes NAME.csv, .txt or .json)
           -j, --threads N               threads, 0 = one per core (default), 1 = no parallelism;
-                                        the output is byte-identical whatever N
+                                        0 to 1024, at most 4 per core used; the output is
+                                        byte-identical whatever N
               --lenient                 salvage damaged motion data: bad or missing values take the
                                         previous frame's, extra values are ignored, a short file keeps
                                         the frames it has; each problem is a warning on stderr
@@ -93,7 +94,7 @@ internal static class HelpText
 
               --time T[,T2,...]         playback times in seconds
               --interpolate slerp|nearest   slerp (default) or the nearest frame
-              --speed S                 playback speed (2 = twice as fast); take time = T * S
+              --speed S                 playback speed, 0.000001 to 1000000 (2 = twice as fast)
               --end clamp|loop|error    past the last frame: hold it (default), loop, or fail
           -f, --format text|csv|json    as for positions; also -p, -t, -o, --lenient
 
@@ -123,11 +124,12 @@ internal static class HelpText
         Edits apply in this order:
 
               --frames A:B              keep frames A to B-1
-              --fps N                   resample to N frames per second (--interpolate slerp|nearest)
+              --fps N                   resample to N frames per second, 0.001 to 100000
+                                        (--interpolate slerp|nearest)
               --axes y-up-to-z-up|z-up-to-y-up|unity
                                         change of axes; unity = Unity's left-handed frame (x' = -x)
               --rotation-order ORDER    every joint's rotations in one Euler order (XYZ ... ZYX)
-              --scale S                 multiply every length by S
+              --scale S                 multiply every length by S (|S| from 0.000001 to 1000000)
               --to-translation add|replace
                                         rewrite position channels to the other convention
           -t, --translation replace|add the convention the input follows (default replace)
