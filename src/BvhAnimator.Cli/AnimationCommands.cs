@@ -206,6 +206,16 @@ internal static class AnimationCommands
 
         BvhData data = CliApp.Load(input, stdin, common.Lenient);
         CliApp.WriteWarnings(data.Warnings, stderr);
+        data = Edit(data, common, fps, basis, order, scale, toTranslation);
+        using var target = OutputTarget.Open(common.Output, stdout);
+        BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = decimals });
+        target.Commit();
+        return CliApp.Success;
+    }
+
+    /// <summary>Applies convert's edits in their fixed order (range, rate, axes, rotation order, scale, translation) and checks the result's positions.</summary>
+    private static BvhData Edit(BvhData data, CommonOptions common, double? fps, Matrix4d? basis, EulerOrder? order, double? scale, BvhTranslationMode? toTranslation)
+    {
         (int start, int end) = common.Frames.Resolve(data.FrameCount);
         BvhTranslationMode mode = common.Translation;
         try
@@ -220,7 +230,7 @@ internal static class AnimationCommands
                 long frames = BvhEdit.ResampledFrameCount(data, rate);
                 if (frames > BvhEdit.MaxResampledFrames || frames * data.ChannelCount > BvhEdit.MaxResampledValues)
                 {
-                    throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {rate:R} would make {frames} frames of {data.ChannelCount} channels; convert makes at most {BvhEdit.MaxResampledFrames} frames and {BvhEdit.MaxResampledValues} values"));
+                    throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {rate:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of {data.ChannelCount} channels; convert makes at most {BvhEdit.MaxResampledFrames} frames and {BvhEdit.MaxResampledValues} values"));
                 }
 
                 data = BvhEdit.Resample(data, rate, common.Interpolation);
@@ -255,10 +265,8 @@ internal static class AnimationCommands
             throw e.At(data.SourceName, -1);
         }
 
-        using var target = OutputTarget.Open(common.Output, stdout);
-        BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = decimals });
-        target.Commit();
-        return CliApp.Success;
+
+        return data;
     }
 
     /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite world positions (a scale can overflow).</summary>

@@ -47,7 +47,7 @@ internal static class PositionsCommand
             long frames = BvhEdit.ResampledFrameCount(data, fps);
             if (frames > int.MaxValue)
             {
-                throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {frames} frames of '{input}', more than {int.MaxValue}"));
+                throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{input}', more than {int.MaxValue}"));
             }
 
             int count = (int)frames;

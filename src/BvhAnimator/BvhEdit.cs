@@ -29,6 +29,7 @@ public static class BvhEdit
     /// <param name="data">The take.</param>
     /// <param name="fps">The new frame rate, positive and finite.</param>
     /// <returns>The count (0 for a take without frames; <see cref="long.MaxValue"/> when it would not fit).</returns>
+    /// <exception cref="BvhOverflowException">The last frame's time is not finite.</exception>
     public static long ResampledFrameCount(BvhData data, double fps)
     {
         ArgumentNullException.ThrowIfNull(data);
@@ -42,7 +43,13 @@ public static class BvhEdit
             return 0;
         }
 
-        double count = Math.Floor(((data.FrameCount - 1) * data.FrameTime * fps) + 1e-9) + 1.0;
+        double last = (data.FrameCount - 1) * data.FrameTime;
+        if (!double.IsFinite(last))
+        {
+            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
+        }
+
+        double count = Math.Floor((last * fps) + 1e-9) + 1.0;
         return count < 9e18 ? (long)count : long.MaxValue;
     }
 

@@ -118,6 +118,18 @@ public sealed class NumericSafetyTests
         Assert.Equal("<stdin>: error: frame 2: the time is not finite (it overflows a double)\n", result.Stderr);
     }
 
+    [Theory]
+    [InlineData("positions")]
+    [InlineData("convert")]
+    public void Resample_LastFrameTimeOverflows_FailsNamingTheFrame(string command)
+    {
+        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal);
+        string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.bvh");
+        CliResult result = command == "convert" ? Run(bvh, "convert", "-", "-o", output, "--fps", "1") : Run(bvh, "-", "--fps", "1");
+        Assert.Equal(1, result.ExitCode);
+        Assert.Equal("<stdin>: error: frame 2: the time is not finite (it overflows a double)\n", result.Stderr);
+    }
+
     [Fact]
     public void Render_HtmlFinitePositionsNear1e308_CentresWithoutOverflow()
     {
