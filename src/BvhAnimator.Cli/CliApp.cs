@@ -67,18 +67,18 @@ internal static class CliApp
         }
         catch (UsageException e)
         {
-            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            WriteError(stderr, $"bvhanimator: error: {e.Message}");
             stderr.WriteLine(HelpText.TryHelp);
             return BadUsage;
         }
         catch (BvhFormatException e)
         {
-            stderr.WriteLine(e.Message);
+            WriteError(stderr, e.Message);
             return BadInput;
         }
         catch (CliErrorException e)
         {
-            stderr.WriteLine(e.Message);
+            WriteError(stderr, e.Message);
             return BadInput;
         }
         catch (IOException e) when (IsBrokenPipe(e))
@@ -89,12 +89,12 @@ internal static class CliApp
         catch (IOException e)
         {
             // Writing failed (a full disk, a quota): the output file, if any, was left untouched.
-            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            WriteError(stderr, $"bvhanimator: error: {e.Message}");
             return BadInput;
         }
         catch (UnauthorizedAccessException e)
         {
-            stderr.WriteLine($"bvhanimator: error: {e.Message}");
+            WriteError(stderr, $"bvhanimator: error: {e.Message}");
             return BadInput;
         }
     }
@@ -118,6 +118,9 @@ internal static class CliApp
             stderr.WriteLine(warning.ToString());
         }
     }
+
+    /// <summary>Writes one error line, control characters escaped: names and paths in it may come from anywhere.</summary>
+    public static void WriteError(TextWriter stderr, string message) => stderr.WriteLine(BvhText.EscapeControls(message));
 
     private static BvhParseOptions Options(bool lenient) => lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
 

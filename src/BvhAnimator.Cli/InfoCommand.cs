@@ -60,7 +60,7 @@ internal static class InfoCommand
         var text = new StringBuilder();
         int endSites = data.Joints.Count(j => j.IsEndSite);
         string fps = data.FrameTime > 0.0 ? string.Create(inv, $" ({1.0 / data.FrameTime:0.##} fps)") : "";
-        text.Append(inv, $"File:        {data.SourceName}\n");
+        text.Append(inv, $"File:        {BvhText.EscapeControls(data.SourceName)}\n");
         text.Append(inv, $"Frames:      {data.FrameCount}\n");
         text.Append(inv, $"Frame time:  {data.FrameTime:0.#########} s{fps}\n");
         text.Append(inv, $"Duration:    {data.Duration:0.###} s\n");
@@ -80,7 +80,7 @@ internal static class InfoCommand
             }
 
             string kind = joint.IsEndSite ? "End Site" : joint.IsRoot ? "ROOT" : "JOINT";
-            text.Append(inv, $"{kind} {joint.Name}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
+            text.Append(inv, $"{kind} {BvhText.EscapeControls(joint.UniqueName)}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
             if (joint.Channels.Count > 0)
             {
                 text.Append("  channels ").AppendJoin(' ', joint.Channels.Select(c => c.ToBvhName()));
@@ -92,7 +92,7 @@ internal static class InfoCommand
         List<BvhJoint> sensitive = [.. data.Joints.Where(j => j.HasPositionChannels && j.Offset != Vector3d.Zero)];
         if (sensitive.Count > 0)
         {
-            string names = string.Join(", ", sensitive.Take(5).Select(j => j.Name)) + (sensitive.Count > 5 ? $", and {sensitive.Count - 5} more" : "");
+            string names = string.Join(", ", sensitive.Take(5).Select(j => BvhText.EscapeControls(j.UniqueName))) + (sensitive.Count > 5 ? $", and {sensitive.Count - 5} more" : "");
             text.Append('\n');
             text.Append(inv, $"Note: {sensitive.Count} joint{(sensitive.Count == 1 ? " has" : "s have")} position channels and a non-zero OFFSET ({names}).\n");
             text.Append("      Their positions depend on --translation: 'replace' (the default) uses the channel values in place\n");

@@ -22,9 +22,10 @@ public sealed class BvhJoint
     /// <param name="name">The joint name (any text, including spaces, <c>:</c> and <c>.</c>).</param>
     /// <param name="offset">The OFFSET: the joint's position in its parent's frame in the rest pose.</param>
     /// <param name="channels">The channels in the order the CHANNELS line lists them (0 to 6, each at most once).</param>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> or <paramref name="channels"/> is null.</exception>
     /// <exception cref="ArgumentException">The name is empty, a channel is repeated or unknown, or the offset is not finite.</exception>
     public BvhJoint(string name, Vector3d offset, IEnumerable<BvhChannel> channels)
-        : this(name, offset, [.. channels], isEndSite: false)
+        : this(name, offset, [.. channels ?? throw new ArgumentNullException(nameof(channels))], isEndSite: false)
     {
     }
 
@@ -54,6 +55,7 @@ public sealed class BvhJoint
         }
 
         Name = name;
+        UniqueName = name;
         Offset = offset;
         _channels = channels;
         IsEndSite = isEndSite;
@@ -65,6 +67,13 @@ public sealed class BvhJoint
 
     /// <summary>The name: for a ROOT or JOINT the rest of its line, trimmed; for an End Site <c>&lt;ParentName&gt;_End</c>.</summary>
     public string Name { get; }
+
+    /// <summary>
+    /// The name outputs use: <see cref="Name"/>, unless an earlier node of the skeleton has the same name (a
+    /// duplicate joint name, or a joint called <c>X_End</c> beside X's End Site); then <c>Name~2</c>, <c>Name~3</c>, ...
+    /// </summary>
+    /// <remarks>Distinct within a skeleton once frozen; <see cref="Name"/> until then.</remarks>
+    public string UniqueName { get; internal set; }
 
     /// <summary>The OFFSET, in the file's length unit, in the parent's frame.</summary>
     public Vector3d Offset { get; }
@@ -104,7 +113,8 @@ public sealed class BvhJoint
     /// <summary>Adds <paramref name="child"/> as the last child.</summary>
     /// <param name="child">A joint without a parent.</param>
     /// <returns><paramref name="child"/>.</returns>
-    /// <exception cref="InvalidOperationException">This node is an End Site or frozen, or the child already has a parent.</exception>
+    /// <exception cref="ArgumentNullException"><paramref name="child"/> is null.</exception>
+    /// <exception cref="InvalidOperationException">This node is an End Site or frozen, or the child already has a parent or belongs to a skeleton.</exception>
     public BvhJoint AddChild(BvhJoint child)
     {
         ArgumentNullException.ThrowIfNull(child);
@@ -127,6 +137,8 @@ public sealed class BvhJoint
     /// <summary>Adds an End Site named <c>&lt;ThisName&gt;_End</c> as the last child.</summary>
     /// <param name="offset">The End Site's OFFSET.</param>
     /// <returns>The new End Site.</returns>
+    /// <exception cref="InvalidOperationException">This node is an End Site or frozen.</exception>
+    /// <exception cref="ArgumentException">The offset is not finite.</exception>
     public BvhJoint AddEndSite(Vector3d offset) => AddChild(new BvhJoint(Name + "_End", offset, [], isEndSite: true));
 
     /// <summary>Returns the name.</summary>

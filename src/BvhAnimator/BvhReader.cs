@@ -26,12 +26,13 @@ public sealed class BvhReader : IDisposable
     private readonly BvhTokenizer _tokens;
     private readonly BvhParseOptions _options;
     private readonly List<BvhWarning> _warnings = [];
-    private readonly Dictionary<string, int> _nameLines = new(StringComparer.Ordinal);
+    private readonly List<(int Line, int Column)> _nodePositions = [];
     private double[] _previous = [];
     private int _framesRead;
     private int _framesLine;
     private int _warningsDropped;
     private bool _finished;
+    private bool _disposed;
 
     private BvhReader(Stream stream, string sourceName, bool leaveOpen, BvhParseOptions? options)
     {
@@ -129,15 +130,35 @@ public sealed class BvhReader : IDisposable
         }
 
         Skeleton = new BvhSkeleton(roots);
+        WarnAboutRenamedNodes();
         ReadMotionHeader();
+    }
+
+    /// <summary>Warns about each node whose output name is not its name, because an earlier node has that name.</summary>
+    private void WarnAboutRenamedNodes()
+    {
+        // Nodes start in HIERARCHY order, so the i-th position recorded is that of Joints[i].
+        foreach (BvhJoint joint in Skeleton.Joints)
+        {
+            if (!ReferenceEquals(joint.UniqueName, joint.Name))
+            {
+                int firstLine = _nodePositions[Skeleton.FindJoint(joint.Name)!.Index].Line;
+                Warn(
+                    _nodePositions[joint.Index],
+                    $"the {(joint.IsEndSite ? "End Site" : "joint")} name '{joint.Name}' is used again (first on line {firstLine}); FindJoint returns the first, outputs call this one '{joint.UniqueName}'");
+            }
+        }
     }
 
     /// <summary>Reads the next frame's values into the first <see cref="ChannelCount"/> elements of <paramref name="values"/>.</summary>
     /// <param name="values">At least <see cref="ChannelCount"/> elements.</param>
     /// <returns><see langword="false"/> after the declared frames (or, in lenient mode, when the file ends early); the rest of the file has then been checked for warnings.</returns>
     /// <exception cref="BvhFormatException">The frame is malformed, or the file ends before the declared frames.</exception>
+    /// <exception cref="ArgumentException"><paramref name="values"/> is shorter than <see cref="ChannelCount"/>.</exception>
+    /// <exception cref="ObjectDisposedException">The reader has been disposed.</exception>
     public bool ReadFrame(Span<double> values)
     {
+        ObjectDisposedException.ThrowIf(_disposed, this);
         if (values.Length < ChannelCount)
         {
             throw new ArgumentException($"A frame has {ChannelCount} values; the buffer holds {values.Length}.", nameof(values));
@@ -227,7 +248,11 @@ public sealed class BvhReader : IDisposable
     }
 
     /// <summary>Closes the reader and, unless it was created with leaveOpen, its stream.</summary>
-    public void Dispose() => _tokens.Dispose();
+    public void Dispose()
+    {
+        _disposed = true;
+        _tokens.Dispose();
+    }
 
     /// <summary>Checks the rest of the file for warnings, once.</summary>
     internal void Finish()
@@ -384,11 +409,13 @@ public sealed class BvhReader : IDisposable
             _tokens.Fail(_tokens.TokenPosition(), $"{keyword} needs a name, found only white space");
         }
 
-        if (!_nameLines.TryAdd(name, _tokens.Line))
+        string? problem = BvhText.NameProblem(name);
+        if (problem is not null)
         {
-            Warn(_tokens.TokenPosition(), $"the joint name '{name}' is used again (first on line {_nameLines[name]}); FindJoint returns the first");
+            _tokens.Fail(_tokens.TokenPosition(), $"the {keyword} name '{name}' {problem}");
         }
 
+        _nodePositions.Add(_tokens.TokenPosition());
         var joint = new OpenJoint(keyword == "ROOT" ? "ROOT" : "JOINT", name, _tokens.Line, isEndSite: false);
         if (!braceOnNameLine)
         {
@@ -419,6 +446,7 @@ public sealed class BvhReader : IDisposable
             _tokens.Fail(_tokens.TokenPosition(), $"expected 'Site' after 'End', found {BvhTokenizer.Describe(site)}");
         }
 
+        _nodePositions.Add(at);
         var endSite = new OpenJoint("End Site", parent.Name + "_End", at.Line, isEndSite: true);
         if (!braceJoined)
         {
@@ -673,7 +701,7 @@ public sealed class BvhReader : IDisposable
     {
         if (_warnings.Count < _options.MaxWarnings)
         {
-            _warnings.Add(new BvhWarning(SourceName, at.Line, at.Column, message));
+            _warnings.Add(new BvhWarning(SourceName, at.Line, at.Column, BvhText.EscapeControls(message)));
         }
         else
         {

@@ -1,4 +1,5 @@
 using System.Collections.ObjectModel;
+using System.Globalization;
 
 namespace BvhAnimator;
 
@@ -15,7 +16,8 @@ public sealed class BvhSkeleton
 
     /// <summary>Builds the skeleton and freezes its joints.</summary>
     /// <param name="roots">The root joints in file order, with their descendants linked.</param>
-    /// <exception cref="ArgumentException">There is no root, a root has a parent, or a joint appears twice.</exception>
+    /// <exception cref="ArgumentNullException"><paramref name="roots"/> or one of its elements is null.</exception>
+    /// <exception cref="ArgumentException">There is no root, a root has a parent, a joint appears twice, or a joint already belongs to another skeleton.</exception>
     public BvhSkeleton(IEnumerable<BvhJoint> roots)
     {
         ArgumentNullException.ThrowIfNull(roots);
@@ -25,41 +27,20 @@ public sealed class BvhSkeleton
             throw new ArgumentException("A skeleton needs at least one root.", nameof(roots));
         }
 
-        var joints = new List<BvhJoint>();
-        var seen = new HashSet<BvhJoint>(ReferenceEqualityComparer.Instance);
-        var parentIndices = new List<int>();
+        List<(BvhJoint Joint, int Depth)> walk = Walk(rootArray);
+        var joints = new List<BvhJoint>(walk.Count);
+        var parentIndices = new List<int>(walk.Count);
         int channel = 0;
-
-        // Iterative depth-first walk: input depth must not be able to overflow the stack.
-        var stack = new Stack<(BvhJoint Joint, int Depth)>();
-        foreach (BvhJoint root in rootArray)
+        foreach ((BvhJoint joint, int depth) in walk)
         {
-            if (root.Parent is not null)
-            {
-                throw new ArgumentException($"The root '{root.Name}' has a parent.", nameof(roots));
-            }
-
-            stack.Push((root, 0));
-            while (stack.Count > 0)
-            {
-                (BvhJoint joint, int depth) = stack.Pop();
-                if (!seen.Add(joint))
-                {
-                    throw new ArgumentException($"The joint '{joint.Name}' appears twice.", nameof(roots));
-                }
-
-                joint.Freeze(joints.Count, depth, channel);
-                joints.Add(joint);
-                parentIndices.Add(joint.Parent?.Index ?? -1);
-                channel += joint.ChannelArray.Length;
-                _byName.TryAdd(joint.Name, joint);
-                for (int i = joint.Children.Count - 1; i >= 0; i--)
-                {
-                    stack.Push((joint.Children[i], depth + 1));
-                }
-            }
+            joint.Freeze(joints.Count, depth, channel);
+            joints.Add(joint);
+            parentIndices.Add(joint.Parent?.Index ?? -1);
+            channel += joint.ChannelArray.Length;
+            _byName.TryAdd(joint.Name, joint);
         }
 
+        AssignUniqueNames(joints);
         Roots = new ReadOnlyCollection<BvhJoint>(rootArray);
         Joints = joints.AsReadOnly();
         ParentIndices = [.. parentIndices];
@@ -78,10 +59,85 @@ public sealed class BvhSkeleton
     /// <summary>The number of values in one frame of motion data.</summary>
     public int ChannelCount { get; }
 
-    /// <summary>Finds a node by exact (ordinal) name; the first one in file order when names repeat.</summary>
-    /// <param name="name">The name, for example <c>Hips</c> or <c>Head_End</c>.</param>
+    /// <summary>Finds a node by exact (ordinal) name, or by its <see cref="BvhJoint.UniqueName"/>; the first one in file order when names repeat.</summary>
+    /// <param name="name">The name, for example <c>Hips</c>, <c>Head_End</c> or <c>Leg~2</c>.</param>
     /// <returns>The node, or <see langword="null"/>.</returns>
-    public BvhJoint? FindJoint(string name) => _byName.GetValueOrDefault(name);
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    public BvhJoint? FindJoint(string name)
+    {
+        ArgumentNullException.ThrowIfNull(name);
+        return _byName.GetValueOrDefault(name);
+    }
 
     internal int[] ParentIndices { get; }
+
+    /// <summary>Every node under the roots, depth-first in file order, checked before anything is frozen.</summary>
+    private static List<(BvhJoint Joint, int Depth)> Walk(BvhJoint[] roots)
+    {
+        var walk = new List<(BvhJoint Joint, int Depth)>();
+        var seen = new HashSet<BvhJoint>(ReferenceEqualityComparer.Instance);
+
+        // Iterative depth-first walk: input depth must not be able to overflow the stack.
+        var stack = new Stack<(BvhJoint Joint, int Depth)>();
+        foreach (BvhJoint root in roots)
+        {
+            ArgumentNullException.ThrowIfNull(root, nameof(roots));
+            if (root.Parent is not null)
+            {
+                throw new ArgumentException($"The root '{root.Name}' has a parent.", nameof(roots));
+            }
+
+            stack.Push((root, 0));
+            while (stack.Count > 0)
+            {
+                (BvhJoint joint, int depth) = stack.Pop();
+                if (!seen.Add(joint))
+                {
+                    throw new ArgumentException($"The joint '{joint.Name}' appears twice.", nameof(roots));
+                }
+
+                if (joint.Index >= 0)
+                {
+                    throw new ArgumentException($"The joint '{joint.Name}' already belongs to another skeleton; a joint belongs to one.", nameof(roots));
+                }
+
+                walk.Add((joint, depth));
+                for (int i = joint.Children.Count - 1; i >= 0; i--)
+                {
+                    stack.Push((joint.Children[i], depth + 1));
+                }
+            }
+        }
+
+        return walk;
+    }
+
+    /// <summary>
+    /// Gives every node a distinct <see cref="BvhJoint.UniqueName"/>: the first node (in HIERARCHY order) with a name
+    /// keeps it; each later one is <c>name~2</c>, <c>name~3</c>, ..., skipping any that some node is already called.
+    /// </summary>
+    private void AssignUniqueNames(List<BvhJoint> joints)
+    {
+        var taken = new HashSet<string>(joints.Select(j => j.Name), StringComparer.Ordinal);
+        var kept = new HashSet<string>(StringComparer.Ordinal);
+        var next = new Dictionary<string, int>(StringComparer.Ordinal);
+        foreach (BvhJoint joint in joints)
+        {
+            if (kept.Add(joint.Name))
+            {
+                continue;
+            }
+
+            int k = next.GetValueOrDefault(joint.Name, 2);
+            string unique;
+            while (!taken.Add(unique = string.Create(CultureInfo.InvariantCulture, $"{joint.Name}~{k}")))
+            {
+                k++;
+            }
+
+            next[joint.Name] = k + 1;
+            joint.UniqueName = unique;
+            _byName.TryAdd(unique, joint);
+        }
+    }
 }

@@ -14,6 +14,12 @@ namespace BvhAnimator;
 internal sealed class BvhTokenizer : IDisposable
 {
     public const int BlockSize = 1 << 16;
+
+    /// <summary>The longest token, joint name or other rest-of-line text read: 64 KiB (real names are tens of bytes).</summary>
+    public const int MaxTokenBytes = 1 << 16;
+
+    /// <summary>The longest line: 16 MiB (a frame line of a thousand-joint skeleton is about 100 KB).</summary>
+    public const int MaxLineBytes = 1 << 24;
     private const int EndOfInput = -1;
 
     private readonly Stream _stream;
@@ -158,7 +164,7 @@ internal sealed class BvhTokenizer : IDisposable
             }
 
             int kept = i - start;
-            if (!Fill(start))
+            if (!Fill(start, MaxTokenBytes))
             {
                 _tokenStart = _pos;
                 _pos += kept;
@@ -190,7 +196,7 @@ internal sealed class BvhTokenizer : IDisposable
             }
 
             int kept = i - start;
-            if (!Fill(start))
+            if (!Fill(start, MaxTokenBytes))
             {
                 start = _pos;
                 i = start + kept;
@@ -296,13 +302,13 @@ internal sealed class BvhTokenizer : IDisposable
                 break;
             }
 
-            if (c == '\uFFFD' || char.IsControl(c))
+            if (c == '\uFFFD')
             {
-                text.Append(c == '\uFFFD' ? "\\uFFFD" : $"\\x{(int)c:X2}");
+                text.Append("\\uFFFD");
             }
             else
             {
-                text.Append(c);
+                BvhText.AppendEscaped(text, c);
             }
 
             shown++;
@@ -343,12 +349,25 @@ internal sealed class BvhTokenizer : IDisposable
 
     /// <summary>Reads more input, keeping bytes from <paramref name="keepFrom"/> on; false at the end of the input.</summary>
     /// <remarks>After the call, whatever it returns, <c>_pos</c> is where <paramref name="keepFrom"/>'s byte now sits.</remarks>
-    private bool Fill(int keepFrom)
+    /// <remarks>Fails when more than <paramref name="maxKept"/> bytes would be kept, or the line grows past <see cref="MaxLineBytes"/>.</remarks>
+    private bool Fill(int keepFrom, int maxKept = MaxLineBytes)
     {
         if (_eof)
         {
             _pos = keepFrom;
             return false;
+        }
+
+        if (_end - keepFrom > maxKept)
+        {
+            Fail(
+                (Line, ColumnAt(keepFrom)),
+                $"a token or name longer than {maxKept / 1024} KiB ({maxKept} bytes) starts here: {Describe(_buffer.AsSpan(keepFrom, _end - keepFrom))}; no BVH file has one");
+        }
+
+        if (_bufferStart + _end - _lineStart > MaxLineBytes)
+        {
+            Fail((Line, 1), $"the line is longer than {MaxLineBytes / (1024 * 1024)} MiB ({MaxLineBytes} bytes); no BVH file has one");
         }
 
         int lineStartIndex = (int)Math.Max(0, _lineStart - _bufferStart);

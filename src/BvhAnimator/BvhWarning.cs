@@ -7,7 +7,8 @@ namespace BvhAnimator;
 /// <param name="Message">What was noticed and what was done about it.</param>
 public readonly record struct BvhWarning(string SourceName, int Line, int Column, string Message)
 {
-    /// <summary>Formats MSBuild-style: <c>file(line,col): warning: message</c>.</summary>
-    /// <returns>The formatted warning.</returns>
-    public override string ToString() => $"{SourceName}({Line},{Column}): warning: {Message}";
+    /// <summary>Formats MSBuild-style: <c>file(line,col): warning: message</c>, control characters escaped (<see cref="BvhText.EscapeControls"/>).</summary>
+    /// <returns>The formatted warning, safe to print.</returns>
+    public override string ToString() =>
+        $"{BvhText.EscapeControls(SourceName ?? "")}({Line},{Column}): warning: {BvhText.EscapeControls(Message ?? "")}";
 }

@@ -231,13 +231,7 @@ public static class BvhWriter
 
     private static byte[] EncodeName(string name)
     {
-        string? problem =
-            string.IsNullOrWhiteSpace(name) ? "is empty or white space only"
-            : name.AsSpan().IndexOfAny('\r', '\n') >= 0 ? "holds a line break"
-            : name.AsSpan().IndexOfAny('\0', '\uFFFD') >= 0 ? "holds a NUL or U+FFFD, which readers reject"
-            : IsTrimmedSpace(name[0]) || IsTrimmedSpace(name[^1]) ? "starts or ends with white space, which readers trim"
-            : name[^1] == '{' ? "ends in '{', which readers take for the opening brace"
-            : null;
+        string? problem = BvhText.NameProblem(name);
         if (problem is null)
         {
             try
@@ -250,11 +244,8 @@ public static class BvhWriter
             }
         }
 
-        throw new ArgumentException($"The joint name '{name}' {problem}; it would not read back.", "data");
+        throw new ArgumentException($"The joint name '{BvhText.EscapeControls(name)}' {problem}; it would not read back.", "data");
     }
-
-    /// <summary>The characters a reader trims from both ends of a name (as BvhTokenizer does).</summary>
-    private static bool IsTrimmedSpace(char c) => c is ' ' or '\t' or '\v' or '\f';
 
     private static void WriteCore(BvhData data, byte[]?[] names, Stream output, BvhWriteOptions options)
     {

@@ -204,7 +204,7 @@ public static class HtmlAnimationWriter
             json.WriteStartArray("names");
             foreach (BvhJoint joint in joints)
             {
-                json.WriteStringValue(joint.Name);
+                json.WriteStringValue(joint.UniqueName);
             }
 
             json.WriteEndArray();

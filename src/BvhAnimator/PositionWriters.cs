@@ -247,7 +247,7 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
     public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         WriteHeader("frame,time,joint,x,y,z\n"u8);
     }
 
@@ -296,7 +296,7 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         {
             foreach (string axis in new[] { ".x", ".y", ".z" })
             {
-                header.Append(',').Append(CsvText.Quote(joint.Name + axis));
+                header.Append(',').Append(CsvText.Quote(joint.UniqueName + axis));
             }
         }
 
@@ -338,8 +338,16 @@ internal static class CsvText
 }
 
 /// <summary>A readable block per frame: <c>Frame N (t = S s)</c>, then one aligned line per node.</summary>
+/// <remarks>
+/// Nodes are named by <see cref="BvhJoint.UniqueName"/> with control characters escaped
+/// (<see cref="BvhText.EscapeControls"/>). Names are padded to the longest one of at most
+/// <see cref="MaxPaddedWidth"/> characters; a longer name is written whole and not padded to.
+/// </remarks>
 public sealed class TextPositionWriter : FrameFormattingWriter
 {
+    /// <summary>The widest name column: longer names are not padded to.</summary>
+    public const int MaxPaddedWidth = 32;
+
     private readonly byte[][] _paddedNames;
     private readonly int _width;
 
@@ -351,8 +359,9 @@ public sealed class TextPositionWriter : FrameFormattingWriter
     public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        int nameWidth = skeleton.Joints.Max(j => j.Name.Length);
-        _paddedNames = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes("  " + j.Name.PadRight(nameWidth)))];
+        string[] names = [.. skeleton.Joints.Select(j => BvhText.EscapeControls(j.UniqueName))];
+        int nameWidth = Math.Min(MaxPaddedWidth, names.Max(n => n.Length <= MaxPaddedWidth ? n.Length : 0));
+        _paddedNames = [.. names.Select(n => Encoding.UTF8.GetBytes("  " + n.PadRight(nameWidth)))];
         _width = precision + 7;
     }
 
@@ -430,7 +439,7 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         json.WriteStartArray("joints");
         foreach (BvhJoint joint in skeleton.Joints)
         {
-            json.WriteStringValue(joint.Name);
+            json.WriteStringValue(joint.UniqueName);
         }
 
         json.WriteEndArray();

@@ -298,7 +298,7 @@ public static class SvgRenderer
             {
                 (double px, double py) = view.Project(positions[joint.Parent!.Index]);
                 w.Write("      <line class=\"bone\"");
-                WriteAttribute(w, "data-bone", joint.Name);
+                WriteAttribute(w, "data-bone", joint.UniqueName);
                 WriteAttribute(w, "x1", px);
                 WriteAttribute(w, "y1", py);
                 WriteAttribute(w, "x2", x);
@@ -311,7 +311,7 @@ public static class SvgRenderer
 
             bool isHead = item.Index == scene.Head;
             w.Write(joint.IsEndSite ? "      <circle class=\"head end-site\"" : isHead ? "      <circle class=\"joint head\"" : "      <circle class=\"joint\"");
-            WriteAttribute(w, joint.IsEndSite ? "data-end-site" : "data-joint", joint.Name);
+            WriteAttribute(w, joint.IsEndSite ? "data-end-site" : "data-joint", joint.UniqueName);
             WriteAttribute(w, "cx", x);
             WriteAttribute(w, "cy", y);
             WriteAttribute(w, "r", isHead ? headRadius : jointRadius);
@@ -319,7 +319,7 @@ public static class SvgRenderer
             w.Write(" stroke=\"" + OutlineColor + "\"");
             WriteAttribute(w, "stroke-width", JointOutlineWidth);
             w.Write("><title>");
-            WriteEscaped(w, joint.Name);
+            WriteEscaped(w, joint.UniqueName);
             w.Write("</title></circle>\n");
         }
 
@@ -340,11 +340,11 @@ public static class SvgRenderer
                 (double x, double y) = view.Project(positions[joint.Index]);
                 double r = joint.Index == scene.Head ? headRadius : jointRadius;
                 w.Write("      <text class=\"label\"");
-                WriteAttribute(w, "data-label", joint.Name);
+                WriteAttribute(w, "data-label", joint.UniqueName);
                 WriteAttribute(w, "x", x + r + 2.0);
                 WriteAttribute(w, "y", y - r - 2.0);
                 w.Write('>');
-                WriteEscaped(w, joint.Name);
+                WriteEscaped(w, joint.UniqueName);
                 w.Write("</text>\n");
             }
 

@@ -36,7 +36,7 @@ public sealed class WorldMatrixWriter
         _output = output;
         _skeleton = skeleton;
         _precision = precision;
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         if (json)
         {
             _json = JsonPositionWriter.StartDocument(output, skeleton, frameTime, sourceName);

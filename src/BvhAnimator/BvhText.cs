@@ -1,0 +1,85 @@
+using System.Globalization;
+using System.Text;
+
+namespace BvhAnimator;
+
+/// <summary>The rules for text that comes from a BVH file: what a joint name may be, and how it is shown to people.</summary>
+/// <remarks>
+/// Human-readable outputs (the text format, messages, warnings) pass names through <see cref="EscapeControls"/>,
+/// so a file cannot send escape sequences to a terminal. Machine formats (CSV, JSON, BVH) keep names verbatim.
+/// </remarks>
+public static class BvhText
+{
+    /// <summary>
+    /// Escapes the control characters in <paramref name="text"/>: C0 controls and DEL (U+0000 to U+001F, U+007F)
+    /// become <c>\xNN</c>, C1 controls (U+0080 to U+009F) become <c>\u00NN</c>; everything else, backslashes
+    /// included, is kept.
+    /// </summary>
+    /// <param name="text">The text.</param>
+    /// <returns>The text with no control characters, or <paramref name="text"/> itself when it had none.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="text"/> is null.</exception>
+    public static string EscapeControls(string text)
+    {
+        ArgumentNullException.ThrowIfNull(text);
+        int first = IndexOfControl(text);
+        if (first < 0)
+        {
+            return text;
+        }
+
+        var escaped = new StringBuilder(text.Length + 8);
+        escaped.Append(text, 0, first);
+        for (int i = first; i < text.Length; i++)
+        {
+            AppendEscaped(escaped, text[i]);
+        }
+
+        return escaped.ToString();
+    }
+
+    /// <summary>Appends <paramref name="c"/>, escaped as <see cref="EscapeControls"/> says when it is a control character.</summary>
+    internal static void AppendEscaped(StringBuilder text, char c)
+    {
+        if (c < 0x20 || c == 0x7F)
+        {
+            text.Append(CultureInfo.InvariantCulture, $"\\x{(int)c:x2}");
+        }
+        else if (c is >= '\u0080' and <= '\u009F')
+        {
+            text.Append(CultureInfo.InvariantCulture, $"\\u{(int)c:x4}");
+        }
+        else
+        {
+            text.Append(c);
+        }
+    }
+
+    /// <summary>
+    /// Why a joint name cannot be written to a BVH file and read back as the same name, or null when it can.
+    /// The parser refuses such names and the writer too: one rule for both.
+    /// </summary>
+    internal static string? NameProblem(string name) =>
+        string.IsNullOrWhiteSpace(name) ? "is empty or white space only"
+        : name.AsSpan().IndexOfAny('\r', '\n') >= 0 ? "holds a line break"
+        : name.AsSpan().IndexOfAny('\0', '\uFFFD') >= 0 ? "holds a NUL or U+FFFD, which readers reject"
+        : IsTrimmedSpace(name[0]) || IsTrimmedSpace(name[^1]) ? "starts or ends with white space, which readers trim"
+        : name[^1] == '{' ? "ends in '{', which readers take for the opening brace"
+        : null;
+
+    /// <summary>The characters a reader trims from both ends of a name (as BvhTokenizer does).</summary>
+    internal static bool IsTrimmedSpace(char c) => c is ' ' or '\t' or '\v' or '\f';
+
+    private static int IndexOfControl(string text)
+    {
+        for (int i = 0; i < text.Length; i++)
+        {
+            char c = text[i];
+            if (c < 0x20 || c is >= '\u007F' and <= '\u009F')
+            {
+                return i;
+            }
+        }
+
+        return -1;
+    }
+}
