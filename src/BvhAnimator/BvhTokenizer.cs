@@ -157,7 +157,7 @@ internal sealed class BvhTokenizer : IDisposable
                 {
                     _tokenStart = start;
                     _pos = i;
-                    return new ReadOnlySpan<byte>(_buffer, start, i - start);
+                    return Token(start, i - start);
                 }
 
                 i++;
@@ -168,7 +168,7 @@ internal sealed class BvhTokenizer : IDisposable
             {
                 _tokenStart = _pos;
                 _pos += kept;
-                return new ReadOnlySpan<byte>(_buffer, _tokenStart, kept);
+                return Token(_tokenStart, kept);
             }
 
             start = _pos;
@@ -215,7 +215,7 @@ internal sealed class BvhTokenizer : IDisposable
             length--;
         }
 
-        return new ReadOnlySpan<byte>(_buffer, start, length);
+        return Token(start, length);
     }
 
     /// <summary>
@@ -325,6 +325,22 @@ internal sealed class BvhTokenizer : IDisposable
         }
     }
 
+    /// <summary>The token from <paramref name="start"/>, checked against <see cref="MaxTokenBytes"/> whatever the buffer holds.</summary>
+    private ReadOnlySpan<byte> Token(int start, int length)
+    {
+        if (length > MaxTokenBytes)
+        {
+            FailTooLong(start, length);
+        }
+
+        return new ReadOnlySpan<byte>(_buffer, start, length);
+    }
+
+    private void FailTooLong(int start, int length) =>
+        Fail(
+            (Line, ColumnAt(start)),
+            $"expected a token or name of at most {MaxTokenBytes / 1024} KiB ({MaxTokenBytes} bytes), found {Describe(_buffer.AsSpan(start, length))}");
+
     private static bool IsSpace(byte b) => b is (byte)' ' or (byte)'\t' or (byte)'\v' or (byte)'\f';
 
     private int ColumnAt(int index)
@@ -358,16 +374,14 @@ internal sealed class BvhTokenizer : IDisposable
             return false;
         }
 
-        if (_end - keepFrom > maxKept)
-        {
-            Fail(
-                (Line, ColumnAt(keepFrom)),
-                $"a token or name longer than {maxKept / 1024} KiB ({maxKept} bytes) starts here: {Describe(_buffer.AsSpan(keepFrom, _end - keepFrom))}; no BVH file has one");
-        }
-
         if (_bufferStart + _end - _lineStart > MaxLineBytes)
         {
             Fail((Line, 1), $"the line is longer than {MaxLineBytes / (1024 * 1024)} MiB ({MaxLineBytes} bytes); no BVH file has one");
+        }
+
+        if (_end - keepFrom > maxKept)
+        {
+            FailTooLong(keepFrom, _end - keepFrom);
         }
 
         int lineStartIndex = (int)Math.Max(0, _lineStart - _bufferStart);

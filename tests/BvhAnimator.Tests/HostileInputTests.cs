@@ -81,12 +81,21 @@ public sealed class HostileInputTests
     }
 
     [Fact]
-    public void Parse_FiveMegabyteJointName_KeepsTheName()
+    public void Parse_SixtyKilobyteJointName_KeepsTheName()
     {
-        string name = new('n', 5 * Megabyte);
+        string name = new('n', 60_000);
         BvhData data = BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
         Assert.Equal(name, data.Root.Name);
         Assert.Equal(name + "_End", data.Joints[1].Name);
+    }
+
+    [Fact]
+    public void Parse_FiveMegabyteJointName_FailsAtTheTokenCap()
+    {
+        string name = new('n', 5 * Megabyte);
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh"));
+        Assert.Equal((2, 6), (e.Line, e.Column));
+        Assert.Contains("at most 64 KiB", e.Message, StringComparison.Ordinal);
     }
 
     [Fact]
@@ -131,7 +140,7 @@ public sealed class HostileInputTests
             """;
         BvhData data = BvhParser.Parse(Text, "x.bvh");
         BvhWarning warning = Assert.Single(data.Warnings);
-        Assert.Equal("x.bvh(9,9): warning: the joint name 'Leg' is used again (first on line 5); FindJoint returns the first", warning.ToString());
+        Assert.Equal("x.bvh(9,9): warning: the joint name 'Leg' is used again (first on line 5); FindJoint returns the first, outputs call this one 'Leg~2'", warning.ToString());
         Assert.Equal(new Vector3d(1, 0, 0), data.Skeleton.FindJoint("Leg")!.Offset);
     }
 
