@@ -29,21 +29,25 @@ public static class BvhChannelExtensions
     /// <summary>Whether the channel is a translation (<c>Xposition</c>, <c>Yposition</c>, <c>Zposition</c>).</summary>
     /// <param name="channel">The channel.</param>
     /// <returns><see langword="true"/> for a position channel.</returns>
-    public static bool IsPosition(this BvhChannel channel) => channel <= BvhChannel.ZPosition;
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
+    public static bool IsPosition(this BvhChannel channel) => Checked(channel) <= BvhChannel.ZPosition;
 
     /// <summary>Whether the channel is a rotation.</summary>
     /// <param name="channel">The channel.</param>
     /// <returns><see langword="true"/> for a rotation channel.</returns>
-    public static bool IsRotation(this BvhChannel channel) => channel >= BvhChannel.XRotation;
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
+    public static bool IsRotation(this BvhChannel channel) => Checked(channel) >= BvhChannel.XRotation;
 
     /// <summary>The channel's axis: 0 for X, 1 for Y, 2 for Z.</summary>
     /// <param name="channel">The channel.</param>
     /// <returns>The 0-based axis index.</returns>
-    public static int Axis(this BvhChannel channel) => (int)channel % 3;
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
+    public static int Axis(this BvhChannel channel) => (int)Checked(channel) % 3;
 
     /// <summary>The channel's name as written in BVH files, for example <c>Zrotation</c>.</summary>
     /// <param name="channel">The channel.</param>
     /// <returns>The file name of the channel.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
     public static string ToBvhName(this BvhChannel channel) => channel switch
     {
         BvhChannel.XPosition => "Xposition",
@@ -54,4 +58,7 @@ public static class BvhChannelExtensions
         BvhChannel.ZRotation => "Zrotation",
         _ => throw new ArgumentOutOfRangeException(nameof(channel), channel, "Not a BVH channel."),
     };
+
+    private static BvhChannel Checked(BvhChannel channel) =>
+        (uint)channel <= (uint)BvhChannel.ZRotation ? channel : throw new ArgumentOutOfRangeException(nameof(channel), channel, "Not a BVH channel.");
 }

@@ -22,6 +22,7 @@ public sealed class BvhData
     /// <param name="motion">The values, <c>frameCount * skeleton.ChannelCount</c> of them, frame after frame. The array is used as it is, not copied.</param>
     /// <param name="sourceName">The file name or other name of the source, for messages.</param>
     /// <param name="warnings">Problems noticed while reading, if any.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="skeleton"/>, <paramref name="motion"/> or <paramref name="sourceName"/> is null.</exception>
     /// <exception cref="ArgumentException">The motion array has the wrong length, or the frame time is negative or not finite.</exception>
     public BvhData(
         BvhSkeleton skeleton,
@@ -33,6 +34,7 @@ public sealed class BvhData
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(motion);
+        ArgumentNullException.ThrowIfNull(sourceName);
         ArgumentOutOfRangeException.ThrowIfNegative(frameCount);
         if (!double.IsFinite(frameTime) || frameTime < 0.0)
         {

@@ -44,6 +44,7 @@ public static class BvhEdit
     public static BvhData Resample(BvhData data, double fps, InterpolationMode interpolation = InterpolationMode.Slerp)
     {
         ArgumentNullException.ThrowIfNull(data);
+        Guard.Defined(interpolation);
         if (!(fps > 0.0) || !double.IsFinite(fps))
         {
             throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive.");
@@ -119,6 +120,8 @@ public static class BvhEdit
     public static BvhData ConvertTranslation(BvhData data, BvhTranslationMode from, BvhTranslationMode to)
     {
         ArgumentNullException.ThrowIfNull(data);
+        Guard.Defined(from);
+        Guard.Defined(to);
         double[] motion = data.Motion.ToArray();
         if (from != to)
         {

@@ -7,8 +7,14 @@ namespace BvhAnimator;
 /// <param name="Message">What was noticed and what was done about it.</param>
 public readonly record struct BvhWarning(string SourceName, int Line, int Column, string Message)
 {
+    /// <summary>The file name or other name given for the source.</summary>
+    public string SourceName { get; init; } = SourceName ?? throw new ArgumentNullException(nameof(SourceName));
+
+    /// <summary>What was noticed and what was done about it.</summary>
+    public string Message { get; init; } = Message ?? throw new ArgumentNullException(nameof(Message));
+
     /// <summary>Formats MSBuild-style: <c>file(line,col): warning: message</c>, control characters escaped (<see cref="BvhText.EscapeControls"/>).</summary>
     /// <returns>The formatted warning, safe to print.</returns>
     public override string ToString() =>
-        $"{BvhText.EscapeControls(SourceName ?? "")}({Line},{Column}): warning: {BvhText.EscapeControls(Message ?? "")}";
+        $"{BvhText.EscapeControls(SourceName)}({Line},{Column}): warning: {BvhText.EscapeControls(Message)}";
 }

@@ -83,8 +83,10 @@ public abstract class BvhPositionWriter
     /// <param name="sourceName">The source's name (written by the JSON format).</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
     /// <returns>A new writer.</returns>
-    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6) =>
-        format switch
+    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
+    {
+        ArgumentNullException.ThrowIfNull(sourceName);
+        return format switch
         {
             PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision),
             PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision),
@@ -92,6 +94,7 @@ public abstract class BvhPositionWriter
             PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision),
             _ => throw new ArgumentOutOfRangeException(nameof(format), format, "Unknown position format."),
         };
+    }
 
     /// <summary>Writes one frame.</summary>
     /// <param name="frame">The 0-based frame index in the file.</param>
@@ -426,6 +429,7 @@ public sealed class JsonPositionWriter : BvhPositionWriter
     public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
+        ArgumentNullException.ThrowIfNull(sourceName);
         _json = StartDocument(output, skeleton, frameTime, sourceName);
     }
 

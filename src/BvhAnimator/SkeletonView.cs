@@ -71,8 +71,9 @@ public readonly struct SkeletonView
     /// <summary>The named views: <c>front</c>, <c>side</c>, <c>top</c>, and <c>three-quarter</c> (yaw 35, pitch 20).</summary>
     /// <param name="name">The view's name, any case.</param>
     /// <returns>The camera.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
     /// <exception cref="ArgumentException">The name is not one of those.</exception>
-    public static SkeletonView Named(string name) => name.ToUpperInvariant() switch
+    public static SkeletonView Named(string name) => (name ?? throw new ArgumentNullException(nameof(name))).ToUpperInvariant() switch
     {
         "FRONT" => new SkeletonView(0.0, 0.0),
         "SIDE" => new SkeletonView(90.0, 0.0),

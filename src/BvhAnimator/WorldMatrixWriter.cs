@@ -31,6 +31,7 @@ public sealed class WorldMatrixWriter
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
         ArgumentOutOfRangeException.ThrowIfNegative(precision);
         ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
         _output = output;
