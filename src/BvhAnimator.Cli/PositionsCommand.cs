@@ -112,7 +112,7 @@ internal static class PositionsCommand
             }
             catch (Exception e) when (e is BvhFormatException or CliErrorException or UsageException or IOException or UnauthorizedAccessException)
             {
-                errors.WriteLine(e is BvhFormatException or CliErrorException ? e.Message : $"{input}: error: {e.Message}");
+                CliApp.WriteError(errors, e is BvhFormatException or CliErrorException ? e.Message : $"{input}: error: {e.Message}");
                 Interlocked.Increment(ref failed);
             }
 
@@ -125,7 +125,7 @@ internal static class PositionsCommand
         });
 
         progress?.Clear();
-        stderr.WriteLine($"{inputs.Count - failed} of {inputs.Count} files written to {options.Output}{(failed > 0 ? $"; {failed} failed" : "")}");
+        CliApp.WriteError(stderr, $"{inputs.Count - failed} of {inputs.Count} files written to {options.Output}{(failed > 0 ? $"; {failed} failed" : "")}");
         return failed > 0 ? CliApp.BadInput : CliApp.Success;
     }
 

@@ -161,6 +161,18 @@ public sealed class TextSafetyTests : IDisposable
     }
 
     [Fact]
+    public void ManyInputs_ControlCharactersInAFailingPath_AreEscaped()
+    {
+        string output = Directory.CreateDirectory(Path.Combine(_folder, "out")).FullName;
+        string good = Write("good.bvh", Small);
+        string bad = Write("bad\u001b[2J.bvh", "HIERARCHY\nROOT\n");
+        CliResult result = CliRunner.Run(good, bad, "-o", output);
+        Assert.Equal(1, result.ExitCode);
+        Assert.Contains("bad\\x1b[2J.bvh(", result.Stderr, StringComparison.Ordinal);
+        AssertNoControls(result.Stderr);
+    }
+
+    [Fact]
     public void EscapeControls_C0DelAndC1_AreEscapedAndTheRestKept()
     {
         Assert.Equal("a\\x00\\x1f\\x7f\\u0080\\u009f\u00a0é\\z", BvhText.EscapeControls("a\0\u001f\u007f\u0080\u009f\u00a0é\\z"));
