@@ -83,8 +83,10 @@ public abstract class BvhPositionWriter
     /// <param name="sourceName">The source's name (written by the JSON format).</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
     /// <returns>A new writer.</returns>
-    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6) =>
-        format switch
+    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
+    {
+        ArgumentNullException.ThrowIfNull(sourceName);
+        return format switch
         {
             PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision),
             PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision),
@@ -92,6 +94,7 @@ public abstract class BvhPositionWriter
             PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision),
             _ => throw new ArgumentOutOfRangeException(nameof(format), format, "Unknown position format."),
         };
+    }
 
     /// <summary>Writes one frame.</summary>
     /// <param name="frame">The 0-based frame index in the file.</param>
@@ -248,7 +251,7 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
     public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         WriteHeader("frame,time,joint,x,y,z\n"u8);
     }
 
@@ -297,7 +300,7 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         {
             foreach (string axis in new[] { ".x", ".y", ".z" })
             {
-                header.Append(',').Append(CsvText.Quote(joint.Name + axis));
+                header.Append(',').Append(CsvText.Quote(joint.UniqueName + axis));
             }
         }
 
@@ -339,8 +342,16 @@ internal static class CsvText
 }
 
 /// <summary>A readable block per frame: <c>Frame N (t = S s)</c>, then one aligned line per node.</summary>
+/// <remarks>
+/// Nodes are named by <see cref="BvhJoint.UniqueName"/> with control characters escaped
+/// (<see cref="BvhText.EscapeControls"/>). Names are padded to the longest one of at most
+/// <see cref="MaxPaddedWidth"/> characters; a longer name is written whole and not padded to.
+/// </remarks>
 public sealed class TextPositionWriter : FrameFormattingWriter
 {
+    /// <summary>The widest name column: longer names are not padded to.</summary>
+    public const int MaxPaddedWidth = 32;
+
     private readonly byte[][] _paddedNames;
     private readonly int _width;
 
@@ -352,8 +363,9 @@ public sealed class TextPositionWriter : FrameFormattingWriter
     public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
-        int nameWidth = skeleton.Joints.Max(j => j.Name.Length);
-        _paddedNames = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes("  " + j.Name.PadRight(nameWidth)))];
+        string[] names = [.. skeleton.Joints.Select(j => BvhText.EscapeControls(j.UniqueName))];
+        int nameWidth = Math.Min(MaxPaddedWidth, names.Max(n => n.Length <= MaxPaddedWidth ? n.Length : 0));
+        _paddedNames = [.. names.Select(n => Encoding.UTF8.GetBytes("  " + n.PadRight(nameWidth)))];
         _width = precision + 7;
     }
 
@@ -418,6 +430,7 @@ public sealed class JsonPositionWriter : BvhPositionWriter
     public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
         : base(output, skeleton, frameTime, precision)
     {
+        ArgumentNullException.ThrowIfNull(sourceName);
         _json = StartDocument(output, skeleton, frameTime, sourceName);
     }
 
@@ -431,7 +444,7 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         json.WriteStartArray("joints");
         foreach (BvhJoint joint in skeleton.Joints)
         {
-            json.WriteStringValue(joint.Name);
+            json.WriteStringValue(joint.UniqueName);
         }
 
         json.WriteEndArray();

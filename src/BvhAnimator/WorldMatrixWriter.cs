@@ -31,12 +31,13 @@ public sealed class WorldMatrixWriter
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
         ArgumentOutOfRangeException.ThrowIfNegative(precision);
         ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
         _output = output;
         _skeleton = skeleton;
         _precision = precision;
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.Name)))];
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         if (json)
         {
             _json = JsonPositionWriter.StartDocument(output, skeleton, frameTime, sourceName);
