@@ -1,0 +1,251 @@
+namespace BvhAnimator.Tests;
+
+/// <summary>
+/// Random argument vectors for the command-line fuzz, from a table of every command and every option
+/// (as <c>HelpText</c> and the commands' switches name them) with valid and hostile values.
+/// </summary>
+internal sealed class CliFuzzArguments
+{
+    private static readonly string[] s_numbers =
+    [
+        "0", "-0", "1", "-1", "0.5", "30", "24", "1000", "1e308", "-1e308", "1e309", "NaN", "nan", "Infinity", "-Infinity", "\u221e",
+        "2147483647", "2147483648", "-2147483648", "-2147483649", "1e-310", "4.9e-324", "1,5", "0x10", " 1", "1 ", "1e", "+5",
+        "\u0663", "99999999999999999999999", "", "-", "--", "\"\"",
+    ];
+
+    private static readonly string[] s_ints = [.. s_numbers, "15", "16", "63", "64", "8192", "8193", "1024", "1025", "3", "6"];
+
+    private static readonly string[] s_ranges =
+    [
+        "0", "1", "2", "-1", "-2", "5:2", "0:0", "0:", ":0", ":", "1:", ":-1", "-10:", "0:1", "1:2", "2147483647", "-2147483648",
+        "2147483648", "0:2147483647", "-2147483648:2147483647", "-2147483648:", "a:b", "1:2:3", "", "-", "--", "1.5", "1e3", "0:1e308", " 0:1",
+    ];
+
+    private static readonly string[] s_times =
+    [
+        "0", "0.5", "0.02", "1,2,3", "-1", "1e308", "-1e308", "NaN", "", ",", "1e-310", "0,,1", "Infinity", "0, 0.01 ,0.02", "2147483648", "-0",
+    ];
+
+    private static readonly Dictionary<string, string[]> s_valid = new(StringComparer.Ordinal)
+    {
+        ["int"] = ["0", "1", "2", "3", "6", "15", "-1", "64", "100"],
+        ["number"] = ["0.5", "1", "2", "30", "-1", "45", "-30", "1e-3", "90"],
+        ["fps"] = ["30", "24", "60", "0.5", "120"],
+        ["range"] = ["0", "1", "-1", "0:1", "1:", "-1:", ":2", "0:0", "0:2"],
+        ["time"] = ["0", "0.5", "0.02", "1,2", "0.01,0.03"],
+        ["format"] = ["text", "csv", "json"],
+        ["layout"] = ["long", "wide"],
+        ["translation"] = ["replace", "add"],
+        ["interpolate"] = ["slerp", "nearest"],
+        ["end"] = ["clamp", "loop", "error"],
+        ["axes"] = ["y-up-to-z-up", "z-up-to-y-up", "unity"],
+        ["order"] = ["XYZ", "ZYX", "YXZ"],
+        ["view"] = ["front", "side", "top", "three-quarter"],
+        ["renderformat"] = ["svg", "html"],
+    };
+
+    /// <summary>--fps values whose frame count no output cap bounds once the output is a file or a buffer.</summary>
+    private static readonly HashSet<string> s_hugeFps = ["1e308", "2147483647", "2147483648", "99999999999999999999999", "1000"];
+
+    private static readonly Dictionary<string, string[]> s_words = new(StringComparer.Ordinal)
+    {
+        ["format"] = ["text", "csv", "json", "JSON", "Csv", "xml", "svg", "html", "", "-"],
+        ["layout"] = ["long", "wide", "WIDE", "tall", ""],
+        ["translation"] = ["replace", "add", "ADD", "subtract", ""],
+        ["interpolate"] = ["slerp", "nearest", "NEAREST", "cubic", ""],
+        ["end"] = ["clamp", "loop", "error", "LOOP", "wrap", ""],
+        ["axes"] = ["y-up-to-z-up", "z-up-to-y-up", "unity", "left-handed", "x-up", ""],
+        ["order"] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "zyx", "XXY", "XY", ""],
+        ["view"] = ["front", "side", "top", "three-quarter", "THREE-QUARTER", "back", ""],
+        ["renderformat"] = ["svg", "html", "SVG", "png", ""],
+    };
+
+    /// <summary>Every command's options: name, and the kind of value it takes (null for a switch).</summary>
+    private static readonly Dictionary<string, (string Name, string? Kind)[]> s_commands = new(StringComparer.Ordinal)
+    {
+        ["positions"] =
+        [
+            ("-f", "format"), ("--format", "format"), ("--layout", "layout"), ("--frames", "range"), ("-t", "translation"), ("--translation", "translation"),
+            ("-p", "int"), ("--precision", "int"), ("-o", "output"), ("--output", "output"), ("-j", "int"), ("--threads", "int"), ("--lenient", null),
+            ("--fps", "fps"), ("--interpolate", "interpolate"), ("-h", null), ("--help", null),
+        ],
+        ["info"] = [("--lenient", null), ("-h", null), ("--help", null)],
+        ["sample"] =
+        [
+            ("--time", "time"), ("-T", "time"), ("--interpolate", "interpolate"), ("--speed", "number"), ("--end", "end"), ("-f", "format"), ("--format", "format"),
+            ("-p", "int"), ("--precision", "int"), ("-t", "translation"), ("--translation", "translation"), ("-o", "output"), ("--output", "output"),
+            ("--lenient", null), ("--frames", "range"), ("-h", null), ("--help", null),
+        ],
+        ["matrices"] =
+        [
+            ("-f", "format"), ("--format", "format"), ("--frames", "range"), ("-p", "int"), ("--precision", "int"), ("-t", "translation"),
+            ("--translation", "translation"), ("-o", "output"), ("--output", "output"), ("--lenient", null), ("-h", null), ("--help", null),
+        ],
+        ["convert"] =
+        [
+            ("--frames", "range"), ("--fps", "fps"), ("--interpolate", "interpolate"), ("--axes", "axes"), ("--rotation-order", "order"), ("--scale", "number"),
+            ("--to-translation", "translation"), ("-t", "translation"), ("--translation", "translation"), ("--decimals", "int"), ("-o", "output"),
+            ("--output", "output"), ("--lenient", null), ("-h", null), ("--help", null),
+        ],
+        ["render"] =
+        [
+            ("-o", "output"), ("--output", "output"), ("-f", "renderformat"), ("--format", "renderformat"), ("--frame", "int"), ("--view", "view"),
+            ("--yaw", "number"), ("--pitch", "number"), ("--width", "int"), ("--height", "int"), ("--labels", null), ("--no-grid", null),
+            ("-t", "translation"), ("--translation", "translation"), ("--lenient", null), ("-h", null), ("--help", null),
+        ],
+    };
+
+    private static readonly string[] s_commandNames = [.. s_commands.Keys];
+
+    private static readonly (string Name, string? Kind)[] s_allOptions = [.. s_commands.Values.SelectMany(o => o).Distinct()];
+
+    private static readonly string[] s_junk = ["--", "-", "", "-x", "--bogus", "--format=", "--=", "-=", "-ff", "--lenient=yes", "--labels=1", "posiitons", "help", "--version", "\u001b[2J"];
+
+    private readonly CliFuzzInputs _files;
+    private readonly Random _random;
+    private readonly string[] _outputs;
+    private readonly string[] _badPaths;
+
+    public CliFuzzArguments(CliFuzzInputs files, Random random)
+    {
+        _files = files;
+        _random = random;
+        string o = files.OutFolder;
+        _outputs =
+        [
+            .. new[] { "x.csv", "x.txt", "x.json", "x.svg", "x.html", "x.htm", "x.bvh", "x.png", "X.SVG", "noext" }.Select(n => Path.Combine(o, n)),
+            o, Path.Combine(files.Root, "no-such-folder", "x.csv"), Path.Combine(files.Root, "folder.bvh"), Path.Combine(o, "--"), Path.Combine(o, "\"\""), "-", "",
+        ];
+        _badPaths =
+        [
+            Path.Combine(files.Root, "missing.bvh"), Path.Combine(files.Root, "no-such-folder", "x.bvh"), files.InFolder, files.EmptyFolder,
+            Path.Combine(files.Root, "folder.bvh"), "-", "", "--", "\"\"", "missing", files.Root + "/",
+        ];
+    }
+
+    /// <summary>The next argument vector, and what standard input holds for it.</summary>
+    public string[] Next(out byte[] stdin)
+    {
+        stdin = _random.Next(4) == 0 ? [] : CliFuzzInputs.SmallBytes;
+        int roll = _random.Next(100);
+        if (roll < 3)
+        {
+            return TopLevel();
+        }
+
+        string command = s_commandNames[_random.Next(s_commandNames.Length)];
+        var args = new List<string>();
+        int inputs = _random.Next(10) switch { 0 => 0, 1 => 2, 2 when command == "positions" => 3, _ => 1 };
+        for (int i = 0; i < inputs; i++)
+        {
+            args.Insert(_random.Next(args.Count + 1), Input());
+        }
+
+        int options = _random.Next(5);
+        for (int i = 0; i < options; i++)
+        {
+            AddOption(args, command);
+        }
+
+        if (_random.Next(25) == 0)
+        {
+            args.Insert(_random.Next(args.Count + 1), Pick(s_junk));
+        }
+
+        if (command != "positions" || _random.Next(2) == 0)
+        {
+            args.Insert(0, command);
+        }
+
+        return Bound(command, args);
+    }
+
+    private string[] TopLevel() => _random.Next(6) switch
+    {
+        0 => [],
+        1 => ["--version"],
+        2 => [Pick(["-h", "--help", "help"])],
+        3 => ["help", Pick([.. s_commandNames, "bogus", "", "--help"])],
+        4 => [Pick(s_junk), .. _random.Next(2) == 0 ? [Input()] : Array.Empty<string>()],
+        _ => [Pick(["posiitons", "rendr", "inf", "convrt", "sampel", "matrix"]), Input()],
+    };
+
+    private string Input()
+    {
+        int roll = _random.Next(100);
+        return roll < 88 ? Pick(_files.Bounded)
+            : roll < 90 ? Pick(_files.Huge)
+            : Pick(_badPaths);
+    }
+
+    private void AddOption(List<string> args, string command)
+    {
+        (string name, string? kind) = _random.Next(12) == 0 ? Pick(s_allOptions) : Pick(s_commands[command]);
+        if (kind is null)
+        {
+            args.Add(_random.Next(30) == 0 ? name + "=x" : name);
+            return;
+        }
+
+        string value = _random.Next(12) == 0 ? Pick(s_numbers) : Value(kind);
+        int form = _random.Next(20);
+        if (form == 0)
+        {
+            args.Add(name); // the value is missing, or the next argument takes its place
+        }
+        else if (form < 4 && name.StartsWith("--", StringComparison.Ordinal))
+        {
+            args.Add($"{name}={value}");
+        }
+        else
+        {
+            args.Add(name);
+            args.Add(value);
+        }
+    }
+
+    /// <summary>Most values are valid, so that runs get past parsing; the rest come from the hostile pools.</summary>
+    private string Value(string kind) => _random.Next(4) < 3 && s_valid.TryGetValue(kind, out string[]? valid) ? Pick(valid) : kind switch
+    {
+        "int" => Pick(s_ints),
+        "number" or "fps" => Pick(s_numbers),
+        "range" => Pick(s_ranges),
+        "time" => Pick(s_times),
+        "output" => Pick(_outputs),
+        _ => Pick(s_words[kind]),
+    };
+
+    /// <summary>
+    /// Keeps the run's work bounded by the stdout cap: a run that writes files, resamples in memory or
+    /// draws (render, convert, <c>-o FILE</c>, several inputs, a folder) gets a small file in place of a
+    /// huge-declared one, and a moderate frame rate in place of a huge one.
+    /// </summary>
+    private string[] Bound(string command, List<string> args)
+    {
+        bool toFile = command is "render" or "convert"
+            || args.Any(a => a == _files.InFolder || a == _files.Root + "/")
+            || args.Count(a => _files.Bounded.Contains(a) || _files.Huge.Contains(a)) > 1;
+        for (int i = 0; i < args.Count && !toFile; i++)
+        {
+            toFile = (args[i] is "-o" or "--output" && i + 1 < args.Count && args[i + 1] is not "-")
+                || (args[i].StartsWith("--output=", StringComparison.Ordinal) && args[i] != "--output=-");
+        }
+
+        if (!toFile)
+        {
+            return [.. args];
+        }
+
+        for (int i = 0; i < args.Count; i++)
+        {
+            bool fpsValue = (i > 0 && args[i - 1] == "--fps" && s_hugeFps.Contains(args[i])) || (args[i].StartsWith("--fps=", StringComparison.Ordinal) && s_hugeFps.Contains(args[i][6..]));
+            args[i] = _files.Huge.Contains(args[i]) || (args[i] == _files.HugeDuration && args.Any(a => a.StartsWith("--fps", StringComparison.Ordinal))) ? _files.SmallFile
+                : fpsValue ? (args[i].StartsWith("--fps=", StringComparison.Ordinal) ? "--fps=30" : "30")
+                : args[i];
+        }
+
+        return [.. args];
+    }
+
+    private T Pick<T>(T[] items) => items[_random.Next(items.Length)];
+}

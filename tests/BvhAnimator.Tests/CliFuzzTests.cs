@@ -1,0 +1,258 @@
+using System.Diagnostics;
+using System.Globalization;
+using BvhAnimator.Cli;
+using Xunit.Abstractions;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>
+/// Fuzzes the command line: random argument vectors made of the real commands and options, with valid
+/// and hostile values, over small hostile files. Every run must end with exit code 0, 1 or 2, let no
+/// exception escape, print no stack trace or exception name, and write a bounded output.
+/// </summary>
+/// <remarks>
+/// Deterministic (fixed seed). 20,000 runs by default; <c>BVHANIMATOR_CLI_FUZZ_ITERATIONS</c> and
+/// <c>BVHANIMATOR_CLI_FUZZ_SEED</c> change them. Runs go through <see cref="CliApp.Run"/> in-process
+/// (as <see cref="CliRunner"/> does) with a standard output capped at 4 MiB (some 16 times the largest legitimate output here), so an endless write ends in a
+/// "runaway output" failure. What the cap cannot stop in-process (an endless write into an <c>-o</c> file,
+/// a 16 GB resampling buffer, a loop that writes nothing) is not generated here: files that declare
+/// 2,147,483,647 frames and huge <c>--fps</c> values only go to standard output, and
+/// <see cref="Run_UnboundedCombinations_EndWithBoundedOutput"/> runs those combinations as separate
+/// processes under memory, file-size and time limits.
+/// </remarks>
+public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
+{
+    private const long StdoutCap = 4L << 20;
+    private const int StderrCap = 1 << 20;
+    private const int ShownFailures = 20;
+
+    /// <summary>Far above the slowest legitimate run (milliseconds); only an endless one takes this long.</summary>
+    private static readonly TimeSpan s_runaway = TimeSpan.FromSeconds(60);
+
+    private readonly CliFuzzInputs _files = new();
+
+    public void Dispose() => _files.Dispose();
+
+    [Fact]
+    public void Run_RandomArgumentVectors_ExitCleanlyWithBoundedOutput()
+    {
+        int iterations = EnvInt("BVHANIMATOR_CLI_FUZZ_ITERATIONS", 20_000);
+        int seed = EnvInt("BVHANIMATOR_CLI_FUZZ_SEED", 20261216);
+        var generator = new CliFuzzArguments(_files, new Random(seed));
+        var failures = new Dictionary<string, FuzzFailure>(StringComparer.Ordinal);
+        var exitCodes = new SortedDictionary<int, int>();
+        var clock = Stopwatch.StartNew();
+        double slowest = 0.0;
+        string slowestArgs = "";
+        int runs = 0;
+        for (; runs < iterations; runs++)
+        {
+            string[] args = generator.Next(out byte[] stdin);
+            var run = Stopwatch.StartNew();
+            (int code, string? failure, string stderr) = RunOnce(args, stdin);
+            if (run.Elapsed.TotalSeconds > slowest)
+            {
+                (slowest, slowestArgs) = (run.Elapsed.TotalSeconds, Show(args));
+            }
+
+            exitCodes[code] = exitCodes.GetValueOrDefault(code) + 1;
+            failure ??= LeftBehind();
+            if (failure is not null)
+            {
+                Record(failures, failure, args, stderr, runs);
+                if (failure.StartsWith("still running", StringComparison.Ordinal))
+                {
+                    runs++;
+                    break; // the run cannot be stopped: what follows would share the machine with it
+                }
+            }
+        }
+
+        string histogram = string.Join(", ", exitCodes.Select(p => string.Create(CultureInfo.InvariantCulture, $"exit {p.Key}: {p.Value}")));
+        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{runs} runs (seed {seed}) in {clock.Elapsed.TotalSeconds:F1} s; {histogram}"));
+        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"slowest run {slowest * 1000:F0} ms: {slowestArgs}"));
+        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{failures.Values.Sum(f => f.Count)} failed runs in {failures.Count} classes"));
+        foreach (FuzzFailure f in failures.Values)
+        {
+            output.WriteLine(f.ToString());
+        }
+
+        Assert.True(
+            failures.Count == 0,
+            $"{failures.Count} classes of failing runs (seed {seed}; files under {_files.Root}, shown as $FUZZ):\n\n"
+            + string.Join("\n\n", failures.Values.Take(ShownFailures)));
+    }
+
+    [BashFact]
+    public void Run_UnboundedCombinations_EndWithBoundedOutput()
+    {
+        string huge = _files.Huge[0];
+        string small = _files.SmallFile;
+        string Out(string name) => Path.Combine(_files.OutFolder, name);
+        string[][] combinations =
+        [
+            ["render", huge, "-o", Out("huge.svg")],
+            ["render", huge, "-o", Out("huge.html")],
+            ["render", _files.Huge[2], "-o", Out("huge-time.html")],
+            ["positions", huge, "-f", "csv", "-o", Out("huge.csv")],
+            ["matrices", huge, "-o", Out("huge-matrices.csv")],
+            ["positions", _files.InFolder, _files.HugeFolder, "-o", _files.OutFolder],
+            ["convert", huge, "--fps", "30", "-o", Out("huge-30.bvh")],
+            ["convert", huge, "--scale", "2", "--axes", "unity", "--rotation-order", "XYZ", "-o", Out("huge-edit.bvh")],
+            ["convert", small, "--fps", "1e308", "-o", Out("fps-1e308.bvh")],
+            ["convert", small, "--fps", "1e9", "-o", Out("fps-1e9.bvh")],
+            ["convert", _files.HugeDuration, "--fps", "30", "-o", Out("long-30.bvh")],
+            ["positions", small, "--fps", "1e9", "-o", Out("fps-1e9.txt")],
+        ];
+        var failures = new List<string>();
+        var clock = Stopwatch.StartNew();
+        foreach (string[] args in combinations)
+        {
+            if (RunAsProcess(args) is string failure)
+            {
+                failures.Add(failure);
+            }
+
+            LeftBehind();
+        }
+
+        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{combinations.Length} processes in {clock.Elapsed.TotalSeconds:F1} s; {failures.Count} failed"));
+        failures.ForEach(output.WriteLine);
+        Assert.True(failures.Count == 0, string.Join("\n\n", failures));
+    }
+
+    /// <summary>One in-process run; the failure, if any, in words.</summary>
+    private static (int Code, string? Failure, string Stderr) RunOnce(string[] args, byte[] stdinBytes)
+    {
+        using var stdin = new MemoryStream(stdinBytes);
+        using var stdout = new CappedStream(StdoutCap);
+        using var stderr = new CappedWriter(StderrCap);
+        Task<int> task = Task.Run(() => CliApp.Run(args, stdin, stdout, stderr));
+        try
+        {
+            if (!task.Wait(s_runaway))
+            {
+                return (-1, $"still running after {s_runaway.TotalSeconds:F0} s (a runaway run; the fuzz stopped here)", "");
+            }
+        }
+        catch (AggregateException e) when (e.InnerException is not null)
+        {
+            Exception inner = e.InnerException;
+            string escaped = stdout.Tripped || stderr.Tripped
+                ? $"runaway output ({(stdout.Tripped ? "stdout" : "stderr")} past its cap), then {inner.GetType().Name} escaped"
+                : $"{inner.GetType().FullName} escaped from {ThrownAt(inner)}: {FirstLine(inner.Message)}";
+            return (-1, escaped, SafeText(stderr));
+        }
+
+        int code = task.Result;
+        string text = stderr.ToString();
+        string? failure = stdout.Tripped || stderr.Tripped ? $"runaway output: more than the cap on {(stdout.Tripped ? "stdout (4 MiB)" : "stderr (1 Mi chars)")}, exit {code}"
+            : code is not (CliApp.Success or CliApp.BadInput or CliApp.BadUsage) ? $"exit code {code}"
+            : StackTraceIn(text) is string trace ? trace
+            : null;
+        return (code, failure, text);
+    }
+
+    /// <summary>One out-of-process run under limits: 4 GB of address space, 16 MiB per file, 20 s.</summary>
+    private string? RunAsProcess(string[] args)
+    {
+        string quoted = string.Join(' ', args.Select(a => "'" + a.Replace("'", "'\\''", StringComparison.Ordinal) + "'"));
+        string err = Path.Combine(_files.Root, "stderr.txt");
+        string script = $$"""
+            ulimit -v 4000000; ulimit -f 16384
+            timeout -s KILL 20 $CLI {{quoted}} < /dev/null 2> '{{err}}' | head -c {{StdoutCap + 1}} | wc -c
+            echo "exit ${PIPESTATUS[0]}"
+            """;
+        (int _, string stdout, string _) = CliProcess.Bash(script);
+        string[] lines = stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries);
+        long bytes = long.Parse(lines[0], CultureInfo.InvariantCulture);
+        int code = int.Parse(lines[^1]["exit ".Length..], CultureInfo.InvariantCulture);
+        string stderr = File.Exists(err) ? File.ReadAllText(err) : "";
+        string? failure = code == 137 ? "still running after 20 s (killed)"
+            : code == 153 ? "runaway output: an output file past 16 MiB (killed by SIGXFSZ)"
+            : bytes > StdoutCap ? "runaway output: more than 4 MiB on stdout"
+            : code is not (CliApp.Success or CliApp.BadInput or CliApp.BadUsage) ? $"exit code {code}"
+            : StackTraceIn(stderr);
+        return failure is null ? null : $"{failure}\n  argv: {Show(args)}\n  stderr: {Excerpt(stderr)}";
+    }
+
+    /// <summary>The method that threw, so that one defect reached by many argument vectors counts once.</summary>
+    private static string ThrownAt(Exception e) =>
+        new StackTrace(e).GetFrames().Select(f => f.GetMethod()).FirstOrDefault(m => m?.DeclaringType?.Namespace?.StartsWith("BvhAnimator", StringComparison.Ordinal) == true) is { } method
+            ? $"{method.DeclaringType!.FullName}.{method.Name}"
+            : "outside BvhAnimator";
+
+    private static string? StackTraceIn(string stderr) =>
+        stderr.Split('\n').FirstOrDefault(l => l.StartsWith("   at ", StringComparison.Ordinal)) is string at ? $"a stack trace on stderr ({at.Trim()})"
+        : stderr.Contains("Exception", StringComparison.Ordinal) ? "an exception type named on stderr"
+        : null;
+
+    /// <summary>A temporary file an interrupted or failed run left in the output folder; removed.</summary>
+    private string? LeftBehind()
+    {
+        string[] temps = [.. Directory.EnumerateFiles(_files.OutFolder, ".*.tmp")];
+        foreach (string temp in temps)
+        {
+            File.Delete(temp);
+        }
+
+        return temps.Length == 0 ? null : $"a temporary file left in the output folder ({Path.GetFileName(temps[0])[..Math.Min(20, Path.GetFileName(temps[0]).Length)]}...)";
+    }
+
+    private void Record(Dictionary<string, FuzzFailure> failures, string failure, string[] args, string stderr, int index)
+    {
+        string command = args.Length > 0 && args[0] is "info" or "positions" or "sample" or "matrices" or "convert" or "render" or "help" ? args[0] : "positions";
+        string key = failure.Contains(" escaped from ", StringComparison.Ordinal)
+            ? failure[..failure.IndexOf(':', StringComparison.Ordinal)]
+            : $"{command} | {failure} | {Normalize(FirstLine(stderr))}";
+        if (failures.TryGetValue(key, out FuzzFailure? known))
+        {
+            known.Count++;
+            return;
+        }
+
+        failures[key] = new FuzzFailure(failure, index, Show(args), Excerpt(stderr));
+    }
+
+    /// <summary>A stderr line with its variable parts (paths, numbers, quoted values) blurred, to group failures.</summary>
+    private string Normalize(string line)
+    {
+        string text = line.Replace(_files.Root, "$FUZZ", StringComparison.Ordinal);
+        text = System.Text.RegularExpressions.Regex.Replace(text, @"'[^']*'", "'…'");
+        text = System.Text.RegularExpressions.Regex.Replace(text, @"\$FUZZ\S*", "$FUZZ/…");
+        return System.Text.RegularExpressions.Regex.Replace(text, @"[0-9]+", "#");
+    }
+
+    private string Show(string[] args) =>
+        string.Join(' ', args.Select(a => a.Length == 0 ? "''" : a.Any(c => char.IsWhiteSpace(c) || char.IsControl(c) || c == '\'') ? $"'{Escape(a)}'" : a))
+            .Replace(_files.Root, "$FUZZ", StringComparison.Ordinal);
+
+    private static string Escape(string text) =>
+        string.Concat(text.Select(c => char.IsControl(c) ? $"\\x{(int)c:x2}" : c == '\'' ? "'\\''" : c.ToString()));
+
+    private string Excerpt(string stderr)
+    {
+        string[] lines = stderr.Replace(_files.Root, "$FUZZ", StringComparison.Ordinal).Split('\n').Take(4).Select(l => Escape(l.TrimEnd('\r'))).ToArray();
+        return string.Join("\n          ", lines).TrimEnd();
+    }
+
+    private static string FirstLine(string text)
+    {
+        int end = text.IndexOf('\n', StringComparison.Ordinal);
+        return end < 0 ? text : text[..end].TrimEnd('\r');
+    }
+
+    private static string SafeText(CappedWriter writer) => writer.ToString();
+
+    private static int EnvInt(string name, int fallback) =>
+        int.TryParse(Environment.GetEnvironmentVariable(name), NumberStyles.None, CultureInfo.InvariantCulture, out int value) ? value : fallback;
+
+    /// <summary>One class of failure: the first run that showed it, and how many did.</summary>
+    private sealed class FuzzFailure(string what, int index, string args, string stderr)
+    {
+        public int Count { get; set; } = 1;
+
+        public override string ToString() =>
+            string.Create(CultureInfo.InvariantCulture, $"{what} ({Count} run{(Count == 1 ? "" : "s")}; first at run {index})\n  argv: {args}\n  stderr: {stderr}");
+    }
+}
