@@ -29,7 +29,7 @@ internal sealed class CliFuzzArguments
     private static readonly Dictionary<string, string[]> s_valid = new(StringComparer.Ordinal)
     {
         ["int"] = ["0", "1", "2", "3", "6", "15", "-1", "64", "100"],
-        ["number"] = ["0.5", "1", "2", "30", "-1", "45", "-30", "1e-3", "90"],
+        ["number"] = ["0.5", "1", "2", "30", "-1", "45", "-30", "1e-3", "90", "0"],
         ["fps"] = ["30", "24", "60", "0.5", "120"],
         ["range"] = ["0", "1", "-1", "0:1", "1:", "-1:", ":2", "0:0", "0:2"],
         ["time"] = ["0", "0.5", "0.02", "1,2", "0.01,0.03"],
@@ -135,7 +135,7 @@ internal sealed class CliFuzzArguments
 
         string command = s_commandNames[_random.Next(s_commandNames.Length)];
         var args = new List<string>();
-        int inputs = _random.Next(10) switch { 0 => 0, 1 => 2, 2 when command == "positions" => 3, _ => 1 };
+        int inputs = _random.Next(20) switch { 0 => 0, 1 => 2, 2 when command == "positions" => 3, 3 when command == "positions" => 2, _ => 1 };
         for (int i = 0; i < inputs; i++)
         {
             args.Insert(_random.Next(args.Count + 1), Input());
@@ -145,6 +145,11 @@ internal sealed class CliFuzzArguments
         for (int i = 0; i < options; i++)
         {
             AddOption(args, command);
+        }
+
+        if (_random.Next(8) != 0)
+        {
+            AddRequired(args, command);
         }
 
         if (_random.Next(25) == 0)
@@ -176,6 +181,19 @@ internal sealed class CliFuzzArguments
         return roll < 88 ? Pick(_files.Bounded)
             : roll < 90 ? Pick(_files.Huge)
             : Pick(_badPaths);
+    }
+
+    /// <summary>What the command cannot run without (sample's times, convert's and render's output), at a random place.</summary>
+    private void AddRequired(List<string> args, string command)
+    {
+        string[] required = command switch
+        {
+            "sample" => ["--time", Pick(s_valid["time"])],
+            "convert" => ["-o", Path.Combine(_files.OutFolder, "x.bvh")],
+            "render" => ["-o", Path.Combine(_files.OutFolder, Pick(["x.svg", "x.html"]))],
+            _ => [],
+        };
+        args.InsertRange(_random.Next(args.Count + 1), required);
     }
 
     private void AddOption(List<string> args, string command)
@@ -216,13 +234,16 @@ internal sealed class CliFuzzArguments
     };
 
     /// <summary>
-    /// Keeps the run's work bounded by the stdout cap: a run that writes files, resamples in memory or
-    /// draws (render, convert, <c>-o FILE</c>, several inputs, a folder) gets a small file in place of a
-    /// huge-declared one, and a moderate frame rate in place of a huge one.
+    /// Keeps the run's work bounded by the stdout cap: a run that writes files, resamples in memory,
+    /// draws, or skips frames before it writes (render, convert, <c>-o FILE</c>, several inputs, a folder,
+    /// <c>--frames</c>) gets a small file in place of a huge-declared one, and a moderate frame rate in
+    /// place of a huge one.
     /// </summary>
     private string[] Bound(string command, List<string> args)
     {
+        Confine(args);
         bool toFile = command is "render" or "convert"
+            || args.Any(a => a.StartsWith("--frames", StringComparison.Ordinal))
             || args.Any(a => a == _files.InFolder || a == _files.Root + "/")
             || args.Count(a => _files.Bounded.Contains(a) || _files.Huge.Contains(a)) > 1;
         for (int i = 0; i < args.Count && !toFile; i++)
@@ -246,6 +267,26 @@ internal sealed class CliFuzzArguments
 
         return [.. args];
     }
+
+    /// <summary>Every <c>-o</c> value, whatever it is (a number, an option name that took its place), becomes a path in the output folder.</summary>
+    private void Confine(List<string> args)
+    {
+        for (int i = 0; i < args.Count; i++)
+        {
+            if (args[i] is "-o" or "--output" && i + 1 < args.Count)
+            {
+                args[i + 1] = Inside(args[i + 1]);
+                i++;
+            }
+            else if (args[i].StartsWith("--output=", StringComparison.Ordinal))
+            {
+                args[i] = "--output=" + Inside(args[i]["--output=".Length..]);
+            }
+        }
+    }
+
+    private string Inside(string path) =>
+        path is "-" or "" || path.StartsWith(_files.Root, StringComparison.Ordinal) ? path : Path.Combine(_files.OutFolder, path.Replace('/', '_'));
 
     private T Pick<T>(T[] items) => items[_random.Next(items.Length)];
 }

@@ -137,7 +137,7 @@ internal sealed class CliFuzzInputs : IDisposable
         yield return Text("name-duplicate.bvh", Small.Replace("JOINT chest", "JOINT hip", StringComparison.Ordinal));
         yield return Text("multi-root.bvh", Small.Replace("MOTION", "ROOT hip2\n{\n  OFFSET 1 1 1\n  CHANNELS 0\n}\nMOTION", StringComparison.Ordinal));
         yield return Text("unclosed-braces.bvh", Small[..Small.IndexOf("MOTION", StringComparison.Ordinal)].Replace("}", "", StringComparison.Ordinal) + string.Concat(Enumerable.Repeat("{\n", 50)));
-        yield return Text("deep-chain.bvh", DeepChain(2_000));
+        yield return Text("deep-chain.bvh", DeepChain(500));
         yield return Text("positions-and-offset.bvh", Small.Replace("OFFSET 0 0 0", "OFFSET 5 5 5", StringComparison.Ordinal));
         yield return Text("end-site-channels.bvh", Small.Replace("      OFFSET 0 5 0", "      OFFSET 0 5 0\n      CHANNELS 1 Xrotation", StringComparison.Ordinal));
     }

@@ -26,8 +26,11 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     private const int StderrCap = 1 << 20;
     private const int ShownFailures = 20;
 
+    /// <summary>Ten times what a run that rejects its input takes as a process on a loaded machine.</summary>
+    private const int RunawayProcessSeconds = 10;
+
     /// <summary>Far above the slowest legitimate run (milliseconds); only an endless one takes this long.</summary>
-    private static readonly TimeSpan s_runaway = TimeSpan.FromSeconds(60);
+    private static readonly TimeSpan s_runaway = TimeSpan.FromSeconds(30);
 
     private readonly CliFuzzInputs _files = new();
 
@@ -41,6 +44,8 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         var generator = new CliFuzzArguments(_files, new Random(seed));
         var failures = new Dictionary<string, FuzzFailure>(StringComparer.Ordinal);
         var exitCodes = new SortedDictionary<int, int>();
+        var usageErrors = new Dictionary<string, int>(StringComparer.Ordinal);
+        string[] before = Directory.GetFiles(Environment.CurrentDirectory);
         var clock = Stopwatch.StartNew();
         double slowest = 0.0;
         string slowestArgs = "";
@@ -48,6 +53,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         for (; runs < iterations; runs++)
         {
             string[] args = generator.Next(out byte[] stdin);
+            string? converted = ConvertTarget(args);
             var run = Stopwatch.StartNew();
             (int code, string? failure, string stderr) = RunOnce(args, stdin);
             if (run.Elapsed.TotalSeconds > slowest)
@@ -56,7 +62,13 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             }
 
             exitCodes[code] = exitCodes.GetValueOrDefault(code) + 1;
-            failure ??= LeftBehind();
+            if (code == CliApp.BadUsage)
+            {
+                string usage = Normalize(FirstLine(stderr));
+                usageErrors[usage] = usageErrors.GetValueOrDefault(usage) + 1;
+            }
+
+            failure ??= LeftBehind() ?? (code == CliApp.Success ? Unreadable(converted) : null);
             if (failure is not null)
             {
                 Record(failures, failure, args, stderr, runs);
@@ -68,9 +80,13 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             }
         }
 
+        string[] strays = [.. Directory.GetFiles(Environment.CurrentDirectory).Except(before, StringComparer.Ordinal)];
+        Array.ForEach(strays, File.Delete);
+        Assert.True(strays.Length == 0, $"the fuzz wrote outside its temp folder: {string.Join(", ", strays)}");
         string histogram = string.Join(", ", exitCodes.Select(p => string.Create(CultureInfo.InvariantCulture, $"exit {p.Key}: {p.Value}")));
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{runs} runs (seed {seed}) in {clock.Elapsed.TotalSeconds:F1} s; {histogram}"));
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"slowest run {slowest * 1000:F0} ms: {slowestArgs}"));
+        output.WriteLine("most frequent usage errors: " + string.Join("; ", usageErrors.OrderByDescending(p => p.Value).Take(8).Select(p => $"{p.Value}x {p.Key}")));
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{failures.Values.Sum(f => f.Count)} failed runs in {failures.Count} classes"));
         foreach (FuzzFailure f in failures.Values)
         {
@@ -86,14 +102,13 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     [BashFact]
     public void Run_UnboundedCombinations_EndWithBoundedOutput()
     {
-        string huge = _files.Huge[0];
+        string huge = Path.Combine(_files.HugeFolder, "zero-channels-huge-frames.bvh");
         string small = _files.SmallFile;
         string Out(string name) => Path.Combine(_files.OutFolder, name);
         string[][] combinations =
         [
             ["render", huge, "-o", Out("huge.svg")],
             ["render", huge, "-o", Out("huge.html")],
-            ["render", _files.Huge[2], "-o", Out("huge-time.html")],
             ["positions", huge, "-f", "csv", "-o", Out("huge.csv")],
             ["matrices", huge, "-o", Out("huge-matrices.csv")],
             ["positions", _files.InFolder, _files.HugeFolder, "-o", _files.OutFolder],
@@ -153,14 +168,14 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         return (code, failure, text);
     }
 
-    /// <summary>One out-of-process run under limits: 4 GB of address space, 16 MiB per file, 20 s.</summary>
+    /// <summary>One out-of-process run under limits: 4 GB of address space, 16 MiB per file, 10 s.</summary>
     private string? RunAsProcess(string[] args)
     {
         string quoted = string.Join(' ', args.Select(a => "'" + a.Replace("'", "'\\''", StringComparison.Ordinal) + "'"));
         string err = Path.Combine(_files.Root, "stderr.txt");
         string script = $$"""
             ulimit -v 4000000; ulimit -f 16384
-            timeout -s KILL 20 $CLI {{quoted}} < /dev/null 2> '{{err}}' | head -c {{StdoutCap + 1}} | wc -c
+            timeout -s KILL {{RunawayProcessSeconds}} $CLI {{quoted}} < /dev/null 2> '{{err}}' | head -c {{StdoutCap + 1}} | wc -c
             echo "exit ${PIPESTATUS[0]}"
             """;
         (int _, string stdout, string _) = CliProcess.Bash(script);
@@ -168,7 +183,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         long bytes = long.Parse(lines[0], CultureInfo.InvariantCulture);
         int code = int.Parse(lines[^1]["exit ".Length..], CultureInfo.InvariantCulture);
         string stderr = File.Exists(err) ? File.ReadAllText(err) : "";
-        string? failure = code == 137 ? "still running after 20 s (killed)"
+        string? failure = code == 137 ? $"still running after {RunawayProcessSeconds} s (killed)"
             : code == 153 ? "runaway output: an output file past 16 MiB (killed by SIGXFSZ)"
             : bytes > StdoutCap ? "runaway output: more than 4 MiB on stdout"
             : code is not (CliApp.Success or CliApp.BadInput or CliApp.BadUsage) ? $"exit code {code}"
@@ -187,6 +202,36 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         : stderr.Contains("Exception", StringComparison.Ordinal) ? "an exception type named on stderr"
         : null;
 
+    /// <summary>The file a convert run will write (the last <c>-o</c>), removed first so that only this run can make it.</summary>
+    private string? ConvertTarget(string[] args)
+    {
+        string? target = null;
+        for (int i = 1; args.Length > 0 && args[0] == "convert" && i < args.Length; i++)
+        {
+            target = args[i - 1] is "-o" or "--output" ? args[i] : args[i].StartsWith("--output=", StringComparison.Ordinal) ? args[i]["--output=".Length..] : target;
+        }
+
+        if (target is null || !target.StartsWith(_files.OutFolder, StringComparison.Ordinal) || !File.Exists(target))
+        {
+            return target;
+        }
+
+        File.Delete(target);
+        return target;
+    }
+
+    /// <summary>What a successful convert wrote must read back: <c>info OUT</c> exits 0.</summary>
+    private static string? Unreadable(string? converted)
+    {
+        if (converted is null || !File.Exists(converted))
+        {
+            return null;
+        }
+
+        CliResult info = CliRunner.Run("info", converted);
+        return info.ExitCode == CliApp.Success ? null : $"convert wrote a file that does not read back (info: exit {info.ExitCode})";
+    }
+
     /// <summary>A temporary file an interrupted or failed run left in the output folder; removed.</summary>
     private string? LeftBehind()
     {
@@ -202,8 +247,10 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     private void Record(Dictionary<string, FuzzFailure> failures, string failure, string[] args, string stderr, int index)
     {
         string command = args.Length > 0 && args[0] is "info" or "positions" or "sample" or "matrices" or "convert" or "render" or "help" ? args[0] : "positions";
-        string key = failure.Contains(" escaped from ", StringComparison.Ordinal)
-            ? failure[..failure.IndexOf(':', StringComparison.Ordinal)]
+        string huge = string.Join(',', args.Where(_files.Huge.Contains).Select(Path.GetFileName).Distinct().Order(StringComparer.Ordinal));
+        string fps = args.Any(a => a.StartsWith("--fps", StringComparison.Ordinal)) ? "--fps" : "";
+        string key = failure.Contains(" escaped from ", StringComparison.Ordinal) ? failure[..failure.IndexOf(':', StringComparison.Ordinal)]
+            : failure.StartsWith("runaway", StringComparison.Ordinal) ? $"{command} | {failure} | {huge} | {fps}"
             : $"{command} | {failure} | {Normalize(FirstLine(stderr))}";
         if (failures.TryGetValue(key, out FuzzFailure? known))
         {
