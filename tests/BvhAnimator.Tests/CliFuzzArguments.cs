@@ -242,6 +242,13 @@ internal sealed class CliFuzzArguments
     private string[] Bound(string command, List<string> args)
     {
         Confine(args);
+        for (int i = 1; i < args.Count; i++)
+        {
+            // 2^31 frames per second asks for a legitimately endless output (some 10^8 frames here);
+            // 1e308 asks for more frames than can be counted, which must be refused.
+            args[i] = args[i - 1] == "--fps" && args[i] is "2147483647" or "2147483648" ? "1e308" : args[i];
+        }
+
         bool toFile = command is "render" or "convert"
             || args.Any(a => a.StartsWith("--frames", StringComparison.Ordinal))
             || args.Any(a => a == _files.InFolder || a == _files.Root + "/")

@@ -43,50 +43,34 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         int seed = EnvInt("BVHANIMATOR_CLI_FUZZ_SEED", 20261216);
         var generator = new CliFuzzArguments(_files, new Random(seed));
         var failures = new Dictionary<string, FuzzFailure>(StringComparer.Ordinal);
-        var exitCodes = new SortedDictionary<int, int>();
-        var usageErrors = new Dictionary<string, int>(StringComparer.Ordinal);
+        var tally = new FuzzTally();
         string[] before = Directory.GetFiles(Environment.CurrentDirectory);
         var clock = Stopwatch.StartNew();
-        double slowest = 0.0;
-        string slowestArgs = "";
         int runs = 0;
-        for (; runs < iterations; runs++)
+        while (runs < iterations)
         {
             string[] args = generator.Next(out byte[] stdin);
             string? converted = ConvertTarget(args);
             var run = Stopwatch.StartNew();
             (int code, string? failure, string stderr) = RunOnce(args, stdin);
-            if (run.Elapsed.TotalSeconds > slowest)
-            {
-                (slowest, slowestArgs) = (run.Elapsed.TotalSeconds, Show(args));
-            }
-
-            exitCodes[code] = exitCodes.GetValueOrDefault(code) + 1;
-            if (code == CliApp.BadUsage)
-            {
-                string usage = Normalize(FirstLine(stderr));
-                usageErrors[usage] = usageErrors.GetValueOrDefault(usage) + 1;
-            }
-
+            tally.Add(code, run.Elapsed.TotalSeconds, Show(args), code == CliApp.BadUsage ? Normalize(FirstLine(stderr)) : null);
             failure ??= LeftBehind() ?? (code == CliApp.Success ? Unreadable(converted) : null);
             if (failure is not null)
             {
                 Record(failures, failure, args, stderr, runs);
-                if (failure.StartsWith("still running", StringComparison.Ordinal))
-                {
-                    runs++;
-                    break; // the run cannot be stopped: what follows would share the machine with it
-                }
+            }
+
+            runs++;
+            if (failure?.StartsWith("still running", StringComparison.Ordinal) == true)
+            {
+                break; // the run cannot be stopped: what follows would share the machine with it
             }
         }
 
         string[] strays = [.. Directory.GetFiles(Environment.CurrentDirectory).Except(before, StringComparer.Ordinal)];
         Array.ForEach(strays, File.Delete);
         Assert.True(strays.Length == 0, $"the fuzz wrote outside its temp folder: {string.Join(", ", strays)}");
-        string histogram = string.Join(", ", exitCodes.Select(p => string.Create(CultureInfo.InvariantCulture, $"exit {p.Key}: {p.Value}")));
-        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{runs} runs (seed {seed}) in {clock.Elapsed.TotalSeconds:F1} s; {histogram}"));
-        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"slowest run {slowest * 1000:F0} ms: {slowestArgs}"));
-        output.WriteLine("most frequent usage errors: " + string.Join("; ", usageErrors.OrderByDescending(p => p.Value).Take(8).Select(p => $"{p.Value}x {p.Key}")));
+        output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{runs} runs (seed {seed}) in {clock.Elapsed.TotalSeconds:F1} s; {tally}"));
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{failures.Values.Sum(f => f.Count)} failed runs in {failures.Count} classes"));
         foreach (FuzzFailure f in failures.Values)
         {
@@ -95,7 +79,8 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
 
         Assert.True(
             failures.Count == 0,
-            $"{failures.Count} classes of failing runs (seed {seed}; files under {_files.Root}, shown as $FUZZ):\n\n"
+            $"{failures.Count} classes of failing runs (seed {seed}; $FUZZ is the fuzz's temp folder, removed afterwards; "
+            + "to replay a run, set BVHANIMATOR_CLI_FUZZ_SEED and BVHANIMATOR_CLI_FUZZ_ITERATIONS to its number + 1):\n\n"
             + string.Join("\n\n", failures.Values.Take(ShownFailures)));
     }
 
@@ -156,7 +141,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             string escaped = stdout.Tripped || stderr.Tripped
                 ? $"runaway output ({(stdout.Tripped ? "stdout" : "stderr")} past its cap), then {inner.GetType().Name} escaped"
                 : $"{inner.GetType().FullName} escaped from {ThrownAt(inner)}: {FirstLine(inner.Message)}";
-            return (-1, escaped, SafeText(stderr));
+            return (-1, escaped, stderr.ToString());
         }
 
         int code = task.Result;
@@ -289,10 +274,37 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         return end < 0 ? text : text[..end].TrimEnd('\r');
     }
 
-    private static string SafeText(CappedWriter writer) => writer.ToString();
-
     private static int EnvInt(string name, int fallback) =>
         int.TryParse(Environment.GetEnvironmentVariable(name), NumberStyles.None, CultureInfo.InvariantCulture, out int value) ? value : fallback;
+
+    /// <summary>Exit codes, the most frequent usage errors and the slowest run, for the summary.</summary>
+    private sealed class FuzzTally
+    {
+        private readonly SortedDictionary<int, int> _exitCodes = [];
+        private readonly Dictionary<string, int> _usageErrors = new(StringComparer.Ordinal);
+        private double _slowest;
+        private string _slowestArgs = "";
+
+        public void Add(int code, double seconds, string args, string? usageError)
+        {
+            _exitCodes[code] = _exitCodes.GetValueOrDefault(code) + 1;
+            if (usageError is not null)
+            {
+                _usageErrors[usageError] = _usageErrors.GetValueOrDefault(usageError) + 1;
+            }
+
+            if (seconds > _slowest)
+            {
+                (_slowest, _slowestArgs) = (seconds, args);
+            }
+        }
+
+        public override string ToString() => string.Create(
+            CultureInfo.InvariantCulture,
+            $"{string.Join(", ", _exitCodes.Select(p => $"exit {p.Key}: {p.Value}"))} (-1: an exception escaped or the run never ended)\n"
+            + $"slowest run {_slowest * 1000:F0} ms: {_slowestArgs}\n"
+            + $"most frequent usage errors: {string.Join("; ", _usageErrors.OrderByDescending(p => p.Value).Take(6).Select(p => $"{p.Value}x {p.Key}"))}");
+    }
 
     /// <summary>One class of failure: the first run that showed it, and how many did.</summary>
     private sealed class FuzzFailure(string what, int index, string args, string stderr)
