@@ -246,7 +246,9 @@ internal sealed class CliFuzzArguments
         {
             // 2^31 frames per second asks for a legitimately endless output (some 10^8 frames here);
             // 1e308 asks for more frames than can be counted, which must be refused.
-            args[i] = args[i - 1] == "--fps" && args[i] is "2147483647" or "2147483648" ? "1e308" : args[i];
+            args[i] = args[i - 1] == "--fps" && args[i] is "2147483647" or "2147483648" ? "1e308"
+                : args[i] is "--fps=2147483647" or "--fps=2147483648" ? "--fps=1e308"
+                : args[i];
         }
 
         bool toFile = command is "render" or "convert"
