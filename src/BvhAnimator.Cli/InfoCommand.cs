@@ -59,7 +59,14 @@ internal static class InfoCommand
         CultureInfo inv = CultureInfo.InvariantCulture;
         var text = new StringBuilder();
         int endSites = data.Joints.Count(j => j.IsEndSite);
-        string fps = data.FrameTime > 0.0 ? string.Create(inv, $" ({1.0 / data.FrameTime:0.##} fps)") : "";
+        if (!double.IsFinite(data.Duration))
+        {
+            throw new BvhOverflowException(data.SourceName, -1, null, "duration (frames x frame time)");
+        }
+
+        // The rate is shown where it says something: finite and at least 0.01 fps.
+        double rate = 1.0 / data.FrameTime;
+        string fps = data.FrameTime > 0.0 && double.IsFinite(rate) && rate >= 0.01 ? string.Create(inv, $" ({rate:0.##} fps)") : "";
         text.Append(inv, $"File:        {BvhText.EscapeControls(data.SourceName)}\n");
         text.Append(inv, $"Frames:      {data.FrameCount}\n");
         text.Append(inv, $"Frame time:  {data.FrameTime:0.#########} s{fps}\n");

@@ -124,6 +124,8 @@ internal static class RenderCommand
             throw new CliErrorException($"{input}: error: the file has no frames to draw");
         }
 
+        // The library's 40-pixel margin, narrowed on small pictures so that it always leaves room.
+        double margin = Math.Min(40.0, Math.Min(width, height) / 8.0);
         SkeletonView camera = yaw is not null || pitch is not null ? new SkeletonView(yaw ?? 0.0, pitch ?? 0.0) : SkeletonView.Named(view);
         using var target = OutputTarget.Open(output, stdout, input);
         if (format == "svg")
@@ -135,12 +137,12 @@ internal static class RenderCommand
                 throw new UsageException($"--frame {frame} is outside the file's {data.FrameCount} frames (0 to {data.FrameCount - 1})");
             }
 
-            var options = new SvgRenderOptions { Width = width, Height = height, View = camera, Labels = labels, Grid = grid, TranslationMode = translation };
+            var options = new SvgRenderOptions { Width = width, Height = height, Margin = margin, View = camera, Labels = labels, Grid = grid, TranslationMode = translation };
             SvgRenderer.Render(data, n, options, target.Stream);
         }
         else
         {
-            var options = new HtmlRenderOptions { Width = width, Height = height, View = camera, TranslationMode = translation, Title = Path.GetFileName(input) };
+            var options = new HtmlRenderOptions { Width = width, Height = height, Margin = margin, View = camera, TranslationMode = translation, Title = Path.GetFileName(input) };
             HtmlAnimationWriter.Write(data, options, target.Stream);
         }
 

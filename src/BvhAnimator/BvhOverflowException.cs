@@ -15,8 +15,10 @@ public sealed class BvhOverflowException : ArithmeticException
     /// <param name="frame">The 0-based frame (or sample) number, or -1 when not yet known.</param>
     /// <param name="jointName">The joint whose value overflowed, or <see langword="null"/> for a frame's time.</param>
     /// <param name="quantity">What overflowed, for example "world position" or "time".</param>
+    /// <exception cref="ArgumentNullException"><paramref name="quantity"/> is null.</exception>
     public BvhOverflowException(string? sourceName, int frame, string? jointName, string quantity)
     {
+        ArgumentNullException.ThrowIfNull(quantity);
         SourceName = sourceName;
         Frame = frame;
         JointName = jointName;
@@ -41,9 +43,9 @@ public sealed class BvhOverflowException : ArithmeticException
         get
         {
             string frame = Frame >= 0 ? string.Create(CultureInfo.InvariantCulture, $"frame {Frame}: ") : "";
-            string joint = JointName is null ? "" : $"joint '{JointName}': ";
+            string joint = JointName is null ? "" : $"joint '{BvhText.EscapeControls(JointName)}': ";
             string where = frame.Length > 0 && joint.Length > 0 ? $"{frame[..^2]}, {joint}" : frame + joint;
-            return $"{SourceName ?? "input"}: error: {where}the {Quantity} is not finite (it overflows a double)";
+            return $"{BvhText.EscapeControls(SourceName ?? "input")}: error: {where}the {Quantity} is not finite (it overflows a double)";
         }
     }
 
@@ -51,8 +53,12 @@ public sealed class BvhOverflowException : ArithmeticException
     /// <param name="sourceName">The file name, used when <see cref="SourceName"/> is not known.</param>
     /// <param name="frame">The frame, used when <see cref="Frame"/> is not known.</param>
     /// <returns>A new exception.</returns>
-    public BvhOverflowException At(string sourceName, int frame) =>
-        new(SourceName ?? sourceName, Frame >= 0 ? Frame : frame, JointName, Quantity);
+    /// <exception cref="ArgumentNullException"><paramref name="sourceName"/> is null.</exception>
+    public BvhOverflowException At(string sourceName, int frame)
+    {
+        ArgumentNullException.ThrowIfNull(sourceName);
+        return new(SourceName ?? sourceName, Frame >= 0 ? Frame : frame, JointName, Quantity);
+    }
 
     /// <summary>Throws for a time that is not finite.</summary>
     internal static void CheckTime(double time, int frame)

@@ -75,6 +75,24 @@ public sealed class CliRenderTests
         }
     }
 
+    [Theory]
+    [InlineData("svg")]
+    [InlineData("html")]
+    public void Render_SmallestSize_NarrowsTheMarginAndSucceeds(string format)
+    {
+        string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-render-{Guid.NewGuid():N}.{format}");
+        try
+        {
+            CliResult result = CliRunner.Run("render", s_kneel, "--width", "64", "--height", "64", "-o", path);
+            Assert.True(result.ExitCode == 0, result.Stderr);
+            Assert.True(new FileInfo(path).Length > 0);
+        }
+        finally
+        {
+            File.Delete(path);
+        }
+    }
+
     [Fact]
     public void Render_Html_WritesOneSelfContainedPage()
     {

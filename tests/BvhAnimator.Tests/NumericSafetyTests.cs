@@ -118,6 +118,23 @@ public sealed class NumericSafetyTests
         Assert.Equal("<stdin>: error: frame 2: the time is not finite (it overflows a double)\n", result.Stderr);
     }
 
+    [Fact]
+    public void Info_DurationOverflows_FailsNamingTheDuration()
+    {
+        CliResult result = Run(Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal), "info", "-");
+        Assert.Equal(1, result.ExitCode);
+        Assert.Equal("<stdin>: error: the duration (frames x frame time) is not finite (it overflows a double)\n", result.Stderr);
+    }
+
+    [Fact]
+    public void Info_TinyFrameTime_OmitsTheRateRatherThanPrintingInfinity()
+    {
+        CliResult result = Run(Small.Replace("Frame Time: 0.1", "Frame Time: 1e-310", StringComparison.Ordinal), "info", "-");
+        Assert.Equal(0, result.ExitCode);
+        Assert.DoesNotContain("Infinity", result.Stdout, StringComparison.Ordinal);
+        Assert.Contains("Frame time:  0 s\n", result.Stdout, StringComparison.Ordinal);
+    }
+
     [Theory]
     [InlineData("positions")]
     [InlineData("convert")]
