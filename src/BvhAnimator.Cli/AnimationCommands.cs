@@ -271,9 +271,15 @@ internal static class AnimationCommands
         return data;
     }
 
-    /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite world positions (a scale can overflow).</summary>
+    /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite times and world positions (a scale can overflow).</summary>
     private static void ThrowIfPositionsOverflow(BvhData data, BvhTranslationMode mode)
     {
+        if (data.FrameCount > 0)
+        {
+            // Frame times grow with the frame: the last one is the largest (the positions output fails there too).
+            BvhOverflowException.CheckTime((data.FrameCount - 1) * data.FrameTime, data.FrameCount - 1);
+        }
+
         var kinematics = new ForwardKinematics(data.Skeleton, mode);
         var positions = new Vector3d[kinematics.NodeCount];
         for (int frame = 0; frame < data.FrameCount; frame++)

@@ -59,9 +59,10 @@ internal static class InfoCommand
         CultureInfo inv = CultureInfo.InvariantCulture;
         var text = new StringBuilder();
         int endSites = data.Joints.Count(j => j.IsEndSite);
-        if (!double.IsFinite(data.Duration))
+        if (data.FrameCount > 0 && !double.IsFinite((data.FrameCount - 1) * data.FrameTime))
         {
-            throw new BvhOverflowException(data.SourceName, -1, null, "duration (frames x frame time)");
+            // The last frame's time overflows, as the positions output would report.
+            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
         }
 
         // The rate is shown where it says something: finite and at least 0.01 fps.
@@ -70,7 +71,7 @@ internal static class InfoCommand
         text.Append(inv, $"File:        {BvhText.EscapeControls(data.SourceName)}\n");
         text.Append(inv, $"Frames:      {data.FrameCount}\n");
         text.Append(inv, $"Frame time:  {data.FrameTime:0.#########} s{fps}\n");
-        text.Append(inv, $"Duration:    {data.Duration:0.###} s\n");
+        text.Append(double.IsFinite(data.Duration) ? string.Create(inv, $"Duration:    {data.Duration:0.###} s\n") : "Duration:    more than a double holds\n");
         text.Append(inv, $"Joints:      {data.Joints.Count - endSites} + {endSites} End Sites, {data.Roots.Count} root{(data.Roots.Count == 1 ? "" : "s")}\n");
         text.Append(inv, $"Channels:    {data.ChannelCount} per frame\n");
         text.Append('\n');

@@ -119,11 +119,27 @@ public sealed class NumericSafetyTests
     }
 
     [Fact]
-    public void Info_DurationOverflows_FailsNamingTheDuration()
+    public void InfoAndConvert_LastFrameTimeOverflows_FailNamingTheFrameAsPositionsDoes()
     {
-        CliResult result = Run(Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal), "info", "-");
-        Assert.Equal(1, result.ExitCode);
-        Assert.Equal("<stdin>: error: the duration (frames x frame time) is not finite (it overflows a double)\n", result.Stderr);
+        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal);
+        string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.bvh");
+        foreach (CliResult result in new[] { Run(bvh, "info", "-"), Run(bvh, "convert", "-", "-o", output), Run(bvh, "-") })
+        {
+            Assert.Equal(1, result.ExitCode);
+            Assert.Equal("<stdin>: error: frame 2: the time is not finite (it overflows a double)\n", result.Stderr);
+        }
+
+        Assert.False(File.Exists(output));
+    }
+
+    [Fact]
+    public void Info_DurationOverflowsButEveryFrameTimeIsFinite_SaysSo()
+    {
+        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal).Replace("Frames: 3", "Frames: 2", StringComparison.Ordinal);
+        bvh = bvh[..bvh.TrimEnd().LastIndexOf('\n')] + "\n";
+        CliResult result = Run(bvh, "info", "-");
+        Assert.True(result.ExitCode == 0, result.Stderr);
+        Assert.Contains("Duration:    more than a double holds\n", result.Stdout, StringComparison.Ordinal);
     }
 
     [Fact]
