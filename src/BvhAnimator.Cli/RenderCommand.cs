@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Rendering;
 
 namespace BvhAnimator.Cli;
 

@@ -1,0 +1,381 @@
+using BvhAnimator.Internal;
+
+namespace BvhAnimator;
+
+/// <summary>Edits that make a new <see cref="BvhData"/> with the same motion in another form: range, rate, rotation order, scale, translation convention, axes.</summary>
+/// <remarks>
+/// Every edit keeps world positions (after the stated change of scale or axes): the tests check
+/// them through <see cref="ForwardKinematics"/>. The input is never modified. Angles are degrees.
+/// </remarks>
+public static class BvhEdit
+{
+    /// <summary>A change of basis from a Y-up to a Z-up frame: <c>Rx(90)</c>, so +Y becomes +Z and +Z becomes -Y.</summary>
+    public static Matrix4d YUpToZUp => MatrixUtils.RotateX(90.0);
+
+    /// <summary>A change of basis from a Z-up to a Y-up frame: <c>Rx(-90)</c>, the inverse of <see cref="YUpToZUp"/>.</summary>
+    public static Matrix4d ZUpToYUp => MatrixUtils.RotateX(-90.0);
+
+    /// <summary>
+    /// From BVH's right-handed Y-up frame to Unity's left-handed Y-up frame: X is mirrored
+    /// (<c>x' = -x</c>), as Unity's BVH importers do, so positions match what a Unity scene shows.
+    /// </summary>
+    public static Matrix4d RightToLeftHanded => MatrixUtils.Scale(-1.0, 1.0, 1.0);
+
+    /// <summary>The most frames <see cref="Resample"/> makes.</summary>
+    public const int MaxResampledFrames = 10_000_000;
+
+    /// <summary>The most values (frames times channels, 128 MiB of doubles) <see cref="Resample"/> makes.</summary>
+    public const long MaxResampledValues = 1L << 24;
+
+    /// <summary>The number of frames resampling to <paramref name="fps"/> gives, <c>floor(lastFrameTime * fps + 1e-9) + 1</c>, without overflow.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="fps">The new frame rate, positive and finite.</param>
+    /// <returns>The count (0 for a take without frames; <see cref="long.MaxValue"/> when it would not fit).</returns>
+    /// <exception cref="BvhOverflowException">The last frame's time is not finite.</exception>
+    public static long ResampledFrameCount(BvhData data, double fps)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        if (!(fps > 0.0) || !double.IsFinite(fps))
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive and finite.");
+        }
+
+        if (data.FrameCount == 0)
+        {
+            return 0;
+        }
+
+        double last = (data.FrameCount - 1) * data.FrameTime;
+        if (!double.IsFinite(last))
+        {
+            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
+        }
+
+        double count = Math.Floor((last * fps) + 1e-9) + 1.0;
+        return count < 9e18 ? (long)count : long.MaxValue;
+    }
+
+    /// <summary>Frames <c>[start, end)</c> (0-based, end clamped to the take).</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="start">The first frame kept.</param>
+    /// <param name="end">One past the last frame kept.</param>
+    /// <returns>A take of <c>end - start</c> frames with the same hierarchy.</returns>
+    public static BvhData Slice(BvhData data, int start, int end)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        end = Math.Min(end, data.FrameCount);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        ArgumentOutOfRangeException.ThrowIfGreaterThan(start, end);
+        int channels = data.ChannelCount;
+        double[] motion = data.Motion.Span.Slice(start * channels, (end - start) * channels).ToArray();
+        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), end - start, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>Resamples the take to <paramref name="fps"/> frames per second.</summary>
+    /// <param name="data">The take; one without frames gives an empty take at the new rate.</param>
+    /// <param name="fps">The new frame rate.</param>
+    /// <param name="interpolation">Nearest frame, or SLERP (rotations) and linear (positions) per joint.</param>
+    /// <returns>Frames at <c>k / fps</c> seconds, up to the last frame's time.</returns>
+    /// <exception cref="ArgumentOutOfRangeException">The result would exceed <see cref="MaxResampledFrames"/> frames or <see cref="MaxResampledValues"/> values (checked before anything is allocated).</exception>
+    /// <remarks>A joint whose three rotation channels form an Euler order is interpolated through quaternions and written back in its own order; one with fewer rotation channels has its angles interpolated linearly.</remarks>
+    public static BvhData Resample(BvhData data, double fps, InterpolationMode interpolation = InterpolationMode.Slerp)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        Guard.Defined(interpolation);
+        if (!(fps > 0.0) || !double.IsFinite(fps))
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive.");
+        }
+
+        if (data.FrameCount == 0)
+        {
+            // Nothing to sample: the same empty take at the new rate.
+            return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), 0, 1.0 / fps, [], data.SourceName);
+        }
+
+        long frames = ResampledFrameCount(data, fps);
+        int channels = data.ChannelCount;
+        if (frames > MaxResampledFrames || frames * channels > MaxResampledValues)
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, $"Resampling makes {frames} frames of {channels} channels; at most {MaxResampledFrames} frames and {MaxResampledValues} values are made.");
+        }
+
+        int count = (int)frames;
+        double[] motion = new double[(long)count * channels];
+        double[] scratch = new double[channels];
+        for (int k = 0; k < count; k++)
+        {
+            double u = data.FrameTime > 0.0 ? k / fps / data.FrameTime : 0.0;
+            double nearest = Math.Round(u);
+            u = Math.Abs(u - nearest) < 1e-9 ? nearest : Math.Min(u, data.FrameCount - 1);
+            int a = (int)Math.Floor(u);
+            double w = u - a;
+            int b = Math.Min(a + 1, data.FrameCount - 1);
+            Span<double> target = motion.AsSpan(k * channels, channels);
+            if (w == 0.0 || a == b || interpolation == InterpolationMode.Nearest)
+            {
+                data.GetFrame(interpolation == InterpolationMode.Nearest && w >= 0.5 ? b : a).CopyTo(target);
+                continue;
+            }
+
+            InterpolateChannels(data, data.GetFrame(a), data.GetFrame(b), w, target);
+        }
+
+        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), count, 1.0 / fps, motion, data.SourceName);
+    }
+
+    /// <summary>Scales every length uniformly: OFFSETs and position channels.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="factor">The scale factor, finite and non-zero.</param>
+    /// <returns>The take with every world position multiplied by <paramref name="factor"/>.</returns>
+    /// <exception cref="BvhOverflowException">A scaled OFFSET is not finite.</exception>
+    public static BvhData Scale(BvhData data, double factor)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        if (factor == 0.0 || !double.IsFinite(factor))
+        {
+            throw new ArgumentOutOfRangeException(nameof(factor), factor, "The scale factor must be finite and non-zero.");
+        }
+
+        BvhSkeleton skeleton = Clone(data.Skeleton, (j, _) => j.Offset * factor, j => [.. j.Channels]);
+        double[] motion = data.Motion.ToArray();
+        foreach (BvhJoint joint in data.Joints)
+        {
+            for (int k = 0; k < joint.Channels.Count; k++)
+            {
+                if (joint.Channels[k].IsPosition())
+                {
+                    for (int f = 0; f < data.FrameCount; f++)
+                    {
+                        motion[(f * data.ChannelCount) + joint.ChannelOffset + k] *= factor;
+                    }
+                }
+            }
+        }
+
+        return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>Rewrites position channels from one translation convention to the other, keeping world positions.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="from">The convention the data is in.</param>
+    /// <param name="to">The convention to write.</param>
+    /// <returns>With <c>Replace</c> to <c>Add</c>, each position value becomes value - OFFSET axis; the other way, value + OFFSET axis.</returns>
+    public static BvhData ConvertTranslation(BvhData data, BvhTranslationMode from, BvhTranslationMode to)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        Guard.Defined(from);
+        Guard.Defined(to);
+        double[] motion = data.Motion.ToArray();
+        if (from != to)
+        {
+            double sign = to == BvhTranslationMode.Add ? -1.0 : 1.0;
+            foreach (BvhJoint joint in data.Joints)
+            {
+                for (int k = 0; k < joint.Channels.Count; k++)
+                {
+                    BvhChannel channel = joint.Channels[k];
+                    if (channel.IsPosition())
+                    {
+                        double offset = joint.Offset[channel.Axis()] * sign;
+                        for (int f = 0; f < data.FrameCount; f++)
+                        {
+                            motion[(f * data.ChannelCount) + joint.ChannelOffset + k] += offset;
+                        }
+                    }
+                }
+            }
+        }
+
+        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), data.FrameCount, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>Gives every joint's rotation channels one Euler order, with angles that give the same rotations.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="order">The new order, for example <see cref="EulerOrder.ZXY"/>.</param>
+    /// <returns>Every joint with rotation channels gets three, in <paramref name="order"/>, after its position channels.</returns>
+    public static BvhData ChangeRotationOrder(BvhData data, EulerOrder order)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return Rebuild(data, Matrix4d.Identity, order, BvhTranslationMode.Replace, changeBasis: false);
+    }
+
+    /// <summary>
+    /// Expresses the take in another coordinate frame: world positions become <c>basis * p</c>. The
+    /// basis must be orthonormal (a rotation, or a mirror such as <see cref="RightToLeftHanded"/>).
+    /// </summary>
+    /// <param name="data">The take.</param>
+    /// <param name="basis">The change of basis, for example <see cref="YUpToZUp"/>.</param>
+    /// <param name="translationMode">The convention the input's position channels follow; the output uses <see cref="BvhTranslationMode.Replace"/>.</param>
+    /// <returns>OFFSETs become <c>basis * offset</c>, each local rotation <c>basis * R * basis^-1</c> in the joint's own order (XYZ where it had fewer than three rotation channels), and a joint with position channels gets all three.</returns>
+    public static BvhData ChangeBasis(BvhData data, in Matrix4d basis, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        Matrix4d product = basis * basis.Transpose();
+        if (!product.ApproximatelyEquals(Matrix4d.Identity, 1e-9) || !basis.IsAffine || basis.Translation != Vector3d.Zero)
+        {
+            throw new ArgumentException("The basis must be an orthonormal 3x3 matrix (a rotation or a mirror) without translation.", nameof(basis));
+        }
+
+        return Rebuild(data, basis, null, translationMode, changeBasis: true);
+    }
+
+    /// <summary>Rebuilds every joint's channels from its local transforms: the rotation order change and the change of basis.</summary>
+    private static BvhData Rebuild(BvhData data, Matrix4d basis, EulerOrder? newOrder, BvhTranslationMode mode, bool changeBasis)
+    {
+        Matrix4d inverse = basis.Transpose();
+        var orders = new Dictionary<BvhJoint, EulerOrder>();
+        BvhSkeleton skeleton = Clone(
+            data.Skeleton,
+            (j, _) => changeBasis ? basis.TransformDirection(j.Offset) : j.Offset,
+            j =>
+            {
+                var channels = new List<BvhChannel>();
+                if (j.HasPositionChannels)
+                {
+                    if (changeBasis)
+                    {
+                        channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
+                    }
+                    else
+                    {
+                        channels.AddRange(j.Channels.Where(c => c.IsPosition()));
+                    }
+                }
+
+                if (j.RotationOrder.Length > 0)
+                {
+                    EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
+                    orders[j] = order;
+                    channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
+                }
+
+                return [.. channels];
+            });
+
+        var kinematics = new ForwardKinematics(data.Skeleton, mode);
+        int channelsOut = skeleton.ChannelCount;
+        double[] motion = new double[(long)data.FrameCount * channelsOut];
+        for (int f = 0; f < data.FrameCount; f++)
+        {
+            ReadOnlySpan<double> frame = data.GetFrame(f);
+            Span<double> target = motion.AsSpan(f * channelsOut, channelsOut);
+            for (int i = 0; i < data.Joints.Count; i++)
+            {
+                BvhJoint source = data.Joints[i];
+                BvhJoint rebuilt = skeleton.Joints[i];
+                if (rebuilt.Channels.Count == 0)
+                {
+                    continue;
+                }
+
+                Matrix4d local = kinematics.ComputeLocalMatrix(frame, i);
+                if (changeBasis)
+                {
+                    local = basis * local * inverse;
+                }
+
+                int column = rebuilt.ChannelOffset;
+                if (changeBasis && source.HasPositionChannels)
+                {
+                    target[column++] = local.M14;
+                    target[column++] = local.M24;
+                    target[column++] = local.M34;
+                }
+                else
+                {
+                    for (int k = 0; k < source.Channels.Count; k++)
+                    {
+                        if (source.Channels[k].IsPosition())
+                        {
+                            target[column++] = frame[source.ChannelOffset + k];
+                        }
+                    }
+                }
+
+                if (orders.TryGetValue(source, out EulerOrder order))
+                {
+                    (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
+                    target[column++] = a;
+                    target[column++] = b;
+                    target[column] = c;
+                }
+            }
+        }
+
+        return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>Interpolates one frame's channel values between two frames.</summary>
+    private static void InterpolateChannels(BvhData data, ReadOnlySpan<double> a, ReadOnlySpan<double> b, double w, Span<double> target)
+    {
+        Span<int> columns = stackalloc int[3];
+        foreach (BvhJoint joint in data.Joints)
+        {
+            int start = joint.ChannelOffset;
+            bool slerp = joint.RotationOrder.Length == 3 && EulerOrders.TryParse(joint.RotationOrder, out _);
+            for (int k = 0; k < joint.Channels.Count; k++)
+            {
+                int column = start + k;
+                if (joint.Channels[k].IsPosition() || !slerp)
+                {
+                    target[column] = a[column] + ((b[column] - a[column]) * w);
+                }
+            }
+
+            if (slerp)
+            {
+                EulerOrder order = EulerOrders.Parse(joint.RotationOrder);
+                int n = 0;
+                for (int k = 0; k < joint.Channels.Count; k++)
+                {
+                    if (joint.Channels[k].IsRotation())
+                    {
+                        columns[n++] = start + k;
+                    }
+                }
+
+                var qa = QuaternionD.FromEuler(order, a[columns[0]], a[columns[1]], a[columns[2]]);
+                var qb = QuaternionD.FromEuler(order, b[columns[0]], b[columns[1]], b[columns[2]]);
+                (double x, double y, double z) = QuaternionD.Slerp(qa, qb, w).ToEuler(order);
+                target[columns[0]] = x;
+                target[columns[1]] = y;
+                target[columns[2]] = z;
+            }
+        }
+    }
+
+    /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
+    private static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
+    {
+        var copies = new BvhJoint[skeleton.Joints.Count];
+        var roots = new List<BvhJoint>();
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            Vector3d newOffset = offset(joint, joint.Index);
+            if (!double.IsFinite(newOffset.X) || !double.IsFinite(newOffset.Y) || !double.IsFinite(newOffset.Z))
+            {
+                throw new BvhOverflowException(null, -1, joint.Name, "edited OFFSET");
+            }
+
+            if (joint.IsEndSite)
+            {
+                copies[joint.Index] = copies[joint.Parent!.Index].AddEndSite(newOffset);
+                continue;
+            }
+
+            var copy = new BvhJoint(joint.Name, newOffset, channels(joint));
+            copies[joint.Index] = copy;
+            if (joint.Parent is null)
+            {
+                roots.Add(copy);
+            }
+            else
+            {
+                copies[joint.Parent.Index].AddChild(copy);
+            }
+        }
+
+        return new BvhSkeleton(roots);
+    }
+}

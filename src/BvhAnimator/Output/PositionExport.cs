@@ -1,0 +1,212 @@
+namespace BvhAnimator.Output;
+
+/// <summary>Streams a BVH file's world positions to a writer: read, evaluate, format and write, frame by frame.</summary>
+/// <remarks>
+/// <para>
+/// Memory stays constant whatever the file's length: frames are read in blocks, and at most a few
+/// blocks are in flight (about 64 MiB together, whatever the thread count). With more than one thread, and a writer whose frames format apart
+/// (text and both CSV layouts), blocks are evaluated and formatted in parallel while the calling
+/// thread reads the next ones and writes finished ones in frame order; the output is byte-identical
+/// to the single-threaded path.
+/// </para>
+/// <para>Frames <c>[start, end)</c> are written (0-based); frames before <c>start</c> are read and checked but not evaluated.</para>
+/// </remarks>
+public static class PositionExport
+{
+    private const int MaxFramesPerBlock = 256;
+    private const long BlockBytes = 1 << 20; // a block's values and formatted text, estimated
+    private const long InFlightBytes = 64 << 20; // every block in flight together
+    private const long MinParallelWork = 200_000; // node-frames, about 3,000 frames of a 66-node skeleton
+
+    /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
+    /// <param name="reader">A reader positioned at its first frame.</param>
+    /// <param name="writer">The writer; <see cref="BvhPositionWriter.Complete"/> is called at the end.</param>
+    /// <param name="translationMode">How position channels combine with OFFSETs.</param>
+    /// <param name="start">The first frame written, 0-based.</param>
+    /// <param name="end">One past the last frame written; frames past the file's end are not an error.</param>
+    /// <param name="threads">Threads to use: 1 means the calling thread only; 0 (automatic) means one per core when the selection is long enough to gain from it (about 200,000 node-frames), else 1.</param>
+    /// <param name="progress">Told the number of frames read so far, now and then.</param>
+    /// <returns>The number of frames written.</returns>
+    /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
+    public static int Write(
+        BvhReader reader,
+        BvhPositionWriter writer,
+        BvhTranslationMode translationMode = BvhTranslationMode.Replace,
+        int start = 0,
+        int end = int.MaxValue,
+        int threads = 0,
+        IProgress<int>? progress = null)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(writer);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        ArgumentOutOfRangeException.ThrowIfNegative(threads);
+        // Automatic: parallel only when there is enough work to pay for starting the threads.
+        long work = (long)Math.Max(0, Math.Min(end, reader.DeclaredFrameCount) - start) * reader.Skeleton.Joints.Count;
+        int workers = threads != 0 ? threads : work < MinParallelWork ? 1 : Environment.ProcessorCount;
+        int written = workers > 1 && writer.CanFormatFramesApart
+            ? WriteParallel(reader, writer, translationMode, start, end, workers, progress)
+            : WriteSequential(reader, writer, translationMode, start, end, progress);
+        if (reader.FramesRead >= reader.DeclaredFrameCount)
+        {
+            reader.Finish(); // every frame was read: check what follows them for warnings
+        }
+
+        writer.Complete();
+        return written;
+    }
+
+    private static int WriteSequential(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, IProgress<int>? progress)
+    {
+        var kinematics = new ForwardKinematics(reader.Skeleton, mode);
+        double[] values = new double[reader.ChannelCount];
+        var positions = new Vector3d[kinematics.NodeCount];
+        int written = 0;
+        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
+        {
+            if (frame >= start)
+            {
+                try
+                {
+                    kinematics.ComputePositions(values, positions);
+                    writer.WriteFrame(frame, positions);
+                }
+                catch (BvhOverflowException e)
+                {
+                    throw e.At(reader.SourceName, frame);
+                }
+
+                written++;
+            }
+
+            if ((frame & 1023) == 1023)
+            {
+                progress?.Report(frame + 1);
+            }
+        }
+
+        progress?.Report(reader.FramesRead);
+        return written;
+    }
+
+    private static int WriteParallel(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, int workers, IProgress<int>? progress)
+    {
+        int channels = reader.ChannelCount;
+        (int framesPerBlock, int window) = BlockShape(reader.Skeleton, channels, writer.Precision, workers);
+        var pending = new Queue<Task<Block>>();
+        var free = new Stack<Block>();
+        int written = 0;
+        int frame = 0;
+        bool more = true;
+        try
+        {
+            while (more || pending.Count > 0)
+            {
+                // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
+                if (more && pending.Count < window)
+                {
+                    Block block = free.Count > 0 ? free.Pop() : new Block(channels, framesPerBlock, reader.Skeleton, mode);
+                    block.Count = 0;
+                    block.FirstFrame = -1;
+                    while (block.Count < framesPerBlock && frame < end)
+                    {
+                        if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
+                        {
+                            more = false;
+                            break;
+                        }
+
+                        if (frame >= start)
+                        {
+                            block.FirstFrame = block.Count == 0 ? frame : block.FirstFrame;
+                            block.Count++;
+                        }
+
+                        frame++;
+                    }
+
+                    more &= frame < end;
+                    if (block.Count > 0)
+                    {
+                        pending.Enqueue(Task.Run(() => block.Format(writer, reader.SourceName)));
+                    }
+                    else
+                    {
+                        free.Push(block);
+                    }
+
+                    progress?.Report(reader.FramesRead);
+                    continue;
+                }
+
+                Block done = pending.Dequeue().GetAwaiter().GetResult();
+                writer.WriteFormatted(done.Output.Written);
+                written += done.Count;
+                free.Push(done);
+            }
+        }
+        finally
+        {
+            // On failure let the workers finish before their buffers are dropped.
+            foreach (Task<Block> task in pending)
+            {
+                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
+            }
+        }
+
+        return written;
+    }
+
+    /// <summary>
+    /// Frames per block and blocks in flight: a block holds about <see cref="BlockBytes"/> (its values and
+    /// an estimate of its text), and all in flight about <see cref="InFlightBytes"/>, whatever the thread
+    /// count, so memory is bounded for any skeleton and any <c>threads</c>.
+    /// </summary>
+    private static (int FramesPerBlock, int Window) BlockShape(BvhSkeleton skeleton, int channels, int precision, int workers)
+    {
+        long nameBytes = skeleton.Joints.Max(j => (long)j.Name.Length) * 3; // UTF-8, worst case per char
+        long frameBytes = (channels * 8L) + (skeleton.Joints.Count * (nameBytes + (3L * (precision + 24)) + 48));
+        int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, frameBytes), 1L, MaxFramesPerBlock);
+        long blockBytes = framesPerBlock * frameBytes;
+        int window = (int)Math.Clamp(InFlightBytes / Math.Max(1L, blockBytes), 2L, 2L * workers);
+        return (framesPerBlock, window);
+    }
+
+    /// <summary>A run of consecutive frames with everything needed to evaluate and format them on another thread.</summary>
+    private sealed class Block(int channels, int capacity, BvhSkeleton skeleton, BvhTranslationMode mode)
+    {
+        private readonly ForwardKinematics _kinematics = new(skeleton, mode);
+        private readonly Vector3d[] _positions = new Vector3d[skeleton.Joints.Count];
+
+        public double[] Values { get; } = new double[capacity * channels];
+
+        public Utf8Buffer Output { get; } = new(output: null);
+
+        public int FirstFrame { get; set; }
+
+        public int Count { get; set; }
+
+        public Block Format(BvhPositionWriter writer, string sourceName)
+        {
+            Output.Clear();
+            for (int i = 0; i < Count; i++)
+            {
+                int frame = FirstFrame + i;
+                double time = frame * writer.FrameTime;
+                try
+                {
+                    _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
+                    BvhOverflowException.CheckTime(time, frame);
+                }
+                catch (BvhOverflowException e)
+                {
+                    throw e.At(sourceName, frame);
+                }
+
+                writer.FormatFrame(frame, time, _positions, Output);
+            }
+
+            return this;
+        }
+    }
+}

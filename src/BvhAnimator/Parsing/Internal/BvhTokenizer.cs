@@ -1,0 +1,443 @@
+using System.Runtime.CompilerServices;
+using System.Text;
+
+namespace BvhAnimator.Internal;
+
+/// <summary>
+/// Splits UTF-8 BVH text into whitespace-separated tokens and line ends, keeping track of lines and columns.
+/// </summary>
+/// <remarks>
+/// Reads the stream forward in blocks; a token is returned as a span into the block buffer that stays
+/// valid until the next call. Memory grows only with the longest token actually read. Lines end at
+/// LF, CR LF or a lone CR. Columns count characters (UTF-8 lead bytes), 1-based.
+/// </remarks>
+internal sealed class BvhTokenizer : IDisposable
+{
+    public const int BlockSize = 1 << 16;
+
+    /// <summary>The longest token, joint name or other rest-of-line text read: 64 KiB (real names are tens of bytes).</summary>
+    public const int MaxTokenBytes = 1 << 16;
+
+    /// <summary>The longest line: 16 MiB (a frame line of a thousand-joint skeleton is about 100 KB).</summary>
+    public const int MaxLineBytes = 1 << 24;
+    private const int EndOfInput = -1;
+
+    private readonly Stream _stream;
+    private readonly bool _leaveOpen;
+    private byte[] _buffer = new byte[BlockSize];
+    private int _pos;
+    private int _end;
+    private bool _eof;
+    private long _bufferStart;
+    private long _lineStart;
+    private int _lineCharsBeforeBuffer;
+    private int _tokenStart;
+
+    public BvhTokenizer(Stream stream, string sourceName, bool leaveOpen)
+    {
+        _stream = stream;
+        _leaveOpen = leaveOpen;
+        SourceName = sourceName;
+        SkipByteOrderMark();
+    }
+
+    /// <summary>The name of the source, used in messages.</summary>
+    public string SourceName { get; }
+
+    /// <summary>The 1-based line of the read position.</summary>
+    public int Line { get; private set; } = 1;
+
+    /// <summary>Whether the stream began with a UTF-16 byte order mark (not supported; used for a hint).</summary>
+    public bool LooksLikeUtf16 { get; private set; }
+
+    /// <summary>Returns the next byte without consuming it, or -1 at the end of the input.</summary>
+    public int Peek()
+    {
+        if (_pos < _end || Fill(_pos))
+        {
+            return _buffer[_pos];
+        }
+
+        return EndOfInput;
+    }
+
+    /// <summary>Skips spaces and tabs, not line ends; returns the next byte or -1.</summary>
+    public int SkipSpaces()
+    {
+        while (true)
+        {
+            while (_pos < _end)
+            {
+                byte b = _buffer[_pos];
+                if (!IsSpace(b))
+                {
+                    return b;
+                }
+
+                _pos++;
+            }
+
+            if (!Fill(_pos))
+            {
+                return EndOfInput;
+            }
+        }
+    }
+
+    /// <summary>Skips spaces, tabs and line ends; returns the next byte or -1.</summary>
+    public int SkipWhitespace()
+    {
+        while (true)
+        {
+            int c = SkipSpaces();
+            if (c is '\r' or '\n')
+            {
+                ConsumeLineEnd();
+                continue;
+            }
+
+            return c;
+        }
+    }
+
+    /// <summary>Whether, after skipping spaces and tabs, the line ends (or the input does).</summary>
+    public bool AtLineEnd()
+    {
+        int c = SkipSpaces();
+        return c is EndOfInput or '\r' or '\n';
+    }
+
+    /// <summary>Consumes one line end (LF, CR LF or CR) if the read position is at one.</summary>
+    /// <returns><see langword="true"/> when a line end was consumed.</returns>
+    public bool ConsumeLineEnd()
+    {
+        int c = Peek();
+        if (c == '\n')
+        {
+            _pos++;
+        }
+        else if (c == '\r')
+        {
+            _pos++;
+            if (Peek() == '\n')
+            {
+                _pos++;
+            }
+        }
+        else
+        {
+            return false;
+        }
+
+        Line++;
+        _lineStart = _bufferStart + _pos;
+        _lineCharsBeforeBuffer = 0;
+        return true;
+    }
+
+    /// <summary>Reads the token at the read position: bytes up to the next space, tab, line end or end of input.</summary>
+    /// <returns>The token, empty at whitespace or the end of input; valid until the next call.</returns>
+    /// <remarks>A brace is a token by itself, so <c>}}</c> reads as two tokens.</remarks>
+    public ReadOnlySpan<byte> ReadToken()
+    {
+        if (Peek() is '{' or '}')
+        {
+            _tokenStart = _pos++;
+            return new ReadOnlySpan<byte>(_buffer, _tokenStart, 1);
+        }
+
+        int start = _pos;
+        int i = _pos;
+        while (true)
+        {
+            while (i < _end)
+            {
+                byte b = _buffer[i];
+                if (IsSpace(b) || b == '\r' || b == '\n')
+                {
+                    _tokenStart = start;
+                    _pos = i;
+                    return Token(start, i - start);
+                }
+
+                i++;
+            }
+
+            int kept = i - start;
+            if (!Fill(start, MaxTokenBytes))
+            {
+                _tokenStart = _pos;
+                _pos += kept;
+                return Token(_tokenStart, kept);
+            }
+
+            start = _pos;
+            i = start + kept;
+        }
+    }
+
+    /// <summary>Reads the rest of the line (not its line end), trimmed of spaces and tabs.</summary>
+    /// <returns>The text; valid until the next call.</returns>
+    public ReadOnlySpan<byte> ReadRestOfLine()
+    {
+        SkipSpaces();
+        int start = _pos;
+        int i = _pos;
+        while (true)
+        {
+            while (i < _end && _buffer[i] != '\r' && _buffer[i] != '\n')
+            {
+                i++;
+            }
+
+            if (i < _end)
+            {
+                break;
+            }
+
+            int kept = i - start;
+            if (!Fill(start, MaxTokenBytes))
+            {
+                start = _pos;
+                i = start + kept;
+                break;
+            }
+
+            start = _pos;
+            i = start + kept;
+        }
+
+        _pos = i;
+        _tokenStart = start;
+        int length = i - start;
+        while (length > 0 && IsSpace(_buffer[start + length - 1]))
+        {
+            length--;
+        }
+
+        return Token(start, length);
+    }
+
+    /// <summary>
+    /// The fast path for a frame: when the line at the read position is exactly
+    /// <paramref name="values"/>.Length finite numbers, stores them and consumes the line and its end.
+    /// </summary>
+    /// <returns><see langword="false"/> (consuming nothing) when the line needs the careful path.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    public bool TryReadNumberLine(Span<double> values)
+    {
+        int lineEnd;
+        while (true)
+        {
+            int found = _buffer.AsSpan(_pos, _end - _pos).IndexOfAny((byte)'\n', (byte)'\r');
+            if (found >= 0)
+            {
+                lineEnd = _pos + found;
+                break;
+            }
+
+            if (!Fill(_pos))
+            {
+                lineEnd = _end;
+                break;
+            }
+        }
+
+        if (BvhNumber.ParseLine(_buffer.AsSpan(_pos, lineEnd - _pos), values) != values.Length)
+        {
+            return false;
+        }
+
+        _pos = lineEnd;
+        ConsumeLineEnd();
+        return true;
+    }
+
+    /// <summary>Skips everything up to and including the next line end.</summary>
+    public void SkipLine()
+    {
+        while (true)
+        {
+            while (_pos < _end)
+            {
+                byte b = _buffer[_pos];
+                if (b is (byte)'\r' or (byte)'\n')
+                {
+                    ConsumeLineEnd();
+                    return;
+                }
+
+                _pos++;
+            }
+
+            if (!Fill(_pos))
+            {
+                return;
+            }
+        }
+    }
+
+    /// <summary>The 1-based line and column of the read position.</summary>
+    public (int Line, int Column) Position() => (Line, ColumnAt(_pos));
+
+    /// <summary>The 1-based line and column of the start of the last token or rest-of-line read.</summary>
+    public (int Line, int Column) TokenPosition() => (Line, ColumnAt(_tokenStart));
+
+    /// <summary>Throws the library's format exception at the given place.</summary>
+    public void Fail((int Line, int Column) at, string reason) =>
+        BvhFormatException.Throw(SourceName, at.Line, at.Column, reason);
+
+    /// <summary>Quotes a token for a message: printable ASCII as is, other bytes escaped, long text cut.</summary>
+    public static string Describe(ReadOnlySpan<byte> token)
+    {
+        const int MaxShown = 40;
+        var text = new StringBuilder("'");
+        string decoded = Encoding.UTF8.GetString(token[..Math.Min(token.Length, MaxShown * 4)]);
+        int shown = 0;
+        foreach (char c in decoded)
+        {
+            if (shown == MaxShown)
+            {
+                text.Append("...");
+                break;
+            }
+
+            if (c == '\uFFFD')
+            {
+                text.Append("\\uFFFD");
+            }
+            else
+            {
+                BvhText.AppendEscaped(text, c);
+            }
+
+            shown++;
+        }
+
+        return text.Append('\'').ToString();
+    }
+
+    public void Dispose()
+    {
+        if (!_leaveOpen)
+        {
+            _stream.Dispose();
+        }
+    }
+
+    /// <summary>The token from <paramref name="start"/>, checked against <see cref="MaxTokenBytes"/> whatever the buffer holds.</summary>
+    private ReadOnlySpan<byte> Token(int start, int length)
+    {
+        if (length > MaxTokenBytes)
+        {
+            FailTooLong(start, length);
+        }
+
+        return new ReadOnlySpan<byte>(_buffer, start, length);
+    }
+
+    private void FailTooLong(int start, int length) =>
+        Fail(
+            (Line, ColumnAt(start)),
+            $"expected a token or name of at most {MaxTokenBytes / 1024} KiB ({MaxTokenBytes} bytes), found {Describe(_buffer.AsSpan(start, length))}");
+
+    private static bool IsSpace(byte b) => b is (byte)' ' or (byte)'\t' or (byte)'\v' or (byte)'\f';
+
+    private int ColumnAt(int index)
+    {
+        int lineStartIndex = (int)Math.Max(0, _lineStart - _bufferStart);
+        return _lineCharsBeforeBuffer + CountChars(_buffer.AsSpan(lineStartIndex, Math.Max(0, index - lineStartIndex))) + 1;
+    }
+
+    private static int CountChars(ReadOnlySpan<byte> utf8)
+    {
+        int count = 0;
+        foreach (byte b in utf8)
+        {
+            if ((b & 0xC0) != 0x80)
+            {
+                count++;
+            }
+        }
+
+        return count;
+    }
+
+    /// <summary>Reads more input, keeping bytes from <paramref name="keepFrom"/> on; false at the end of the input.</summary>
+    /// <remarks>After the call, whatever it returns, <c>_pos</c> is where <paramref name="keepFrom"/>'s byte now sits.</remarks>
+    /// <remarks>Fails when more than <paramref name="maxKept"/> bytes would be kept, or the line grows past <see cref="MaxLineBytes"/>.</remarks>
+    private bool Fill(int keepFrom, int maxKept = MaxLineBytes)
+    {
+        if (_eof)
+        {
+            _pos = keepFrom;
+            return false;
+        }
+
+        if (_bufferStart + _end - _lineStart > MaxLineBytes)
+        {
+            Fail((Line, 1), $"the line is longer than {MaxLineBytes / (1024 * 1024)} MiB ({MaxLineBytes} bytes); no BVH file has one");
+        }
+
+        if (_end - keepFrom > maxKept)
+        {
+            FailTooLong(keepFrom, _end - keepFrom);
+        }
+
+        int lineStartIndex = (int)Math.Max(0, _lineStart - _bufferStart);
+        if (keepFrom > lineStartIndex)
+        {
+            _lineCharsBeforeBuffer += CountChars(_buffer.AsSpan(lineStartIndex, keepFrom - lineStartIndex));
+        }
+
+        int kept = _end - keepFrom;
+        if (kept > 0 && keepFrom > 0)
+        {
+            Buffer.BlockCopy(_buffer, keepFrom, _buffer, 0, kept);
+        }
+
+        _bufferStart += keepFrom;
+        _end = kept;
+        _pos = 0;
+        if (kept > _buffer.Length / 2)
+        {
+            Array.Resize(ref _buffer, _buffer.Length * 2);
+        }
+
+        int read = _stream.Read(_buffer, _end, _buffer.Length - _end);
+        if (read <= 0)
+        {
+            _eof = true;
+            return false;
+        }
+
+        _end += read;
+        return true;
+    }
+
+    private void SkipByteOrderMark()
+    {
+        while (_end < 3 && !_eof)
+        {
+            int read = _stream.Read(_buffer, _end, _buffer.Length - _end);
+            if (read <= 0)
+            {
+                _eof = true;
+            }
+            else
+            {
+                _end += read;
+            }
+        }
+
+        if (_end >= 3 && _buffer[0] == 0xEF && _buffer[1] == 0xBB && _buffer[2] == 0xBF)
+        {
+            _pos = 3;
+            _lineStart = 3;
+        }
+        else if (_end >= 2 && ((_buffer[0] == 0xFF && _buffer[1] == 0xFE) || (_buffer[0] == 0xFE && _buffer[1] == 0xFF)))
+        {
+            LooksLikeUtf16 = true;
+        }
+    }
+}

@@ -1,0 +1,82 @@
+using System.Globalization;
+using System.Text.RegularExpressions;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>Keeps the README's examples true: its commands print what it shows, and its library code is the code the tests run.</summary>
+public sealed partial class ReadmeTests
+{
+    private const string CommandPrefix = "$ dotnet run --project src/BvhAnimator.Cli -- ";
+
+    private static readonly string s_readme = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, "README.md")).ReplaceLineEndings("\n");
+
+    [Theory]
+    [InlineData("text")]
+    [InlineData("csv")]
+    [InlineData("info")]
+    [InlineData("sample")]
+    [InlineData("matrices")]
+    public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
+    {
+        string[] block = Block(name);
+        Assert.StartsWith(CommandPrefix, block[0], StringComparison.Ordinal);
+        string command = block[0][CommandPrefix.Length..];
+        int? head = null;
+        Match pipe = HeadPipe().Match(command);
+        if (pipe.Success)
+        {
+            head = int.Parse(pipe.Groups[1].Value, CultureInfo.InvariantCulture);
+            command = command[..pipe.Index];
+        }
+
+        // The README's paths are relative to the clone: run there as a process, leaving this process's
+        // current folder alone (other tests run beside this one).
+        string[] args = command.Split(' ', StringSplitOptions.RemoveEmptyEntries);
+        (int exitCode, string stdout, string stderr) = CliProcess.Run(TestPaths.RepoRoot, args);
+
+        Assert.True(exitCode == 0, stderr);
+        string[] lines = stdout.ReplaceLineEndings("\n").Split('\n');
+        string[] expected = block[1..];
+        Assert.Equal(expected, head is int n ? lines[..n] : lines[..expected.Length]);
+    }
+
+    [Fact]
+    public void Readme_LibraryExample_IsTheCodeTheTestsRun()
+    {
+        string source = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, "tests", "BvhAnimator.Tests", "Docs", "ReadmeExample.cs")).ReplaceLineEndings("\n");
+        int begin = source.IndexOf("// README begin\n", StringComparison.Ordinal) + "// README begin\n".Length;
+        int end = source.IndexOf("    // README end", StringComparison.Ordinal);
+        string[] code = [.. source[begin..end].TrimEnd('\n').Split('\n').Select(l => l.Length >= 4 ? l[4..] : l.TrimStart())];
+        Assert.Equal(code, Block("library"));
+    }
+
+    [Fact]
+    public void Readme_LibraryExample_PrintsWhatTheReadmeShows()
+    {
+        using var output = new StringWriter(CultureInfo.InvariantCulture) { NewLine = "\n" };
+        ReadmeExample.PrintHeadPath(TestPaths.DataFile("opencollar_kneel.bvh"), output);
+        Assert.Equal(Block("library-output"), output.ToString().TrimEnd('\n').Split('\n'));
+    }
+
+    [Fact]
+    public void Readme_TestCommand_IsWhatCiRuns()
+    {
+        Assert.Contains("$ dotnet test BvhAnimator.sln", s_readme, StringComparison.Ordinal);
+        string ci = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, ".ci", "run"));
+        Assert.Contains("dotnet test BvhAnimator.sln", ci, StringComparison.Ordinal);
+    }
+
+    /// <summary>The lines of the fenced block after <c>&lt;!-- readme-example: name --&gt;</c>.</summary>
+    private static string[] Block(string name)
+    {
+        string marker = $"<!-- readme-example: {name} -->\n";
+        int at = s_readme.IndexOf(marker, StringComparison.Ordinal);
+        Assert.True(at >= 0, $"README.md has no '{marker.Trim()}'");
+        int open = s_readme.IndexOf('\n', at + marker.Length) + 1;
+        int close = s_readme.IndexOf("\n```", open, StringComparison.Ordinal);
+        return s_readme[open..close].Split('\n');
+    }
+
+    [GeneratedRegex(@"\s*\|\s*head\s+-(\d+)\s*$")]
+    private static partial Regex HeadPipe();
+}
