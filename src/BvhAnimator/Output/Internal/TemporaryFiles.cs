@@ -10,7 +10,7 @@ namespace BvhAnimator.Internal;
 /// </summary>
 internal static class TemporaryFiles
 {
-    private static readonly Lock s_lock = new();
+    private static readonly object s_lock = new(); // not System.Threading.Lock: the library also targets .NET 8
     private static readonly HashSet<string> s_live = new(StringComparer.Ordinal);
     private static readonly List<PosixSignalRegistration> s_registrations = [];
     private static bool s_ending;
