@@ -106,6 +106,23 @@ namespace BvhAnimator.Benchmarks
             string source = File.Exists(options.Source) ? Path.GetFullPath(options.Source) : Path.GetFullPath(Path.Combine(root, options.Source));
             string work = Path.GetFullPath(options.Work);
             Directory.CreateDirectory(work);
+            List<(int Frames, string Path, long Bytes)> inputs = MakeInputs(source, work);
+
+            string cli = options.Cli is null ? BuildCli(root) : Path.GetFullPath(options.Cli);
+            string? native = NativeReference.Locate(options.Native, root, work, out string nativeReason);
+            Progress(native is null ? $"native reference skipped: {nativeReason}" : $"native reference: {native}");
+            int nodes = InProcessBenchmarks.NodeCount(inputs[0].Path);
+            Progress("warming up the in-process passes");
+            InProcessBenchmarks.WarmUp(inputs[0].Path, inputs[0].Frames);
+
+            MeasureThroughput(inputs, work, cli, native, nodes);
+            string startup = MeasureStartup(source, work, cli);
+            WriteReport(source, work, cli, native, nativeReason, nodes, startup);
+            return 0;
+        }
+
+        private List<(int Frames, string Path, long Bytes)> MakeInputs(string source, string work)
+        {
             InputGenerator generator = new(source);
             List<(int Frames, string Path, long Bytes)> inputs = [];
             foreach (int frames in options.Frames.Distinct().Order())
@@ -115,13 +132,11 @@ namespace BvhAnimator.Benchmarks
                 Progress($"input: {path} ({inputs[^1].Bytes:N0} bytes, {(reused ? "reused" : "written")})");
             }
 
-            string cli = options.Cli is null ? BuildCli(root) : Path.GetFullPath(options.Cli);
-            string? native = NativeReference.Locate(options.Native, root, work, out string nativeReason);
-            Progress(native is null ? $"native reference skipped: {nativeReason}" : $"native reference: {native}");
-            int nodes = InProcessBenchmarks.NodeCount(inputs[0].Path);
-            Progress("warming up the in-process passes");
-            InProcessBenchmarks.WarmUp(inputs[0].Path, inputs[0].Frames);
+            return inputs;
+        }
 
+        private void MeasureThroughput(List<(int Frames, string Path, long Bytes)> inputs, string work, string cli, string? native, int nodes)
+        {
             foreach ((int frames, string path, long bytes) in inputs)
             {
                 int runs = options.Runs ?? (frames >= 100_000 ? 3 : 5);
@@ -147,8 +162,13 @@ namespace BvhAnimator.Benchmarks
 
                 nativeRows.ForEach(Add);
             }
+        }
 
-            (int startFrames, string startInput, _) = inputs.FirstOrDefault(i => i.Frames == 1000, inputs[0]);
+        /// <summary>Start-up: the CLI on a course-sized input (1,000 frames, whatever --frames says) against an empty console app.</summary>
+        private string MeasureStartup(string source, string work, string cli)
+        {
+            const int startFrames = 1000;
+            string startInput = new InputGenerator(source).Make(work, startFrames, out _);
             int startRuns = options.Runs ?? 5;
             string startOutput = Path.Combine(work, "startup.csv");
             string[] startArguments = [cli, startInput, "-f", "csv", "-o", startOutput];
@@ -161,7 +181,11 @@ namespace BvhAnimator.Benchmarks
                 ? Inv($"Start-up ({startFrames:N0}-frame file, median of {startRuns}): CLI {c * 1000:F0} ms, empty console app {e * 1000:F0} ms, difference {(c - e) * 1000:F0} ms.")
                 : "Start-up: n/a (a run failed).";
             Progress(startup);
+            return startup;
+        }
 
+        private void WriteReport(string source, string work, string cli, string? native, string nativeReason, int nodes, string startup)
+        {
             string report = Render(_rows,
             [
                 Machine(),
@@ -184,8 +208,6 @@ namespace BvhAnimator.Benchmarks
                 File.WriteAllText(options.ReportPath, report);
                 Progress($"report written to {Path.GetFullPath(options.ReportPath)}");
             }
-
-            return 0;
         }
 
         private static string FindRepositoryRoot()
