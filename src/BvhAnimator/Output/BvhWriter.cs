@@ -4,75 +4,6 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
 
-/// <summary>How <see cref="BvhWriter"/> lays out its text.</summary>
-/// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
-public sealed class BvhWriteOptions
-{
-    /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
-    public const int MaxDecimals = 15;
-
-    private readonly int _decimals = 6;
-    private readonly string _indent = "\t";
-    private readonly string _newLine = "\n";
-
-    /// <summary>
-    /// Decimals per motion value, 0 to <see cref="MaxDecimals"/>; 6 by default. Values are rounded to the
-    /// nearest such decimal, as the runtime's <c>"F"</c> format rounds, so a value read back differs
-    /// from the one written by at most half a unit in the last place: 0.5e-6 for 6 decimals, in the
-    /// channel's unit (the file's length unit for positions, degrees for rotations).
-    /// </summary>
-    /// <remarks>OFFSETs use at least this many decimals, and more when fewer would not read back exactly.</remarks>
-    /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MaxDecimals"/>.</exception>
-    public int Decimals
-    {
-        get => _decimals;
-        init
-        {
-            ArgumentOutOfRangeException.ThrowIfNegative(value);
-            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MaxDecimals);
-            _decimals = value;
-        }
-    }
-
-    /// <summary>The text written once per level of depth before each HIERARCHY line; one tab by default.</summary>
-    /// <remarks>
-    /// Spaces and tabs only (the empty string too: no indentation). Indentation stops growing past
-    /// 64 levels, so that absurdly deep chains still give output linear in their size.
-    /// </remarks>
-    /// <exception cref="ArgumentNullException">The value is null.</exception>
-    /// <exception cref="ArgumentException">The value holds something other than spaces and tabs.</exception>
-    public string Indent
-    {
-        get => _indent;
-        init
-        {
-            ArgumentNullException.ThrowIfNull(value);
-            if (value.AsSpan().IndexOfAnyExcept(' ', '\t') >= 0)
-            {
-                throw new ArgumentException("The indent may hold only spaces and tabs.", nameof(value));
-            }
-
-            _indent = value;
-        }
-    }
-
-    /// <summary>The line end: <c>"\n"</c> (the default), <c>"\r\n"</c> or <c>"\r"</c>. Every line, the last included, ends with it.</summary>
-    /// <exception cref="ArgumentException">The value is not one of the three line ends.</exception>
-    public string NewLine
-    {
-        get => _newLine;
-        init
-        {
-            if (value is not ("\n" or "\r\n" or "\r"))
-            {
-                throw new ArgumentException("The line end must be \"\\n\", \"\\r\\n\" or \"\\r\".", nameof(value));
-            }
-
-            _newLine = value;
-        }
-    }
-}
-
 /// <summary>Writes <see cref="BvhData"/> as BVH text that <see cref="BvhParser"/> (and other readers) read back.</summary>
 /// <remarks>
 /// <para>
@@ -115,26 +46,44 @@ public static class BvhWriter
 
     /// <summary>Writes <paramref name="data"/> to a stream as UTF-8 BVH text, then flushes the stream; it is not closed.</summary>
     /// <param name="data">The file to write.</param>
-    /// <param name="output">A writable stream, written from its current position.</param>
+    /// <param name="destination">A writable stream, written from its current position.</param>
     /// <param name="options">The layout; the defaults (6 decimals, tab indent, LF line ends) when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="output"/> is null.</exception>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
     /// <exception cref="ArgumentException">
     /// The stream is not writable, a joint name would not read back, or a motion value is not finite;
     /// nothing has been written then.
     /// </exception>
     /// <exception cref="IOException">The stream fails.</exception>
-    public static void Write(BvhData data, Stream output, BvhWriteOptions? options = null)
+    public static void Write(BvhData data, Stream destination, BvhWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(output);
-        if (!output.CanWrite)
+        ArgumentNullException.ThrowIfNull(destination);
+        if (!destination.CanWrite)
         {
-            throw new ArgumentException("The stream is not writable.", nameof(output));
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
         }
 
         byte[]?[] names = Check(data);
-        WriteCore(data, names, output, options ?? s_defaultOptions);
-        output.Flush();
+        WriteCore(data, names, destination, options ?? s_defaultOptions);
+        destination.Flush();
+    }
+
+    /// <summary>Writes <paramref name="data"/> as BVH text to a text writer, then flushes it; it is not closed.</summary>
+    /// <param name="data">The file to write.</param>
+    /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
+    /// <param name="options">The layout; the defaults (6 decimals, tab indent, LF line ends) when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">A joint name would not read back, or a motion value is not finite; nothing has been written then.</exception>
+    public static void Write(BvhData data, TextWriter destination, BvhWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentNullException.ThrowIfNull(destination);
+        byte[]?[] names = Check(data);
+        OutputTargets.ToTextWriter(destination, stream =>
+        {
+            WriteCore(data, names, stream, options ?? s_defaultOptions);
+            stream.Flush();
+        });
     }
 
     /// <summary>
@@ -163,9 +112,7 @@ public static class BvhWriter
         ArgumentNullException.ThrowIfNull(data);
         ArgumentException.ThrowIfNullOrEmpty(path);
         byte[]?[] names = Check(data);
-        using var output = SafeFileOutput.Open(path);
-        WriteCore(data, names, output.Stream, options ?? s_defaultOptions);
-        output.Commit(flushToDisk: true);
+        OutputTargets.ToFile(path, stream => WriteCore(data, names, stream, options ?? s_defaultOptions));
     }
 
     /// <summary>Writes <paramref name="data"/> as BVH text into a string.</summary>
@@ -176,9 +123,8 @@ public static class BvhWriter
     /// <exception cref="ArgumentException">A joint name would not read back, or a motion value is not finite.</exception>
     public static string WriteToString(BvhData data, BvhWriteOptions? options = null)
     {
-        using var stream = new MemoryStream();
-        Write(data, stream, options);
-        return Encoding.UTF8.GetString(stream.GetBuffer(), 0, checked((int)stream.Length));
+        ArgumentNullException.ThrowIfNull(data);
+        return OutputTargets.ToText(stream => Write(data, stream, options));
     }
 
     /// <summary>Checks everything that could make the output unreadable, before anything is written.</summary>
@@ -231,84 +177,96 @@ public static class BvhWriter
 
     private static void WriteCore(BvhData data, byte[]?[] names, Stream output, BvhWriteOptions options)
     {
-        var sink = new Utf8Buffer(output);
-        byte[] newLine = Encoding.ASCII.GetBytes(options.NewLine);
-        byte[] indent = Encoding.ASCII.GetBytes(options.Indent);
-        int decimals = options.Decimals;
-
-        sink.Append("HIERARCHY"u8);
-        sink.Append(newLine);
-
-        // Depth-first, children in order; a Close entry writes the '}' after a joint's children.
-        var stack = new Stack<(BvhJoint Joint, int Depth, bool Close)>();
+        var layout = new Layout(new Utf8Buffer(output), Encoding.ASCII.GetBytes(options.NewLine), Encoding.ASCII.GetBytes(options.Indent), options.Decimals);
+        layout.Sink.Append("HIERARCHY"u8);
+        layout.EndLine();
         foreach (BvhJoint root in data.Roots)
         {
-            stack.Push((root, 0, false));
-            while (stack.Count > 0)
-            {
-                (BvhJoint joint, int depth, bool close) = stack.Pop();
-                if (close)
-                {
-                    AppendIndent(sink, indent, depth);
-                    sink.Append((byte)'}');
-                    sink.Append(newLine);
-                    continue;
-                }
-
-                AppendIndent(sink, indent, depth);
-                if (joint.IsEndSite)
-                {
-                    sink.Append("End Site"u8);
-                }
-                else
-                {
-                    sink.Append(joint.IsRoot ? "ROOT "u8 : "JOINT "u8);
-                    sink.Append(names[joint.Index]);
-                }
-
-                sink.Append(newLine);
-                AppendIndent(sink, indent, depth);
-                sink.Append((byte)'{');
-                sink.Append(newLine);
-
-                AppendIndent(sink, indent, depth + 1);
-                sink.Append("OFFSET"u8);
-                AppendOffset(sink, joint.Offset.X, decimals);
-                AppendOffset(sink, joint.Offset.Y, decimals);
-                AppendOffset(sink, joint.Offset.Z, decimals);
-                sink.Append(newLine);
-
-                if (joint.IsEndSite)
-                {
-                    AppendIndent(sink, indent, depth);
-                    sink.Append((byte)'}');
-                    sink.Append(newLine);
-                    continue;
-                }
-
-                AppendIndent(sink, indent, depth + 1);
-                sink.Append("CHANNELS "u8);
-                AppendInteger(sink, joint.Channels.Count);
-                foreach (BvhChannel channel in joint.Channels)
-                {
-                    sink.Append((byte)' ');
-                    sink.Append(ChannelName(channel));
-                }
-
-                sink.Append(newLine);
-                stack.Push((joint, depth, true));
-                for (int i = joint.Children.Count - 1; i >= 0; i--)
-                {
-                    stack.Push((joint.Children[i], depth + 1, false));
-                }
-            }
+            WriteTree(layout, root, names);
         }
 
+        WriteMotionHeader(layout, data);
+        WriteFrames(layout, data);
+        layout.Sink.Flush();
+    }
+
+    /// <summary>Writes one root's tree depth-first, children in order; a Close entry writes the '}' after a joint's children.</summary>
+    private static void WriteTree(Layout layout, BvhJoint root, byte[]?[] names)
+    {
+        var stack = new Stack<(BvhJoint Joint, int Depth, bool Close)>();
+        stack.Push((root, 0, false));
+        while (stack.Count > 0)
+        {
+            (BvhJoint joint, int depth, bool close) = stack.Pop();
+            if (close)
+            {
+                layout.Line(depth, "}"u8);
+                continue;
+            }
+
+            WriteJointHead(layout, joint, names, depth);
+            if (joint.IsEndSite)
+            {
+                layout.Line(depth, "}"u8);
+                continue;
+            }
+
+            stack.Push((joint, depth, true));
+            for (int i = joint.Children.Count - 1; i >= 0; i--)
+            {
+                stack.Push((joint.Children[i], depth + 1, false));
+            }
+        }
+    }
+
+    /// <summary>Writes a node's name line, its '{', its OFFSET and (for a joint) its CHANNELS line.</summary>
+    private static void WriteJointHead(Layout layout, BvhJoint joint, byte[]?[] names, int depth)
+    {
+        Utf8Buffer sink = layout.Sink;
+        layout.StartLine(depth);
+        if (joint.IsEndSite)
+        {
+            sink.Append("End Site"u8);
+        }
+        else
+        {
+            sink.Append(joint.IsRoot ? "ROOT "u8 : "JOINT "u8);
+            sink.Append(names[joint.Index]);
+        }
+
+        layout.EndLine();
+        layout.Line(depth, "{"u8);
+        layout.StartLine(depth + 1);
+        sink.Append("OFFSET"u8);
+        AppendOffset(sink, joint.Offset.X, layout.Decimals);
+        AppendOffset(sink, joint.Offset.Y, layout.Decimals);
+        AppendOffset(sink, joint.Offset.Z, layout.Decimals);
+        layout.EndLine();
+        if (joint.IsEndSite)
+        {
+            return;
+        }
+
+        layout.StartLine(depth + 1);
+        sink.Append("CHANNELS "u8);
+        AppendInteger(sink, joint.Channels.Count);
+        foreach (BvhChannel channel in joint.Channels)
+        {
+            sink.Append((byte)' ');
+            sink.Append(ChannelName(channel));
+        }
+
+        layout.EndLine();
+    }
+
+    private static void WriteMotionHeader(Layout layout, BvhData data)
+    {
+        Utf8Buffer sink = layout.Sink;
         sink.Append("MOTION"u8);
-        sink.Append(newLine);
+        layout.EndLine();
         sink.Append("Frames: "u8);
         AppendInteger(sink, data.FrameCount);
-        sink.Append(newLine);
+        layout.EndLine();
         sink.Append("Frame Time: "u8);
         Span<byte> free = sink.Free;
         if (!data.FrameTime.TryFormat(free, out int written, "R", CultureInfo.InvariantCulture))
@@ -317,43 +275,62 @@ public static class BvhWriter
         }
 
         sink.Advance(written);
-        sink.Append(newLine);
-
-        // Without channels a frame has no values, so there are no lines to write.
-        int channels = data.ChannelCount;
-        if (channels > 0)
-        {
-            ReadOnlySpan<double> motion = data.Motion.Span;
-            for (int start = 0; start < motion.Length; start += channels)
-            {
-                ReadOnlySpan<double> frame = motion.Slice(start, channels);
-                for (int i = 0; i < frame.Length; i++)
-                {
-                    if (i > 0)
-                    {
-                        sink.Append((byte)' ');
-                    }
-
-                    sink.Advance(FixedFormatter.Format(frame[i], decimals, sink.Free));
-                }
-
-                sink.Append(newLine);
-            }
-        }
-
-        sink.Flush();
+        layout.EndLine();
     }
 
-    private static void AppendIndent(Utf8Buffer sink, byte[] indent, int depth)
+    /// <summary>Writes one line per frame; without channels a frame has no values, so there are no lines.</summary>
+    private static void WriteFrames(Layout layout, BvhData data)
     {
-        if (indent.Length == 0)
+        int channels = data.ChannelCount;
+        if (channels == 0)
         {
             return;
         }
 
-        for (int i = 0; i < Math.Min(depth, MaxIndentDepth); i++)
+        Utf8Buffer sink = layout.Sink;
+        ReadOnlySpan<double> motion = data.Motion.Span;
+        for (int start = 0; start < motion.Length; start += channels)
         {
-            sink.Append(indent);
+            ReadOnlySpan<double> frame = motion.Slice(start, channels);
+            for (int i = 0; i < frame.Length; i++)
+            {
+                if (i > 0)
+                {
+                    sink.Append((byte)' ');
+                }
+
+                sink.Advance(FixedFormatter.Format(frame[i], layout.Decimals, sink.Free));
+            }
+
+            layout.EndLine();
+        }
+    }
+
+    /// <summary>Where the text goes and how its lines are laid out.</summary>
+    private readonly record struct Layout(Utf8Buffer Sink, byte[] NewLine, byte[] Indent, int Decimals)
+    {
+        /// <summary>Writes the indentation for <paramref name="depth"/>, which stops growing past <see cref="MaxIndentDepth"/>.</summary>
+        public void StartLine(int depth)
+        {
+            if (Indent.Length == 0)
+            {
+                return;
+            }
+
+            for (int i = 0; i < Math.Min(depth, MaxIndentDepth); i++)
+            {
+                Sink.Append(Indent);
+            }
+        }
+
+        public void EndLine() => Sink.Append(NewLine);
+
+        /// <summary>Writes a whole indented line.</summary>
+        public void Line(int depth, ReadOnlySpan<byte> text)
+        {
+            StartLine(depth);
+            Sink.Append(text);
+            EndLine();
         }
     }
 

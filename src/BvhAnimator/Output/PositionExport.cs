@@ -1,3 +1,5 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Output;
 
 /// <summary>Streams a BVH file's world positions to a writer: read, evaluate, format and write, frame by frame.</summary>

@@ -41,7 +41,7 @@ public sealed class WorldMatrixWriter
         _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         if (json)
         {
-            _json = JsonPositionWriter.StartDocument(output, skeleton, frameTime, sourceName);
+            _json = JsonNumbers.StartDocument(output, skeleton, frameTime, sourceName);
         }
         else
         {
@@ -65,14 +65,14 @@ public sealed class WorldMatrixWriter
         {
             _json.WriteStartObject();
             _json.WriteNumber("frame", frame);
-            JsonPositionWriter.WriteTime(_json, frame, time, _precision);
+            JsonNumbers.WriteTime(_json, frame, time, _precision);
             _json.WriteStartArray("matrices");
             for (int i = 0; i < _names.Length; i++)
             {
                 _json.WriteStartArray();
                 for (int e = 0; e < 16; e++)
                 {
-                    JsonPositionWriter.WriteFixed(_json, world[i][e / 4, e % 4], _precision, _skeleton.Joints[i].Name);
+                    JsonNumbers.WriteFixed(_json, world[i][e / 4, e % 4], _precision, _skeleton.Joints[i].Name);
                 }
 
                 _json.WriteEndArray();

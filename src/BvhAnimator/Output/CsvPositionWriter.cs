@@ -1,0 +1,52 @@
+using System.Globalization;
+using System.Runtime.CompilerServices;
+using System.Text;
+using BvhAnimator.Internal;
+
+namespace BvhAnimator.Output;
+
+/// <summary>CSV: <c>frame,time,joint,x,y,z</c>, one row per node per frame.</summary>
+/// <remarks>Joint names that contain a comma, a quote or a line end are quoted as RFC 4180 says.</remarks>
+public sealed class CsvPositionWriter : FrameFormattingWriter
+{
+    private readonly byte[][] _names;
+
+    /// <summary>Creates the writer and writes the header line.</summary>
+    /// <param name="output">The stream written to.</param>
+    /// <param name="skeleton">The hierarchy whose nodes are written.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
+        : base(output, skeleton, frameTime, precision)
+    {
+        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
+        WriteHeader("frame,time,joint,x,y,z\n"u8);
+    }
+
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    internal override void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
+    {
+        Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
+        frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
+        prefix[length++] = (byte)',';
+        length += FormatTime(time, prefix[length..]);
+        prefix[length++] = (byte)',';
+        prefix = prefix[..length];
+        for (int i = 0; i < _names.Length; i++)
+        {
+            sink.Append(prefix);
+            sink.Append(_names[i]);
+            Vector3d p = positions[i];
+            Span<byte> free = sink.Free;
+            int n = 0;
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.X, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Y, free[n..]);
+            free[n++] = (byte)',';
+            n += FormatCoordinate(p.Z, free[n..]);
+            free[n++] = (byte)'\n';
+            sink.Advance(n);
+        }
+    }
+}
