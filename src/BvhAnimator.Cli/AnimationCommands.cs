@@ -124,7 +124,7 @@ internal static class AnimationCommands
         using BvhReader bvh = CliApp.Open(input, stdin, common.Lenient);
         (int start, int end) = common.Frames.Resolve(bvh.DeclaredFrameCount);
         using var target = OutputTarget.Open(common.Output, stdout, input);
-        var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, common.Format == PositionFormat.Json, common.Precision);
+        var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, common.Format == PositionFormat.Json ? MatrixFormat.Json : MatrixFormat.Csv, common.Precision);
         var kinematics = new ForwardKinematics(bvh.Skeleton, common.Translation);
         double[] values = new double[bvh.ChannelCount];
         var world = new Matrix4d[kinematics.NodeCount];

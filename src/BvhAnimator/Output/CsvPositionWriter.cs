@@ -1,4 +1,3 @@
-using System.Globalization;
 using System.Runtime.CompilerServices;
 using System.Text;
 using BvhAnimator.Internal;
@@ -26,12 +25,8 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal override void FormatFrame(int frame, double time, ReadOnlySpan<Vector3d> positions, Utf8Buffer sink)
     {
-        Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
-        frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
-        prefix[length++] = (byte)',';
-        length += FormatTime(time, prefix[length..]);
-        prefix[length++] = (byte)',';
-        prefix = prefix[..length];
+        Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
+        prefix = prefix[..CsvText.FormatRowStart(frame, time, Precision, prefix)];
         for (int i = 0; i < _names.Length; i++)
         {
             sink.Append(prefix);

@@ -12,6 +12,10 @@ namespace BvhAnimator.Output;
 /// to the single-threaded path.
 /// </para>
 /// <para>Frames <c>[start, end)</c> are written (0-based); frames before <c>start</c> are read and checked but not evaluated.</para>
+/// <para>
+/// For a take already in memory, <see cref="Write(BvhData, Stream, PositionWriteOptions?)"/> and its siblings
+/// (a <see cref="TextWriter"/>, a file, a string) write every frame in one call.
+/// </para>
 /// </remarks>
 public static class PositionExport
 {
@@ -19,6 +23,8 @@ public static class PositionExport
     private const long BlockBytes = 1 << 20; // a block's values and formatted text, estimated
     private const long InFlightBytes = 64 << 20; // every block in flight together
     private const long MinParallelWork = 200_000; // node-frames, about 3,000 frames of a 66-node skeleton
+
+    private static readonly PositionWriteOptions s_defaultOptions = new();
 
     /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
     /// <param name="reader">A reader positioned at its first frame.</param>
@@ -56,6 +62,77 @@ public static class PositionExport
 
         writer.Complete();
         return written;
+    }
+
+    /// <summary>Writes every frame's world positions to a stream, then flushes it; it is not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="destination">A writable stream, written from its current position.</param>
+    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <remarks>The bytes are those of <see cref="BvhPositionWriter.Create(PositionFormat, Stream, BvhData, int)"/> fed every frame, 0-based, at <c>frame * FrameTime</c> seconds.</remarks>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
+    public static void Write(BvhData data, Stream destination, PositionWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentNullException.ThrowIfNull(destination);
+        options ??= s_defaultOptions;
+        var writer = BvhPositionWriter.Create(options.Format, destination, data, options.Precision);
+        var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
+        var positions = new Vector3d[kinematics.NodeCount];
+        for (int frame = 0; frame < data.FrameCount; frame++)
+        {
+            try
+            {
+                kinematics.ComputePositions(data.GetFrame(frame), positions);
+                writer.WriteFrame(frame, positions);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, frame);
+            }
+        }
+
+        writer.Complete();
+    }
+
+    /// <summary>Writes every frame's world positions to a text writer, then flushes it; it is not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
+    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
+    public static void Write(BvhData data, TextWriter destination, PositionWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentNullException.ThrowIfNull(destination);
+        OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options));
+    }
+
+    /// <summary>Writes every frame's world positions to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="path">The file's path; an existing file is replaced only once the whole output is written. Its folder must exist.</param>
+    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
+    /// <exception cref="ArgumentException">The path is empty.</exception>
+    /// <exception cref="BvhOverflowException">A position or a time is not finite; an existing file is left as it was.</exception>
+    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
+    public static void WriteFile(BvhData data, string path, PositionWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentException.ThrowIfNullOrEmpty(path);
+        OutputTargets.ToFile(path, stream => Write(data, stream, options));
+    }
+
+    /// <summary>Writes every frame's world positions into a string.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <returns>The whole output.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
+    public static string WriteToString(BvhData data, PositionWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return OutputTargets.ToText(stream => Write(data, stream, options));
     }
 
     private static int WriteSequential(BvhReader reader, BvhPositionWriter writer, BvhTranslationMode mode, int start, int end, IProgress<int>? progress)

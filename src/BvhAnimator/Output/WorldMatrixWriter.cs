@@ -1,4 +1,3 @@
-using System.Globalization;
 using System.Text;
 using System.Text.Json;
 using BvhAnimator.Internal;
@@ -7,13 +6,21 @@ namespace BvhAnimator.Output;
 
 /// <summary>Writes every node's world matrix <c>M'</c> per frame, as CSV or JSON.</summary>
 /// <remarks>
+/// <para>
 /// CSV: header <c>frame,time,joint,m11,m12,...,m44</c>, one row per node per frame, the 16 elements
-/// row by row (column-vector convention: the translation is <c>m14, m24, m34</c>). JSON:
+/// row by row (column-vector convention, <c>p' = M' * p</c>: the translation is <c>m14, m24, m34</c>). JSON:
 /// <c>{"source", "frameTime", "joints", "parents", "frames": [{"frame", "time", "matrices": [[16 numbers], ...]}]}</c>.
-/// Numbers use the invariant culture and a fixed number of decimals.
+/// Numbers use the invariant culture and a fixed number of decimals; frames are 0-based and times in seconds.
+/// </para>
+/// <para>
+/// Construct it over a stream to write frames one by one (<see cref="WriteFrame"/>, then <see cref="Complete"/>),
+/// or write a whole take with <see cref="Write(BvhData, Stream, WorldMatrixWriteOptions?)"/> and its siblings.
+/// </para>
 /// </remarks>
 public sealed class WorldMatrixWriter
 {
+    private static readonly WorldMatrixWriteOptions s_defaultOptions = new();
+
     private readonly Stream _output;
     private readonly BvhSkeleton _skeleton;
     private readonly int _precision;
@@ -26,20 +33,21 @@ public sealed class WorldMatrixWriter
     /// <param name="skeleton">The hierarchy.</param>
     /// <param name="frameTime">Seconds per frame (written by JSON).</param>
     /// <param name="sourceName">The source's name (written by JSON).</param>
-    /// <param name="json"><see langword="true"/> for JSON, else CSV.</param>
+    /// <param name="format">CSV or JSON.</param>
     /// <param name="precision">Decimals, 0 to 15.</param>
-    public WorldMatrixWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, bool json, int precision = 6)
+    public WorldMatrixWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, MatrixFormat format, int precision = 6)
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
+        Guard.Defined(format);
         ArgumentOutOfRangeException.ThrowIfNegative(precision);
         ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
         _output = output;
         _skeleton = skeleton;
         _precision = precision;
         _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
-        if (json)
+        if (format == MatrixFormat.Json)
         {
             _json = JsonNumbers.StartDocument(output, skeleton, frameTime, sourceName);
         }
@@ -48,6 +56,79 @@ public sealed class WorldMatrixWriter
             _csv = new Utf8Buffer(output);
             _csv.Append("frame,time,joint,m11,m12,m13,m14,m21,m22,m23,m24,m31,m32,m33,m34,m41,m42,m43,m44\n"u8);
         }
+    }
+
+    /// <summary>The hierarchy written.</summary>
+    public BvhSkeleton Skeleton => _skeleton;
+
+    /// <summary>Writes every frame's world matrices to a stream, then flushes it; it is not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="destination">A writable stream, written from its current position.</param>
+    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
+    public static void Write(BvhData data, Stream destination, WorldMatrixWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentNullException.ThrowIfNull(destination);
+        options ??= s_defaultOptions;
+        var writer = new WorldMatrixWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options.Format, options.Precision);
+        var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
+        var world = new Matrix4d[kinematics.NodeCount];
+        for (int frame = 0; frame < data.FrameCount; frame++)
+        {
+            try
+            {
+                kinematics.ComputeWorldMatrices(data.GetFrame(frame), world);
+                writer.WriteFrame(frame, frame * data.FrameTime, world);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, frame);
+            }
+        }
+
+        writer.Complete();
+    }
+
+    /// <summary>Writes every frame's world matrices to a text writer, then flushes it; it is not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
+    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
+    public static void Write(BvhData data, TextWriter destination, WorldMatrixWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentNullException.ThrowIfNull(destination);
+        OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options));
+    }
+
+    /// <summary>Writes every frame's world matrices to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="path">The file's path; an existing file is replaced only once the whole output is written. Its folder must exist.</param>
+    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
+    /// <exception cref="ArgumentException">The path is empty.</exception>
+    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite; an existing file is left as it was.</exception>
+    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
+    public static void WriteFile(BvhData data, string path, WorldMatrixWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentException.ThrowIfNullOrEmpty(path);
+        OutputTargets.ToFile(path, stream => Write(data, stream, options));
+    }
+
+    /// <summary>Writes every frame's world matrices into a string.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
+    /// <returns>The whole output.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
+    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
+    public static string WriteToString(BvhData data, WorldMatrixWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return OutputTargets.ToText(stream => Write(data, stream, options));
     }
 
     /// <summary>Writes one frame's world matrices.</summary>
@@ -63,49 +144,11 @@ public sealed class WorldMatrixWriter
 
         if (_json is not null)
         {
-            _json.WriteStartObject();
-            _json.WriteNumber("frame", frame);
-            JsonNumbers.WriteTime(_json, frame, time, _precision);
-            _json.WriteStartArray("matrices");
-            for (int i = 0; i < _names.Length; i++)
-            {
-                _json.WriteStartArray();
-                for (int e = 0; e < 16; e++)
-                {
-                    JsonNumbers.WriteFixed(_json, world[i][e / 4, e % 4], _precision, _skeleton.Joints[i].Name);
-                }
-
-                _json.WriteEndArray();
-            }
-
-            _json.WriteEndArray();
-            _json.WriteEndObject();
-            if (_json.BytesPending > 1 << 16)
-            {
-                _json.Flush();
-            }
-
-            return;
+            WriteJsonFrame(_json, frame, time, world);
         }
-
-        BvhOverflowException.CheckTime(time, frame);
-        Span<byte> prefix = stackalloc byte[FixedFormatter.MaxLength + 16];
-        frame.TryFormat(prefix, out int length, default, CultureInfo.InvariantCulture);
-        prefix[length++] = (byte)',';
-        length += FixedFormatter.Format(time, Math.Max(_precision, 6), prefix[length..]);
-        prefix[length++] = (byte)',';
-        for (int i = 0; i < _names.Length; i++)
+        else
         {
-            _csv!.Append(prefix[..length]);
-            _csv.Append(_names[i]);
-            for (int e = 0; e < 16; e++)
-            {
-                Span<byte> free = _csv.Free;
-                free[0] = (byte)',';
-                _csv.Advance(1 + FixedFormatter.Format(world[i][e / 4, e % 4], _precision, free[1..]));
-            }
-
-            _csv.Append((byte)'\n');
+            WriteCsvFrame(_csv!, frame, time, world);
         }
     }
 
@@ -114,19 +157,53 @@ public sealed class WorldMatrixWriter
     {
         if (_json is not null)
         {
-            _json.WriteEndArray();
-            _json.WriteEndObject();
-            _json.Flush();
-            _output.Write("\n"u8);
-        }
-        else
-        {
-            _csv!.Flush();
+            JsonNumbers.EndDocument(_json, _output);
+            return;
         }
 
+        _csv!.Flush();
         _output.Flush();
     }
 
-    /// <summary>The hierarchy written.</summary>
-    public BvhSkeleton Skeleton => _skeleton;
+    private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<Matrix4d> world)
+    {
+        json.WriteStartObject();
+        json.WriteNumber("frame", frame);
+        JsonNumbers.WriteTime(json, frame, time, _precision);
+        json.WriteStartArray("matrices");
+        for (int i = 0; i < _names.Length; i++)
+        {
+            json.WriteStartArray();
+            for (int e = 0; e < 16; e++)
+            {
+                JsonNumbers.WriteFixed(json, world[i][e / 4, e % 4], _precision, _skeleton.Joints[i].Name);
+            }
+
+            json.WriteEndArray();
+        }
+
+        json.WriteEndArray();
+        json.WriteEndObject();
+        JsonNumbers.FlushIfFull(json);
+    }
+
+    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<Matrix4d> world)
+    {
+        BvhOverflowException.CheckTime(time, frame);
+        Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
+        prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
+        for (int i = 0; i < _names.Length; i++)
+        {
+            csv.Append(prefix);
+            csv.Append(_names[i]);
+            for (int e = 0; e < 16; e++)
+            {
+                Span<byte> free = csv.Free;
+                free[0] = (byte)',';
+                csv.Advance(1 + FixedFormatter.Format(world[i][e / 4, e % 4], _precision, free[1..]));
+            }
+
+            csv.Append((byte)'\n');
+        }
+    }
 }

@@ -173,7 +173,7 @@ public sealed class LibraryContractTests
             : PositionFormat.Text,
             new MemoryStream(),
             Data()),
-        _ when type == typeof(WorldMatrixWriter) => Activator.CreateInstance(type, new MemoryStream(), Data().Skeleton, 0.1, "x", false, 6)!,
+        _ when type == typeof(WorldMatrixWriter) => Activator.CreateInstance(type, new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv, 6)!,
         _ => Sample(type) ?? throw new InvalidOperationException($"no instance of {type.Name}"),
     };
 
@@ -218,6 +218,8 @@ public sealed class LibraryContractTests
             _ when type == typeof(double[]) => new double[6],
             _ when type == typeof(BvhParseOptions) => new BvhParseOptions(),
             _ when type == typeof(BvhWriteOptions) => new BvhWriteOptions(),
+            _ when type == typeof(PositionWriteOptions) => new PositionWriteOptions(),
+            _ when type == typeof(WorldMatrixWriteOptions) => new WorldMatrixWriteOptions(),
             _ when type == typeof(SvgRenderOptions) => new SvgRenderOptions(),
             _ when type == typeof(HtmlRenderOptions) => new HtmlRenderOptions(),
             _ when type == typeof(BvhReader) => Instance(type),
