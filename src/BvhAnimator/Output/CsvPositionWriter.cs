@@ -31,15 +31,8 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
         {
             sink.Append(prefix);
             sink.Append(_names[i]);
-            Vector3d p = positions[i];
             Span<byte> free = sink.Free;
-            int n = 0;
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.X, free[n..]);
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.Y, free[n..]);
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.Z, free[n..]);
+            int n = FormatCsvPoint(positions[i], free);
             free[n++] = (byte)'\n';
             sink.Advance(n);
         }

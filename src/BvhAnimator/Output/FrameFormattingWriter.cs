@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
@@ -34,4 +35,19 @@ public abstract class FrameFormattingWriter : BvhPositionWriter
 
     /// <summary>Writes text before the first frame (a header).</summary>
     private protected void WriteHeader(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);
+
+    /// <summary>Formats <c>,x,y,z</c> with <see cref="BvhPositionWriter.Precision"/> decimals into <paramref name="destination"/>.</summary>
+    /// <returns>The number of bytes written.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private protected int FormatCsvPoint(Vector3d p, Span<byte> destination)
+    {
+        int n = 0;
+        destination[n++] = (byte)',';
+        n += FormatCoordinate(p.X, destination[n..]);
+        destination[n++] = (byte)',';
+        n += FormatCoordinate(p.Y, destination[n..]);
+        destination[n++] = (byte)',';
+        n += FormatCoordinate(p.Z, destination[n..]);
+        return n;
+    }
 }

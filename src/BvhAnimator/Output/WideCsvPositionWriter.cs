@@ -40,16 +40,7 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         int count = Skeleton.Joints.Count;
         for (int i = 0; i < count; i++)
         {
-            Vector3d p = positions[i];
-            free = sink.Free;
-            n = 0;
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.X, free[n..]);
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.Y, free[n..]);
-            free[n++] = (byte)',';
-            n += FormatCoordinate(p.Z, free[n..]);
-            sink.Advance(n);
+            sink.Advance(FormatCsvPoint(positions[i], sink.Free));
         }
 
         sink.Append((byte)'\n');

@@ -6,22 +6,8 @@ namespace BvhAnimator.Internal;
 /// <c>ulimit -f</c>) as an <see cref="ArgumentOutOfRangeException"/>, which callers would take for a bug
 /// in their own arguments.
 /// </summary>
-internal sealed class OutputFileStream(Stream file, string name) : Stream
+internal sealed class OutputFileStream(Stream file, string name) : WriteOnlyStream
 {
-    public override bool CanRead => false;
-
-    public override bool CanSeek => false;
-
-    public override bool CanWrite => true;
-
-    public override long Length => throw new NotSupportedException();
-
-    public override long Position
-    {
-        get => throw new NotSupportedException();
-        set => throw new NotSupportedException();
-    }
-
     public override void Flush() => Guard(file.Flush);
 
     public override void Write(byte[] buffer, int offset, int count)
@@ -43,12 +29,6 @@ internal sealed class OutputFileStream(Stream file, string name) : Stream
     }
 
     public override void WriteByte(byte value) => Write([value]);
-
-    public override int Read(byte[] buffer, int offset, int count) => throw new NotSupportedException();
-
-    public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
-
-    public override void SetLength(long value) => throw new NotSupportedException();
 
     /// <summary>Flushes to the file (and with <paramref name="flushToDisk"/> to the disk) and closes it.</summary>
     internal void FlushAndClose(bool flushToDisk)

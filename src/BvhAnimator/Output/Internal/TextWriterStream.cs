@@ -4,26 +4,16 @@ namespace BvhAnimator.Internal;
 
 /// <summary>A write-only stream that decodes the UTF-8 written to it into a <see cref="TextWriter"/>, through one reused buffer.</summary>
 /// <remarks>A character split across two writes is kept by the decoder until its last byte arrives. Flushing flushes the writer; disposing does not close it.</remarks>
-internal sealed class TextWriterStream(TextWriter destination) : Stream
+internal sealed class TextWriterStream(TextWriter destination) : WriteOnlyStream
 {
     private readonly Decoder _decoder = new UTF8Encoding(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true).GetDecoder();
     private readonly char[] _chars = new char[4096];
 
-    public override bool CanRead => false;
-
-    public override bool CanSeek => false;
-
-    public override bool CanWrite => true;
-
-    public override long Length => throw new NotSupportedException();
-
-    public override long Position
+    public override void Write(byte[] buffer, int offset, int count)
     {
-        get => throw new NotSupportedException();
-        set => throw new NotSupportedException();
+        ValidateBufferArguments(buffer, offset, count);
+        Write(buffer.AsSpan(offset, count));
     }
-
-    public override void Write(byte[] buffer, int offset, int count) => Write(buffer.AsSpan(offset, count));
 
     public override void Write(ReadOnlySpan<byte> buffer)
     {
@@ -39,10 +29,4 @@ internal sealed class TextWriterStream(TextWriter destination) : Stream
     public override void WriteByte(byte value) => Write([value]);
 
     public override void Flush() => destination.Flush();
-
-    public override int Read(byte[] buffer, int offset, int count) => throw new NotSupportedException();
-
-    public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
-
-    public override void SetLength(long value) => throw new NotSupportedException();
 }
