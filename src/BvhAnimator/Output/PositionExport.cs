@@ -185,26 +185,7 @@ public static class PositionExport
                 if (more && pending.Count < window)
                 {
                     Block block = free.Count > 0 ? free.Pop() : new Block(channels, framesPerBlock, reader.Skeleton, mode);
-                    block.Count = 0;
-                    block.FirstFrame = -1;
-                    while (block.Count < framesPerBlock && frame < end)
-                    {
-                        if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
-                        {
-                            more = false;
-                            break;
-                        }
-
-                        if (frame >= start)
-                        {
-                            block.FirstFrame = block.Count == 0 ? frame : block.FirstFrame;
-                            block.Count++;
-                        }
-
-                        frame++;
-                    }
-
-                    more &= frame < end;
+                    more = Fill(block, reader, framesPerBlock, start, end, ref frame) && frame < end;
                     if (block.Count > 0)
                     {
                         pending.Enqueue(Task.Run(() => block.Format(writer, reader.SourceName)));
@@ -234,6 +215,32 @@ public static class PositionExport
         }
 
         return written;
+    }
+
+    /// <summary>Reads frames into <paramref name="block"/> until it holds <paramref name="capacity"/> frames of <c>[start, end)</c>.</summary>
+    /// <returns>Whether the input may have more frames.</returns>
+    private static bool Fill(Block block, BvhReader reader, int capacity, int start, int end, ref int frame)
+    {
+        int channels = reader.ChannelCount;
+        block.Count = 0;
+        block.FirstFrame = -1;
+        while (block.Count < capacity && frame < end)
+        {
+            if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
+            {
+                return false;
+            }
+
+            if (frame >= start)
+            {
+                block.FirstFrame = block.Count == 0 ? frame : block.FirstFrame;
+                block.Count++;
+            }
+
+            frame++;
+        }
+
+        return true;
     }
 
     /// <summary>
