@@ -17,7 +17,7 @@ internal static class RenderCommand
         string? output = null;
         string? format = null;
         int? frame = null;
-        string view = "front";
+        var presetView = SkeletonView.FromPreset(SkeletonViewPreset.Front);
         double? yaw = null;
         double? pitch = null;
         double width = 800;
@@ -49,10 +49,10 @@ internal static class RenderCommand
                     frame = reader.TakeInt(arg, int.MinValue, int.MaxValue);
                     break;
                 case "--view":
-                    view = reader.TakeValue(arg);
-                    if (view.ToUpperInvariant() is not ("FRONT" or "SIDE" or "TOP" or "THREE-QUARTER"))
+                    string name = reader.TakeValue(arg);
+                    if (!SkeletonView.TryParse(name, out presetView))
                     {
-                        throw new UsageException($"--view takes front, side, top or three-quarter (or use --yaw and --pitch), not '{view}'");
+                        throw new UsageException($"--view takes front, side, top or three-quarter (or use --yaw and --pitch), not '{name}'");
                     }
 
                     break;
@@ -127,7 +127,7 @@ internal static class RenderCommand
 
         // The library's 40-pixel margin, narrowed on small pictures so that it always leaves room.
         double margin = Math.Min(40.0, Math.Min(width, height) / 8.0);
-        SkeletonView camera = yaw is not null || pitch is not null ? new SkeletonView(yaw ?? 0.0, pitch ?? 0.0) : SkeletonView.Named(view);
+        SkeletonView camera = yaw is not null || pitch is not null ? new SkeletonView(yaw ?? 0.0, pitch ?? 0.0) : presetView;
         using var target = OutputTarget.Open(output, stdout, input);
         if (format == "svg")
         {
@@ -139,12 +139,12 @@ internal static class RenderCommand
             }
 
             var options = new SvgRenderOptions { Width = width, Height = height, Margin = margin, View = camera, Labels = labels, Grid = grid, TranslationMode = translation };
-            SvgRenderer.Render(data, n, options, target.Stream);
+            SvgRenderer.Write(data, n, target.Stream, options);
         }
         else
         {
             var options = new HtmlRenderOptions { Width = width, Height = height, Margin = margin, View = camera, TranslationMode = translation, Title = Path.GetFileName(input) };
-            HtmlAnimationWriter.Write(data, options, target.Stream);
+            HtmlAnimationWriter.Write(data, target.Stream, options);
         }
 
         target.Commit();

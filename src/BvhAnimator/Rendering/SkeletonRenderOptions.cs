@@ -22,7 +22,7 @@ public abstract class SkeletonRenderOptions
     public double Margin { get; init; } = 40;
 
     /// <summary>The camera direction (see <see cref="SkeletonView"/>); the front view by default.</summary>
-    public SkeletonView View { get; init; } = SkeletonView.Named("front");
+    public SkeletonView View { get; init; } = SkeletonView.FromPreset(SkeletonViewPreset.Front);
 
     /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>
     public BvhTranslationMode TranslationMode { get; init; } = BvhTranslationMode.Replace;

@@ -70,21 +70,38 @@ public readonly struct SkeletonView
     /// <summary>The direction the camera looks, in world coordinates.</summary>
     public Vector3d Forward => _forward;
 
-    /// <summary>The named views: <c>front</c>, <c>side</c>, <c>top</c>, and <c>three-quarter</c> (yaw 35, pitch 20).</summary>
-    /// <param name="name">The view's name, any case.</param>
+    /// <summary>The camera of a named direction, not yet framed.</summary>
+    /// <param name="preset">The direction.</param>
     /// <returns>The camera.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
-    /// <exception cref="ArgumentException">The name is not one of those.</exception>
-    public static SkeletonView Named(string name) => (name ?? throw new ArgumentNullException(nameof(name))).ToUpperInvariant() switch
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="preset"/> is not a defined value.</exception>
+    public static SkeletonView FromPreset(SkeletonViewPreset preset) => Guard.Defined(preset) switch
     {
-        "FRONT" => new SkeletonView(0.0, 0.0),
-        "SIDE" => new SkeletonView(90.0, 0.0),
-        "TOP" => new SkeletonView(0.0, 90.0),
-        "THREE-QUARTER" => new SkeletonView(35.0, 20.0),
-        _ => throw new ArgumentException($"Unknown view '{name}'; the views are front, side, top and three-quarter.", nameof(name)),
+        SkeletonViewPreset.Side => new SkeletonView(90.0, 0.0),
+        SkeletonViewPreset.Top => new SkeletonView(0.0, 90.0),
+        SkeletonViewPreset.ThreeQuarter => new SkeletonView(35.0, 20.0),
+        _ => new SkeletonView(0.0, 0.0),
     };
 
+    /// <summary>Reads a preset's name, as the command line's <c>--view</c> takes it: <c>front</c>, <c>side</c>, <c>top</c> or <c>three-quarter</c>, any case.</summary>
+    /// <param name="text">The name.</param>
+    /// <param name="view">The preset's camera (<see cref="FromPreset(SkeletonViewPreset)"/>); the front view when the name is unknown.</param>
+    /// <returns>Whether <paramref name="text"/> named a preset; false for null.</returns>
+    public static bool TryParse(string? text, out SkeletonView view)
+    {
+        SkeletonViewPreset? preset = text?.ToUpperInvariant() switch
+        {
+            "FRONT" => SkeletonViewPreset.Front,
+            "SIDE" => SkeletonViewPreset.Side,
+            "TOP" => SkeletonViewPreset.Top,
+            "THREE-QUARTER" => SkeletonViewPreset.ThreeQuarter,
+            _ => null,
+        };
+        view = FromPreset(preset ?? SkeletonViewPreset.Front);
+        return preset is not null;
+    }
+
     /// <summary>Frames <paramref name="points"/> in a <paramref name="width"/> x <paramref name="height"/> image with <paramref name="margin"/> pixels around.</summary>
+    /// <remarks>The box is taken per axis over the finite coordinates, as for a take; without a finite coordinate on some axis the camera is left unframed (centre at the origin, 1 pixel per unit).</remarks>
     /// <param name="points">The points to fit, for example every joint of every frame.</param>
     /// <param name="width">The image width in pixels.</param>
     /// <param name="height">The image height in pixels.</param>
@@ -93,28 +110,14 @@ public readonly struct SkeletonView
     public SkeletonView Fit(IEnumerable<Vector3d> points, double width, double height, double margin)
     {
         ArgumentNullException.ThrowIfNull(points);
-        double minX = double.PositiveInfinity, maxX = double.NegativeInfinity;
-        double minY = double.PositiveInfinity, maxY = double.NegativeInfinity;
-        double minZ = double.PositiveInfinity, maxZ = double.NegativeInfinity;
-        foreach (Vector3d p in points)
-        {
-            if (!double.IsFinite(p.X) || !double.IsFinite(p.Y) || !double.IsFinite(p.Z))
-            {
-                continue;
-            }
-
-            minX = Math.Min(minX, p.X);
-            maxX = Math.Max(maxX, p.X);
-            minY = Math.Min(minY, p.Y);
-            maxY = Math.Max(maxY, p.Y);
-            minZ = Math.Min(minZ, p.Z);
-            maxZ = Math.Max(maxZ, p.Z);
-        }
-
-        return double.IsInfinity(minX)
-            ? new SkeletonView(Yaw, Pitch, Vector3d.Zero, 1.0, width, height)
-            : FitBox(new Vector3d(minX, minY, minZ), new Vector3d(maxX, maxY, maxZ), width, height, margin);
+        return FitBounds(TakeBounds.Of(points), width, height, margin);
     }
+
+    /// <summary>This camera framed on a box from <see cref="TakeBounds"/>; unframed when the box is empty.</summary>
+    internal SkeletonView FitBounds((Vector3d Min, Vector3d Max, bool Any) bounds, double width, double height, double margin) =>
+        bounds.Any
+            ? FitBox(bounds.Min, bounds.Max, width, height, margin)
+            : new SkeletonView(Yaw, Pitch, Vector3d.Zero, 1.0, width, height);
 
     /// <summary>Frames the box <c>[min, max]</c>: its centre at the image centre, its projected corners inside the margin.</summary>
     private SkeletonView FitBox(Vector3d min, Vector3d max, double width, double height, double margin)
@@ -148,8 +151,8 @@ public readonly struct SkeletonView
     public static SkeletonView FitTake(BvhData data, SkeletonView view, double width, double height, double margin, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        (Vector3d min, Vector3d max, bool any) = TakeBounds.Measure(data, new ForwardKinematics(data.Skeleton, translationMode), TakeBounds.SampleStride(data));
-        return any ? view.FitBox(min, max, width, height, margin) : new SkeletonView(view.Yaw, view.Pitch, Vector3d.Zero, 1.0, width, height);
+        var kinematics = new ForwardKinematics(data.Skeleton, translationMode);
+        return view.FitBounds(TakeBounds.Measure(data, kinematics, TakeBounds.SampleStride(data)), width, height, margin);
     }
 
     /// <summary>Projects a world point to image pixels: x to the right, y down, origin top-left.</summary>

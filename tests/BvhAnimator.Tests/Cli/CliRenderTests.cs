@@ -68,7 +68,7 @@ public sealed class CliRenderTests
             Assert.Equal(640.0, double.Parse(svg.Root.Attribute("width")!.Value, System.Globalization.CultureInfo.InvariantCulture));
             Assert.Equal(
                 svg.ToString(),
-                XDocument.Parse(SvgRenderer.RenderToString(BvhParser.ParseFile(s_kneel), 40, new SvgRenderOptions { Width = 640, Height = 480, View = SkeletonView.Named("side") })).ToString());
+                XDocument.Parse(SvgRenderer.WriteToString(BvhParser.ParseFile(s_kneel), 40, new SvgRenderOptions { Width = 640, Height = 480, View = SkeletonView.FromPreset(SkeletonViewPreset.Side) })).ToString());
         }
         finally
         {

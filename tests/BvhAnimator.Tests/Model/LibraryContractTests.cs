@@ -206,7 +206,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(bool) => false,
             _ when type == typeof(Matrix4d) => Matrix4d.Identity,
             _ when type == typeof(QuaternionD) => QuaternionD.Identity,
-            _ when type == typeof(SkeletonView) => SkeletonView.Named("front"),
+            _ when type == typeof(SkeletonView) => SkeletonView.FromPreset(SkeletonViewPreset.Front),
             _ when type == typeof(BvhOverflowException) => new BvhOverflowException("x.bvh", 0, "Hips", "world position"),
             _ when type.IsValueType => Activator.CreateInstance(type),
             _ when type == typeof(Stream) => new MemoryStream(Encoding.UTF8.GetBytes(Small)),

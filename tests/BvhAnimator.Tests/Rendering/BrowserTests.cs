@@ -45,8 +45,8 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
         int frame = data.FrameCount / 2;
-        var options = new SvgRenderOptions { Width = 800, Height = 800, Margin = 40, View = SkeletonView.Named(view), Grid = grid };
-        string svg = SvgRenderer.RenderToString(data, frame, options);
+        var options = new SvgRenderOptions { Width = 800, Height = 800, Margin = 40, View = TestViews.Named(view), Grid = grid };
+        string svg = SvgRenderer.WriteToString(data, frame, options);
         SkeletonView camera = SvgRenderer.FrameView(data, options);
         (double X, double Y)[] projected = Project(data, frame, camera);
 
@@ -91,7 +91,7 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
         int frame = data.FrameCount / 3;
-        var options = new HtmlRenderOptions { Width = 800, Height = 800, Margin = 40, View = SkeletonView.Named(view) };
+        var options = new HtmlRenderOptions { Width = 800, Height = 800, Margin = 40, View = TestViews.Named(view) };
         string html = HtmlAnimationWriter.WriteToString(data, options);
         var camera = SkeletonView.FitTake(data, options.View, options.Width, options.Height, options.Margin);
         (double X, double Y)[] projected = Project(data, frame, camera);
@@ -128,7 +128,7 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         int frame = 30;
-        var options = new HtmlRenderOptions { View = SkeletonView.Named("three-quarter") };
+        var options = new HtmlRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter) };
         string html = HtmlAnimationWriter.WriteToString(data, options);
 
         // A script after the page's own writes window.bvhViewer.project(i) of every node into the DOM.

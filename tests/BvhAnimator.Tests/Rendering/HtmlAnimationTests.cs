@@ -107,7 +107,7 @@ public sealed class HtmlAnimationTests
     public void View_IsFitTakes(string viewName, double width, double height, double margin)
     {
         BvhData data = Kneel();
-        var options = new HtmlRenderOptions { View = SkeletonView.Named(viewName), Width = width, Height = height, Margin = margin };
+        var options = new HtmlRenderOptions { View = TestViews.Named(viewName), Width = width, Height = height, Margin = margin };
         var fitted = SkeletonView.FitTake(data, options.View, width, height, margin);
 
         string html = HtmlAnimationWriter.WriteToString(data, options);
@@ -185,7 +185,8 @@ public sealed class HtmlAnimationTests
         using JsonDocument meta = Meta(html);
         Assert.Equal(["Hips", Hostile, Hostile + "_End"], meta.RootElement.GetProperty("names").EnumerateArray().Select(e => e.GetString()));
         Assert.Equal("<b>walk</b> & run", meta.RootElement.GetProperty("title").GetString());
-        Assert.Equal(-1, meta.RootElement.GetProperty("head").GetInt32());
+        // No joint is named like "head": the head is the End Site highest in frame 0, as in the SVG picture.
+        Assert.Equal(2, meta.RootElement.GetProperty("head").GetInt32());
 
         // Without a title, the source file's name is used, escaped too.
         string untitled = HtmlAnimationWriter.WriteToString(data);
@@ -224,7 +225,7 @@ public sealed class HtmlAnimationTests
         Assert.InRange(data.Joints.Count, 20, 30);
 
         using var output = new MemoryStream();
-        HtmlAnimationWriter.Write(data, new HtmlRenderOptions(), output);
+        HtmlAnimationWriter.Write(data, output, new HtmlRenderOptions());
 
         Assert.True(output.Length < 300L * Frames, $"{output.Length} bytes for {Frames} frames of {data.Joints.Count} nodes");
         using JsonDocument meta = Meta(Encoding.UTF8.GetString(output.ToArray()));
@@ -235,7 +236,7 @@ public sealed class HtmlAnimationTests
     public void Write_LeavesTheStreamOpen_WithoutAByteOrderMark()
     {
         using var output = new MemoryStream();
-        HtmlAnimationWriter.Write(Kneel(), new HtmlRenderOptions(), output);
+        HtmlAnimationWriter.Write(Kneel(), output, new HtmlRenderOptions());
 
         Assert.True(output.CanWrite);
         byte[] bytes = output.ToArray();

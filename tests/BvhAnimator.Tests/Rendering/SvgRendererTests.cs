@@ -99,7 +99,7 @@ public sealed partial class SvgRendererTests
     {
         var options = new SvgRenderOptions { Width = 640, Height = 480, Margin = 20 };
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 0, options));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 0, options));
 
         XElement root = doc.Root!;
         Assert.Equal(s_svg + "svg", root.Name);
@@ -115,7 +115,7 @@ public sealed partial class SvgRendererTests
     [Fact]
     public void RenderToString_DefaultOptions_Are800Square()
     {
-        XElement root = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 0)).Root!;
+        XElement root = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 0)).Root!;
 
         Assert.Equal("0 0 800.00 800.00", (string?)root.Attribute("viewBox"));
     }
@@ -123,7 +123,7 @@ public sealed partial class SvgRendererTests
     [Fact]
     public void Render_RootGroup_CarriesTheFrameIndex()
     {
-        XElement root = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 42)).Root!;
+        XElement root = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 42)).Root!;
 
         XElement group = Assert.Single(root.Elements(s_svg + "g"));
         Assert.Equal("42", (string?)group.Attribute("data-frame"));
@@ -134,7 +134,7 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 10));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 10));
 
         List<XElement> circles = JointCircles(doc);
         string[] expected = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Name).Order(StringComparer.Ordinal)];
@@ -148,7 +148,7 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 10));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 10));
 
         List<XElement> bones = [.. doc.Descendants(s_svg + "line").Where(l => (string?)l.Attribute("class") == "bone")];
         string[] expected = [.. data.Joints.Where(j => j.Parent is not null).Select(j => j.Name).Order(StringComparer.Ordinal)];
@@ -179,7 +179,7 @@ public sealed partial class SvgRendererTests
         foreach (int frame in new[] { 0, 37, data.FrameCount - 1 })
         {
             kinematics.ComputePositions(data.GetFrame(frame), positions);
-            var doc = XDocument.Parse(SvgRenderer.RenderToString(data, frame, options));
+            var doc = XDocument.Parse(SvgRenderer.WriteToString(data, frame, options));
 
             List<XElement> circles = JointCircles(doc);
             Assert.Equal(data.Joints.Count(j => !j.IsEndSite), circles.Count);
@@ -197,11 +197,11 @@ public sealed partial class SvgRendererTests
     public void FrameView_IsFitTakeWithTheOptions()
     {
         BvhData data = Kneel;
-        var options = new SvgRenderOptions { Width = 500, Height = 300, Margin = 10, View = SkeletonView.Named("three-quarter") };
+        var options = new SvgRenderOptions { Width = 500, Height = 300, Margin = 10, View = SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter) };
 
         SkeletonView framed = SvgRenderer.FrameView(data, options);
 
-        var expected = SkeletonView.FitTake(data, SkeletonView.Named("three-quarter"), 500, 300, 10);
+        var expected = SkeletonView.FitTake(data, SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter), 500, 300, 10);
         Assert.Equal(expected.Scale, framed.Scale);
         Assert.Equal(expected.Center, framed.Center);
         Assert.Equal(500.0, framed.Width);
@@ -217,7 +217,7 @@ public sealed partial class SvgRendererTests
 
         for (int frame = 0; frame < data.FrameCount; frame += 11)
         {
-            var doc = XDocument.Parse(SvgRenderer.RenderToString(data, frame, options));
+            var doc = XDocument.Parse(SvgRenderer.WriteToString(data, frame, options));
 
             foreach (XElement circle in JointCircles(doc))
             {
@@ -238,7 +238,7 @@ public sealed partial class SvgRendererTests
     [Fact]
     public void Render_HeadCircle_IsTheLargest()
     {
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 20, new SvgRenderOptions { View = SkeletonView.Named("side") }));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 20, new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Side) }));
 
         List<XElement> circles = JointCircles(doc);
         XElement largest = circles.MaxBy(c => Number(c, "r"))!;
@@ -253,7 +253,7 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = BvhParser.Parse(Headless);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0));
 
         XElement head = Assert.Single(doc.Descendants(s_svg + "circle"), c => ((string?)c.Attribute("class"))?.Split(' ').Contains("head") == true);
         Assert.Equal("Top_End", (string?)head.Attribute("data-end-site"));
@@ -266,13 +266,13 @@ public sealed partial class SvgRendererTests
     public void Render_JointsAreDrawnFarToNear()
     {
         BvhData data = Kneel;
-        var options = new SvgRenderOptions { View = SkeletonView.Named("side") };
+        var options = new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Side) };
         SkeletonView view = SvgRenderer.FrameView(data, options);
         var kinematics = new ForwardKinematics(data.Skeleton);
         var positions = new Vector3d[kinematics.NodeCount];
         kinematics.ComputePositions(data.GetFrame(30), positions);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 30, options));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 30, options));
 
         double[] depths = [.. JointCircles(doc).Select(c => view.Depth(positions[data.Skeleton.Joints.Single(j => j.Name == (string)c.Attribute("data-joint")!).Index]))];
         Assert.True(depths.Max() - depths.Min() > 1.0, "the side view should spread the joints in depth");
@@ -286,7 +286,7 @@ public sealed partial class SvgRendererTests
     public void Render_BoneOutOfTheHead_IsDrawnUnderTheHeadCircle()
     {
         // Looking down (pitch 20), head_End is nearer than the head joint, yet the skull bone stays under the head.
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 60, new SvgRenderOptions { View = SkeletonView.Named("three-quarter") }));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 60, new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter) }));
 
         List<XElement> drawn = [.. doc.Descendants().Where(e => e.Name == s_svg + "line" || e.Name == s_svg + "circle")];
         Assert.True(drawn.IndexOf(Bone(doc, "head_End")) < drawn.IndexOf(Circle(doc, "head")));
@@ -298,7 +298,7 @@ public sealed partial class SvgRendererTests
         using var scope = new CultureScope("de-DE");
         Assert.Equal(",", CultureInfo.CurrentCulture.NumberFormat.NumberDecimalSeparator);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(Kneel, 5, new SvgRenderOptions { View = new SkeletonView(33.3, 12.5), Labels = true }));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 5, new SvgRenderOptions { View = new SkeletonView(33.3, 12.5), Labels = true }));
 
         string[] numeric = ["cx", "cy", "r", "x1", "y1", "x2", "y2", "stroke-width", "width", "height", "x", "y", "font-size"];
         int checkedCount = 0;
@@ -317,12 +317,12 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.RenderToString(data, -1));
-        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.RenderToString(data, data.FrameCount));
+        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.WriteToString(data, -1));
+        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.WriteToString(data, data.FrameCount));
         using var stream = new MemoryStream();
-        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.Render(data, data.FrameCount, new SvgRenderOptions(), stream));
+        Assert.Throws<ArgumentOutOfRangeException>(() => SvgRenderer.Write(data, data.FrameCount, stream, new SvgRenderOptions()));
         Assert.Equal(0, stream.Length);
-        SvgRenderer.RenderToString(data, data.FrameCount - 1);
+        SvgRenderer.WriteToString(data, data.FrameCount - 1);
     }
 
     [Fact]
@@ -330,9 +330,9 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 0 }));
-        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Height = double.NaN }));
-        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 100, Margin = 50 }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Width = 0 }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Height = double.NaN }));
+        Assert.ThrowsAny<ArgumentException>(() => SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Width = 100, Margin = 50 }));
     }
 
     [Fact]
@@ -342,11 +342,11 @@ public sealed partial class SvgRendererTests
         var options = new SvgRenderOptions { Labels = true };
         using var stream = new MemoryStream();
 
-        SvgRenderer.Render(data, 3, options, stream);
+        SvgRenderer.Write(data, 3, stream, options);
 
         byte[] bytes = stream.ToArray();
         Assert.NotEqual(0xEF, bytes[0]);
-        Assert.Equal(SvgRenderer.RenderToString(data, 3, options), Encoding.UTF8.GetString(bytes));
+        Assert.Equal(SvgRenderer.WriteToString(data, 3, options), Encoding.UTF8.GetString(bytes));
         Assert.True(stream.CanWrite, "the stream is left open");
     }
 
@@ -376,7 +376,7 @@ public sealed partial class SvgRendererTests
         });
 
         // End Sites: Head_End (2, 12) -> (185, 30), Hand_End (8, 5) -> (275, 135), Foot_End (0, -4) -> (155, 270).
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 1, options));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 1, options));
         XElement hand = Bone(doc, "Hand_End");
         Assert.Equal((245.0, 135.0, 275.0, 135.0), (Number(hand, "x1"), Number(hand, "y1"), Number(hand, "x2"), Number(hand, "y2")));
         XElement head = Bone(doc, "Head_End");
@@ -394,7 +394,7 @@ public sealed partial class SvgRendererTests
         // The floor y = -4 is seen edge-on: Y = 150 - 15 (-4 - 4) = 270.
         BvhData data = BvhParser.Parse(Tiny);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 400, Height = 300, Margin = 30 }));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Width = 400, Height = 300, Margin = 30 }));
 
         XElement line = Assert.Single(GridLines(doc));
         Assert.Equal(270.0, Number(line, "y1"));
@@ -406,10 +406,10 @@ public sealed partial class SvgRendererTests
     public void Render_TopView_GridIsAboutTenRoundlySpacedLinesEachWay()
     {
         BvhData data = Kneel;
-        var options = new SvgRenderOptions { View = SkeletonView.Named("top") };
+        var options = new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Top) };
         SkeletonView view = SvgRenderer.FrameView(data, options);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0, options));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0, options));
 
         List<XElement> lines = GridLines(doc);
         List<XElement> vertical = [.. lines.Where(l => Number(l, "x1") == Number(l, "x2"))];
@@ -432,8 +432,8 @@ public sealed partial class SvgRendererTests
     {
         BvhData data = Kneel;
 
-        var plain = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Grid = false }));
-        var labelled = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Labels = true, View = SkeletonView.Named("three-quarter") }));
+        var plain = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Grid = false }));
+        var labelled = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Labels = true, View = SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter) }));
 
         Assert.Empty(GridLines(plain));
         Assert.Empty(plain.Descendants(s_svg + "text"));
@@ -465,7 +465,7 @@ public sealed partial class SvgRendererTests
         BvhData data = BvhParser.Parse(Text);
         Assert.Equal("a&b <\"c'd\">", data.Root.Name);
 
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Labels = true }));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Labels = true }));
 
         XElement circle = Circle(doc, "a&b <\"c'd\">");
         Assert.Equal("a&b <\"c'd\">", (string?)circle.Element(s_svg + "title"));
@@ -478,12 +478,12 @@ public sealed partial class SvgRendererTests
         string[] parts = spec.Split('/');
         return parts.Length == 2
             ? new SkeletonView(double.Parse(parts[0], CultureInfo.InvariantCulture), double.Parse(parts[1], CultureInfo.InvariantCulture))
-            : SkeletonView.Named(spec);
+            : TestViews.Named(spec);
     }
 
     private static void AssertCentres(BvhData data, int frame, SvgRenderOptions options, Dictionary<string, (double X, double Y)> expected)
     {
-        var doc = XDocument.Parse(SvgRenderer.RenderToString(data, frame, options));
+        var doc = XDocument.Parse(SvgRenderer.WriteToString(data, frame, options));
         Assert.Equal(expected.Count, JointCircles(doc).Count);
         foreach ((string name, (double x, double y)) in expected)
         {
