@@ -4,7 +4,7 @@ namespace BvhAnimator.Tests;
 
 /// <summary>
 /// Tests that need something a machine may lack (the shared data set, bash, another user, a device,
-/// Chromium). Each is skipped where it is missing, and the reason goes into the display name as well
+/// Chromium, Node.js). Each is skipped where it is missing, and the reason goes into the display name as well
 /// as the skip reason: at its default verbosity <c>dotnet test</c> prints the names of skipped tests,
 /// not their reasons.
 /// </summary>
@@ -24,6 +24,13 @@ internal static class ConditionalFacts
         : $"the shared data set is absent ({TestPaths.SharedDataDir}); set BVHANIMATOR_SHARED_DATA to run this";
 
     public static string? WhyNoChromium => Chromium.Executable is null ? Chromium.SkipReason : null;
+}
+
+/// <summary>A fact that needs Node.js (<c>node --check</c>); skipped, with the reason, when there is none.</summary>
+public sealed class NodeFactAttribute : FactAttribute
+{
+    public NodeFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, Node.WhyNoNode, member);
 }
 
 /// <summary>A fact that needs <c>../shared/data</c>; skipped, with the reason, when it is absent.</summary>

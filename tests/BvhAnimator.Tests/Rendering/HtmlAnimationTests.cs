@@ -195,6 +195,60 @@ public sealed class HtmlAnimationTests
     }
 
     [Fact]
+    public void Head_WithoutAJointNamedHead_IsTheHighestEndSite_AsInTheSvg()
+    {
+        // Base at the origin, Top 6 up with its End Site 3 further (y = 9), Side at (3, 1) with its End Site at (4, 1).
+        const string Headless = """
+            HIERARCHY
+            ROOT Base
+            {
+              OFFSET 0 0 0
+              CHANNELS 3 Xposition Yposition Zposition
+              JOINT Top
+              {
+                OFFSET 0 6 0
+                CHANNELS 0
+                End Site
+                {
+                  OFFSET 0 3 0
+                }
+              }
+              JOINT Side
+              {
+                OFFSET 3 1 0
+                CHANNELS 0
+                End Site
+                {
+                  OFFSET 1 0 0
+                }
+              }
+            }
+            MOTION
+            Frames: 1
+            Frame Time: 0.1
+            0 0 0
+            """;
+        BvhData data = BvhParser.Parse(Headless);
+
+        using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
+
+        Assert.Equal(data.Skeleton.FindJoint("Top_End")!.Index, meta.RootElement.GetProperty("head").GetInt32());
+        Assert.Contains("data-end-site=\"Top_End\"", SvgRenderer.WriteToString(data, 0), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Head_EmptyTakeWithoutAHeadJoint_IsNone()
+    {
+        var root = new BvhJoint("Hips", Vector3d.Zero, [BvhChannel.XPosition]);
+        root.AddEndSite(new Vector3d(0, 1, 0));
+        var data = new BvhData(new BvhSkeleton([root]), 0, 0.1, []);
+
+        using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
+
+        Assert.Equal(-1, meta.RootElement.GetProperty("head").GetInt32());
+    }
+
+    [Fact]
     public void Output_DoesNotDependOnTheCulture()
     {
         BvhData data = Kneel();
