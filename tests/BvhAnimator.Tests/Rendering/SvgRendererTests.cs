@@ -95,7 +95,7 @@ public sealed partial class SvgRendererTests
     private static BvhData Kneel => BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
 
     [Fact]
-    public void RenderToString_ParsesAsXml_WithSizeAndViewBox()
+    public void WriteToString_ParsesAsXml_WithSizeAndViewBox()
     {
         var options = new SvgRenderOptions { Width = 640, Height = 480, Margin = 20 };
 
@@ -113,7 +113,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void RenderToString_DefaultOptions_Are800Square()
+    public void WriteToString_DefaultOptions_Are800Square()
     {
         XElement root = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 0)).Root!;
 
@@ -121,7 +121,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_RootGroup_CarriesTheFrameIndex()
+    public void Write_RootGroup_CarriesTheFrameIndex()
     {
         XElement root = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 42)).Root!;
 
@@ -130,7 +130,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_OneCirclePerJoint_NamedByDataJointAndTitle()
+    public void Write_OneCirclePerJoint_NamedByDataJointAndTitle()
     {
         BvhData data = Kneel;
 
@@ -144,7 +144,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_OneRoundedBonePerNonRootNode_EndSitesIncluded()
+    public void Write_OneRoundedBonePerNonRootNode_EndSitesIncluded()
     {
         BvhData data = Kneel;
 
@@ -162,7 +162,7 @@ public sealed partial class SvgRendererTests
 
     [Theory]
     [MemberData(nameof(Views))]
-    public void Render_CircleCentres_AreTheFramedProjectionOfEachJoint(string view)
+    public void Write_CircleCentres_AreTheFramedProjectionOfEachJoint(string view)
     {
         BvhData data = Kneel;
         var options = new SvgRenderOptions
@@ -210,7 +210,7 @@ public sealed partial class SvgRendererTests
 
     [Theory]
     [MemberData(nameof(Views))]
-    public void Render_EveryJointAndBone_IsInsideTheMargins(string view)
+    public void Write_EveryJointAndBone_IsInsideTheMargins(string view)
     {
         BvhData data = Kneel;
         var options = new SvgRenderOptions { Width = 600, Height = 400, Margin = 25, View = ParseView(view) };
@@ -236,7 +236,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_HeadCircle_IsTheLargest()
+    public void Write_HeadCircle_IsTheLargest()
     {
         var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 20, new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Side) }));
 
@@ -249,7 +249,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_NoHeadJoint_MarksTheHighestEndSite()
+    public void Write_NoHeadJoint_MarksTheHighestEndSite()
     {
         BvhData data = BvhParser.Parse(Headless);
 
@@ -263,7 +263,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_JointsAreDrawnFarToNear()
+    public void Write_JointsAreDrawnFarToNear()
     {
         BvhData data = Kneel;
         var options = new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Side) };
@@ -283,7 +283,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_BoneOutOfTheHead_IsDrawnUnderTheHeadCircle()
+    public void Write_BoneOutOfTheHead_IsDrawnUnderTheHeadCircle()
     {
         // Looking down (pitch 20), head_End is nearer than the head joint, yet the skull bone stays under the head.
         var doc = XDocument.Parse(SvgRenderer.WriteToString(Kneel, 60, new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.ThreeQuarter) }));
@@ -293,7 +293,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_UnderGermanCulture_WritesInvariantTwoDecimalNumbers()
+    public void Write_UnderGermanCulture_WritesInvariantTwoDecimalNumbers()
     {
         using var scope = new CultureScope("de-DE");
         Assert.Equal(",", CultureInfo.CurrentCulture.NumberFormat.NumberDecimalSeparator);
@@ -313,7 +313,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_FrameOutOfRange_Throws()
+    public void Write_FrameOutOfRange_Throws()
     {
         BvhData data = Kneel;
 
@@ -326,7 +326,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_InvalidOptions_Throw()
+    public void Write_InvalidOptions_Throw()
     {
         BvhData data = Kneel;
 
@@ -336,7 +336,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_Stream_IsUtf8WithoutBom_AndEqualsTheString()
+    public void Write_Stream_IsUtf8WithoutBom_AndEqualsTheString()
     {
         BvhData data = Kneel;
         var options = new SvgRenderOptions { Labels = true };
@@ -351,7 +351,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_TinySkeleton_FrontView_IsAtTheHandComputedPixels()
+    public void Write_TinySkeleton_FrontView_IsAtTheHandComputedPixels()
     {
         // Take bounds: x [-2, 8] (10 wide), y [-4, 12] (16 high), z 0. Image 400 x 300, margin 30:
         // scale = min(340 / 10, 240 / 16) = min(34, 15) = 15 px per unit; centre (3, 4, 0) at (200, 150).
@@ -389,7 +389,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_TinySkeleton_FrontView_FloorGridIsOneHorizontalLine()
+    public void Write_TinySkeleton_FrontView_FloorGridIsOneHorizontalLine()
     {
         // The floor y = -4 is seen edge-on: Y = 150 - 15 (-4 - 4) = 270.
         BvhData data = BvhParser.Parse(Tiny);
@@ -403,7 +403,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_TopView_GridIsAboutTenRoundlySpacedLinesEachWay()
+    public void Write_TopView_GridIsAboutTenRoundlySpacedLinesEachWay()
     {
         BvhData data = Kneel;
         var options = new SvgRenderOptions { View = SkeletonView.FromPreset(SkeletonViewPreset.Top) };
@@ -428,7 +428,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_Options_GridAndLabelsCanBeSwitched()
+    public void Write_Options_GridAndLabelsCanBeSwitched()
     {
         BvhData data = Kneel;
 
@@ -443,7 +443,7 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
-    public void Render_NamesNeedingEscapes_StayIntactInAttributesAndText()
+    public void Write_NamesNeedingEscapes_StayIntactInAttributesAndText()
     {
         const string Text = """
             HIERARCHY
