@@ -107,7 +107,7 @@ public sealed class HtmlAnimationTests
     public void View_IsFitTakes(string viewName, double width, double height, double margin)
     {
         BvhData data = Kneel();
-        var options = new HtmlRenderOptions { View = SkeletonView.Named(viewName), Width = width, Height = height, Margin = margin };
+        var options = new HtmlRenderOptions { View = TestViews.Named(viewName), Width = width, Height = height, Margin = margin };
         var fitted = SkeletonView.FitTake(data, options.View, width, height, margin);
 
         string html = HtmlAnimationWriter.WriteToString(data, options);
@@ -185,12 +185,67 @@ public sealed class HtmlAnimationTests
         using JsonDocument meta = Meta(html);
         Assert.Equal(["Hips", Hostile, Hostile + "_End"], meta.RootElement.GetProperty("names").EnumerateArray().Select(e => e.GetString()));
         Assert.Equal("<b>walk</b> & run", meta.RootElement.GetProperty("title").GetString());
-        Assert.Equal(-1, meta.RootElement.GetProperty("head").GetInt32());
+        // No joint is named like "head": the head is the End Site highest in frame 0, as in the SVG picture.
+        Assert.Equal(2, meta.RootElement.GetProperty("head").GetInt32());
 
         // Without a title, the source file's name is used, escaped too.
         string untitled = HtmlAnimationWriter.WriteToString(data);
         Assert.Contains("<title>&lt;i&gt;take.bvh</title>", untitled, StringComparison.Ordinal);
         Assert.DoesNotContain("<i>", untitled, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Head_WithoutAJointNamedHead_IsTheHighestEndSite_AsInTheSvg()
+    {
+        // Base at the origin, Top 6 up with its End Site 3 further (y = 9), Side at (3, 1) with its End Site at (4, 1).
+        const string Headless = """
+            HIERARCHY
+            ROOT Base
+            {
+              OFFSET 0 0 0
+              CHANNELS 3 Xposition Yposition Zposition
+              JOINT Top
+              {
+                OFFSET 0 6 0
+                CHANNELS 0
+                End Site
+                {
+                  OFFSET 0 3 0
+                }
+              }
+              JOINT Side
+              {
+                OFFSET 3 1 0
+                CHANNELS 0
+                End Site
+                {
+                  OFFSET 1 0 0
+                }
+              }
+            }
+            MOTION
+            Frames: 1
+            Frame Time: 0.1
+            0 0 0
+            """;
+        BvhData data = BvhParser.Parse(Headless);
+
+        using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
+
+        Assert.Equal(data.Skeleton.FindJoint("Top_End")!.Index, meta.RootElement.GetProperty("head").GetInt32());
+        Assert.Contains("data-end-site=\"Top_End\"", SvgRenderer.WriteToString(data, 0), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Head_EmptyTakeWithoutAHeadJoint_IsNone()
+    {
+        var root = new BvhJoint("Hips", Vector3d.Zero, [BvhChannel.XPosition]);
+        root.AddEndSite(new Vector3d(0, 1, 0));
+        var data = new BvhData(new BvhSkeleton([root]), 0, 0.1, []);
+
+        using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
+
+        Assert.Equal(-1, meta.RootElement.GetProperty("head").GetInt32());
     }
 
     [Fact]
@@ -224,7 +279,7 @@ public sealed class HtmlAnimationTests
         Assert.InRange(data.Joints.Count, 20, 30);
 
         using var output = new MemoryStream();
-        HtmlAnimationWriter.Write(data, new HtmlRenderOptions(), output);
+        HtmlAnimationWriter.Write(data, output, new HtmlRenderOptions());
 
         Assert.True(output.Length < 300L * Frames, $"{output.Length} bytes for {Frames} frames of {data.Joints.Count} nodes");
         using JsonDocument meta = Meta(Encoding.UTF8.GetString(output.ToArray()));
@@ -235,7 +290,7 @@ public sealed class HtmlAnimationTests
     public void Write_LeavesTheStreamOpen_WithoutAByteOrderMark()
     {
         using var output = new MemoryStream();
-        HtmlAnimationWriter.Write(Kneel(), new HtmlRenderOptions(), output);
+        HtmlAnimationWriter.Write(Kneel(), output, new HtmlRenderOptions());
 
         Assert.True(output.CanWrite);
         byte[] bytes = output.ToArray();
