@@ -1,3 +1,4 @@
+using BvhAnimator.Internal;
 using System.Runtime.CompilerServices;
 
 namespace BvhAnimator;
@@ -275,7 +276,7 @@ public sealed class ForwardKinematics
                 case BvhChannel.XRotation:
                 {
                     // R * Rx: columns 2 and 3 mix.
-                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (double s, double c) = Angles.SinCosDegrees(v);
                     (r12, r13) = ((r12 * c) + (r13 * s), (r13 * c) - (r12 * s));
                     (r22, r23) = ((r22 * c) + (r23 * s), (r23 * c) - (r22 * s));
                     (r32, r33) = ((r32 * c) + (r33 * s), (r33 * c) - (r32 * s));
@@ -285,7 +286,7 @@ public sealed class ForwardKinematics
                 case BvhChannel.YRotation:
                 {
                     // R * Ry: columns 1 and 3 mix.
-                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (double s, double c) = Angles.SinCosDegrees(v);
                     (r11, r13) = ((r11 * c) - (r13 * s), (r11 * s) + (r13 * c));
                     (r21, r23) = ((r21 * c) - (r23 * s), (r21 * s) + (r23 * c));
                     (r31, r33) = ((r31 * c) - (r33 * s), (r31 * s) + (r33 * c));
@@ -295,7 +296,7 @@ public sealed class ForwardKinematics
                 default:
                 {
                     // R * Rz: columns 1 and 2 mix.
-                    (double s, double c) = MatrixUtils.SinCosDegrees(v);
+                    (double s, double c) = Angles.SinCosDegrees(v);
                     (r11, r12) = ((r11 * c) + (r12 * s), (r12 * c) - (r11 * s));
                     (r21, r22) = ((r21 * c) + (r22 * s), (r22 * c) - (r21 * s));
                     (r31, r32) = ((r31 * c) + (r32 * s), (r32 * c) - (r31 * s));

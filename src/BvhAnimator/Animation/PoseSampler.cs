@@ -1,28 +1,5 @@
 namespace BvhAnimator;
 
-/// <summary>How <see cref="PoseSampler"/> fills the time between two frames.</summary>
-public enum InterpolationMode
-{
-    /// <summary>The nearest frame (a time halfway between two frames takes the later one).</summary>
-    Nearest,
-
-    /// <summary>Per joint, local translations linearly and local rotations by quaternion SLERP (shortest path).</summary>
-    Slerp,
-}
-
-/// <summary>What <see cref="PoseSampler"/> does with a time outside the take.</summary>
-public enum PlaybackEnd
-{
-    /// <summary>Before the first frame, the first frame; after the last, the last.</summary>
-    Clamp,
-
-    /// <summary>The take repeats with period <see cref="BvhData.Duration"/>, the last frame blending into the first.</summary>
-    Loop,
-
-    /// <summary>An <see cref="ArgumentOutOfRangeException"/>.</summary>
-    Error,
-}
-
 /// <summary>Evaluates a skeleton at any time, between frames too, at any playback speed.</summary>
 /// <remarks>
 /// <para>

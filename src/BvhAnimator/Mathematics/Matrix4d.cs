@@ -17,10 +17,12 @@ namespace BvhAnimator;
 /// </para>
 /// <para>
 /// <see cref="System.Numerics.Matrix4x4"/> uses row vectors (<c>p' = p * M</c>, translation in
-/// the last row), so <see cref="ToMatrix4x4"/> and <see cref="FromMatrix4x4"/> transpose.
+/// the last row), so <see cref="ToMatrix4x4"/> and <see cref="FromMatrix4x4"/> transpose; the factories
+/// (<see cref="CreateTranslation(Vector3d)"/>, <see cref="CreateRotationX(double)"/>, ...) take radians as
+/// System.Numerics does, <see cref="MatrixUtils"/> the course's degrees.
 /// </para>
 /// </remarks>
-public readonly struct Matrix4d : IEquatable<Matrix4d>, IFormattable
+public readonly partial struct Matrix4d : IEquatable<Matrix4d>, IFormattable
 {
     /// <summary>Row 1, column 1.</summary>
     public readonly double M11;
@@ -162,10 +164,10 @@ public readonly struct Matrix4d : IEquatable<Matrix4d>, IFormattable
         (a.M41 * b.M13) + (a.M42 * b.M23) + (a.M43 * b.M33) + (a.M44 * b.M43),
         (a.M41 * b.M14) + (a.M42 * b.M24) + (a.M43 * b.M34) + (a.M44 * b.M44));
 
-    /// <summary>Transforms a point (w = 1) with full projective division when the last row is not (0, 0, 0, 1).</summary>
+    /// <summary>Transforms a point: the operator form of <see cref="TransformPoint(Vector3d)"/>, with the same result.</summary>
     /// <param name="m">The transform.</param>
     /// <param name="p">The point.</param>
-    /// <returns><c>M * p</c>.</returns>
+    /// <returns><c>M * (x, y, z, 1)</c>, divided by the resulting w when it is not 1.</returns>
     public static Vector3d operator *(in Matrix4d m, Vector3d p) => m.TransformPoint(p);
 
     /// <summary>Multiplies every element by a scalar.</summary>
@@ -199,6 +201,7 @@ public readonly struct Matrix4d : IEquatable<Matrix4d>, IFormattable
     /// <summary>Transforms a point: <c>M * (x, y, z, 1)</c>, divided by the resulting w when it is not 1.</summary>
     /// <param name="p">The point.</param>
     /// <returns>The transformed point.</returns>
+    /// <remarks>The one way to transform a point, also written <c>m * p</c>; <see cref="TransformDirection(Vector3d)"/> leaves out the translation.</remarks>
     public Vector3d TransformPoint(Vector3d p)
     {
         double x = (M11 * p.X) + (M12 * p.Y) + (M13 * p.Z) + M14;
@@ -328,39 +331,6 @@ public readonly struct Matrix4d : IEquatable<Matrix4d>, IFormattable
 
         return true;
     }
-
-    /// <summary>Converts to <see cref="System.Numerics.Matrix4x4"/>, which uses row vectors, so the result is the transpose (rounded to single precision).</summary>
-    /// <returns>A matrix that transforms <c>Vector3</c> the same way under System.Numerics' row-vector convention.</returns>
-    public System.Numerics.Matrix4x4 ToMatrix4x4() => new(
-        (float)M11, (float)M21, (float)M31, (float)M41,
-        (float)M12, (float)M22, (float)M32, (float)M42,
-        (float)M13, (float)M23, (float)M33, (float)M43,
-        (float)M14, (float)M24, (float)M34, (float)M44);
-
-    /// <summary>Converts from <see cref="System.Numerics.Matrix4x4"/> (row vectors) by transposing.</summary>
-    /// <param name="m">A System.Numerics matrix.</param>
-    /// <returns>The same transform in this type's column-vector convention.</returns>
-    public static Matrix4d FromMatrix4x4(System.Numerics.Matrix4x4 m) => new(
-        m.M11, m.M21, m.M31, m.M41,
-        m.M12, m.M22, m.M32, m.M42,
-        m.M13, m.M23, m.M33, m.M43,
-        m.M14, m.M24, m.M34, m.M44);
-
-    /// <summary>Multiplies two affine matrices, assuming both last rows are (0, 0, 0, 1).</summary>
-    internal static Matrix4d MultiplyAffine(in Matrix4d a, in Matrix4d b) => new(
-        (a.M11 * b.M11) + (a.M12 * b.M21) + (a.M13 * b.M31),
-        (a.M11 * b.M12) + (a.M12 * b.M22) + (a.M13 * b.M32),
-        (a.M11 * b.M13) + (a.M12 * b.M23) + (a.M13 * b.M33),
-        (a.M11 * b.M14) + (a.M12 * b.M24) + (a.M13 * b.M34) + a.M14,
-        (a.M21 * b.M11) + (a.M22 * b.M21) + (a.M23 * b.M31),
-        (a.M21 * b.M12) + (a.M22 * b.M22) + (a.M23 * b.M32),
-        (a.M21 * b.M13) + (a.M22 * b.M23) + (a.M23 * b.M33),
-        (a.M21 * b.M14) + (a.M22 * b.M24) + (a.M23 * b.M34) + a.M24,
-        (a.M31 * b.M11) + (a.M32 * b.M21) + (a.M33 * b.M31),
-        (a.M31 * b.M12) + (a.M32 * b.M22) + (a.M33 * b.M32),
-        (a.M31 * b.M13) + (a.M32 * b.M23) + (a.M33 * b.M33),
-        (a.M31 * b.M14) + (a.M32 * b.M24) + (a.M33 * b.M34) + a.M34,
-        0.0, 0.0, 0.0, 1.0);
 
     /// <inheritdoc/>
     public bool Equals(Matrix4d other) =>

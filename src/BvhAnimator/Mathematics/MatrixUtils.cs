@@ -1,4 +1,4 @@
-using System.Runtime.CompilerServices;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
@@ -10,7 +10,10 @@ namespace BvhAnimator;
 /// All matrices follow <see cref="Matrix4d"/>'s column-vector convention (<c>p' = M * p</c>,
 /// translation in the last column). Rotations are right-handed and counter-clockwise when looking
 /// down the axis towards the origin; angles are in degrees. Multiples of 90 degrees give exact
-/// 0 and ±1 entries.
+/// 0 and ±1 entries. A thin facade with the exercise's names over the System.Numerics-style factories
+/// of <see cref="Matrix4d"/> (<see cref="Matrix4d.CreateTranslation(double, double, double)"/>,
+/// <see cref="Matrix4d.CreateScale(double, double, double)"/>, <see cref="Matrix4d.CreateRotationX(double)"/>, ...),
+/// which take radians.
 /// </remarks>
 public static class MatrixUtils
 {
@@ -19,76 +22,44 @@ public static class MatrixUtils
     /// <param name="y">The Y translation.</param>
     /// <param name="z">The Z translation.</param>
     /// <returns>The identity with (x, y, z) in the last column.</returns>
-    public static Matrix4d Translate(double x, double y, double z) => new(
-        1.0, 0.0, 0.0, x,
-        0.0, 1.0, 0.0, y,
-        0.0, 0.0, 1.0, z,
-        0.0, 0.0, 0.0, 1.0);
+    public static Matrix4d Translate(double x, double y, double z) => Matrix4d.CreateTranslation(x, y, z);
 
     /// <summary>A translation by <paramref name="t"/>.</summary>
     /// <param name="t">The translation.</param>
     /// <returns>The identity with <paramref name="t"/> in the last column.</returns>
-    public static Matrix4d Translate(Vector3d t) => Translate(t.X, t.Y, t.Z);
+    public static Matrix4d Translate(Vector3d t) => Matrix4d.CreateTranslation(t);
 
     /// <summary>A scale by (<paramref name="x"/>, <paramref name="y"/>, <paramref name="z"/>) about the origin.</summary>
     /// <param name="x">The X factor.</param>
     /// <param name="y">The Y factor.</param>
     /// <param name="z">The Z factor.</param>
     /// <returns>The diagonal matrix (x, y, z, 1).</returns>
-    public static Matrix4d Scale(double x, double y, double z) => new(
-        x, 0.0, 0.0, 0.0,
-        0.0, y, 0.0, 0.0,
-        0.0, 0.0, z, 0.0,
-        0.0, 0.0, 0.0, 1.0);
+    public static Matrix4d Scale(double x, double y, double z) => Matrix4d.CreateScale(x, y, z);
 
     /// <summary>A scale by <paramref name="s"/> per axis.</summary>
     /// <param name="s">The factors.</param>
     /// <returns>The diagonal matrix (s.X, s.Y, s.Z, 1).</returns>
-    public static Matrix4d Scale(Vector3d s) => Scale(s.X, s.Y, s.Z);
+    public static Matrix4d Scale(Vector3d s) => Matrix4d.CreateScale(s);
 
     /// <summary>A uniform scale by <paramref name="s"/>.</summary>
     /// <param name="s">The factor.</param>
     /// <returns>The diagonal matrix (s, s, s, 1).</returns>
-    public static Matrix4d Scale(double s) => Scale(s, s, s);
+    public static Matrix4d Scale(double s) => Matrix4d.CreateScale(s);
 
     /// <summary>A rotation about the X axis: <c>[1 0 0; 0 c -s; 0 s c]</c>.</summary>
     /// <param name="degrees">The angle in degrees, counter-clockwise (right-handed).</param>
     /// <returns>The rotation; for example <c>RotateX(90)</c> maps +Y to +Z.</returns>
-    public static Matrix4d RotateX(double degrees)
-    {
-        (double s, double c) = SinCosDegrees(degrees);
-        return new Matrix4d(
-            1.0, 0.0, 0.0, 0.0,
-            0.0, c, -s, 0.0,
-            0.0, s, c, 0.0,
-            0.0, 0.0, 0.0, 1.0);
-    }
+    public static Matrix4d RotateX(double degrees) => Matrix4d.RotationX(Angles.SinCosDegrees(degrees));
 
     /// <summary>A rotation about the Y axis: <c>[c 0 s; 0 1 0; -s 0 c]</c>.</summary>
     /// <param name="degrees">The angle in degrees, counter-clockwise (right-handed).</param>
     /// <returns>The rotation; for example <c>RotateY(90)</c> maps +Z to +X.</returns>
-    public static Matrix4d RotateY(double degrees)
-    {
-        (double s, double c) = SinCosDegrees(degrees);
-        return new Matrix4d(
-            c, 0.0, s, 0.0,
-            0.0, 1.0, 0.0, 0.0,
-            -s, 0.0, c, 0.0,
-            0.0, 0.0, 0.0, 1.0);
-    }
+    public static Matrix4d RotateY(double degrees) => Matrix4d.RotationY(Angles.SinCosDegrees(degrees));
 
     /// <summary>A rotation about the Z axis: <c>[c -s 0; s c 0; 0 0 1]</c>.</summary>
     /// <param name="degrees">The angle in degrees, counter-clockwise (right-handed).</param>
     /// <returns>The rotation; for example <c>RotateZ(90)</c> maps +X to +Y.</returns>
-    public static Matrix4d RotateZ(double degrees)
-    {
-        (double s, double c) = SinCosDegrees(degrees);
-        return new Matrix4d(
-            c, -s, 0.0, 0.0,
-            s, c, 0.0, 0.0,
-            0.0, 0.0, 1.0, 0.0,
-            0.0, 0.0, 0.0, 1.0);
-    }
+    public static Matrix4d RotateZ(double degrees) => Matrix4d.RotationZ(Angles.SinCosDegrees(degrees));
 
     /// <summary>
     /// A rotation by <paramref name="degrees"/> about <paramref name="axis"/> through the origin, built with
@@ -121,12 +92,6 @@ public static class MatrixUtils
         return RotateX(-alpha) * RotateZ(-beta);
     }
 
-    /// <summary>Applies <paramref name="transform"/> to the point <paramref name="point"/>: <c>M * p</c>.</summary>
-    /// <param name="transform">The transform.</param>
-    /// <param name="point">The point.</param>
-    /// <returns>The transformed point.</returns>
-    public static Vector3d ApplyTransform(in Matrix4d transform, Vector3d point) => transform.TransformPoint(point);
-
     /// <summary>Applies <paramref name="transform"/> to every point of <paramref name="points"/> in place.</summary>
     /// <param name="transform">The transform.</param>
     /// <param name="points">The points to transform.</param>
@@ -134,36 +99,8 @@ public static class MatrixUtils
     {
         for (int i = 0; i < points.Length; i++)
         {
-            points[i] = transform.TransformPoint(points[i]);
+            points[i] = transform * points[i];
         }
-    }
-
-    /// <summary>
-    /// The sine and cosine of an angle in degrees, exact (0 and ±1) at multiples of 90 degrees.
-    /// </summary>
-    /// <param name="degrees">The angle in degrees.</param>
-    /// <returns>The sine and the cosine.</returns>
-    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    public static (double Sin, double Cos) SinCosDegrees(double degrees)
-    {
-        // Reduce to [-180, 180] exactly (IEEERemainder is exact); most angles already are.
-        double r = Math.Abs(degrees) <= 180.0 ? degrees : Math.IEEERemainder(degrees, 360.0);
-        if (r == Math.Floor(r))
-        {
-            switch (r)
-            {
-                case 0.0:
-                    return (0.0, 1.0);
-                case 90.0:
-                    return (1.0, 0.0);
-                case -90.0:
-                    return (-1.0, 0.0);
-                case 180.0 or -180.0:
-                    return (0.0, -1.0);
-            }
-        }
-
-        return Math.SinCos(r * (Math.PI / 180.0));
     }
 
     private static (double Alpha, double Beta) AlignToYAngles(Vector3d axis, string parameterName)
@@ -175,8 +112,8 @@ public static class MatrixUtils
         }
 
         Vector3d u = axis / length;
-        double alpha = Math.Atan2(-u.Z, u.Y) * (180.0 / Math.PI);
-        double beta = Math.Atan2(u.X, Math.Sqrt((u.Y * u.Y) + (u.Z * u.Z))) * (180.0 / Math.PI);
+        double alpha = Math.Atan2(-u.Z, u.Y) * Angles.DegreesPerRadian;
+        double beta = Math.Atan2(u.X, Math.Sqrt((u.Y * u.Y) + (u.Z * u.Z))) * Angles.DegreesPerRadian;
         return (alpha, beta);
     }
 }

@@ -1,3 +1,4 @@
+using BvhAnimator.Internal;
 using System.Globalization;
 
 namespace BvhAnimator;
@@ -5,8 +6,8 @@ namespace BvhAnimator;
 /// <summary>A double-precision quaternion <c>w + xi + yj + zk</c>, used for rotations.</summary>
 /// <remarks>
 /// <para>
-/// Components are listed in the order <c>(w, x, y, z)</c>, <c>w</c> the scalar part, in the constructor and in
-/// <see cref="ToString()"/>. A unit quaternion <c>(cos(θ/2), sin(θ/2) * u)</c> is the right-handed rotation by
+/// Components are listed in the order <c>(x, y, z, w)</c>, <c>w</c> the scalar part last, in the constructor and in
+/// <see cref="ToString()"/>, as <see cref="System.Numerics.Quaternion"/> lists them. A unit quaternion <c>(cos(θ/2), sin(θ/2) * u)</c> is the right-handed rotation by
 /// <c>θ</c> about the unit axis <c>u</c>, the same rotation as <see cref="MatrixUtils.RotateAroundAxis(Vector3d, double)"/>;
 /// <c>q</c> and <c>-q</c> are the same rotation.
 /// </para>
@@ -21,17 +22,17 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <summary>Below this angle (in radians, between the two quaternions in 4D) <see cref="Slerp"/> interpolates linearly.</summary>
     private const double SlerpLinearThreshold = 1e-6;
 
-    /// <summary>Creates a quaternion from its components, scalar part first.</summary>
-    /// <param name="w">The scalar part.</param>
+    /// <summary>Creates a quaternion from its components, vector part first and scalar part last, as <see cref="System.Numerics.Quaternion"/> does.</summary>
     /// <param name="x">The <c>i</c> component.</param>
     /// <param name="y">The <c>j</c> component.</param>
     /// <param name="z">The <c>k</c> component.</param>
-    public QuaternionD(double w, double x, double y, double z)
+    /// <param name="w">The scalar part.</param>
+    public QuaternionD(double x, double y, double z, double w)
     {
-        W = w;
         X = x;
         Y = y;
         Z = z;
+        W = w;
     }
 
     /// <summary>The scalar part.</summary>
@@ -46,8 +47,8 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <summary>The <c>k</c> component (Z of the vector part).</summary>
     public double Z { get; }
 
-    /// <summary>The identity rotation <c>(1, 0, 0, 0)</c>.</summary>
-    public static QuaternionD Identity { get; } = new(1.0, 0.0, 0.0, 0.0);
+    /// <summary>The identity rotation <c>(0, 0, 0, 1)</c>: X, Y and Z zero, W one.</summary>
+    public static QuaternionD Identity { get; } = new(0.0, 0.0, 0.0, 1.0);
 
     /// <summary>The Euclidean norm <c>√(w² + x² + y² + z²)</c>; 1 for a rotation.</summary>
     public double Length => Math.Sqrt(Dot(this, this));
@@ -66,9 +67,9 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
             throw new ArgumentException("The axis must be a non-zero, finite vector.", nameof(axis));
         }
 
-        (double s, double c) = MatrixUtils.SinCosDegrees(degrees * 0.5);
+        (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
         double k = s / length;
-        return new QuaternionD(c, axis.X * k, axis.Y * k, axis.Z * k);
+        return new QuaternionD(axis.X * k, axis.Y * k, axis.Z * k, c);
     }
 
     /// <summary>The rotation of Euler angles in degrees.</summary>
@@ -105,25 +106,25 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
         {
             double w = 0.5 * Math.Sqrt(1.0 + trace);
             double k = 0.25 / w;
-            q = new QuaternionD(w, (rotation.M32 - rotation.M23) * k, (rotation.M13 - rotation.M31) * k, (rotation.M21 - rotation.M12) * k);
+            q = new QuaternionD((rotation.M32 - rotation.M23) * k, (rotation.M13 - rotation.M31) * k, (rotation.M21 - rotation.M12) * k, w);
         }
         else if (m00 >= m11 && m00 >= m22)
         {
             double x = 0.5 * Math.Sqrt(1.0 + m00 - m11 - m22);
             double k = 0.25 / x;
-            q = new QuaternionD((rotation.M32 - rotation.M23) * k, x, (rotation.M12 + rotation.M21) * k, (rotation.M13 + rotation.M31) * k);
+            q = new QuaternionD(x, (rotation.M12 + rotation.M21) * k, (rotation.M13 + rotation.M31) * k, (rotation.M32 - rotation.M23) * k);
         }
         else if (m11 >= m22)
         {
             double y = 0.5 * Math.Sqrt(1.0 - m00 + m11 - m22);
             double k = 0.25 / y;
-            q = new QuaternionD((rotation.M13 - rotation.M31) * k, (rotation.M12 + rotation.M21) * k, y, (rotation.M23 + rotation.M32) * k);
+            q = new QuaternionD((rotation.M12 + rotation.M21) * k, y, (rotation.M23 + rotation.M32) * k, (rotation.M13 - rotation.M31) * k);
         }
         else
         {
             double z = 0.5 * Math.Sqrt(1.0 - m00 - m11 + m22);
             double k = 0.25 / z;
-            q = new QuaternionD((rotation.M21 - rotation.M12) * k, (rotation.M13 + rotation.M31) * k, (rotation.M23 + rotation.M32) * k, z);
+            q = new QuaternionD((rotation.M13 + rotation.M31) * k, (rotation.M23 + rotation.M32) * k, z, (rotation.M21 - rotation.M12) * k);
         }
 
         return Canonical(q.NormalizedOrIdentity());
@@ -132,28 +133,18 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <summary>The rotation matrix of this quaternion.</summary>
     /// <returns>The rotation in the upper 3x3 block, the last row and column those of the identity. A quaternion that is
     /// not of unit length gives the rotation of <c>q / |q|</c>; the zero quaternion gives the identity.</returns>
-    public Matrix4d ToMatrix()
-    {
-        double n = Dot(this, this);
-        double s = n > 0.0 ? 2.0 / n : 0.0;
-        double xs = X * s;
-        double ys = Y * s;
-        double zs = Z * s;
-        double wx = W * xs;
-        double wy = W * ys;
-        double wz = W * zs;
-        double xx = X * xs;
-        double xy = X * ys;
-        double xz = X * zs;
-        double yy = Y * ys;
-        double yz = Y * zs;
-        double zz = Z * zs;
-        return new Matrix4d(
-            1.0 - (yy + zz), xy - wz, xz + wy, 0.0,
-            xy + wz, 1.0 - (xx + zz), yz - wx, 0.0,
-            xz - wy, yz + wx, 1.0 - (xx + yy), 0.0,
-            0.0, 0.0, 0.0, 1.0);
-    }
+    public Matrix4d ToMatrix() => Matrix4d.CreateFromQuaternion(this);
+
+    /// <summary>Converts to a single-precision <see cref="System.Numerics.Quaternion"/>, each component rounded.</summary>
+    /// <returns>The same rotation: <c>Vector3.Transform(v, q.ToQuaternion())</c> equals <see cref="Rotate(Vector3d)"/> to single precision.</returns>
+    /// <remarks>Both types list <c>(x, y, z, w)</c> and compose the same way (<c>a * b</c> applies <c>b</c> first in both
+    /// <see cref="op_Multiply"/> and <c>Quaternion.Concatenate(b, a)</c>); only the precision differs, about 7 significant digits.</remarks>
+    public System.Numerics.Quaternion ToQuaternion() => new((float)X, (float)Y, (float)Z, (float)W);
+
+    /// <summary>Converts from a single-precision <see cref="System.Numerics.Quaternion"/>; exact.</summary>
+    /// <param name="value">The quaternion to widen.</param>
+    /// <returns>The same components in double precision.</returns>
+    public static QuaternionD FromQuaternion(System.Numerics.Quaternion value) => new(value.X, value.Y, value.Z, value.W);
 
     /// <summary>The Euler angles of this rotation, in degrees.</summary>
     /// <param name="order">The order of the angles.</param>
@@ -167,15 +158,15 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <param name="b">The rotation applied first.</param>
     /// <returns><c>a * b</c>, with <c>(a * b).Rotate(v) == a.Rotate(b.Rotate(v))</c>.</returns>
     public static QuaternionD operator *(QuaternionD a, QuaternionD b) => new(
-        (a.W * b.W) - (a.X * b.X) - (a.Y * b.Y) - (a.Z * b.Z),
         (a.W * b.X) + (a.X * b.W) + (a.Y * b.Z) - (a.Z * b.Y),
         (a.W * b.Y) - (a.X * b.Z) + (a.Y * b.W) + (a.Z * b.X),
-        (a.W * b.Z) + (a.X * b.Y) - (a.Y * b.X) + (a.Z * b.W));
+        (a.W * b.Z) + (a.X * b.Y) - (a.Y * b.X) + (a.Z * b.W),
+        (a.W * b.W) - (a.X * b.X) - (a.Y * b.Y) - (a.Z * b.Z));
 
     /// <summary>Negates every component; the result is the same rotation.</summary>
     /// <param name="q">The quaternion.</param>
-    /// <returns><c>(-w, -x, -y, -z)</c>.</returns>
-    public static QuaternionD operator -(QuaternionD q) => new(-q.W, -q.X, -q.Y, -q.Z);
+    /// <returns><c>(-x, -y, -z, -w)</c>.</returns>
+    public static QuaternionD operator -(QuaternionD q) => new(-q.X, -q.Y, -q.Z, -q.W);
 
     /// <summary>Exact component-wise equality.</summary>
     /// <param name="a">The first quaternion.</param>
@@ -189,9 +180,9 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <returns><see langword="true"/> when any component differs.</returns>
     public static bool operator !=(QuaternionD a, QuaternionD b) => !a.Equals(b);
 
-    /// <summary>The conjugate <c>(w, -x, -y, -z)</c>; for a unit quaternion, the inverse rotation.</summary>
+    /// <summary>The conjugate <c>(-x, -y, -z, w)</c>; for a unit quaternion, the inverse rotation.</summary>
     /// <returns>The conjugate.</returns>
-    public QuaternionD Conjugate() => new(W, -X, -Y, -Z);
+    public QuaternionD Conjugate() => new(-X, -Y, -Z, W);
 
     /// <summary>Returns this quaternion scaled to length 1.</summary>
     /// <returns>The unit quaternion in the same direction, the same rotation.</returns>
@@ -301,40 +292,40 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
     /// <inheritdoc/>
     public override int GetHashCode() => HashCode.Combine(W, X, Y, Z);
 
-    /// <summary>Formats as <c>(w, x, y, z)</c> with the invariant culture and round-trip precision.</summary>
-    /// <returns>The formatted quaternion, scalar part first.</returns>
+    /// <summary>Formats as <c>(x, y, z, w)</c> with the invariant culture and round-trip precision.</summary>
+    /// <returns>The formatted quaternion, scalar part last.</returns>
     public override string ToString() => ToString("R", CultureInfo.InvariantCulture);
 
-    /// <summary>Formats as <c>(w, x, y, z)</c>, each component with <paramref name="format"/>.</summary>
+    /// <summary>Formats as <c>(x, y, z, w)</c>, each component with <paramref name="format"/>.</summary>
     /// <param name="format">A numeric format string for each component, for example <c>F6</c>.</param>
     /// <param name="formatProvider">The culture; <see langword="null"/> means the invariant culture.</param>
-    /// <returns>The formatted quaternion, scalar part first.</returns>
+    /// <returns>The formatted quaternion, scalar part last.</returns>
     public string ToString(string? format, IFormatProvider? formatProvider)
     {
         formatProvider ??= CultureInfo.InvariantCulture;
         return string.Create(
             formatProvider,
-            $"({W.ToString(format, formatProvider)}, {X.ToString(format, formatProvider)}, {Y.ToString(format, formatProvider)}, {Z.ToString(format, formatProvider)})");
+            $"({X.ToString(format, formatProvider)}, {Y.ToString(format, formatProvider)}, {Z.ToString(format, formatProvider)}, {W.ToString(format, formatProvider)})");
     }
 
     private static QuaternionD AboutAxis(int axis, double degrees)
     {
-        (double s, double c) = MatrixUtils.SinCosDegrees(degrees * 0.5);
+        (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
         return axis switch
         {
-            0 => new QuaternionD(c, s, 0.0, 0.0),
-            1 => new QuaternionD(c, 0.0, s, 0.0),
-            _ => new QuaternionD(c, 0.0, 0.0, s),
+            0 => new QuaternionD(s, 0.0, 0.0, c),
+            1 => new QuaternionD(0.0, s, 0.0, c),
+            _ => new QuaternionD(0.0, 0.0, s, c),
         };
     }
 
-    private static QuaternionD Add(QuaternionD a, QuaternionD b) => new(a.W + b.W, a.X + b.X, a.Y + b.Y, a.Z + b.Z);
+    private static QuaternionD Add(QuaternionD a, QuaternionD b) => new(a.X + b.X, a.Y + b.Y, a.Z + b.Z, a.W + b.W);
 
-    private static QuaternionD Scale(QuaternionD q, double s) => new(q.W * s, q.X * s, q.Y * s, q.Z * s);
+    private static QuaternionD Scale(QuaternionD q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
 
     /// <summary>The same rotation with W ≥ 0 and no negative zeros.</summary>
     private static QuaternionD Canonical(QuaternionD q) =>
-        q.W < 0.0 ? new QuaternionD(-q.W + 0.0, -q.X + 0.0, -q.Y + 0.0, -q.Z + 0.0) : new QuaternionD(q.W + 0.0, q.X + 0.0, q.Y + 0.0, q.Z + 0.0);
+        q.W < 0.0 ? new QuaternionD(-q.X + 0.0, -q.Y + 0.0, -q.Z + 0.0, -q.W + 0.0) : new QuaternionD(q.X + 0.0, q.Y + 0.0, q.Z + 0.0, q.W + 0.0);
 
     private QuaternionD NormalizedOrIdentity()
     {

@@ -120,9 +120,11 @@ public readonly struct Vector3d(double x, double y, double z) : IEquatable<Vecto
 
     /// <summary>Converts to a single-precision <see cref="System.Numerics.Vector3"/> (rounds each component).</summary>
     /// <returns>The vector in single precision.</returns>
+    /// <remarks>About 7 significant digits survive: 1e-8 added to 1 is lost. With <see cref="Matrix4d.ToMatrix4x4"/>,
+    /// <c>Vector3.Transform(p.ToVector3(), m.ToMatrix4x4())</c> is <c>m * p</c> to single precision.</remarks>
     public System.Numerics.Vector3 ToVector3() => new((float)X, (float)Y, (float)Z);
 
-    /// <summary>Converts from a single-precision <see cref="System.Numerics.Vector3"/>.</summary>
+    /// <summary>Converts from a single-precision <see cref="System.Numerics.Vector3"/>; exact.</summary>
     /// <param name="value">The vector to widen.</param>
     /// <returns>The vector in double precision.</returns>
     public static Vector3d FromVector3(System.Numerics.Vector3 value) => new(value.X, value.Y, value.Z);

@@ -288,7 +288,9 @@ public class MatrixTests
 
         Approx.Equal(new Vector3d(12, 17, 32), m.TransformPoint(p), 0.0, "point");
         Approx.Equal(new Vector3d(12, 17, 32), m * p, 0.0, "M * point");
-        Approx.Equal(new Vector3d(12, 17, 32), MatrixUtils.ApplyTransform(m, p), 0.0, "ApplyTransform");
+        Vector3d[] points = [p];
+        MatrixUtils.ApplyTransform(m, points);
+        Approx.Equal(new Vector3d(12, 17, 32), points[0], 0.0, "ApplyTransform");
         Approx.Equal(new Vector3d(2, -3, 2), m.TransformDirection(p), 0.0, "direction");
     }
 

@@ -67,12 +67,12 @@ public class QuaternionTests
     [Fact]
     public void Normalized_ScaledQuaternion_HasUnitNormAndSameDirection()
     {
-        var q = new QuaternionD(2.0, -4.0, 1.0, 2.0);
+        var q = new QuaternionD(-4.0, 1.0, 2.0, 2.0);
 
         QuaternionD unit = q.Normalized();
 
         Approx.Equal(1.0, unit.Length, Tol, "|q / |q||");
-        Assert.True(unit.ApproximatelyEquals(new QuaternionD(0.4, -0.8, 0.2, 0.4), Tol), unit.ToString());
+        Assert.True(unit.ApproximatelyEquals(new QuaternionD(-0.8, 0.2, 0.4, 0.4), Tol), unit.ToString());
     }
 
     [Fact]
@@ -149,7 +149,7 @@ public class QuaternionTests
         var q = QuaternionD.FromAxisAngle(Vector3d.UnitZ, 90.0);
         double h = Math.Sqrt(0.5);
 
-        Assert.True(q.ApproximatelyEquals(new QuaternionD(h, 0.0, 0.0, h), 1e-15), q.ToString());
+        Assert.True(q.ApproximatelyEquals(new QuaternionD(0.0, 0.0, h, h), 1e-15), q.ToString());
         Approx.Equal(Vector3d.UnitY, q.Rotate(Vector3d.UnitX), Tol, "Rz(90) * X");
     }
 
@@ -183,7 +183,7 @@ public class QuaternionTests
 
         var q = QuaternionD.FromMatrix(MatrixUtils.RotateAroundAxis(axis, 180.0));
 
-        Assert.True(q.IsSameRotation(new QuaternionD(0.0, unit.X, unit.Y, unit.Z), Tol), q.ToString());
+        Assert.True(q.IsSameRotation(new QuaternionD(unit.X, unit.Y, unit.Z, 0.0), Tol), q.ToString());
         Approx.Equal(1.0, q.Length, Tol, "|q|");
     }
 
@@ -672,9 +672,9 @@ public class QuaternionTests
     [Fact]
     public void Equality_ExactComponents_AgreeWithOperatorsAndHash()
     {
-        var a = new QuaternionD(0.5, -0.5, 0.5, 0.5);
-        var b = new QuaternionD(0.5, -0.5, 0.5, 0.5);
-        var c = new QuaternionD(0.5, -0.5, 0.5, 0.5 + 1e-16);
+        var a = new QuaternionD(-0.5, 0.5, 0.5, 0.5);
+        var b = new QuaternionD(-0.5, 0.5, 0.5, 0.5);
+        var c = new QuaternionD(-0.5, 0.5, 0.5 + 1e-16, 0.5);
 
         Assert.True(a == b);
         Assert.False(a != b);
@@ -686,15 +686,15 @@ public class QuaternionTests
     }
 
     [Fact]
-    public void ToString_GermanCulture_IsInvariantWithScalarFirst()
+    public void ToString_GermanCulture_IsInvariantWithScalarLast()
     {
         using var scope = new CultureScope("de-DE");
-        var q = new QuaternionD(0.5, -1.25, 2.0, 0.0);
+        var q = new QuaternionD(-1.25, 2.0, 0.0, 0.5);
 
-        Assert.Equal("(0.5, -1.25, 2, 0)", q.ToString());
-        Assert.Equal("(0.50, -1.25, 2.00, 0.00)", q.ToString("F2", null));
-        Assert.Equal("(0,50, -1,25, 2,00, 0,00)", q.ToString("F2", CultureInfo.CurrentCulture));
-        Assert.Equal("(1, 0, 0, 0)", QuaternionD.Identity.ToString());
+        Assert.Equal("(-1.25, 2, 0, 0.5)", q.ToString());
+        Assert.Equal("(-1.25, 2.00, 0.00, 0.50)", q.ToString("F2", null));
+        Assert.Equal("(-1,25, 2,00, 0,00, 0,50)", q.ToString("F2", CultureInfo.CurrentCulture));
+        Assert.Equal("(0, 0, 0, 1)", QuaternionD.Identity.ToString());
     }
 
     // ---- Helpers ----
@@ -724,10 +724,10 @@ public class QuaternionTests
         double u3 = random.NextDouble() * 2.0 * Math.PI;
         double r1 = Math.Sqrt(1.0 - u1);
         double r2 = Math.Sqrt(u1);
-        return new QuaternionD(r2 * Math.Cos(u3), r1 * Math.Sin(u2), r1 * Math.Cos(u2), r2 * Math.Sin(u3));
+        return new QuaternionD(r1 * Math.Sin(u2), r1 * Math.Cos(u2), r2 * Math.Sin(u3), r2 * Math.Cos(u3));
     }
 
-    private static QuaternionD Scaled(QuaternionD q, double s) => new(q.W * s, q.X * s, q.Y * s, q.Z * s);
+    private static QuaternionD Scaled(QuaternionD q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
 
     /// <summary>The rotation angle of a unit quaternion in degrees, 0 to 180.</summary>
     private static double RotationAngle(QuaternionD q)
