@@ -1,3 +1,4 @@
+using BvhAnimator.Internal;
 using System.Globalization;
 using System.Text;
 using BvhAnimator.Output;
@@ -86,7 +87,7 @@ internal static class AnimationCommands
         {
             try
             {
-                sampler.SamplePositions(k / fps, positions);
+                sampler.SamplePositions(FrameTiming.SampleTime(k, fps), positions);
                 writer.WriteFrame(k, positions);
             }
             catch (BvhOverflowException e)

@@ -40,19 +40,8 @@ public static class BvhEdit
             throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive and finite.");
         }
 
-        if (data.FrameCount == 0)
-        {
-            return 0;
-        }
-
-        double last = (data.FrameCount - 1) * data.FrameTime;
-        if (!double.IsFinite(last))
-        {
-            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
-        }
-
-        double count = Math.Floor((last * fps) + 1e-9) + 1.0;
-        return count < 9e18 ? (long)count : long.MaxValue;
+        long count = FrameTiming.ResampledFrameCount(data.FrameCount, data.FrameTime, fps);
+        return count >= 0 ? count : throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
     }
 
     /// <summary>Frames <c>[start, end)</c> (0-based, end clamped to the take).</summary>
@@ -105,20 +94,16 @@ public static class BvhEdit
         double[] scratch = new double[channels];
         for (int k = 0; k < count; k++)
         {
-            double u = data.FrameTime > 0.0 ? k / fps / data.FrameTime : 0.0;
-            double nearest = Math.Round(u);
-            u = Math.Abs(u - nearest) < 1e-9 ? nearest : Math.Min(u, data.FrameCount - 1);
-            int a = (int)Math.Floor(u);
-            double w = u - a;
-            int b = Math.Min(a + 1, data.FrameCount - 1);
+            double u = FrameTiming.FrameAt(FrameTiming.SampleTime(k, fps), data.FrameTime, data.FrameCount, 1.0, PlaybackEnd.Clamp);
+            (int First, int Second, double Weight) bracket = FrameTiming.Bracket(u, data.FrameCount, loop: false);
             Span<double> target = motion.AsSpan(k * channels, channels);
-            if (w == 0.0 || a == b || interpolation == InterpolationMode.Nearest)
+            if (bracket.Weight == 0.0 || bracket.First == bracket.Second || interpolation == InterpolationMode.Nearest)
             {
-                data.GetFrame(interpolation == InterpolationMode.Nearest && w >= 0.5 ? b : a).CopyTo(target);
+                data.GetFrame(interpolation == InterpolationMode.Nearest ? FrameTiming.Nearest(bracket) : bracket.First).CopyTo(target);
                 continue;
             }
 
-            InterpolateChannels(data, data.GetFrame(a), data.GetFrame(b), w, target);
+            InterpolateChannels(data, data.GetFrame(bracket.First), data.GetFrame(bracket.Second), bracket.Weight, target);
         }
 
         return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), count, 1.0 / fps, motion, data.SourceName);

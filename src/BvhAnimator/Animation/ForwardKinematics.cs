@@ -16,8 +16,16 @@ namespace BvhAnimator;
 /// </para>
 /// <para>
 /// Matrices follow <see cref="Matrix4d"/>'s column-vector convention. Buffers are indexed by
-/// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). Evaluation allocates nothing.
+/// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). The span overloads, which take one
+/// frame's channel values, allocate nothing; the overloads that take a 0-based frame number of the
+/// <see cref="Data"/> given to the constructor return new arrays.
 /// An instance keeps a scratch buffer of world transforms (3x4 affine rows), so use one instance per thread.
+/// </para>
+/// <para>
+/// Rotations are also given as unit quaternions (<see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>,
+/// <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>), and the <c>T</c> of each local
+/// transform as a vector (<see cref="ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>), so a local
+/// pose needs no matrix inverse.
 /// </para>
 /// <para>
 /// A world position that overflows a double (an OFFSET near 1e308, say) throws
@@ -25,7 +33,7 @@ namespace BvhAnimator;
 /// nothing infinite or NaN is ever written. The check costs one addition per coordinate.
 /// </para>
 /// </remarks>
-public sealed class ForwardKinematics
+public sealed partial class ForwardKinematics
 {
     private readonly int[] _parents;
     private readonly Vector3d[] _offsets;
@@ -66,6 +74,18 @@ public sealed class ForwardKinematics
         _world = new double[count * AffineSize];
     }
 
+    /// <summary>Prepares evaluation of the frames of <paramref name="data"/>, by frame number too.</summary>
+    /// <param name="data">The take: its skeleton is evaluated and its frames are what the frame-number overloads read.</param>
+    /// <param name="translationMode">How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</param>
+    public ForwardKinematics(BvhData data, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+        : this(SkeletonOf(data), translationMode)
+    {
+        Data = data;
+    }
+
+    /// <summary>The take given to the constructor, whose frames the frame-number overloads read; <see langword="null"/> when built from a skeleton.</summary>
+    public BvhData? Data { get; }
+
     /// <summary>The skeleton evaluated.</summary>
     public BvhSkeleton Skeleton { get; }
 
@@ -95,10 +115,7 @@ public sealed class ForwardKinematics
     /// <exception cref="ArgumentException">A buffer is too short.</exception>
     public void ComputeWorldMatrices(ReadOnlySpan<double> frame, Span<Matrix4d> worldMatrices)
     {
-        if (worldMatrices.Length < NodeCount)
-        {
-            throw new ArgumentException($"The buffer holds {worldMatrices.Length} matrices; {NodeCount} are needed.", nameof(worldMatrices));
-        }
+        CheckBuffer(worldMatrices.Length, nameof(worldMatrices));
 
         Evaluate(frame);
         for (int i = 0; i < NodeCount; i++)
@@ -130,10 +147,7 @@ public sealed class ForwardKinematics
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public void ComputePositions(ReadOnlySpan<double> frame, Span<Vector3d> positions)
     {
-        if (positions.Length < NodeCount)
-        {
-            throw new ArgumentException($"The buffer holds {positions.Length} positions; {NodeCount} are needed.", nameof(positions));
-        }
+        CheckBuffer(positions.Length, nameof(positions));
 
         Evaluate(frame);
         double[] world = _world;
@@ -217,7 +231,7 @@ public sealed class ForwardKinematics
     }
 
     /// <summary>
-    /// The check <see cref="ComputePositions"/> makes, for world matrices composed elsewhere (the
+    /// The check <see cref="ComputePositions(ReadOnlySpan{double}, Span{Vector3d})"/> makes, for world matrices composed elsewhere (the
     /// sampler's interpolated poses): throws <see cref="BvhOverflowException"/> for the first node whose translation is not finite.
     /// </summary>
     internal void CheckFinite(ReadOnlySpan<Matrix4d> world)
@@ -246,12 +260,6 @@ public sealed class ForwardKinematics
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private void Local(ReadOnlySpan<double> frame, int index, Span<double> m)
     {
-        Vector3d offset = _offsets[index];
-        double tx = offset.X;
-        double ty = offset.Y;
-        double tz = offset.Z;
-        bool add = _add;
-
         // R accumulates as R = R * R_axis in listed order; starts as the identity.
         double r11 = 1.0, r12 = 0.0, r13 = 0.0;
         double r21 = 0.0, r22 = 1.0, r23 = 0.0;
@@ -264,14 +272,7 @@ public sealed class ForwardKinematics
             double v = frame[column + k];
             switch (channels[k])
             {
-                case BvhChannel.XPosition:
-                    tx = add ? tx + v : v;
-                    break;
-                case BvhChannel.YPosition:
-                    ty = add ? ty + v : v;
-                    break;
-                case BvhChannel.ZPosition:
-                    tz = add ? tz + v : v;
+                case BvhChannel.XPosition or BvhChannel.YPosition or BvhChannel.ZPosition:
                     break;
                 case BvhChannel.XRotation:
                 {
@@ -305,8 +306,63 @@ public sealed class ForwardKinematics
             }
         }
 
-        m[0] = r11; m[1] = r12; m[2] = r13; m[3] = tx;
-        m[4] = r21; m[5] = r22; m[6] = r23; m[7] = ty;
-        m[8] = r31; m[9] = r32; m[10] = r33; m[11] = tz;
+        Vector3d t = LocalTranslation(frame, index);
+        m[0] = r11; m[1] = r12; m[2] = r13; m[3] = t.X;
+        m[4] = r21; m[5] = r22; m[6] = r23; m[7] = t.Y;
+        m[8] = r31; m[9] = r32; m[10] = r33; m[11] = t.Z;
+    }
+
+    /// <summary>The <c>T</c> of node <paramref name="index"/>'s <c>M = T * R</c>: the OFFSET with position channels replacing or adding to their axes.</summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    private Vector3d LocalTranslation(ReadOnlySpan<double> frame, int index)
+    {
+        Vector3d offset = _offsets[index];
+        double tx = offset.X;
+        double ty = offset.Y;
+        double tz = offset.Z;
+        bool add = _add;
+        BvhChannel[] channels = _channels[index];
+        int column = _channelStart[index];
+        for (int k = 0; k < channels.Length; k++)
+        {
+            double v = frame[column + k];
+            switch (channels[k])
+            {
+                case BvhChannel.XPosition:
+                    tx = add ? tx + v : v;
+                    break;
+                case BvhChannel.YPosition:
+                    ty = add ? ty + v : v;
+                    break;
+                case BvhChannel.ZPosition:
+                    tz = add ? tz + v : v;
+                    break;
+            }
+        }
+
+        return new Vector3d(tx, ty, tz);
+    }
+
+    /// <summary>The <c>R</c> of node <paramref name="index"/>'s <c>M = T * R</c> as the product of its rotation channels' quaternions in listed order.</summary>
+    private QuaternionD LocalRotation(ReadOnlySpan<double> frame, int index)
+    {
+        QuaternionD q = QuaternionD.Identity;
+        BvhChannel[] channels = _channels[index];
+        int column = _channelStart[index];
+        for (int k = 0; k < channels.Length; k++)
+        {
+            if (channels[k].IsRotation())
+            {
+                q *= QuaternionD.AboutAxis(channels[k].Axis(), frame[column + k]);
+            }
+        }
+
+        return q;
+    }
+
+    private static BvhSkeleton SkeletonOf(BvhData data)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return data.Skeleton;
     }
 }

@@ -1,24 +1,33 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator;
 
 /// <summary>Evaluates a skeleton at any time, between frames too, at any playback speed.</summary>
 /// <remarks>
 /// <para>
 /// Playback time <c>t</c> (seconds) maps to take time <c>t * Speed</c> and to the fractional frame
-/// <c>u = t * Speed / FrameTime</c>; frame <c>k</c> sits at <c>k * FrameTime</c>. A time within 1e-9
+/// <c>u = t * Speed / FrameTime</c>; frame <c>k</c> (0-based) sits at <c>k * FrameTime</c>. A time within 1e-9
 /// frames of a frame gives exactly that frame. With <see cref="InterpolationMode.Slerp"/> each joint's
 /// local transform <c>M = T * R</c> is interpolated, <c>T</c> linearly and <c>R</c> by SLERP of unit
 /// quaternions, and world transforms are composed as usual, <c>M' = parent M' * M</c>.
 /// </para>
+/// <para>
+/// Every output is by <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included), matrices in
+/// <see cref="Matrix4d"/>'s column-vector convention. The span overloads allocate nothing; the others return new arrays.
+/// The rotations and translations are those of <see cref="ForwardKinematics"/> at a frame and interpolated between frames.
+/// </para>
 /// <para>An instance keeps scratch buffers: use one per thread.</para>
 /// </remarks>
-public sealed class PoseSampler
+public sealed partial class PoseSampler
 {
-    private const double SnapFrames = 1e-9;
-
     private readonly BvhData _data;
     private readonly ForwardKinematics _kinematics;
-    private readonly Matrix4d[] _world;
     private readonly int[] _parents;
+    private readonly QuaternionD[] _rotations;
+    private readonly QuaternionD[] _nextRotations;
+    private readonly Vector3d[] _translations;
+    private readonly Vector3d[] _nextTranslations;
+    private readonly Matrix4d[] _world;
 
     /// <summary>Prepares sampling of <paramref name="data"/>.</summary>
     /// <param name="data">The take; it needs at least one frame.</param>
@@ -33,9 +42,14 @@ public sealed class PoseSampler
         }
 
         _data = data;
-        _kinematics = new ForwardKinematics(data.Skeleton, translationMode);
-        _world = new Matrix4d[_kinematics.NodeCount];
+        _kinematics = new ForwardKinematics(data, translationMode);
+        int count = _kinematics.NodeCount;
         _parents = data.Skeleton.ParentIndices;
+        _rotations = new QuaternionD[count];
+        _nextRotations = new QuaternionD[count];
+        _translations = new Vector3d[count];
+        _nextTranslations = new Vector3d[count];
+        _world = new Matrix4d[count];
     }
 
     /// <summary>Between frames: nearest frame or SLERP (the default).</summary>
@@ -69,41 +83,7 @@ public sealed class PoseSampler
             throw new InvalidOperationException("The speed must be positive and finite.");
         }
 
-        int last = _data.FrameCount - 1;
-        if (End == PlaybackEnd.Loop && _data.FrameTime > 0.0)
-        {
-            // Wrap in seconds first (the remainder is exact), so that a huge time cannot overflow u.
-            double periodSeconds = _data.FrameCount * _data.FrameTime / Speed;
-            if (double.IsFinite(periodSeconds) && periodSeconds > 0.0)
-            {
-                time %= periodSeconds;
-                time = time < 0.0 ? time + periodSeconds : time;
-            }
-        }
-
-        double u = _data.FrameTime > 0.0 ? time * Speed / _data.FrameTime : 0.0;
-        double nearest = Math.Round(u);
-        if (Math.Abs(u - nearest) < SnapFrames)
-        {
-            u = nearest;
-        }
-
-        switch (End)
-        {
-            case PlaybackEnd.Clamp:
-                return Math.Clamp(u, 0.0, last);
-            case PlaybackEnd.Loop:
-                double period = _data.FrameCount;
-                double wrapped = u - (Math.Floor(u / period) * period);
-                return wrapped >= period || !double.IsFinite(wrapped) ? 0.0 : wrapped;
-            default:
-                if (u < 0.0 || u > last)
-                {
-                    throw new ArgumentOutOfRangeException(nameof(time), time, $"The take runs from 0 to {LastFrameTime} s at this speed.");
-                }
-
-                return u;
-        }
+        return FrameTiming.FrameAt(time, _data.FrameTime, _data.FrameCount, Speed, End);
     }
 
     /// <summary>Computes every node's world transform at playback time <paramref name="time"/>.</summary>
@@ -111,33 +91,22 @@ public sealed class PoseSampler
     /// <param name="worldMatrices">Receives <see cref="NodeCount"/> matrices, by <see cref="BvhJoint.Index"/>.</param>
     public void SampleWorldMatrices(double time, Span<Matrix4d> worldMatrices)
     {
-        if (worldMatrices.Length < NodeCount)
+        _kinematics.CheckBuffer(worldMatrices.Length, nameof(worldMatrices));
+        if (TryAtFrame(time, out int frame))
         {
-            throw new ArgumentException($"The buffer holds {worldMatrices.Length} matrices; {NodeCount} are needed.", nameof(worldMatrices));
-        }
-
-        double u = FrameAt(time);
-        int a = (int)Math.Floor(u);
-        double w = u - a;
-        int b = a + 1 >= _data.FrameCount ? (End == PlaybackEnd.Loop ? 0 : a) : a + 1;
-        if (Interpolation == InterpolationMode.Nearest)
-        {
-            int frame = w >= 0.5 ? b : a;
             _kinematics.ComputeWorldMatrices(_data.GetFrame(frame), worldMatrices);
             return;
         }
 
-        if (w == 0.0 || a == b)
-        {
-            _kinematics.ComputeWorldMatrices(_data.GetFrame(a), worldMatrices);
-            return;
-        }
-
-        ReadOnlySpan<double> first = _data.GetFrame(a);
-        ReadOnlySpan<double> second = _data.GetFrame(b);
         for (int i = 0; i < NodeCount; i++)
         {
-            Matrix4d local = Interpolate(_kinematics.ComputeLocalMatrix(first, i), _kinematics.ComputeLocalMatrix(second, i), w);
+            Matrix4d r = _rotations[i].ToMatrix();
+            Vector3d t = _translations[i];
+            var local = new Matrix4d(
+                r.M11, r.M12, r.M13, t.X,
+                r.M21, r.M22, r.M23, t.Y,
+                r.M31, r.M32, r.M33, t.Z,
+                0.0, 0.0, 0.0, 1.0);
             int parent = _parents[i];
             worldMatrices[i] = parent < 0 ? local : worldMatrices[parent] * local;
         }
@@ -150,11 +119,7 @@ public sealed class PoseSampler
     /// <param name="positions">Receives <see cref="NodeCount"/> positions, by <see cref="BvhJoint.Index"/>.</param>
     public void SamplePositions(double time, Span<Vector3d> positions)
     {
-        if (positions.Length < NodeCount)
-        {
-            throw new ArgumentException($"The buffer holds {positions.Length} positions; {NodeCount} are needed.", nameof(positions));
-        }
-
+        _kinematics.CheckBuffer(positions.Length, nameof(positions));
         SampleWorldMatrices(time, _world);
         for (int i = 0; i < NodeCount; i++)
         {
@@ -162,16 +127,76 @@ public sealed class PoseSampler
         }
     }
 
-    /// <summary>Interpolates two rigid local transforms: translation linearly, rotation by SLERP.</summary>
-    internal static Matrix4d Interpolate(in Matrix4d a, in Matrix4d b, double w)
+    /// <summary>Computes every node's local rotation, the <c>R</c> of <c>M = T * R</c>, at playback time <paramref name="time"/>.</summary>
+    /// <param name="time">Playback time in seconds.</param>
+    /// <param name="rotations">Receives <see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>:
+    /// at a frame those of <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>,
+    /// between frames their SLERP (or the nearest frame's).</param>
+    public void SampleLocalRotations(double time, Span<QuaternionD> rotations)
     {
-        var q = QuaternionD.Slerp(QuaternionD.FromMatrix(a), QuaternionD.FromMatrix(b), w);
-        var t = Vector3d.Lerp(a.Translation, b.Translation, w);
-        Matrix4d r = q.ToMatrix();
-        return new Matrix4d(
-            r.M11, r.M12, r.M13, t.X,
-            r.M21, r.M22, r.M23, t.Y,
-            r.M31, r.M32, r.M33, t.Z,
-            0.0, 0.0, 0.0, 1.0);
+        _kinematics.CheckBuffer(rotations.Length, nameof(rotations));
+        SampleLocal(time);
+        _rotations.CopyTo(rotations);
+    }
+
+    /// <summary>Computes every node's world rotation at playback time <paramref name="time"/>: <c>parent world * local</c> of <see cref="SampleLocalRotations(double, Span{QuaternionD})"/>.</summary>
+    /// <param name="time">Playback time in seconds.</param>
+    /// <param name="rotations">Receives <see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>; the rotation of <see cref="SampleWorldMatrices(double, Span{Matrix4d})"/> to rounding.</param>
+    public void SampleWorldRotations(double time, Span<QuaternionD> rotations)
+    {
+        SampleLocalRotations(time, rotations);
+        _kinematics.ComposeWorldRotations(rotations);
+    }
+
+    /// <summary>Computes every node's local translation, the <c>T</c> of <c>M = T * R</c>, at playback time <paramref name="time"/>.</summary>
+    /// <param name="time">Playback time in seconds.</param>
+    /// <param name="translations">Receives <see cref="NodeCount"/> vectors, by <see cref="BvhJoint.Index"/>, in the file's length unit:
+    /// at a frame those of <see cref="ForwardKinematics.ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>,
+    /// between frames interpolated linearly (or the nearest frame's).</param>
+    public void SampleLocalTranslations(double time, Span<Vector3d> translations)
+    {
+        _kinematics.CheckBuffer(translations.Length, nameof(translations));
+        SampleLocal(time);
+        _translations.CopyTo(translations);
+    }
+
+    /// <summary>
+    /// When <paramref name="time"/> falls on a frame (or the nearest frame is wanted), that frame; otherwise
+    /// false, with the interpolated local pose in the scratch buffers.
+    /// </summary>
+    private bool TryAtFrame(double time, out int frame)
+    {
+        (int First, int Second, double Weight) bracket = FrameTiming.Bracket(FrameAt(time), _data.FrameCount, End == PlaybackEnd.Loop);
+        frame = Interpolation == InterpolationMode.Nearest ? FrameTiming.Nearest(bracket) : bracket.First;
+        if (Interpolation == InterpolationMode.Nearest || bracket.Weight == 0.0 || bracket.First == bracket.Second)
+        {
+            return true;
+        }
+
+        ReadOnlySpan<double> first = _data.GetFrame(bracket.First);
+        ReadOnlySpan<double> second = _data.GetFrame(bracket.Second);
+        _kinematics.ComputeLocalRotations(first, _rotations);
+        _kinematics.ComputeLocalTranslations(first, _translations);
+        _kinematics.ComputeLocalRotations(second, _nextRotations);
+        _kinematics.ComputeLocalTranslations(second, _nextTranslations);
+        double w = bracket.Weight;
+        for (int i = 0; i < NodeCount; i++)
+        {
+            _rotations[i] = QuaternionD.Slerp(_rotations[i], _nextRotations[i], w);
+            _translations[i] = Vector3d.Lerp(_translations[i], _nextTranslations[i], w);
+        }
+
+        return false;
+    }
+
+    /// <summary>The local pose at <paramref name="time"/> into the scratch buffers.</summary>
+    private void SampleLocal(double time)
+    {
+        if (TryAtFrame(time, out int frame))
+        {
+            ReadOnlySpan<double> values = _data.GetFrame(frame);
+            _kinematics.ComputeLocalRotations(values, _rotations);
+            _kinematics.ComputeLocalTranslations(values, _translations);
+        }
     }
 }

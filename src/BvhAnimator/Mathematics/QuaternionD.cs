@@ -308,7 +308,8 @@ public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
             $"({X.ToString(format, formatProvider)}, {Y.ToString(format, formatProvider)}, {Z.ToString(format, formatProvider)}, {W.ToString(format, formatProvider)})");
     }
 
-    private static QuaternionD AboutAxis(int axis, double degrees)
+    /// <summary>The rotation by <paramref name="degrees"/> about coordinate axis <paramref name="axis"/> (0 X, 1 Y, 2 Z), exact at multiples of 90 degrees.</summary>
+    internal static QuaternionD AboutAxis(int axis, double degrees)
     {
         (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
         return axis switch
