@@ -213,30 +213,7 @@ public static class BvhEdit
         BvhSkeleton skeleton = Clone(
             data.Skeleton,
             (j, _) => changeBasis ? basis.TransformDirection(j.Offset) : j.Offset,
-            j =>
-            {
-                var channels = new List<BvhChannel>();
-                if (j.HasPositionChannels)
-                {
-                    if (changeBasis)
-                    {
-                        channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
-                    }
-                    else
-                    {
-                        channels.AddRange(j.Channels.Where(c => c.IsPosition()));
-                    }
-                }
-
-                if (j.RotationOrder.Length > 0)
-                {
-                    EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
-                    orders[j] = order;
-                    channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
-                }
-
-                return [.. channels];
-            });
+            j => RebuiltChannels(j, newOrder, changeBasis, orders));
 
         var kinematics = new ForwardKinematics(data.Skeleton, mode);
         int channelsOut = skeleton.ChannelCount;
@@ -247,7 +224,6 @@ public static class BvhEdit
             Span<double> target = motion.AsSpan(f * channelsOut, channelsOut);
             for (int i = 0; i < data.Joints.Count; i++)
             {
-                BvhJoint source = data.Joints[i];
                 BvhJoint rebuilt = skeleton.Joints[i];
                 if (rebuilt.Channels.Count == 0)
                 {
@@ -260,35 +236,67 @@ public static class BvhEdit
                     local = basis * local * inverse;
                 }
 
-                int column = rebuilt.ChannelOffset;
-                if (changeBasis && source.HasPositionChannels)
-                {
-                    target[column++] = local.M14;
-                    target[column++] = local.M24;
-                    target[column++] = local.M34;
-                }
-                else
-                {
-                    for (int k = 0; k < source.Channels.Count; k++)
-                    {
-                        if (source.Channels[k].IsPosition())
-                        {
-                            target[column++] = frame[source.ChannelOffset + k];
-                        }
-                    }
-                }
-
-                if (orders.TryGetValue(source, out EulerOrder order))
-                {
-                    (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
-                    target[column++] = a;
-                    target[column++] = b;
-                    target[column] = c;
-                }
+                WriteRebuiltValues(data.Joints[i], frame, local, changeBasis, orders, target[rebuilt.ChannelOffset..]);
             }
         }
 
         return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>The channels a rebuilt joint gets: its position channels (all three after a change of basis), then three rotations in its order.</summary>
+    private static BvhChannel[] RebuiltChannels(BvhJoint j, EulerOrder? newOrder, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders)
+    {
+        var channels = new List<BvhChannel>();
+        if (j.HasPositionChannels)
+        {
+            if (changeBasis)
+            {
+                channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
+            }
+            else
+            {
+                channels.AddRange(j.Channels.Where(c => c.IsPosition()));
+            }
+        }
+
+        if (j.RotationOrder.Length > 0)
+        {
+            EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
+            orders[j] = order;
+            channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
+        }
+
+        return [.. channels];
+    }
+
+    /// <summary>Writes one rebuilt joint's values for one frame from its (changed) local transform.</summary>
+    private static void WriteRebuiltValues(BvhJoint source, ReadOnlySpan<double> frame, in Matrix4d local, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders, Span<double> target)
+    {
+        int column = 0;
+        if (changeBasis && source.HasPositionChannels)
+        {
+            target[column++] = local.M14;
+            target[column++] = local.M24;
+            target[column++] = local.M34;
+        }
+        else
+        {
+            for (int k = 0; k < source.Channels.Count; k++)
+            {
+                if (source.Channels[k].IsPosition())
+                {
+                    target[column++] = frame[source.ChannelOffset + k];
+                }
+            }
+        }
+
+        if (orders.TryGetValue(source, out EulerOrder order))
+        {
+            (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
+            target[column++] = a;
+            target[column++] = b;
+            target[column] = c;
+        }
     }
 
     /// <summary>Interpolates one frame's channel values between two frames.</summary>
