@@ -1,6 +1,6 @@
-using BvhAnimator.Internal;
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Output;
 
 namespace BvhAnimator.Cli;

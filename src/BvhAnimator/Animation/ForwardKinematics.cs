@@ -1,5 +1,5 @@
-using BvhAnimator.Internal;
 using System.Runtime.CompilerServices;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 

@@ -1,5 +1,5 @@
-using BvhAnimator.Internal;
 using System.Globalization;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
