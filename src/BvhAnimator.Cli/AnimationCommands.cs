@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Output;
 
 namespace BvhAnimator.Cli;
@@ -86,7 +87,7 @@ internal static class AnimationCommands
         {
             try
             {
-                sampler.SamplePositions(k / fps, positions);
+                sampler.SamplePositions(FrameTiming.SampleTime(k, fps), positions);
                 writer.WriteFrame(k, positions);
             }
             catch (BvhOverflowException e)

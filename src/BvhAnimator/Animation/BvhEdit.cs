@@ -40,19 +40,8 @@ public static class BvhEdit
             throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive and finite.");
         }
 
-        if (data.FrameCount == 0)
-        {
-            return 0;
-        }
-
-        double last = (data.FrameCount - 1) * data.FrameTime;
-        if (!double.IsFinite(last))
-        {
-            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
-        }
-
-        double count = Math.Floor((last * fps) + 1e-9) + 1.0;
-        return count < 9e18 ? (long)count : long.MaxValue;
+        long count = FrameTiming.ResampledFrameCount(data.FrameCount, data.FrameTime, fps);
+        return count >= 0 ? count : throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
     }
 
     /// <summary>Frames <c>[start, end)</c> (0-based, end clamped to the take).</summary>
@@ -105,20 +94,16 @@ public static class BvhEdit
         double[] scratch = new double[channels];
         for (int k = 0; k < count; k++)
         {
-            double u = data.FrameTime > 0.0 ? k / fps / data.FrameTime : 0.0;
-            double nearest = Math.Round(u);
-            u = Math.Abs(u - nearest) < 1e-9 ? nearest : Math.Min(u, data.FrameCount - 1);
-            int a = (int)Math.Floor(u);
-            double w = u - a;
-            int b = Math.Min(a + 1, data.FrameCount - 1);
+            double u = FrameTiming.FrameAt(FrameTiming.SampleTime(k, fps), data.FrameTime, data.FrameCount, 1.0, PlaybackEnd.Clamp);
+            (int First, int Second, double Weight) bracket = FrameTiming.Bracket(u, data.FrameCount, loop: false);
             Span<double> target = motion.AsSpan(k * channels, channels);
-            if (w == 0.0 || a == b || interpolation == InterpolationMode.Nearest)
+            if (bracket.Weight == 0.0 || bracket.First == bracket.Second || interpolation == InterpolationMode.Nearest)
             {
-                data.GetFrame(interpolation == InterpolationMode.Nearest && w >= 0.5 ? b : a).CopyTo(target);
+                data.GetFrame(interpolation == InterpolationMode.Nearest ? FrameTiming.Nearest(bracket) : bracket.First).CopyTo(target);
                 continue;
             }
 
-            InterpolateChannels(data, data.GetFrame(a), data.GetFrame(b), w, target);
+            InterpolateChannels(data, data.GetFrame(bracket.First), data.GetFrame(bracket.Second), bracket.Weight, target);
         }
 
         return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), count, 1.0 / fps, motion, data.SourceName);
@@ -228,30 +213,7 @@ public static class BvhEdit
         BvhSkeleton skeleton = Clone(
             data.Skeleton,
             (j, _) => changeBasis ? basis.TransformDirection(j.Offset) : j.Offset,
-            j =>
-            {
-                var channels = new List<BvhChannel>();
-                if (j.HasPositionChannels)
-                {
-                    if (changeBasis)
-                    {
-                        channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
-                    }
-                    else
-                    {
-                        channels.AddRange(j.Channels.Where(c => c.IsPosition()));
-                    }
-                }
-
-                if (j.RotationOrder.Length > 0)
-                {
-                    EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
-                    orders[j] = order;
-                    channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
-                }
-
-                return [.. channels];
-            });
+            j => RebuiltChannels(j, newOrder, changeBasis, orders));
 
         var kinematics = new ForwardKinematics(data.Skeleton, mode);
         int channelsOut = skeleton.ChannelCount;
@@ -262,7 +224,6 @@ public static class BvhEdit
             Span<double> target = motion.AsSpan(f * channelsOut, channelsOut);
             for (int i = 0; i < data.Joints.Count; i++)
             {
-                BvhJoint source = data.Joints[i];
                 BvhJoint rebuilt = skeleton.Joints[i];
                 if (rebuilt.Channels.Count == 0)
                 {
@@ -275,35 +236,67 @@ public static class BvhEdit
                     local = basis * local * inverse;
                 }
 
-                int column = rebuilt.ChannelOffset;
-                if (changeBasis && source.HasPositionChannels)
-                {
-                    target[column++] = local.M14;
-                    target[column++] = local.M24;
-                    target[column++] = local.M34;
-                }
-                else
-                {
-                    for (int k = 0; k < source.Channels.Count; k++)
-                    {
-                        if (source.Channels[k].IsPosition())
-                        {
-                            target[column++] = frame[source.ChannelOffset + k];
-                        }
-                    }
-                }
-
-                if (orders.TryGetValue(source, out EulerOrder order))
-                {
-                    (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
-                    target[column++] = a;
-                    target[column++] = b;
-                    target[column] = c;
-                }
+                WriteRebuiltValues(data.Joints[i], frame, local, changeBasis, orders, target[rebuilt.ChannelOffset..]);
             }
         }
 
         return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
+    }
+
+    /// <summary>The channels a rebuilt joint gets: its position channels (all three after a change of basis), then three rotations in its order.</summary>
+    private static BvhChannel[] RebuiltChannels(BvhJoint j, EulerOrder? newOrder, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders)
+    {
+        var channels = new List<BvhChannel>();
+        if (j.HasPositionChannels)
+        {
+            if (changeBasis)
+            {
+                channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
+            }
+            else
+            {
+                channels.AddRange(j.Channels.Where(c => c.IsPosition()));
+            }
+        }
+
+        if (j.RotationOrder.Length > 0)
+        {
+            EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
+            orders[j] = order;
+            channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
+        }
+
+        return [.. channels];
+    }
+
+    /// <summary>Writes one rebuilt joint's values for one frame from its (changed) local transform.</summary>
+    private static void WriteRebuiltValues(BvhJoint source, ReadOnlySpan<double> frame, in Matrix4d local, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders, Span<double> target)
+    {
+        int column = 0;
+        if (changeBasis && source.HasPositionChannels)
+        {
+            target[column++] = local.M14;
+            target[column++] = local.M24;
+            target[column++] = local.M34;
+        }
+        else
+        {
+            for (int k = 0; k < source.Channels.Count; k++)
+            {
+                if (source.Channels[k].IsPosition())
+                {
+                    target[column++] = frame[source.ChannelOffset + k];
+                }
+            }
+        }
+
+        if (orders.TryGetValue(source, out EulerOrder order))
+        {
+            (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
+            target[column++] = a;
+            target[column++] = b;
+            target[column] = c;
+        }
     }
 
     /// <summary>Interpolates one frame's channel values between two frames.</summary>
