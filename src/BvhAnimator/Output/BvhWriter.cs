@@ -390,14 +390,5 @@ public static class BvhWriter
         sink.Advance(written);
     }
 
-    private static ReadOnlySpan<byte> ChannelName(BvhChannel channel) => channel switch
-    {
-        BvhChannel.XPosition => "Xposition"u8,
-        BvhChannel.YPosition => "Yposition"u8,
-        BvhChannel.ZPosition => "Zposition"u8,
-        BvhChannel.XRotation => "Xrotation"u8,
-        BvhChannel.YRotation => "Yrotation"u8,
-        BvhChannel.ZRotation => "Zrotation"u8,
-        _ => throw new ArgumentOutOfRangeException(nameof(channel), channel, "Not a BVH channel."),
-    };
+    private static ReadOnlySpan<byte> ChannelName(BvhChannel channel) => channel.ToBvhNameUtf8();
 }

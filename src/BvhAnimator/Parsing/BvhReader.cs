@@ -530,7 +530,7 @@ public sealed class BvhReader : IDisposable
                 _tokens.Fail(_tokens.TokenPosition(), $"CHANNELS declares {count} channels but lists more; found {BvhTokenizer.Describe(name)}");
             }
 
-            if (!TryParseChannel(name, out BvhChannel channel))
+            if (!BvhChannelExtensions.TryParse(name, out BvhChannel channel))
             {
                 _tokens.Fail(
                     _tokens.TokenPosition(),
@@ -746,30 +746,6 @@ public sealed class BvhReader : IDisposable
             value = (value * 10) + (b - '0');
         }
 
-        return true;
-    }
-
-    private static bool TryParseChannel(ReadOnlySpan<byte> name, out BvhChannel channel)
-    {
-        channel = default;
-        if (name.Length != 9 || (!EqualsAsciiIgnoreCase(name[1..], "position") && !EqualsAsciiIgnoreCase(name[1..], "rotation")))
-        {
-            return false;
-        }
-
-        int axis = (name[0] | 0x20) switch
-        {
-            'x' => 0,
-            'y' => 1,
-            'z' => 2,
-            _ => -1,
-        };
-        if (axis < 0)
-        {
-            return false;
-        }
-
-        channel = (BvhChannel)(axis + ((name[1] | 0x20) == 'r' ? 3 : 0));
         return true;
     }
 
