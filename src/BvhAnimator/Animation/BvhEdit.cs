@@ -243,9 +243,9 @@ public static class BvhEdit
                     }
                 }
 
-                if (j.RotationOrder.Length > 0)
+                if (j.HasRotationChannels)
                 {
-                    EulerOrder order = newOrder ?? (EulerOrders.TryParse(j.RotationOrder, out EulerOrder own) ? own : EulerOrder.XYZ);
+                    EulerOrder order = newOrder ?? j.RotationOrder ?? EulerOrder.XYZ;
                     orders[j] = order;
                     channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
                 }
@@ -313,7 +313,7 @@ public static class BvhEdit
         foreach (BvhJoint joint in data.Joints)
         {
             int start = joint.ChannelOffset;
-            bool slerp = joint.RotationOrder.Length == 3 && EulerOrders.TryParse(joint.RotationOrder, out _);
+            bool slerp = joint.RotationOrder.HasValue;
             for (int k = 0; k < joint.Channels.Count; k++)
             {
                 int column = start + k;
@@ -325,7 +325,7 @@ public static class BvhEdit
 
             if (slerp)
             {
-                EulerOrder order = EulerOrders.Parse(joint.RotationOrder);
+                EulerOrder order = joint.RotationOrder.GetValueOrDefault();
                 int n = 0;
                 for (int k = 0; k < joint.Channels.Count; k++)
                 {

@@ -1,4 +1,5 @@
 using System.Collections.ObjectModel;
+using System.Diagnostics.CodeAnalysis;
 
 namespace BvhAnimator;
 
@@ -67,6 +68,28 @@ public sealed class BvhData
 
     /// <summary>Every node, End Sites included, in HIERARCHY order.</summary>
     public IReadOnlyList<BvhJoint> Joints => Skeleton.Joints;
+
+    /// <summary>The node with this exact name or unique name: <see cref="BvhSkeleton.this[string]"/>.</summary>
+    /// <param name="name">The name, for example <c>Hips</c> or <c>Head_End</c>.</param>
+    /// <returns>The node.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    /// <exception cref="KeyNotFoundException">No node has that name; the message suggests the closest names.</exception>
+    public BvhJoint this[string name] => Skeleton[name];
+
+    /// <summary>Looks up a node by exact name or unique name: <see cref="BvhSkeleton.TryGetJoint"/>.</summary>
+    /// <param name="name">The name.</param>
+    /// <param name="joint">The node, or <see langword="null"/>.</param>
+    /// <returns>Whether a node has that name.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    public bool TryGetJoint(string name, [NotNullWhen(true)] out BvhJoint? joint) => Skeleton.TryGetJoint(name, out joint);
+
+    /// <summary>Finds a node by name or unique name: <see cref="BvhSkeleton.FindJoint"/>.</summary>
+    /// <param name="name">The name.</param>
+    /// <param name="comparison">How names compare; ordinal (exact) by default.</param>
+    /// <returns>The first matching node in HIERARCHY order, or <see langword="null"/>.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="comparison"/> is not a defined value.</exception>
+    public BvhJoint? FindJoint(string name, StringComparison comparison = StringComparison.Ordinal) => Skeleton.FindJoint(name, comparison);
 
     /// <summary>The number of values in one frame.</summary>
     public int ChannelCount => Skeleton.ChannelCount;

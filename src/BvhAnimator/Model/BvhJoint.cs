@@ -1,4 +1,5 @@
 using System.Collections.ObjectModel;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
@@ -62,7 +63,10 @@ public sealed class BvhJoint
         Channels = new ReadOnlyCollection<BvhChannel>(_channels);
         Children = _children.AsReadOnly();
         HasPositionChannels = (seen & 0b000111) != 0;
-        RotationOrder = string.Concat(channels.Where(c => c.IsRotation()).Select(c => "XYZ"[c.Axis()]));
+        HasRotationChannels = (seen & 0b111000) != 0;
+        RotationOrder = (seen & 0b111000) == 0b111000
+            ? EulerOrders.Parse(string.Concat(channels.Where(c => c.IsRotation()).Select(c => "XYZ"[c.Axis()])))
+            : null;
     }
 
     /// <summary>The name: for a ROOT or JOINT the rest of its line, trimmed; for an End Site <c>&lt;ParentName&gt;_End</c>.</summary>
@@ -81,12 +85,22 @@ public sealed class BvhJoint
     /// <summary>The channels in the order the CHANNELS line lists them; empty for End Sites.</summary>
     public IReadOnlyList<BvhChannel> Channels { get; }
 
-    /// <summary>The rotation channels' axes in listed order, for example <c>ZXY</c>; empty when there are none.</summary>
-    /// <remarks>The local rotation is the product in this order: <c>ZXY</c> means <c>R = Rz * Rx * Ry</c>.</remarks>
-    public string RotationOrder { get; }
+    /// <summary>
+    /// The order of the three rotation channels as listed, for example <see cref="EulerOrder.ZXY"/> for
+    /// <c>Zrotation Xrotation Yrotation</c>; <see langword="null"/> unless the joint has all three.
+    /// </summary>
+    /// <remarks>
+    /// The local rotation is the product in this order, column vectors: <c>ZXY</c> means <c>R = Rz * Rx * Ry</c>
+    /// (angles in degrees). A joint with one or two rotation channels rotates about those in listed order;
+    /// read them from <see cref="Channels"/>.
+    /// </remarks>
+    public EulerOrder? RotationOrder { get; }
 
     /// <summary>Whether any of the channels is a position channel.</summary>
     public bool HasPositionChannels { get; }
+
+    /// <summary>Whether any of the channels is a rotation channel.</summary>
+    public bool HasRotationChannels { get; }
 
     /// <summary>Whether this node is an End Site (a leaf with an OFFSET and no channels).</summary>
     public bool IsEndSite { get; }
@@ -109,6 +123,17 @@ public sealed class BvhJoint
     /// <summary>The 0-based column of this joint's first channel in a frame of motion data; -1 until frozen.</summary>
     /// <remarks>For a node without channels, the column where its channels would start.</remarks>
     public int ChannelOffset { get; private set; } = -1;
+
+    /// <summary>The 0-based column of one of this joint's channels in a frame of motion data (the exercise's <c>positionChannels</c> and <c>rotationChannels</c>).</summary>
+    /// <param name="channel">The channel.</param>
+    /// <returns><see cref="ChannelOffset"/> plus the channel's place on the CHANNELS line; -1 when the joint does not have the channel or is not yet in a skeleton.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
+    /// <example><c>frame[hips.ColumnOf(BvhChannel.XPosition)]</c> is the root's X translation in that frame.</example>
+    public int ColumnOf(BvhChannel channel)
+    {
+        int index = Array.IndexOf(_channels, Guard.Defined(channel));
+        return index < 0 || ChannelOffset < 0 ? -1 : ChannelOffset + index;
+    }
 
     /// <summary>Adds <paramref name="child"/> as the last child.</summary>
     /// <param name="child">A joint without a parent.</param>

@@ -1,5 +1,7 @@
 using System.Collections.ObjectModel;
+using System.Diagnostics.CodeAnalysis;
 using System.Globalization;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
@@ -59,14 +61,47 @@ public sealed class BvhSkeleton
     /// <summary>The number of values in one frame of motion data.</summary>
     public int ChannelCount { get; }
 
-    /// <summary>Finds a node by exact (ordinal) name, or by its <see cref="BvhJoint.UniqueName"/>; the first one in file order when names repeat.</summary>
-    /// <param name="name">The name, for example <c>Hips</c>, <c>Head_End</c> or <c>Leg~2</c>.</param>
-    /// <returns>The node, or <see langword="null"/>.</returns>
+    /// <summary>The node with this exact (ordinal) name or <see cref="BvhJoint.UniqueName"/>; the first in HIERARCHY order when names repeat.</summary>
+    /// <param name="name">The name, for example <c>Hips</c>, <c>Head_End</c> (an End Site) or <c>Leg~2</c> (a repeated name).</param>
+    /// <returns>The node.</returns>
     /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
-    public BvhJoint? FindJoint(string name)
+    /// <exception cref="KeyNotFoundException">No node has that name; the message suggests the closest names.</exception>
+    public BvhJoint this[string name] => TryGetJoint(name, out BvhJoint? joint) ? joint : throw NotFound(name);
+
+    /// <summary>Looks up a node by exact (ordinal) name or <see cref="BvhJoint.UniqueName"/>, as the indexer does, without throwing.</summary>
+    /// <param name="name">The name.</param>
+    /// <param name="joint">The node, or <see langword="null"/> when none has that name.</param>
+    /// <returns>Whether a node has that name.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    public bool TryGetJoint(string name, [NotNullWhen(true)] out BvhJoint? joint)
     {
         ArgumentNullException.ThrowIfNull(name);
-        return _byName.GetValueOrDefault(name);
+        return _byName.TryGetValue(name, out joint);
+    }
+
+    /// <summary>Finds a node by name or by its <see cref="BvhJoint.UniqueName"/>; the first in HIERARCHY order when several match.</summary>
+    /// <param name="name">The name, for example <c>Hips</c>, <c>Head_End</c> (an End Site) or <c>Leg~2</c> (a repeated name).</param>
+    /// <param name="comparison">How names compare: ordinal (exact) by default; <see cref="StringComparison.OrdinalIgnoreCase"/> finds <c>Head</c> for <c>head</c>.</param>
+    /// <returns>The node, or <see langword="null"/>.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="comparison"/> is not a defined value.</exception>
+    public BvhJoint? FindJoint(string name, StringComparison comparison = StringComparison.Ordinal)
+    {
+        ArgumentNullException.ThrowIfNull(name);
+        if (Guard.Defined(comparison) == StringComparison.Ordinal)
+        {
+            return _byName.GetValueOrDefault(name);
+        }
+
+        foreach (BvhJoint joint in Joints)
+        {
+            if (string.Equals(joint.Name, name, comparison) || string.Equals(joint.UniqueName, name, comparison))
+            {
+                return joint;
+            }
+        }
+
+        return null;
     }
 
     internal int[] ParentIndices { get; }
@@ -139,5 +174,14 @@ public sealed class BvhSkeleton
             joint.UniqueName = unique;
             _byName.TryAdd(unique, joint);
         }
+    }
+
+    private KeyNotFoundException NotFound(string name)
+    {
+        List<string> closest = JointNameSuggestions.Closest(name, Joints);
+        string hint = closest.Count == 0
+            ? $"; the skeleton has {Joints.Count} nodes, the first '{Root.UniqueName}'"
+            : $"; did you mean {string.Join(" or ", closest.Select(n => $"'{n}'"))}?";
+        return new KeyNotFoundException(BvhText.EscapeControls($"no joint '{name}'{hint}"));
     }
 }

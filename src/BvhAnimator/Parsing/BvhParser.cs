@@ -20,17 +20,28 @@ namespace BvhAnimator;
 /// </remarks>
 public static class BvhParser
 {
-    /// <summary>Parses BVH text held in a string.</summary>
-    /// <param name="text">The whole file's text.</param>
+    /// <summary>Parses BVH text held in a string (not a path: for a file, use <see cref="ParseFile"/>).</summary>
+    /// <param name="text">The whole file's text, starting with <c>HIERARCHY</c>.</param>
     /// <param name="sourceName">The name used in messages.</param>
     /// <param name="options">Parsing options; <see cref="BvhParseOptions.Default"/> when null.</param>
     /// <returns>The parsed file.</returns>
-    /// <exception cref="BvhFormatException">The text is not valid BVH.</exception>
-    public static BvhData Parse(string text, string sourceName = "<text>", BvhParseOptions? options = null)
+    /// <exception cref="BvhFormatException">
+    /// The text is not valid BVH. When it is one line that names an existing file or ends in <c>.bvh</c>,
+    /// the message says to use <see cref="ParseFile"/>.
+    /// </exception>
+    public static BvhData ParseText(string text, string sourceName = "<text>", BvhParseOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(text);
+        ArgumentNullException.ThrowIfNull(sourceName);
         using var stream = new MemoryStream(Encoding.UTF8.GetBytes(text), writable: false);
-        return Parse(stream, sourceName, options);
+        try
+        {
+            return Parse(stream, sourceName, options);
+        }
+        catch (BvhFormatException e) when (LooksLikePath(text))
+        {
+            throw new BvhFormatException(e.SourceName, e.Line, e.Column, e.Reason + "; to read a file, use BvhParser.ParseFile");
+        }
     }
 
     /// <summary>Parses a BVH file from disk.</summary>
@@ -115,5 +126,18 @@ public static class BvhParser
         ArgumentNullException.ThrowIfNull(reader);
         using var stream = new TextReaderStream(reader);
         return Parse(stream, sourceName, options);
+    }
+
+    /// <summary>
+    /// Whether text given as BVH is more likely a path: one line (no BVH file is) that ends in <c>.bvh</c>
+    /// or names an existing file.
+    /// </summary>
+    private static bool LooksLikePath(string text)
+    {
+        const int MaxPathLength = 4096;
+        string trimmed = text.Trim();
+        return trimmed.Length is > 0 and <= MaxPathLength
+            && trimmed.AsSpan().IndexOfAny('\n', '\r') < 0
+            && (trimmed.EndsWith(".bvh", StringComparison.OrdinalIgnoreCase) || File.Exists(trimmed));
     }
 }

@@ -33,7 +33,7 @@ public sealed class AnimationTests
     {
         // Halfway (t = 0.25 s): root translation lerps to (1,0,0); rotation slerps to Rz(45).
         // Arm = (1,0,0) + Rz(45)(0,10,0) = (1 - 10 sin 45, 10 cos 45, 0).
-        var sampler = new PoseSampler(BvhParser.Parse(TwoFrames));
+        var sampler = new PoseSampler(BvhParser.ParseText(TwoFrames));
         var positions = new Vector3d[sampler.NodeCount];
         sampler.SamplePositions(0.25, positions);
         Approx.Equal(new Vector3d(1, 0, 0), positions[0], 1e-12, "Root");
@@ -43,7 +43,7 @@ public sealed class AnimationTests
     [Fact]
     public void SamplePositions_Nearest_TakesTheCloserFrame()
     {
-        var sampler = new PoseSampler(BvhParser.Parse(TwoFrames)) { Interpolation = InterpolationMode.Nearest };
+        var sampler = new PoseSampler(BvhParser.ParseText(TwoFrames)) { Interpolation = InterpolationMode.Nearest };
         var positions = new Vector3d[sampler.NodeCount];
         sampler.SamplePositions(0.2, positions);
         Approx.Equal(new Vector3d(0, 10, 0), positions[1], 1e-12, "Arm at 0.2 s");
@@ -71,7 +71,7 @@ public sealed class AnimationTests
     [Fact]
     public void SamplePositions_SpeedAndEnds_MapPlaybackTimeToTakeTime()
     {
-        BvhData data = BvhParser.Parse(TwoFrames);
+        BvhData data = BvhParser.ParseText(TwoFrames);
         var positions = new Vector3d[2];
         new PoseSampler(data) { Speed = 2.0 }.SamplePositions(0.125, positions); // take time 0.25 s: halfway
         Approx.Equal(new Vector3d(1, 0, 0), positions[0], 1e-12, "speed 2");
@@ -106,7 +106,7 @@ public sealed class AnimationTests
         foreach (EulerOrder order in Enum.GetValues<EulerOrder>())
         {
             BvhData converted = BvhEdit.ChangeRotationOrder(data, order);
-            Assert.All(converted.Joints.Where(j => j.RotationOrder.Length > 0), j => Assert.Equal(order.ToString(), j.RotationOrder));
+            Assert.All(converted.Joints.Where(j => j.HasRotationChannels), j => Assert.Equal(order, j.RotationOrder));
             AssertSamePositions(data, converted, p => p, 1e-6, $"{Path.GetFileName(path)} {order}");
         }
     }
@@ -137,7 +137,7 @@ public sealed class AnimationTests
     public void Resample_TakeWithoutFrames_GivesAnEmptyTakeAtTheNewRate()
     {
         string header = TwoFrames[..TwoFrames.IndexOf("Frames: 2", StringComparison.Ordinal)];
-        BvhData data = BvhParser.Parse(header + "Frames: 0\nFrame Time: 0.5\n", "empty.bvh");
+        BvhData data = BvhParser.ParseText(header + "Frames: 0\nFrame Time: 0.5\n", "empty.bvh");
         BvhData resampled = BvhEdit.Resample(data, 60.0);
         Assert.Equal(0, resampled.FrameCount);
         Assert.Equal(1.0 / 60.0, resampled.FrameTime);
@@ -262,7 +262,7 @@ public sealed class AnimationTests
             Frame Time: 0.1
             1 2 3 90
             """;
-        BvhData data = BvhParser.Parse(Text);
+        BvhData data = BvhParser.ParseText(Text);
         var fk = new ForwardKinematics(data.Skeleton);
         var p = new Vector3d[fk.NodeCount];
         fk.ComputePositions(data.GetFrame(0), p);
@@ -270,7 +270,7 @@ public sealed class AnimationTests
         Approx.Equal(new Vector3d(1, 3, 3), p[1], 1e-12, "A_End");
         Approx.Equal(new Vector3d(5, 0, 0), p[2], 1e-12, "B (OFFSET, no position channels)");
         Approx.Equal(new Vector3d(3, 0, 0), p[3], 1e-12, "B_End: (5,0,0) + Rz(90)(0,2,0)");
-        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(data));
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data));
         Assert.Equal(2, back.Roots.Count);
         Assert.Equal(data.Motion.ToArray(), back.Motion.ToArray());
     }

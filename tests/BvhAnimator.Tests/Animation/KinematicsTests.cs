@@ -226,7 +226,7 @@ public sealed class KinematicsTests
     [Fact]
     public void ComputeLocalMatrix_JointWithChannels_IsTranslationTimesRotation()
     {
-        BvhData data = BvhParser.Parse(Chain);
+        BvhData data = BvhParser.ParseText(Chain);
         var fk = new ForwardKinematics(data.Skeleton);
         double[] frame = [1, 2, 3, 10, 20, 30, 40, 50, 60];
         Matrix4d expectedRoot = MatrixUtils.Translate(1, 2, 3) * MatrixUtils.RotateZ(10) * MatrixUtils.RotateX(20) * MatrixUtils.RotateY(30);
@@ -257,7 +257,7 @@ public sealed class KinematicsTests
     [Fact]
     public void ComputePositions_ShortBuffers_Throw()
     {
-        BvhData data = BvhParser.Parse(Chain);
+        BvhData data = BvhParser.ParseText(Chain);
         var fk = new ForwardKinematics(data.Skeleton);
         Assert.Throws<ArgumentException>(() => fk.ComputePositions(new double[8], new Vector3d[4]));
         Assert.Throws<ArgumentException>(() => fk.ComputePositions(new double[9], new Vector3d[3]));
@@ -284,7 +284,7 @@ public sealed class KinematicsTests
         }
 
         text.Append("MOTION\nFrames: 1\nFrame Time: 0.1\n0\n");
-        BvhData data = BvhParser.Parse(text.ToString());
+        BvhData data = BvhParser.ParseText(text.ToString());
         var fk = new ForwardKinematics(data.Skeleton);
         var positions = new Vector3d[fk.NodeCount];
         fk.ComputePositions(data.GetFrame(0), positions);
@@ -293,7 +293,7 @@ public sealed class KinematicsTests
 
     private static Vector3d[] Positions(string text, double[] frame, BvhTranslationMode mode)
     {
-        BvhData data = BvhParser.Parse(text, "test.bvh");
+        BvhData data = BvhParser.ParseText(text, "test.bvh");
         var fk = new ForwardKinematics(data.Skeleton, mode);
         var positions = new Vector3d[fk.NodeCount];
         fk.ComputePositions(frame, positions);

@@ -266,7 +266,7 @@ public sealed class NumericSafetyTests
     [Fact]
     public void BvhEdit_ResampledFrameCount_HugeRateDoesNotWrap()
     {
-        BvhData data = BvhParser.Parse(Small, "x.bvh");
+        BvhData data = BvhParser.ParseText(Small, "x.bvh");
         Assert.Equal(3, BvhEdit.ResampledFrameCount(data, 10.0));
         Assert.Equal(long.MaxValue, BvhEdit.ResampledFrameCount(data, 1e300));
         Assert.Throws<ArgumentOutOfRangeException>(() => BvhEdit.Resample(data, 1e9));
@@ -295,10 +295,10 @@ public sealed class NumericSafetyTests
     {
         const string text = "HIERARCHY\nROOT A\n{\n  OFFSET 0 0 0\n  CHANNELS 0\n  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 2147483647\nFrame Time: 0.1\n";
         Assert.Equal(127, text.Length);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x.bvh"));
         Assert.Equal((12, 9), (e.Line, e.Column));
         Assert.Contains("a file without channels may declare at most 100000", e.Message, StringComparison.Ordinal);
-        Assert.Equal(3, BvhParser.Parse(text.Replace("2147483647", "3", StringComparison.Ordinal), "x.bvh").FrameCount);
+        Assert.Equal(3, BvhParser.ParseText(text.Replace("2147483647", "3", StringComparison.Ordinal), "x.bvh").FrameCount);
     }
 
     [Fact]

@@ -158,7 +158,7 @@ public sealed class LibraryContractTests
     private static string Describe(MethodBase member) =>
         $"{member.DeclaringType!.Name}.{member.Name}({string.Join(", ", member.GetParameters().Select(p => p.ParameterType.Name))})";
 
-    private static BvhData Data() => BvhParser.Parse(Small, "x.bvh");
+    private static BvhData Data() => BvhParser.ParseText(Small, "x.bvh");
 
     /// <summary>An instance to call an instance method on.</summary>
     private static object Instance(Type type) => type switch

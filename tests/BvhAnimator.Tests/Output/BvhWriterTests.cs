@@ -98,7 +98,7 @@ public sealed class BvhWriterTests
     [Fact]
     public void WriteToString_SmallSkeleton_WritesExpectedText()
     {
-        BvhData data = BvhParser.Parse(SmallInput);
+        BvhData data = BvhParser.ParseText(SmallInput);
 
         string text = BvhWriter.WriteToString(data, new BvhWriteOptions { Indent = "    " });
 
@@ -108,7 +108,7 @@ public sealed class BvhWriterTests
     [Fact]
     public void WriteToString_DefaultOptions_IndentsWithTabsAndEndsLinesWithLf()
     {
-        BvhData data = BvhParser.Parse(SmallInput);
+        BvhData data = BvhParser.ParseText(SmallInput);
         string expected = string.Join(
             "\n",
             SmallExpected.ReplaceLineEndings("\n").Split('\n').Select(line =>
@@ -145,9 +145,9 @@ public sealed class BvhWriterTests
     [Fact]
     public void WriteToString_FifteenDecimals_ReproducesValuesTo1e12()
     {
-        BvhData data = WithRandomMotion(BvhParser.Parse(SmallInput), frames: 200, seed: 15);
+        BvhData data = WithRandomMotion(BvhParser.ParseText(SmallInput), frames: 200, seed: 15);
 
-        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = 15 }));
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = 15 }));
 
         AssertSameHierarchy(data, back);
         AssertSameMotion(data, back, _ => 1e-12);
@@ -162,7 +162,7 @@ public sealed class BvhWriterTests
     [InlineData(12)]
     public void WriteToString_AnyDecimals_WritesThatManyAndRoundsToHalfAUnit(int decimals)
     {
-        BvhData data = WithRandomMotion(BvhParser.Parse(SmallInput), frames: 50, seed: decimals);
+        BvhData data = WithRandomMotion(BvhParser.ParseText(SmallInput), frames: 50, seed: decimals);
 
         string text = BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = decimals });
 
@@ -175,16 +175,16 @@ public sealed class BvhWriterTests
         }
 
         double halfUnit = 0.5 * Math.Pow(10, -decimals);
-        AssertSameMotion(data, BvhParser.Parse(text), v => halfUnit + (Math.Abs(v) * 1e-15));
+        AssertSameMotion(data, BvhParser.ParseText(text), v => halfUnit + (Math.Abs(v) * 1e-15));
     }
 
     [Fact]
     public void WriteToString_TwoRoots_WritesBothAndRoundTrips()
     {
-        BvhData data = BvhParser.Parse(TwoRoots);
+        BvhData data = BvhParser.ParseText(TwoRoots);
 
         string text = BvhWriter.WriteToString(data);
-        BvhData back = BvhParser.Parse(text);
+        BvhData back = BvhParser.ParseText(text);
 
         Assert.Contains("\nROOT A\n", text, StringComparison.Ordinal);
         Assert.Contains("\nROOT B\n", text, StringComparison.Ordinal);
@@ -218,10 +218,10 @@ public sealed class BvhWriterTests
             Frame Time: 0.1
             1 2 3 4
             """;
-        BvhData data = BvhParser.Parse(input);
+        BvhData data = BvhParser.ParseText(input);
 
         string text = BvhWriter.WriteToString(data);
-        BvhData back = BvhParser.Parse(text);
+        BvhData back = BvhParser.ParseText(text);
 
         Assert.Contains("\n\t\tCHANNELS 0\n", text, StringComparison.Ordinal);
         AssertSameHierarchy(data, back);
@@ -236,7 +236,7 @@ public sealed class BvhWriterTests
         var data = new BvhData(new BvhSkeleton([root]), frameCount: 3, frameTime: 0.5, motion: []);
 
         string text = BvhWriter.WriteToString(data);
-        BvhData back = BvhParser.Parse(text);
+        BvhData back = BvhParser.ParseText(text);
 
         Assert.EndsWith("\nFrame Time: 0.5\n", text, StringComparison.Ordinal);
         AssertSameHierarchy(data, back);
@@ -261,7 +261,7 @@ public sealed class BvhWriterTests
 
         // A small stack: a writer that recursed per level would overflow it.
         BvhData back = RunWithStack(1 << 20, () =>
-            BvhParser.Parse(BvhWriter.WriteToString(data, new BvhWriteOptions { Indent = "" })));
+            BvhParser.ParseText(BvhWriter.WriteToString(data, new BvhWriteOptions { Indent = "" })));
 
         Assert.Equal(depth + 1, back.Joints.Count);
         Assert.True(back.Joints[^1].IsEndSite);
@@ -278,7 +278,7 @@ public sealed class BvhWriterTests
         {
             string path = Path.Combine(folder, "missing", "out.bvh");
 
-            Assert.Throws<DirectoryNotFoundException>(() => BvhWriter.WriteFile(BvhParser.Parse(SmallInput), path));
+            Assert.Throws<DirectoryNotFoundException>(() => BvhWriter.WriteFile(BvhParser.ParseText(SmallInput), path));
 
             Assert.Empty(Directory.EnumerateFileSystemEntries(folder));
         }
@@ -296,7 +296,7 @@ public sealed class BvhWriterTests
         {
             string path = Path.Combine(folder, "out.bvh");
             File.WriteAllText(path, new string('x', 100_000));
-            BvhData data = BvhParser.Parse(SmallInput);
+            BvhData data = BvhParser.ParseText(SmallInput);
 
             BvhWriter.WriteFile(data, path);
 
@@ -319,7 +319,7 @@ public sealed class BvhWriterTests
             File.WriteAllText(path, "old");
             using var old = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.ReadWrite | FileShare.Delete);
 
-            BvhWriter.WriteFile(BvhParser.Parse(SmallInput), path);
+            BvhWriter.WriteFile(BvhParser.ParseText(SmallInput), path);
 
             // Replaced by a rename, the old file lives on behind the open handle; rewritten in place, it would not.
             using var reader = new StreamReader(old);
@@ -343,7 +343,7 @@ public sealed class BvhWriterTests
             Directory.CreateDirectory(path);
             File.WriteAllText(Path.Combine(path, "keep.txt"), "kept");
 
-            Exception error = Assert.ThrowsAny<Exception>(() => BvhWriter.WriteFile(BvhParser.Parse(SmallInput), path));
+            Exception error = Assert.ThrowsAny<Exception>(() => BvhWriter.WriteFile(BvhParser.ParseText(SmallInput), path));
 
             Assert.True(error is IOException or UnauthorizedAccessException, error.ToString());
             Assert.Equal([path], Directory.EnumerateFileSystemEntries(folder));
@@ -378,7 +378,7 @@ public sealed class BvhWriterTests
     [Fact]
     public void Write_BufferedStream_FlushesWithoutBomAndLeavesTheStreamOpen()
     {
-        BvhData data = BvhParser.Parse(SmallInput);
+        BvhData data = BvhParser.ParseText(SmallInput);
         using var inner = new MemoryStream();
         using var buffered = new BufferedStream(inner, 1 << 20);
         buffered.Write("xyz"u8);
@@ -395,14 +395,14 @@ public sealed class BvhWriterTests
     [InlineData("\r")]
     public void WriteToString_OtherNewLine_EndsEveryLineWithItAndParsesBack(string newLine)
     {
-        BvhData data = BvhParser.Parse(SmallInput);
+        BvhData data = BvhParser.ParseText(SmallInput);
 
         string text = BvhWriter.WriteToString(data, new BvhWriteOptions { NewLine = newLine });
 
         Assert.Equal(SmallExpected.Count(c => c == '\n'), text.Split(newLine).Length - 1);
         Assert.DoesNotContain('\n', text.Replace(newLine, "", StringComparison.Ordinal));
         Assert.DoesNotContain('\r', text.Replace(newLine, "", StringComparison.Ordinal));
-        AssertSameHierarchy(data, BvhParser.Parse(text));
+        AssertSameHierarchy(data, BvhParser.ParseText(text));
     }
 
     [Theory]
@@ -467,7 +467,7 @@ public sealed class BvhWriterTests
     {
         BvhData data = WithChildNamed(name);
 
-        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(data));
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data));
 
         Assert.Equal(name, back.Joints[1].Name);
         AssertSameHierarchy(data, back);
@@ -479,7 +479,7 @@ public sealed class BvhWriterTests
     [InlineData(double.NegativeInfinity)]
     public void Write_NonFiniteValue_ThrowsArgumentExceptionAndWritesNothing(double value)
     {
-        BvhData data = WithRandomMotion(BvhParser.Parse(SmallInput), frames: 3, seed: 1);
+        BvhData data = WithRandomMotion(BvhParser.ParseText(SmallInput), frames: 3, seed: 1);
         double[] motion = data.Motion.ToArray();
         motion[^2] = value;
         var bad = new BvhData(data.Skeleton, data.FrameCount, data.FrameTime, motion);
@@ -505,7 +505,7 @@ public sealed class BvhWriterTests
     {
         BvhData original = BvhParser.ParseFile(path);
 
-        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(original), path + " (written)");
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(original), path + " (written)");
 
         AssertSameHierarchy(original, back);
         AssertSameMotion(original, back, v => 0.5e-6 + (Math.Abs(v) * 1e-15));
@@ -514,7 +514,7 @@ public sealed class BvhWriterTests
     private static void CheckWorldPositions(string path)
     {
         BvhData original = BvhParser.ParseFile(path);
-        BvhData back = BvhParser.Parse(BvhWriter.WriteToString(original), path + " (written)");
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(original), path + " (written)");
         var expectedKinematics = new ForwardKinematics(original.Skeleton);
         var actualKinematics = new ForwardKinematics(back.Skeleton);
         var expected = new Vector3d[original.Joints.Count];

@@ -42,7 +42,7 @@ public sealed class HostileInputTests
     [Fact]
     public void Parse_HugeDeclaredFrameCountLenient_KeepsTheFramesThatExist()
     {
-        BvhData data = BvhParser.Parse(Small.Replace("Frames: 2", "Frames: 2147483647", StringComparison.Ordinal), "x.bvh", new BvhParseOptions { Lenient = true });
+        BvhData data = BvhParser.ParseText(Small.Replace("Frames: 2", "Frames: 2147483647", StringComparison.Ordinal), "x.bvh", new BvhParseOptions { Lenient = true });
         Assert.Equal(2, data.FrameCount);
         Assert.Equal([4.0, 5.0, 6.0], data.GetFrame(1).ToArray());
         BvhWarning warning = Assert.Single(data.Warnings);
@@ -53,7 +53,7 @@ public sealed class HostileInputTests
     public void Parse_TwoHundredThousandUnclosedBraces_FailsAtTheSecondBrace()
     {
         string text = "HIERARCHY\nROOT A\n" + string.Concat(Enumerable.Repeat("{\n", 200_000));
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x.bvh"));
         Assert.Equal((4, 1), (e.Line, e.Column));
         Assert.Contains("expected OFFSET, CHANNELS, JOINT, End Site or '}' in ROOT 'A', found '{'", e.Message, StringComparison.Ordinal);
     }
@@ -67,7 +67,7 @@ public sealed class HostileInputTests
             text.Append("JOINT J").Append(i).Append("\n{\nOFFSET 0 1 0\n");
         }
 
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text.ToString(), "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text.ToString(), "x.bvh"));
         Assert.Equal(600_005, e.Line);
         Assert.Contains("the file ends inside JOINT 'J199999' (opened on line 600002); expected '}'", e.Message, StringComparison.Ordinal);
     }
@@ -76,7 +76,7 @@ public sealed class HostileInputTests
     public void Parse_FiveMegabyteLineOfSpacesInAFrame_ReadsTheFrame()
     {
         string text = Small.Replace("4 5 6", "4" + new string(' ', 5 * Megabyte) + "5\t6", StringComparison.Ordinal);
-        BvhData data = BvhParser.Parse(text, "x.bvh");
+        BvhData data = BvhParser.ParseText(text, "x.bvh");
         Assert.Equal([4.0, 5.0, 6.0], data.GetFrame(1).ToArray());
     }
 
@@ -84,7 +84,7 @@ public sealed class HostileInputTests
     public void Parse_SixtyKilobyteJointName_KeepsTheName()
     {
         string name = new('n', 60_000);
-        BvhData data = BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
+        BvhData data = BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
         Assert.Equal(name, data.Root.Name);
         Assert.Equal(name + "_End", data.Joints[1].Name);
     }
@@ -93,7 +93,7 @@ public sealed class HostileInputTests
     public void Parse_FiveMegabyteJointName_FailsAtTheTokenCap()
     {
         string name = new('n', 5 * Megabyte);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh"));
         Assert.Equal((2, 6), (e.Line, e.Column));
         Assert.Contains("at most 64 KiB", e.Message, StringComparison.Ordinal);
     }
@@ -102,7 +102,7 @@ public sealed class HostileInputTests
     public void Parse_FiveMegabyteGarbageToken_FailsWithAShortMessage()
     {
         string text = Small.Replace("4 5 6", "4 5 " + new string('x', 5 * Megabyte), StringComparison.Ordinal);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x.bvh"));
         Assert.Equal((15, 5), (e.Line, e.Column));
         Assert.True(e.Message.Length < 200, e.Message);
         Assert.EndsWith("found 'xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx...'", e.Message, StringComparison.Ordinal);
@@ -111,7 +111,7 @@ public sealed class HostileInputTests
     [Fact]
     public void Parse_UnicodeWhitespaceName_IsAFormatError()
     {
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT \u00A0\u2003", StringComparison.Ordinal), "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT \u00A0\u2003", StringComparison.Ordinal), "x.bvh"));
         Assert.Equal((2, 6), (e.Line, e.Column));
         Assert.Contains("ROOT needs a name, found only white space", e.Message, StringComparison.Ordinal);
     }
@@ -138,7 +138,7 @@ public sealed class HostileInputTests
             Frame Time: 0.1
 
             """;
-        BvhData data = BvhParser.Parse(Text, "x.bvh");
+        BvhData data = BvhParser.ParseText(Text, "x.bvh");
         BvhWarning warning = Assert.Single(data.Warnings);
         Assert.Equal("x.bvh(9,9): warning: the joint name 'Leg' is used again (first on line 5); FindJoint returns the first, outputs call this one 'Leg~2'", warning.ToString());
         Assert.Equal(new Vector3d(1, 0, 0), data.Skeleton.FindJoint("Leg")!.Offset);
@@ -148,8 +148,8 @@ public sealed class HostileInputTests
     public void ParseLenient_BadValues_TakePreviousFrameAndWarnWithPosition()
     {
         string text = Small.Replace("4 5 6", "4 1,5 nan", StringComparison.Ordinal);
-        Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x.bvh"));
-        BvhData data = BvhParser.Parse(text, "x.bvh", new BvhParseOptions { Lenient = true });
+        Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x.bvh"));
+        BvhData data = BvhParser.ParseText(text, "x.bvh", new BvhParseOptions { Lenient = true });
         Assert.Equal([4.0, 2.0, 3.0], data.GetFrame(1).ToArray());
         Assert.Equal(
             [
@@ -163,7 +163,7 @@ public sealed class HostileInputTests
     public void ParseLenient_ShortAndLongLines_FillFromPreviousAndIgnoreExtras()
     {
         string text = Small.Replace("1 2 3", "1 2 3 99 98", StringComparison.Ordinal).Replace("4 5 6", "4", StringComparison.Ordinal);
-        BvhData data = BvhParser.Parse(text, "x.bvh", new BvhParseOptions { Lenient = true });
+        BvhData data = BvhParser.ParseText(text, "x.bvh", new BvhParseOptions { Lenient = true });
         Assert.Equal([1.0, 2.0, 3.0], data.GetFrame(0).ToArray());
         Assert.Equal([4.0, 2.0, 3.0], data.GetFrame(1).ToArray());
         Assert.Equal(
@@ -178,7 +178,7 @@ public sealed class HostileInputTests
     public void ParseLenient_FileCutMidFrame_KeepsWhatWasRead()
     {
         string text = Small[..Small.LastIndexOf("5 6", StringComparison.Ordinal)];
-        BvhData data = BvhParser.Parse(text, "x.bvh", new BvhParseOptions { Lenient = true });
+        BvhData data = BvhParser.ParseText(text, "x.bvh", new BvhParseOptions { Lenient = true });
         Assert.Equal(2, data.FrameCount);
         Assert.Equal([4.0, 2.0, 3.0], data.GetFrame(1).ToArray());
         Assert.Single(data.Warnings);
@@ -194,7 +194,7 @@ public sealed class HostileInputTests
             text.Append("x y z\n");
         }
 
-        BvhData data = BvhParser.Parse(text.ToString(), "x.bvh", new BvhParseOptions { Lenient = true, MaxWarnings = 10 });
+        BvhData data = BvhParser.ParseText(text.ToString(), "x.bvh", new BvhParseOptions { Lenient = true, MaxWarnings = 10 });
         Assert.Equal(250, data.FrameCount);
         Assert.Equal(11, data.Warnings.Count);
         Assert.EndsWith("734 more warnings not listed", data.Warnings[^1].Message, StringComparison.Ordinal);
@@ -205,7 +205,7 @@ public sealed class HostileInputTests
     public void ParseLenient_BrokenHierarchy_IsStillAnError()
     {
         string text = Small.Replace("OFFSET 0 1 0", "OFFSET 0 1", StringComparison.Ordinal);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x.bvh", new BvhParseOptions { Lenient = true }));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x.bvh", new BvhParseOptions { Lenient = true }));
         Assert.Equal(8, e.Line);
     }
 

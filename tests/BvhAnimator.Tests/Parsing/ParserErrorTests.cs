@@ -678,7 +678,7 @@ public sealed class ParserErrorTests
 
         foreach (string text in texts)
         {
-            BvhFormatException expected = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, Source));
+            BvhFormatException expected = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, Source));
             using var reader = new StringReader(text);
             BvhFormatException fromReader = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(reader, Source));
             using var trickle = new OneByteAtATimeStream(Encoding.UTF8.GetBytes(text));
@@ -780,7 +780,7 @@ public sealed class ParserErrorTests
 
     /// <summary>Parses <paramref name="text"/> and asserts a <see cref="BvhFormatException"/> at the given place.</summary>
     internal static BvhFormatException AssertError(string text, int line, int column, string phrase) =>
-        AssertError(() => BvhParser.Parse(text, Source), line, column, phrase);
+        AssertError(() => BvhParser.ParseText(text, Source), line, column, phrase);
 
     /// <summary>Parses raw bytes through <see cref="BvhParser.Parse(Stream, string, BvhParseOptions)"/> and asserts the error.</summary>
     internal static BvhFormatException AssertError(byte[] bytes, int line, int column, string phrase)

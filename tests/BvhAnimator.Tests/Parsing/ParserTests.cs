@@ -96,7 +96,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_ListsNodesInHierarchyOrder()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
 
         Assert.Equal(
             ["Hips", "Chest", "Neck", "Head", "Head_End", "LeftUpLeg", "LeftLowLeg", "LeftFoot", "LeftFoot_End"],
@@ -114,7 +114,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_LinksParentsAndChildren()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
         BvhJoint hips = data.Root;
 
         Assert.Null(hips.Parent);
@@ -140,7 +140,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_ReadsOffsets()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
 
         Vector3d[] expected =
         [
@@ -157,7 +157,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_ReadsChannelsAndChannelOffsets()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
 
         Assert.Equal(
             [
@@ -174,7 +174,7 @@ public sealed class ParserTests
 
         Assert.Empty(data.Joints[4].Channels);
         Assert.Empty(data.Joints[8].Channels);
-        Assert.Equal(["ZXY", "ZXY", "ZXY", "ZXY", "", "ZXY", "ZXY", "ZXY", ""], data.Joints.Select(j => j.RotationOrder));
+        Assert.Equal([EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null], data.Joints.Select(j => j.RotationOrder));
         Assert.Equal([0, 6, 9, 12, 15, 15, 18, 21, 24], data.Joints.Select(j => j.ChannelOffset));
         Assert.Equal(24, data.ChannelCount);
     }
@@ -182,7 +182,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_ReadsMotion()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
 
         Assert.Equal(2, data.FrameCount);
         Assert.Equal(0.033333, data.FrameTime);
@@ -196,7 +196,7 @@ public sealed class ParserTests
     [Fact]
     public void Parse_ClassicExample_FrameColumnsMatchChannelOffsets()
     {
-        BvhData data = BvhParser.Parse(ClassicExample, "classic.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
         BvhJoint leftFoot = data.Joints[7];
 
         ReadOnlySpan<double> frame = data.GetFrame(1);
@@ -240,11 +240,11 @@ public sealed class ParserTests
             1 2 3 4 5 6
             """;
 
-        BvhData data = BvhParser.Parse(text, "order.bvh");
+        BvhData data = BvhParser.ParseText(text, "order.bvh");
 
-        Assert.Equal(order, data.Root.RotationOrder);
+        Assert.Equal(EulerOrders.Parse(order), data.Root.RotationOrder);
         Assert.Equal(order.Select(axis => (BvhChannel)(3 + axis - 'X')), data.Root.Channels);
-        Assert.Equal("YXZ", data.Joints[1].RotationOrder);
+        Assert.Equal(EulerOrder.YXZ, data.Joints[1].RotationOrder);
         Assert.Equal([BvhChannel.YRotation, BvhChannel.XRotation, BvhChannel.ZRotation], data.Joints[1].Channels);
         Assert.Equal([1.0, 2, 3, 4, 5, 6], data.GetFrame(0).ToArray());
     }
@@ -283,7 +283,7 @@ public sealed class ParserTests
             7 {{values}}
             """;
 
-        BvhData data = BvhParser.Parse(text, "count.bvh");
+        BvhData data = BvhParser.ParseText(text, "count.bvh");
         BvhJoint chest = data.Joints[1];
 
         Assert.Equal(names.Take(count).Select(ParseChannelName), chest.Channels);
@@ -325,12 +325,13 @@ public sealed class ParserTests
             1 2 3 4 5 6
             """;
 
-        BvhData data = BvhParser.Parse(text, "zero.bvh");
+        BvhData data = BvhParser.ParseText(text, "zero.bvh");
         BvhJoint spine = data.Joints[1];
 
         Assert.Equal("Spine", spine.Name);
         Assert.Empty(spine.Channels);
-        Assert.Equal("", spine.RotationOrder);
+        Assert.Null(spine.RotationOrder);
+        Assert.False(spine.HasRotationChannels);
         Assert.Equal(3, spine.ChannelOffset);
         Assert.Equal(new Vector3d(0, 1, 0), spine.Offset);
         Assert.Equal(3, data.Joints[2].ChannelOffset);
@@ -363,11 +364,12 @@ public sealed class ParserTests
             1 2 3 45 -30
             """;
 
-        BvhData data = BvhParser.Parse(Text, "two.bvh");
+        BvhData data = BvhParser.ParseText(Text, "two.bvh");
         BvhJoint knee = data.Joints[1];
 
         Assert.Equal([BvhChannel.ZRotation, BvhChannel.XRotation], knee.Channels);
-        Assert.Equal("ZX", knee.RotationOrder);
+        Assert.Null(knee.RotationOrder);
+        Assert.True(knee.HasRotationChannels);
         Assert.Equal(3, knee.ChannelOffset);
         Assert.Equal(5, data.ChannelCount);
         Assert.Equal(45.0, data.GetFrame(0)[3]);
@@ -399,7 +401,7 @@ public sealed class ParserTests
             1 2 3 4 5 6 7 8 9
             """;
 
-        BvhData data = BvhParser.Parse(Text, "pos.bvh");
+        BvhData data = BvhParser.ParseText(Text, "pos.bvh");
         BvhJoint chest = data.Joints[1];
 
         Assert.False(data.Root.HasPositionChannels);
@@ -410,7 +412,7 @@ public sealed class ParserTests
                 BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition,
             ],
             chest.Channels);
-        Assert.Equal("ZXY", chest.RotationOrder);
+        Assert.Equal(EulerOrder.ZXY, chest.RotationOrder);
         Assert.Equal(3, chest.ChannelOffset);
         Assert.Equal([7.0, 8, 9], data.GetFrame(0)[(chest.ChannelOffset + 3)..].ToArray());
     }
@@ -432,7 +434,7 @@ public sealed class ParserTests
             text = text.Replace($"{endSite}\n    {{\n", $"{endSite}\n", StringComparison.Ordinal);
         }
 
-        BvhData data = BvhParser.Parse(text, "end.bvh");
+        BvhData data = BvhParser.ParseText(text, "end.bvh");
 
         BvhJoint endNode = Assert.Single(data.Root.Children);
         Assert.True(endNode.IsEndSite);
@@ -458,9 +460,9 @@ public sealed class ParserTests
             .Replace("Frame Time:", upper ? "FRAME TIME:" : "frame time:", StringComparison.Ordinal);
         Assert.NotEqual(ClassicExample, text);
 
-        BvhData data = BvhParser.Parse(text, "case.bvh");
+        BvhData data = BvhParser.ParseText(text, "case.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "case.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "case.bvh"), data);
     }
 
     [Fact]
@@ -488,7 +490,7 @@ public sealed class ParserTests
             1 2 3 4
             """;
 
-        BvhData data = BvhParser.Parse(Text, "mixed.bvh");
+        BvhData data = BvhParser.ParseText(Text, "mixed.bvh");
 
         Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
         Assert.Equal(new Vector3d(0, 2, 0), data.Joints[2].Offset);
@@ -525,7 +527,7 @@ public sealed class ParserTests
             + "Frame Time: 0.1\n"
             + "1 2 3 4\n";
 
-        BvhData data = BvhParser.Parse(text, "names.bvh");
+        BvhData data = BvhParser.ParseText(text, "names.bvh");
 
         Assert.Equal("mixamorig:Hips", data.Root.Name);
         Assert.Equal(expected, data.Joints[1].Name);
@@ -559,7 +561,7 @@ public sealed class ParserTests
             1 2 3 4
             """;
 
-        BvhData data = BvhParser.Parse(text, "brace.bvh");
+        BvhData data = BvhParser.ParseText(text, "brace.bvh");
 
         Assert.Equal("Hips", data.Root.Name);
         Assert.Equal(expected, data.Joints[1].Name);
@@ -579,9 +581,9 @@ public sealed class ParserTests
         Assert.Equal(lineEnd.Contains('\r', StringComparison.Ordinal), text.Contains('\r', StringComparison.Ordinal));
         Assert.Equal(lineEnd.Contains('\n', StringComparison.Ordinal), text.Contains('\n', StringComparison.Ordinal));
 
-        BvhData data = BvhParser.Parse(text, "ends.bvh");
+        BvhData data = BvhParser.ParseText(text, "ends.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample.ReplaceLineEndings("\n"), "ends.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample.ReplaceLineEndings("\n"), "ends.bvh"), data);
         Assert.Equal(s_classicFrame1, data.GetFrame(1).ToArray());
     }
 
@@ -591,17 +593,17 @@ public sealed class ParserTests
         string text = ClassicExample.Replace("    ", "\t", StringComparison.Ordinal).Replace(' ', '\t');
         Assert.DoesNotContain(' ', text);
 
-        BvhData data = BvhParser.Parse(text, "tabs.bvh");
+        BvhData data = BvhParser.ParseText(text, "tabs.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "tabs.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "tabs.bvh"), data);
     }
 
     [Fact]
     public void Parse_Utf8ByteOrderMarkInString_IsSkipped()
     {
-        BvhData data = BvhParser.Parse("\uFEFF" + ClassicExample, "bom.bvh");
+        BvhData data = BvhParser.ParseText("\uFEFF" + ClassicExample, "bom.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "bom.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "bom.bvh"), data);
     }
 
     [Fact]
@@ -612,7 +614,7 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.Parse(stream, "bom.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "bom.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "bom.bvh"), data);
     }
 
     [Fact]
@@ -653,7 +655,7 @@ public sealed class ParserTests
             """;
         string text = Text.ReplaceLineEndings("\n").Replace("4 5 6\n", "4 5 6\n \t \n", StringComparison.Ordinal) + "\n\t \n";
 
-        BvhData data = BvhParser.Parse(text, "blank.bvh");
+        BvhData data = BvhParser.ParseText(text, "blank.bvh");
 
         Assert.Equal(3, data.FrameCount);
         Assert.Equal([1.0, 2, 3, 4, 5, 6, 7, 8, 9], data.Motion.ToArray());
@@ -669,7 +671,7 @@ public sealed class ParserTests
             .Replace("Frame Time: 0.1", "Frame Time:\t0.01", StringComparison.Ordinal)
             .Replace("1 2 3", frames, StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "tab.bvh");
+        BvhData data = BvhParser.ParseText(text, "tab.bvh");
 
         Assert.Equal(10, data.FrameCount);
         Assert.Equal(0.01, data.FrameTime);
@@ -687,7 +689,7 @@ public sealed class ParserTests
             .Replace("Frame Time: 0.1", frameTimeLine, StringComparison.Ordinal)
             .Replace("1 2 3", "1 2 3\n4 5 6", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "glued.bvh");
+        BvhData data = BvhParser.ParseText(text, "glued.bvh");
 
         Assert.Equal(2, data.FrameCount);
         Assert.Equal(0.25, data.FrameTime);
@@ -712,7 +714,7 @@ public sealed class ParserTests
         string text = Small.Replace("OFFSET 0 0 0", $"OFFSET {token} 0 0", StringComparison.Ordinal)
             .Replace("1 2 3", $"1 {token} 3", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "numbers.bvh");
+        BvhData data = BvhParser.ParseText(text, "numbers.bvh");
 
         Assert.Equal(expected, data.Root.Offset.X);
         Assert.Equal(expected, data.GetFrame(0)[1]);
@@ -723,7 +725,7 @@ public sealed class ParserTests
     {
         string text = Small.Replace("Frame Time: 0.1", "Frame Time: .0083333", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "time.bvh");
+        BvhData data = BvhParser.ParseText(text, "time.bvh");
 
         Assert.Equal(0.0083333, data.FrameTime);
     }
@@ -734,12 +736,12 @@ public sealed class ParserTests
     [InlineData("fr-FR")]
     public void Parse_UnderOtherCurrentCulture_GivesIdenticalValues(string cultureName)
     {
-        BvhData expected = BvhParser.Parse(ClassicExample, "culture.bvh");
+        BvhData expected = BvhParser.ParseText(ClassicExample, "culture.bvh");
         var culture = CultureInfo.GetCultureInfo(cultureName);
         Assert.Equal(",", culture.NumberFormat.NumberDecimalSeparator);
         using var scope = new CultureScope(culture);
 
-        BvhData data = BvhParser.Parse(ClassicExample, "culture.bvh");
+        BvhData data = BvhParser.ParseText(ClassicExample, "culture.bvh");
 
         AssertSameData(expected, data);
     }
@@ -777,7 +779,7 @@ public sealed class ParserTests
         Assert.NotEqual("hierarchy", "HIERARCHY".ToLower(turkish));
         using var scope = new CultureScope(turkish);
 
-        BvhData data = BvhParser.Parse(text, "turkish.bvh");
+        BvhData data = BvhParser.ParseText(text, "turkish.bvh");
 
         Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
         Assert.Equal(
@@ -830,7 +832,7 @@ public sealed class ParserTests
             11 12 13 14 15 16
             """;
 
-        BvhData data = BvhParser.Parse(Text, "roots.bvh");
+        BvhData data = BvhParser.ParseText(Text, "roots.bvh");
 
         Assert.Equal(2, data.Roots.Count);
         Assert.Equal(["Hips", "Prop"], data.Roots.Select(r => r.Name));
@@ -855,7 +857,7 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.Parse(reader, "reader.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "reader.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "reader.bvh"), data);
         Assert.Equal("reader.bvh", data.SourceName);
     }
 
@@ -866,7 +868,7 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.Parse(stream, "stream.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "stream.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "stream.bvh"), data);
         Assert.True(stream.CanRead);
         Assert.Equal("stream.bvh", data.SourceName);
     }
@@ -879,7 +881,7 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.Parse(stream, "trickle.bvh");
 
-        AssertSameData(BvhParser.Parse(ClassicExample, "trickle.bvh"), data);
+        AssertSameData(BvhParser.ParseText(ClassicExample, "trickle.bvh"), data);
     }
 
     [Fact]
@@ -888,7 +890,7 @@ public sealed class ParserTests
         string padding = new(' ', 200_000);
         string text = Small.Replace("1 2 3", $"1{padding}2{padding}3", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "long.bvh");
+        BvhData data = BvhParser.ParseText(text, "long.bvh");
 
         Assert.Equal([1.0, 2, 3], data.GetFrame(0).ToArray());
     }
@@ -904,7 +906,7 @@ public sealed class ParserTests
             BvhData data = BvhParser.ParseFile(path);
 
             Assert.Equal(path, data.SourceName);
-            AssertSameData(BvhParser.Parse(ClassicExample, path), data);
+            AssertSameData(BvhParser.ParseText(ClassicExample, path), data);
         }
         finally
         {
@@ -944,7 +946,7 @@ public sealed class ParserTests
             7 8 9
             """;
 
-        BvhData data = BvhParser.Parse(Text, "extra.bvh");
+        BvhData data = BvhParser.ParseText(Text, "extra.bvh");
 
         Assert.Equal(1, data.FrameCount);
         Assert.Equal([1.0, 2, 3], data.Motion.ToArray());
@@ -965,7 +967,7 @@ public sealed class ParserTests
     {
         string text = Small.Replace("Frame Time: 0.1", $"Frame Time: {frameTime}", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "zero.bvh");
+        BvhData data = BvhParser.ParseText(text, "zero.bvh");
 
         Assert.Equal(0.0, data.FrameTime);
         Assert.Equal(1, data.FrameCount);
@@ -980,7 +982,7 @@ public sealed class ParserTests
     {
         string text = Small.Replace("Frames: 1", "Frames: 0", StringComparison.Ordinal).Replace("1 2 3", "", StringComparison.Ordinal);
 
-        BvhData data = BvhParser.Parse(text, "none.bvh");
+        BvhData data = BvhParser.ParseText(text, "none.bvh");
 
         Assert.Equal(0, data.FrameCount);
         Assert.Equal(3, data.ChannelCount);

@@ -71,7 +71,7 @@ public sealed class TextSafetyTests : IDisposable
     public void Parse_TwentyMegabyteFrameLine_FailsAtTheLineCap()
     {
         string text = Small.Replace("1 2 3", "1" + string.Concat(Enumerable.Repeat(" 2", 10 << 20)), StringComparison.Ordinal);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "long.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "long.bvh"));
         Assert.Equal(14, e.Line);
         Assert.Contains("the line is longer than 16 MiB", e.Message, StringComparison.Ordinal);
     }
@@ -80,7 +80,7 @@ public sealed class TextSafetyTests : IDisposable
     public void TextWriter_SixtyKilobyteName_DoesNotPadOtherRows()
     {
         string name = new('n', 60_000);
-        BvhData data = BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
+        BvhData data = BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
         string text = PositionsText(data, PositionFormat.Text);
         string[] lines = text.Split('\n');
         Assert.StartsWith("  " + name + " ", lines[1], StringComparison.Ordinal);
@@ -91,7 +91,7 @@ public sealed class TextSafetyTests : IDisposable
     [Fact]
     public void TextWriter_ShortNames_AreStillAligned()
     {
-        BvhData data = BvhParser.Parse(Small, "x.bvh");
+        BvhData data = BvhParser.ParseText(Small, "x.bvh");
         string[] lines = PositionsText(data, PositionFormat.Text).Split('\n');
         Assert.Equal(lines[1].Length, lines[2].Length);
     }
@@ -99,7 +99,7 @@ public sealed class TextSafetyTests : IDisposable
     [Fact]
     public void TextWriter_ControlCharactersInName_AreEscaped()
     {
-        BvhData data = BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + Evil, StringComparison.Ordinal), "x.bvh");
+        BvhData data = BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + Evil, StringComparison.Ordinal), "x.bvh");
         string text = PositionsText(data, PositionFormat.Text);
         Assert.Contains("  " + EvilEscaped + " ", text, StringComparison.Ordinal);
         AssertNoControls(text);
@@ -110,7 +110,7 @@ public sealed class TextSafetyTests : IDisposable
     [InlineData(PositionFormat.Json)]
     public void MachineFormats_ControlCharactersInName_AreKeptVerbatim(PositionFormat format)
     {
-        BvhData data = BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT " + Evil, StringComparison.Ordinal), "x.bvh");
+        BvhData data = BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + Evil, StringComparison.Ordinal), "x.bvh");
         string text = PositionsText(data, format);
         Assert.Contains(format == PositionFormat.Csv ? Evil : "Evil\\u001B]0;pwned\\u0007", text, StringComparison.OrdinalIgnoreCase);
     }
@@ -141,7 +141,7 @@ public sealed class TextSafetyTests : IDisposable
     public void Errors_ControlCharactersInNameAndPath_AreEscaped()
     {
         string text = Small.Replace("ROOT Hips", "ROOT " + Evil, StringComparison.Ordinal).Replace("  OFFSET 0 0 0\n", "", StringComparison.Ordinal);
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(text, "x\u001b.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(text, "x\u001b.bvh"));
         Assert.Contains($"x\\x1b.bvh(", e.Message, StringComparison.Ordinal);
         Assert.Contains($"ROOT '{EvilEscaped}'", e.Message, StringComparison.Ordinal);
         AssertNoControls(e.Message);
@@ -183,7 +183,7 @@ public sealed class TextSafetyTests : IDisposable
     [Fact]
     public void Parse_JointNamedLikeAnEndSite_GetsAUniqueOutputNameAndAWarning()
     {
-        BvhData data = BvhParser.Parse(Colliding, "x.bvh");
+        BvhData data = BvhParser.ParseText(Colliding, "x.bvh");
         Assert.Equal(["Hips", "Hips_End", "Hips_End_End", "Hips_End~2"], data.Joints.Select(j => j.UniqueName));
         Assert.Equal("Hips_End", data.Joints[3].Name);
         BvhWarning warning = Assert.Single(data.Warnings);
@@ -231,7 +231,7 @@ public sealed class TextSafetyTests : IDisposable
     [Fact]
     public void Parse_NameEndingInBrace_IsAFormatError()
     {
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.Parse(Small.Replace("ROOT Hips", "ROOT hip{ {", StringComparison.Ordinal), "x.bvh"));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT hip{ {", StringComparison.Ordinal), "x.bvh"));
         Assert.Equal("x.bvh(2,6): error: the ROOT name 'hip{' ends in '{', which readers take for the opening brace", e.Message);
     }
 

@@ -251,7 +251,7 @@ public sealed partial class SvgRendererTests
     [Fact]
     public void Render_NoHeadJoint_MarksTheHighestEndSite()
     {
-        BvhData data = BvhParser.Parse(Headless);
+        BvhData data = BvhParser.ParseText(Headless);
 
         var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0));
 
@@ -356,7 +356,7 @@ public sealed partial class SvgRendererTests
         // Take bounds: x [-2, 8] (10 wide), y [-4, 12] (16 high), z 0. Image 400 x 300, margin 30:
         // scale = min(340 / 10, 240 / 16) = min(34, 15) = 15 px per unit; centre (3, 4, 0) at (200, 150).
         // X = 200 + 15 (x - 3), Y = 150 - 15 (y - 4).
-        BvhData data = BvhParser.Parse(Tiny);
+        BvhData data = BvhParser.ParseText(Tiny);
         var options = new SvgRenderOptions { Width = 400, Height = 300, Margin = 30 };
 
         Assert.Equal(15.0, SvgRenderer.FrameView(data, options).Scale, 1e-12);
@@ -392,7 +392,7 @@ public sealed partial class SvgRendererTests
     public void Render_TinySkeleton_FrontView_FloorGridIsOneHorizontalLine()
     {
         // The floor y = -4 is seen edge-on: Y = 150 - 15 (-4 - 4) = 270.
-        BvhData data = BvhParser.Parse(Tiny);
+        BvhData data = BvhParser.ParseText(Tiny);
 
         var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Width = 400, Height = 300, Margin = 30 }));
 
@@ -462,7 +462,7 @@ public sealed partial class SvgRendererTests
             Frame Time: 0.1
             0 0 0
             """;
-        BvhData data = BvhParser.Parse(Text);
+        BvhData data = BvhParser.ParseText(Text);
         Assert.Equal("a&b <\"c'd\">", data.Root.Name);
 
         var doc = XDocument.Parse(SvgRenderer.RenderToString(data, 0, new SvgRenderOptions { Labels = true }));
