@@ -123,8 +123,9 @@ public sealed class LibraryContractTests
             {
                 ParameterInfo[] parameters = member.GetParameters();
 
-                // Spans cannot be passed through reflection; their members take no reference arguments to check anyway.
-                if (parameters.Any(p => p.ParameterType.IsByRefLike || (p.ParameterType.IsByRef && p.ParameterType.GetElementType()!.IsByRefLike)))
+                // Spans cannot pass through reflection, in or out; their members have tests of their own (BvhChannelTests).
+                if (parameters.Any(p => p.ParameterType.IsByRefLike || (p.ParameterType.IsByRef && p.ParameterType.GetElementType()!.IsByRefLike))
+                    || member is MethodInfo { ReturnType.IsByRefLike: true })
                 {
                     continue;
                 }

@@ -1,0 +1,170 @@
+namespace BvhAnimator.Tests;
+
+/// <summary>Finding joints by name on <see cref="BvhSkeleton"/> and <see cref="BvhData"/>, and the course's joint data.</summary>
+public sealed class JointLookupTests
+{
+    private const string Twins = """
+        HIERARCHY
+        ROOT Hips
+        {
+            OFFSET 0 0 0
+            CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+            JOINT head
+            {
+                OFFSET 0 1 0
+                CHANNELS 2 Zrotation Xrotation
+                End Site
+                {
+                    OFFSET 0 1 0
+                }
+            }
+            JOINT Head
+            {
+                OFFSET 0 2 0
+                CHANNELS 3 Yrotation Xrotation Zrotation
+            }
+            JOINT Head
+            {
+                OFFSET 0 3 0
+                CHANNELS 1 Yposition
+            }
+        }
+        MOTION
+        Frames: 2
+        Frame Time: 0.5
+        1 2 3 4 5 6 7 8 9 10 11 12
+        13 14 15 16 17 18 19 20 21 22 23 24
+        """;
+
+    private static BvhData Data() => BvhParser.ParseText(Twins, "twins.bvh");
+
+    [Fact]
+    public void Indexer_ExactName_ReturnsFirstInHierarchyOrder()
+    {
+        BvhData data = Data();
+
+        Assert.Equal(3, data["Head"].Index);
+        Assert.Same(data.Skeleton["Head"], data["Head"]);
+        Assert.Equal(1, data["head"].Index);
+    }
+
+    [Fact]
+    public void Indexer_EndSiteAndUniqueName_FindsThem()
+    {
+        BvhData data = Data();
+
+        Assert.True(data["head_End"].IsEndSite);
+        Assert.Equal(4, data["Head~2"].Index);
+        Assert.Equal(new Vector3d(0, 3, 0), data["Head~2"].Offset);
+    }
+
+    [Fact]
+    public void Indexer_Typo_ThrowsKeyNotFoundSuggestingClosest()
+    {
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["Hps"]);
+
+        Assert.Equal("no joint 'Hps'; did you mean 'Hips'?", e.Message);
+    }
+
+    [Fact]
+    public void Indexer_WrongCase_SuggestsCaseInsensitiveMatchesFirst()
+    {
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data().Skeleton["HEAD"]);
+
+        Assert.Equal("no joint 'HEAD'; did you mean 'head' or 'Head'?", e.Message);
+    }
+
+    [Fact]
+    public void Indexer_NothingClose_SaysHowManyNodes()
+    {
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["LeftFoot"]);
+
+        Assert.Equal("no joint 'LeftFoot'; the skeleton has 5 nodes, the first 'Hips'", e.Message);
+    }
+
+    [Fact]
+    public void Indexer_ControlCharacterInName_IsEscaped()
+    {
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["\u001b[2J"]);
+
+        Assert.DoesNotContain('\u001b', e.Message);
+        Assert.Contains("\\x1b", e.Message, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void TryGetJoint_KnownAndUnknown_ReturnsWhetherFound()
+    {
+        BvhData data = Data();
+
+        Assert.True(data.TryGetJoint("Hips", out BvhJoint? hips));
+        Assert.Equal(0, hips.Index);
+        Assert.False(data.Skeleton.TryGetJoint("hips", out BvhJoint? none));
+        Assert.Null(none);
+    }
+
+    [Fact]
+    public void FindJoint_DefaultComparison_IsCaseSensitive()
+    {
+        BvhData data = Data();
+
+        Assert.Null(data.FindJoint("HIPS"));
+        Assert.Equal(0, data.FindJoint("Hips")?.Index);
+    }
+
+    [Fact]
+    public void FindJoint_OrdinalIgnoreCase_ReturnsFirstMatchInHierarchyOrder()
+    {
+        BvhData data = Data();
+
+        Assert.Equal(0, data.FindJoint("HIPS", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Equal(1, data.FindJoint("HEAD", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Equal(4, data.Skeleton.FindJoint("head~2", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Equal(2, data.FindJoint("HEAD_end", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Null(data.FindJoint("Neck", StringComparison.OrdinalIgnoreCase));
+    }
+
+    [Fact]
+    public void FindJoint_UndefinedComparison_ThrowsArgumentOutOfRange()
+    {
+        Assert.Throws<ArgumentOutOfRangeException>(() => Data().FindJoint("Hips", (StringComparison)42));
+    }
+
+    [Fact]
+    public void RotationOrder_ThreeRotationChannels_IsListedOrder()
+    {
+        BvhData data = Data();
+
+        Assert.Equal(EulerOrder.ZXY, data["Hips"].RotationOrder);
+        Assert.Equal(EulerOrder.YXZ, data["Head"].RotationOrder);
+        Assert.Null(data["head"].RotationOrder);
+        Assert.True(data["head"].HasRotationChannels);
+        Assert.Null(data["Head~2"].RotationOrder);
+        Assert.False(data["Head~2"].HasRotationChannels);
+        Assert.True(data["Head~2"].HasPositionChannels);
+        Assert.Null(data["head_End"].RotationOrder);
+    }
+
+    [Fact]
+    public void ColumnOf_EachChannel_IsItsColumnInTheFrame()
+    {
+        BvhData data = Data();
+
+        Assert.Equal(0, data.Root.ColumnOf(BvhChannel.XPosition));
+        Assert.Equal(3, data.Root.ColumnOf(BvhChannel.ZRotation));
+        Assert.Equal(5, data.Root.ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(7, data["head"].ColumnOf(BvhChannel.XRotation));
+        Assert.Equal(-1, data["head"].ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(8, data["Head"].ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(11, data["Head~2"].ColumnOf(BvhChannel.YPosition));
+        Assert.Equal(-1, data["head_End"].ColumnOf(BvhChannel.XPosition));
+        Assert.Equal(20.0, data.GetFrame(1)[data["head"].ColumnOf(BvhChannel.XRotation)]);
+    }
+
+    [Fact]
+    public void ColumnOf_JointNotInSkeleton_IsMinusOne()
+    {
+        var joint = new BvhJoint("Loose", Vector3d.Zero, [BvhChannel.XRotation]);
+
+        Assert.Equal(-1, joint.ColumnOf(BvhChannel.XRotation));
+    }
+}
