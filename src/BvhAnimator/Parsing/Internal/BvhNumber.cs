@@ -63,32 +63,10 @@ internal static class BvhNumber
             return Fallback(s, out value);
         }
 
-        if (i < s.Length && (s[i] == 'e' || s[i] == 'E'))
+        if (i < s.Length && (s[i] == 'e' || s[i] == 'E') && !TryReadExponent(s, ref i, ref exponent))
         {
-            i++;
-            bool negativeExponent = false;
-            if (i < s.Length && (s[i] == '-' || s[i] == '+'))
-            {
-                negativeExponent = s[i] == '-';
-                i++;
-            }
-
-            int e = 0;
-            int exponentDigits = 0;
-            while (i < s.Length && (uint)(s[i] - '0') <= 9 && e < 10000)
-            {
-                e = (e * 10) + (s[i] - '0');
-                exponentDigits++;
-                i++;
-            }
-
-            if (exponentDigits == 0)
-            {
-                value = 0.0;
-                return false;
-            }
-
-            exponent += negativeExponent ? -e : e;
+            value = 0.0;
+            return false;
         }
 
         if (i != s.Length || exponent < -22 || exponent > 22)
@@ -143,6 +121,32 @@ internal static class BvhNumber
             values[count++] = value;
             i = end;
         }
+    }
+
+    /// <summary>Reads the exponent after the <c>e</c> at <paramref name="i"/> and adds it to <paramref name="exponent"/>.</summary>
+    /// <returns><see langword="false"/> when no digit follows the <c>e</c> and its sign.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static bool TryReadExponent(ReadOnlySpan<byte> s, ref int i, ref int exponent)
+    {
+        i++;
+        bool negativeExponent = false;
+        if (i < s.Length && (s[i] == '-' || s[i] == '+'))
+        {
+            negativeExponent = s[i] == '-';
+            i++;
+        }
+
+        int e = 0;
+        int exponentDigits = 0;
+        while (i < s.Length && (uint)(s[i] - '0') <= 9 && e < 10000)
+        {
+            e = (e * 10) + (s[i] - '0');
+            exponentDigits++;
+            i++;
+        }
+
+        exponent += negativeExponent ? -e : e;
+        return exponentDigits > 0;
     }
 
     private static bool Fallback(ReadOnlySpan<byte> s, out double value)
