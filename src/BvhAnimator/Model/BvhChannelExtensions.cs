@@ -10,8 +10,8 @@ namespace BvhAnimator;
 public static class BvhChannelExtensions
 {
     // The names in enum order: the one place a channel's name is spelled.
-    private static readonly string[] Names = ["Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"];
-    private static readonly byte[][] Utf8Names = [.. Names.Select(Encoding.ASCII.GetBytes)];
+    private static readonly string[] s_names = ["Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"];
+    private static readonly byte[][] s_utf8Names = [.. s_names.Select(Encoding.ASCII.GetBytes)];
 
     /// <summary>Whether the channel is a translation (<c>Xposition</c>, <c>Yposition</c>, <c>Zposition</c>).</summary>
     /// <param name="channel">The channel.</param>
@@ -35,13 +35,13 @@ public static class BvhChannelExtensions
     /// <param name="channel">The channel.</param>
     /// <returns>The file name of the channel.</returns>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
-    public static string ToBvhName(this BvhChannel channel) => Names[(int)Checked(channel)];
+    public static string ToBvhName(this BvhChannel channel) => s_names[(int)Checked(channel)];
 
     /// <summary>The channel's name as written in BVH files, as UTF-8 (ASCII) bytes, for writers.</summary>
     /// <param name="channel">The channel.</param>
     /// <returns>The bytes of <see cref="ToBvhName(BvhChannel)"/>; the span must not be written to.</returns>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="channel"/> is not a defined value.</exception>
-    public static ReadOnlySpan<byte> ToBvhNameUtf8(this BvhChannel channel) => Utf8Names[(int)Checked(channel)];
+    public static ReadOnlySpan<byte> ToBvhNameUtf8(this BvhChannel channel) => s_utf8Names[(int)Checked(channel)];
 
     /// <summary>Parses a channel name such as <c>Zrotation</c>, in any ASCII case.</summary>
     /// <param name="name">The name, with nothing around it.</param>
@@ -51,9 +51,9 @@ public static class BvhChannelExtensions
     public static bool TryParse(string name, out BvhChannel channel)
     {
         ArgumentNullException.ThrowIfNull(name);
-        for (int i = 0; i < Names.Length; i++)
+        for (int i = 0; i < s_names.Length; i++)
         {
-            if (string.Equals(name, Names[i], StringComparison.OrdinalIgnoreCase))
+            if (Ascii.EqualsIgnoreCase(name, s_names[i]))
             {
                 channel = (BvhChannel)i;
                 return true;
@@ -70,9 +70,9 @@ public static class BvhChannelExtensions
     /// <returns>Whether <paramref name="name"/> names a channel.</returns>
     public static bool TryParse(ReadOnlySpan<byte> name, out BvhChannel channel)
     {
-        for (int i = 0; i < Utf8Names.Length; i++)
+        for (int i = 0; i < s_utf8Names.Length; i++)
         {
-            if (Ascii.EqualsIgnoreCase(name, Utf8Names[i]))
+            if (Ascii.EqualsIgnoreCase(name, s_utf8Names[i]))
             {
                 channel = (BvhChannel)i;
                 return true;
