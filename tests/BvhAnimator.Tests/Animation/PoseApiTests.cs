@@ -38,7 +38,7 @@ public sealed class PoseApiTests
     [Fact]
     public void ComputeLocalRotations_FrameNumbers_AreProductsOfChannelQuaternionsInListedOrder()
     {
-        var kinematics = new ForwardKinematics(BvhParser.Parse(Tiny));
+        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
 
         QuaternionD[] frame0 = kinematics.ComputeLocalRotations(0);
         QuaternionD[] frame1 = kinematics.ComputeLocalRotations(1);
@@ -57,7 +57,7 @@ public sealed class PoseApiTests
     [Fact]
     public void ComputeWorldRotations_Frame1_ChildIsParentWorldTimesLocal()
     {
-        var kinematics = new ForwardKinematics(BvhParser.Parse(Tiny));
+        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
 
         QuaternionD[] world = kinematics.ComputeWorldRotations(1);
         QuaternionD[] local = kinematics.ComputeLocalRotations(1);
@@ -72,7 +72,7 @@ public sealed class PoseApiTests
     [Fact]
     public void ComputeLocalTranslations_ReplaceAndAdd_AreOffsetsWithPositionChannels()
     {
-        BvhData data = BvhParser.Parse(Tiny);
+        BvhData data = BvhParser.ParseText(Tiny);
 
         Vector3d[] replace = new ForwardKinematics(data).ComputeLocalTranslations(1);
         Vector3d[] add = new ForwardKinematics(data, BvhTranslationMode.Add).ComputeLocalTranslations(1);
@@ -86,7 +86,7 @@ public sealed class PoseApiTests
     [Fact]
     public void ComputePositions_FrameNumbers_MatchHandComputedPositions()
     {
-        var kinematics = new ForwardKinematics(BvhParser.Parse(Tiny));
+        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
 
         Vector3d[] frame0 = kinematics.ComputePositions(0);
         Vector3d[] frame1 = kinematics.ComputePositions(1);
@@ -102,7 +102,7 @@ public sealed class PoseApiTests
     [Fact]
     public void FrameNumberOverloads_SkeletonOnlyOrFrameOutsideTake_Throw()
     {
-        BvhData data = BvhParser.Parse(Tiny);
+        BvhData data = BvhParser.ParseText(Tiny);
         var fromSkeleton = new ForwardKinematics(data.Skeleton);
         var fromData = new ForwardKinematics(data);
 
@@ -118,7 +118,7 @@ public sealed class PoseApiTests
     [Fact]
     public void SampleLocalPose_HalfwayBetweenFrames_SlerpsRotationsAndLerpsTranslations()
     {
-        var sampler = new PoseSampler(BvhParser.Parse(Tiny));
+        var sampler = new PoseSampler(BvhParser.ParseText(Tiny));
 
         QuaternionD[] local = sampler.SampleLocalRotations(0.25);
         Vector3d[] translations = sampler.SampleLocalTranslations(0.25);
@@ -135,7 +135,7 @@ public sealed class PoseApiTests
     [Fact]
     public void SampleLocalRotations_AtFrameAndNearest_AreThatFramesRotations()
     {
-        BvhData data = BvhParser.Parse(Tiny);
+        BvhData data = BvhParser.ParseText(Tiny);
         var kinematics = new ForwardKinematics(data);
         var nearest = new PoseSampler(data) { Interpolation = InterpolationMode.Nearest };
 
@@ -148,7 +148,7 @@ public sealed class PoseApiTests
     [Fact]
     public void SampleArrays_EqualSpanForms()
     {
-        var sampler = new PoseSampler(BvhParser.Parse(Tiny));
+        var sampler = new PoseSampler(BvhParser.ParseText(Tiny));
         var positions = new Vector3d[sampler.NodeCount];
         var matrices = new Matrix4d[sampler.NodeCount];
 

@@ -123,8 +123,9 @@ public sealed class LibraryContractTests
             {
                 ParameterInfo[] parameters = member.GetParameters();
 
-                // Spans cannot be passed through reflection; their members take no reference arguments to check anyway.
-                if (parameters.Any(p => p.ParameterType.IsByRefLike || (p.ParameterType.IsByRef && p.ParameterType.GetElementType()!.IsByRefLike)))
+                // Spans cannot pass through reflection, in or out; their members have tests of their own (BvhChannelTests).
+                if (parameters.Any(p => p.ParameterType.IsByRefLike || (p.ParameterType.IsByRef && p.ParameterType.GetElementType()!.IsByRefLike))
+                    || member is MethodInfo { ReturnType.IsByRefLike: true })
                 {
                     continue;
                 }
@@ -158,7 +159,7 @@ public sealed class LibraryContractTests
     private static string Describe(MethodBase member) =>
         $"{member.DeclaringType!.Name}.{member.Name}({string.Join(", ", member.GetParameters().Select(p => p.ParameterType.Name))})";
 
-    private static BvhData Data() => BvhParser.Parse(Small, "x.bvh");
+    private static BvhData Data() => BvhParser.ParseText(Small, "x.bvh");
 
     /// <summary>An instance to call an instance method on.</summary>
     private static object Instance(Type type) => type switch

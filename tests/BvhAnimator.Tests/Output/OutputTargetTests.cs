@@ -33,7 +33,7 @@ public sealed class OutputTargetTests
     [MemberData(nameof(Writers))]
     public void Write_TextWriter_GivesTheStreamsText(string writer)
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
         string expected = Encoding.UTF8.GetString(ToStream(writer, data));
         using var text = new StringWriter();
 
@@ -47,7 +47,7 @@ public sealed class OutputTargetTests
     [MemberData(nameof(Writers))]
     public void WriteToString_AnyWriter_GivesTheStreamsText(string writer)
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
         Assert.Equal(Encoding.UTF8.GetString(ToStream(writer, data)), ToText(writer, data));
     }
@@ -56,7 +56,7 @@ public sealed class OutputTargetTests
     [MemberData(nameof(Writers))]
     public void WriteFile_AnyWriter_WritesTheStreamsBytesAndNoTemporaryFile(string writer)
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
         string folder = Directory.CreateTempSubdirectory("bvh-targets-").FullName;
         try
         {
@@ -77,7 +77,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void PositionExportWriteToString_CsvTwoDecimals_HandComputedPositions()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
         string text = PositionExport.WriteToString(data, new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 2 });
 
@@ -97,7 +97,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void PositionExportWriteToString_AddMode_AddsTheRootOffset()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
         var options = new PositionWriteOptions { Format = PositionFormat.WideCsv, Precision = 1, TranslationMode = BvhTranslationMode.Add };
 
         string text = PositionExport.WriteToString(data, options);
@@ -115,7 +115,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void PositionExportWrite_Defaults_AreTextWithSixDecimals()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
         using var expected = new MemoryStream();
         var writer = BvhPositionWriter.Create(PositionFormat.Text, expected, data, 6);
         var kinematics = new ForwardKinematics(data.Skeleton);
@@ -135,7 +135,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void WorldMatrixWriterWriteToString_CsvOneDecimal_HandComputedMatrices()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
         string[] rows = WorldMatrixWriter.WriteToString(data, new WorldMatrixWriteOptions { Precision = 1 }).Split('\n');
 
@@ -149,7 +149,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void WorldMatrixWriterWriteToString_JsonAddMode_StartsWithTheTakeAndAddsTheOffset()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
         var options = new WorldMatrixWriteOptions { Format = MatrixFormat.Json, Precision = 3, TranslationMode = BvhTranslationMode.Add };
 
         string json = WorldMatrixWriter.WriteToString(data, options);
@@ -171,7 +171,7 @@ public sealed class OutputTargetTests
     [Fact]
     public void WorldMatrixWriter_UndefinedFormat_ThrowsArgumentOutOfRange()
     {
-        BvhData data = BvhParser.Parse(Small, "small.bvh");
+        BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
         Assert.Throws<ArgumentOutOfRangeException>(() => new WorldMatrixWriter(new MemoryStream(), data.Skeleton, 0.5, "x", (MatrixFormat)2));
     }
@@ -180,7 +180,7 @@ public sealed class OutputTargetTests
     public void PositionExportWriteFile_OverflowingTake_LeavesTheOldFile()
     {
         string overflowing = Small.Replace("OFFSET 10 0 0", "OFFSET 1.7e308 0 0", StringComparison.Ordinal).Replace("0 0 0 90", "1.7e308 0 0 0", StringComparison.Ordinal);
-        BvhData data = BvhParser.Parse(overflowing, "small.bvh");
+        BvhData data = BvhParser.ParseText(overflowing, "small.bvh");
         var options = new PositionWriteOptions { TranslationMode = BvhTranslationMode.Add };
         string folder = Directory.CreateTempSubdirectory("bvh-targets-").FullName;
         try

@@ -228,7 +228,7 @@ public sealed class HtmlAnimationTests
             Frame Time: 0.1
             0 0 0
             """;
-        BvhData data = BvhParser.Parse(Headless);
+        BvhData data = BvhParser.ParseText(Headless);
 
         using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
 

@@ -46,7 +46,7 @@ public sealed class PlayerAssetsTests
     [Fact]
     public void WrittenPage_FillsEveryPlaceholder_AndInlinesTheStyleAndScriptVerbatim()
     {
-        BvhData data = BvhParser.Parse(OneBone, "one.bvh");
+        BvhData data = BvhParser.ParseText(OneBone, "one.bvh");
 
         string html = HtmlAnimationWriter.WriteToString(data, new HtmlRenderOptions { Width = 321.4, Height = 123.6 });
 

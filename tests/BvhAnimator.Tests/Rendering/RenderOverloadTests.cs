@@ -34,7 +34,7 @@ public sealed class RenderOverloadTests
 
     private static readonly HtmlRenderOptions s_htmlOptions = new() { Width = 300, Height = 200, Margin = 10, Title = "walk" };
 
-    private static BvhData Data() => BvhParser.Parse(Walk, "walk.bvh");
+    private static BvhData Data() => BvhParser.ParseText(Walk, "walk.bvh");
 
     [Fact]
     public void SvgWrite_EveryDestination_WritesTheSameDocument()
