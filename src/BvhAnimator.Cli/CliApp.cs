@@ -37,32 +37,27 @@ internal static class CliApp
             switch (first)
             {
                 case "-h" or "--help" or "help":
-                    WriteText(stdout, rest.Length > 0 ? HelpText.ForCommand(rest[0]) : HelpText.Main);
+                    WriteText(stdout, rest.Length == 0 ? HelpText.Main : rest[0] == OptionsTableArgument ? HelpText.MarkdownTable() : HelpText.ForCommand(rest[0]));
                     return Success;
                 case "--version":
                     WriteText(stdout, $"bvhanimator {Version}\n");
                     return Success;
-                case "info":
-                    return InfoCommand.Run(rest, stdin, stdout, stderr);
-                case "positions":
-                    return PositionsCommand.Run(rest, stdin, stdout, stderr);
-                case "sample":
-                    return AnimationCommands.Sample(rest, stdin, stdout, stderr);
-                case "matrices":
-                    return AnimationCommands.Matrices(rest, stdin, stdout, stderr);
-                case "convert":
-                    return AnimationCommands.Convert(rest, stdin, stdout, stderr);
-                case "render":
-                    return RenderCommand.Run(rest, stdin, stdout, stderr);
+                case OptionTable.Completion:
+                    return RunCompletion(rest, stdout);
                 default:
-                    // Not a command: a file. A word close to a command name that is no file is a typo.
-                    if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
-                        && Suggest.Closest(first, Suggest.Commands) is string command)
+                    if (CommandTable.Find(first) is CommandSpec command)
                     {
-                        throw new UsageException($"unknown command '{first}'; did you mean '{command}'?");
+                        return RunCommand(command, rest, stdin, stdout, stderr);
                     }
 
-                    return PositionsCommand.Run(args, stdin, stdout, stderr);
+                    // Not a command: a file. A word close to a command name that is no file is a typo.
+                    if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
+                        && Suggest.Closest(first, Suggest.Commands) is string closest)
+                    {
+                        throw new UsageException($"unknown command '{first}'; did you mean '{closest}'?");
+                    }
+
+                    return RunCommand(CommandTable.Find(OptionTable.Positions)!, args, stdin, stdout, stderr);
             }
         }
         catch (UsageException e)
@@ -102,6 +97,39 @@ internal static class CliApp
             WriteError(stderr, $"bvhanimator: error: {e.Message}");
             return BadInput;
         }
+    }
+
+    /// <summary>The hidden argument of <c>help</c> that prints the README's option table.</summary>
+    public const string OptionsTableArgument = "--options-table";
+
+    private static int RunCommand(CommandSpec command, string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        ParsedArgs parsed = OptionParser.Parse(command.Name, args);
+        if (parsed.Help)
+        {
+            WriteText(stdout, HelpText.ForCommand(command.Name));
+            return Success;
+        }
+
+        return BatchRunner.Run(command, parsed, stdin, stdout, stderr);
+    }
+
+    private static int RunCompletion(string[] args, Stream stdout)
+    {
+        ParsedArgs parsed = OptionParser.Parse(OptionTable.Completion, args);
+        if (parsed.Help)
+        {
+            WriteText(stdout, HelpText.ForCommand(OptionTable.Completion));
+            return Success;
+        }
+
+        if (parsed.Inputs.Count != 1)
+        {
+            throw new UsageException($"completion takes one shell: {Suggest.JoinOr(Completion.Shells)}");
+        }
+
+        WriteText(stdout, Completion.Script(parsed.Inputs[0]));
+        return Success;
     }
 
     /// <summary>Parses a whole input: a path, or standard input for "-".</summary>

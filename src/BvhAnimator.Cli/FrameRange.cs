@@ -23,6 +23,18 @@ internal readonly record struct FrameRange(int? Start, int? End, bool Single)
             Single: false);
     }
 
+    /// <summary>Parses, refusing a range that is empty whatever the file: <c>5:2</c>, <c>3:3</c>, <c>-2:-5</c>.</summary>
+    public static FrameRange ParseNonEmpty(string text)
+    {
+        FrameRange range = Parse(text);
+        if (range is { Start: int start, End: int end } && (start < 0) == (end < 0) && end <= start)
+        {
+            throw new UsageException($"--frames {text} selects no frames: the end (exclusive) must come after the start");
+        }
+
+        return range;
+    }
+
     /// <summary>Resolves against a file's frame count: the end is clamped, like a slice.</summary>
     public (int Start, int End) Resolve(int frameCount)
     {
@@ -42,6 +54,11 @@ internal readonly record struct FrameRange(int? Start, int? End, bool Single)
         if (Start is int explicitStart && explicitStart >= frameCount && frameCount > 0)
         {
             throw new UsageException($"--frames starts at {explicitStart}, past the file's last frame ({frameCount - 1})");
+        }
+
+        if (e <= s && frameCount > 0)
+        {
+            throw new UsageException($"--frames {Start}:{End} selects none of the file's {frameCount} frames");
         }
 
         return (s, Math.Max(s, e));

@@ -3,7 +3,16 @@ namespace BvhAnimator.Cli;
 /// <summary>"Did you mean ...?" for mistyped options and commands.</summary>
 internal static class Suggest
 {
-    public static readonly string[] Commands = ["positions", "info", "sample", "matrices", "convert", "render", "help"];
+    public static readonly string[] Commands = ["positions", "info", "sample", "matrices", "convert", "render", "completion", "help"];
+
+    /// <summary>"a", "a and b", "a, b and c".</summary>
+    public static string JoinAnd(IReadOnlyList<string> words) => Join(words, "and");
+
+    /// <summary>"a", "a or b", "a, b or c".</summary>
+    public static string JoinOr(IReadOnlyList<string> words) => Join(words, "or");
+
+    private static string Join(IReadOnlyList<string> words, string last) =>
+        words.Count <= 1 ? string.Concat(words) : $"{string.Join(", ", words.Take(words.Count - 1))} {last} {words[^1]}";
 
     /// <summary>A usage error for an unknown option, naming the closest valid one when there is a close one.</summary>
     public static UsageException UnknownOption(string option, IEnumerable<string> valid)

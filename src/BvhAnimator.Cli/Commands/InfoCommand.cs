@@ -1,56 +1,76 @@
 using System.Globalization;
 using System.Text;
+using System.Text.Json;
 
 namespace BvhAnimator.Cli;
 
-/// <summary><c>bvhanimator info FILE</c>: the hierarchy as a tree, frame count, frame time, duration, and notes.</summary>
+/// <summary><c>bvhanimator info FILE</c>: the hierarchy as a tree (or JSON), frame count, frame time, duration, and notes.</summary>
 internal static class InfoCommand
 {
-    public static int Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    public static string Extension(ParsedArgs args) => args.Choice("--format") == "json" ? ".json" : ".txt";
+
+    public static void Run(ParsedArgs args, FileJob job)
     {
-        var reader = new ArgumentReader(args);
-        string? input = null;
-        bool lenient = false;
-        while (!reader.AtEnd)
-        {
-            string arg = reader.Next();
-            if (arg is "-h" or "--help")
-            {
-                stdout.Write(Encoding.UTF8.GetBytes(HelpText.Info));
-                return CliApp.Success;
-            }
-
-            if (arg == "--lenient")
-            {
-                reader.RejectInlineValue(arg);
-                lenient = true;
-                continue;
-            }
-
-            if (arg != "-" && ArgumentReader.IsOption(arg))
-            {
-                throw Suggest.UnknownOption(arg, ["--lenient", "--help", "-h"]);
-            }
-
-            if (input is not null)
-            {
-                throw new UsageException($"info takes one file, but '{input}' and '{arg}' were given");
-            }
-
-            input = arg;
-        }
-
-        if (input is null)
-        {
-            throw new UsageException("info needs an input file");
-        }
-
-        BvhData data = CliApp.Load(input, stdin, lenient);
-        CliApp.WriteWarnings(data.Warnings, stderr);
-        stdout.Write(Encoding.UTF8.GetBytes(Describe(data)));
-        stdout.Flush();
-        return CliApp.Success;
+        BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
+        job.Warn(data.Warnings);
+        job.Frames = data.FrameCount;
+        byte[] bytes = args.Choice("--format") == "json" ? Json(data) : Encoding.UTF8.GetBytes(Describe(data));
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        target.Stream.Write(bytes);
+        target.Commit();
     }
+
+    /// <summary>
+    /// <c>{"source", "frames", "frameTime", "joints": [{"name", "parent" (index, -1 for a root), "offset": [x, y, z],
+    /// "channels": [names], "endSite"}], "warnings": [texts]}</c>, indented, numbers in the invariant round-trip form.
+    /// </summary>
+    public static byte[] Json(BvhData data)
+    {
+        var buffer = new MemoryStream();
+        using (var json = new Utf8JsonWriter(buffer, new JsonWriterOptions { Indented = true }))
+        {
+            json.WriteStartObject();
+            json.WriteString("source", data.SourceName);
+            json.WriteNumber("frames", data.FrameCount);
+            json.WriteNumber("frameTime", data.FrameTime);
+            json.WriteStartArray("joints");
+            foreach (BvhJoint joint in data.Joints)
+            {
+                json.WriteStartObject();
+                json.WriteString("name", joint.UniqueName);
+                json.WriteNumber("parent", joint.Parent?.Index ?? -1);
+                json.WriteStartArray("offset");
+                json.WriteNumberValue(Zero(joint.Offset.X));
+                json.WriteNumberValue(Zero(joint.Offset.Y));
+                json.WriteNumberValue(Zero(joint.Offset.Z));
+                json.WriteEndArray();
+                json.WriteStartArray("channels");
+                foreach (BvhChannel channel in joint.Channels)
+                {
+                    json.WriteStringValue(channel.ToBvhName());
+                }
+
+                json.WriteEndArray();
+                json.WriteBoolean("endSite", joint.IsEndSite);
+                json.WriteEndObject();
+            }
+
+            json.WriteEndArray();
+            json.WriteStartArray("warnings");
+            foreach (BvhWarning warning in data.Warnings)
+            {
+                json.WriteStringValue(warning.ToString());
+            }
+
+            json.WriteEndArray();
+            json.WriteEndObject();
+        }
+
+        buffer.WriteByte((byte)'\n');
+        return buffer.ToArray();
+    }
+
+    private static double Zero(double value) => value == 0.0 ? 0.0 : value;
 
     private const int MaxIndentDepth = 32;
 

@@ -1,0 +1,170 @@
+namespace BvhAnimator.Cli;
+
+/// <summary>
+/// Runs a command on its inputs: one input to standard output or <c>-o FILE</c>; several, a folder or a
+/// shard to <c>-o DIR</c> (created if missing), one output per input mirroring the folders' trees,
+/// in parallel, every failure reported and the others still written.
+/// </summary>
+internal static class BatchRunner
+{
+    public static int Run(CommandSpec command, ParsedArgs args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        if (args.Inputs.Count == 0)
+        {
+            throw new UsageException(command.Name == OptionTable.Positions ? "no input file" : $"{command.Name} needs an input file");
+        }
+
+        command.Validate?.Invoke(args);
+        int threads = OptionRanges.EffectiveThreads(args.Int("--threads"));
+        bool many = args.Inputs.Count > 1 || args.Shard is not null || args.Inputs.Any(i => i != "-" && Directory.Exists(i));
+        return many ? RunMany(command, args, threads, stderr, stdout) : RunOne(command, args, threads, stdin, stdout, stderr);
+    }
+
+    private static int RunOne(CommandSpec command, ParsedArgs args, int threads, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        string input = args.Inputs[0];
+        using var progress = ProgressLine.Create(stderr, input);
+        var job = new FileJob(input, args.Output, stdin, stdout, stderr) { Threads = threads, Progress = progress, Quiet = args.Quiet };
+        string? report = args.Text("--report");
+        try
+        {
+            command.RunFile!(args, job);
+        }
+        catch (Exception e) when (report is not null && IsFileFailure(e))
+        {
+            BatchReport.Write(report, command.Name, [Result(job, ErrorLine(input, e))], stdout);
+            throw;
+        }
+
+        if (report is not null)
+        {
+            BatchReport.Write(report, command.Name, [Result(job, null)], stdout);
+        }
+
+        return CliApp.Success;
+    }
+
+    private static int RunMany(CommandSpec command, ParsedArgs args, int threads, TextWriter stderr, Stream stdout)
+    {
+        if (args.Inputs.Contains("-"))
+        {
+            throw new UsageException("standard input ('-') cannot be one of several inputs");
+        }
+
+        List<BatchInput> inputs = InputExpander.Expand(args.Inputs, args.Flag("--recursive"));
+        string folder = OutputFolder(args, inputs.Count);
+        if (args.Shard is Shard shard)
+        {
+            inputs = [.. inputs.Where(i => shard.Contains(i.Relative))];
+        }
+
+        string[] outputs = OutputPaths(inputs, folder, command.Extension(args));
+        CreateFolder(folder);
+        var results = new BatchResult[inputs.Count];
+        var messages = new Lock();
+        int done = 0;
+        using var progress = ProgressLine.Create(stderr, $"{inputs.Count} files");
+        progress?.SetTotal(inputs.Count);
+        int workers = threads == 0 ? Environment.ProcessorCount : threads; // at most 4 per core (OptionRanges)
+        Parallel.For(0, inputs.Count, new ParallelOptions { MaxDegreeOfParallelism = workers }, i =>
+        {
+            using var warnings = new StringWriter();
+            results[i] = RunInFolder(command, args, inputs[i].Path, outputs[i], warnings);
+            lock (messages)
+            {
+                progress?.Clear();
+                stderr.Write(warnings.ToString());
+                progress?.Report(++done);
+            }
+        });
+
+        progress?.Clear();
+        Summarize(args, folder, results, stderr);
+        if (args.Text("--report") is string report)
+        {
+            BatchReport.Write(report, command.Name, results, stdout);
+        }
+
+        return results.All(r => r.Ok) ? CliApp.Success : CliApp.BadInput;
+    }
+
+    private static BatchResult RunInFolder(CommandSpec command, ParsedArgs args, string input, string output, TextWriter warnings)
+    {
+        var job = new FileJob(input, output, Stream.Null, Stream.Null, warnings) { Threads = 1, Quiet = args.Quiet };
+        try
+        {
+            Directory.CreateDirectory(Path.GetDirectoryName(output)!);
+            command.RunFile!(args, job);
+            return Result(job, null);
+        }
+        catch (Exception e) when (IsFileFailure(e))
+        {
+            return Result(job, ErrorLine(input, e));
+        }
+    }
+
+    /// <summary>The summary on stderr: the count, then each failed file's one-line error; with -q the errors only.</summary>
+    private static void Summarize(ParsedArgs args, string folder, BatchResult[] results, TextWriter stderr)
+    {
+        BatchResult[] failed = [.. results.Where(r => !r.Ok)];
+        if (!args.Quiet)
+        {
+            CliApp.WriteError(stderr, $"{results.Length - failed.Length} of {results.Length} files written to {folder}{(failed.Length > 0 ? $"; {failed.Length} failed:" : "")}");
+        }
+
+        foreach (BatchResult result in failed)
+        {
+            CliApp.WriteError(stderr, result.Error!);
+        }
+    }
+
+    private static string OutputFolder(ParsedArgs args, int count)
+    {
+        string? folder = args.Output;
+        if (folder is null or "-")
+        {
+            throw new UsageException($"{count} input{(count == 1 ? "" : "s")} need -o FOLDER for their outputs");
+        }
+
+        if (folder.Length == 0)
+        {
+            throw new UsageException("-o needs a folder name, not an empty string");
+        }
+
+        return File.Exists(folder) ? throw new UsageException($"-o '{folder}' is a file; several inputs, a folder or a shard need a folder") : folder;
+    }
+
+    /// <summary>Each input's output below <paramref name="folder"/>; two inputs that would write the same file are a usage error, before any work.</summary>
+    private static string[] OutputPaths(List<BatchInput> inputs, string folder, string extension)
+    {
+        string[] outputs = [.. inputs.Select(i => Path.Combine(folder, Path.ChangeExtension(i.Relative, extension)))];
+        IGrouping<string, int>? clash = Enumerable.Range(0, inputs.Count).GroupBy(i => outputs[i], StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
+        if (clash is not null)
+        {
+            throw new UsageException($"two inputs would write the same output '{clash.Key}': {string.Join(", ", clash.Select(i => inputs[i].Path))} (-r keeps folders' trees apart)");
+        }
+
+        return outputs;
+    }
+
+    private static void CreateFolder(string folder)
+    {
+        try
+        {
+            Directory.CreateDirectory(folder);
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new CliErrorException($"{folder}: error: cannot create the output folder: {e.Message}");
+        }
+    }
+
+    private static BatchResult Result(FileJob job, string? error) =>
+        new(job.Input, job.Output is null or "-" ? null : job.Output, error is null ? job.Frames : 0, job.Warnings, error);
+
+    private static bool IsFileFailure(Exception e) =>
+        e is BvhFormatException or CliErrorException or BvhOverflowException or UsageException or IOException or UnauthorizedAccessException;
+
+    private static string ErrorLine(string input, Exception e) =>
+        e is BvhFormatException or CliErrorException or BvhOverflowException ? e.Message : $"{input}: error: {e.Message}";
+}

@@ -1,0 +1,47 @@
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Cli;
+
+/// <summary>The library's values for the table's words (choices are already checked against the table).</summary>
+internal static class OptionValues
+{
+    public static PositionFormat Format(ParsedArgs args) => args.Choice("--format") switch
+    {
+        "csv" when args.Command == OptionTable.Positions && args.Choice("--layout") == "wide" => PositionFormat.WideCsv,
+        "csv" => PositionFormat.Csv,
+        "json" => PositionFormat.Json,
+        _ => PositionFormat.Text,
+    };
+
+    public static BvhTranslationMode Translation(string? word) => word == "add" ? BvhTranslationMode.Add : BvhTranslationMode.Replace;
+
+    public static BvhTranslationMode Translation(ParsedArgs args) => Translation(args.Choice("--translation"));
+
+    public static InterpolationMode Interpolation(ParsedArgs args) => args.Choice("--interpolate") == "nearest" ? InterpolationMode.Nearest : InterpolationMode.Slerp;
+
+    public static PlaybackEnd End(ParsedArgs args) => args.Choice("--end") switch
+    {
+        "loop" => PlaybackEnd.Loop,
+        "error" => PlaybackEnd.Error,
+        _ => PlaybackEnd.Clamp,
+    };
+
+    public static EulerOrder? Order(ParsedArgs args) =>
+        args.Text("--rotation-order") is string text && EulerOrders.TryParse(text, out EulerOrder order) ? order : null;
+
+    public static Matrix4d? Axes(ParsedArgs args) => args.Text("--axes") switch
+    {
+        "y-up-to-z-up" => BvhEdit.YUpToZUp,
+        "z-up-to-y-up" => BvhEdit.ZUpToYUp,
+        "unity" => BvhEdit.RightToLeftHanded,
+        _ => null,
+    };
+
+    /// <summary>The extension of a position-like output in a folder.</summary>
+    public static string Extension(string? format) => format switch
+    {
+        "json" => ".json",
+        "text" => ".txt",
+        _ => ".csv",
+    };
+}

@@ -1,0 +1,89 @@
+using System.Globalization;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Cli;
+
+/// <summary><c>bvhanimator [positions] FILE... [options]</c>: every node's world position for every selected frame.</summary>
+/// <remarks>Streams: memory stays constant whatever the file's length (except with <c>--fps</c>, which loads the take).</remarks>
+internal static class PositionsCommand
+{
+    public static void Validate(ParsedArgs args)
+    {
+        if (args.Choice("--layout") == "wide" && args.Choice("--format") != "csv")
+        {
+            throw new UsageException("--layout wide goes with --format csv");
+        }
+
+        if (args.Has("--interpolate") && !args.Has("--fps"))
+        {
+            throw new UsageException($"--interpolate goes with --fps: {args.Command} interpolates only when it resamples");
+        }
+    }
+
+    public static void Run(ParsedArgs args, FileJob job)
+    {
+        if (args.Number("--fps") is double fps)
+        {
+            RunResampled(args, job, fps);
+            return;
+        }
+
+        using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
+        (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
+        job.Progress?.SetTotal(reader.DeclaredFrameCount);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"));
+        try
+        {
+            PositionExport.Write(reader, writer, OptionValues.Translation(args), start, end, job.Threads, job.Progress);
+        }
+        finally
+        {
+            job.Progress?.Clear();
+            job.Warn(reader.Warnings);
+        }
+
+        job.Frames = Math.Max(0, Math.Min(end, reader.FramesRead) - start);
+        target.Commit();
+    }
+
+    /// <summary>Resampling needs frames on both sides of each time: the whole take is loaded; samples stream, one at a time.</summary>
+    private static void RunResampled(ParsedArgs args, FileJob job, double fps)
+    {
+        BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
+        job.Warn(data.Warnings);
+        if (data.FrameCount == 0)
+        {
+            throw new CliErrorException($"{job.Input}: error: the file has no frames to resample");
+        }
+
+        long frames = BvhEdit.ResampledFrameCount(data, fps);
+        if (frames > int.MaxValue)
+        {
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{job.Input}', more than {int.MaxValue}"));
+        }
+
+        int count = (int)frames;
+        (int start, int end) = args.Frames.Resolve(count);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, 1.0 / fps, data.SourceName, args.Int("--precision"));
+        var positions = new Vector3d[sampler.NodeCount];
+        for (int k = start; k < Math.Min(end, count); k++)
+        {
+            try
+            {
+                sampler.SamplePositions(k / fps, positions);
+                writer.WriteFrame(k, positions);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, k);
+            }
+        }
+
+        writer.Complete();
+        job.Frames = Math.Max(0, Math.Min(end, count) - start);
+        target.Commit();
+    }
+}

@@ -1,0 +1,14 @@
+namespace BvhAnimator.Cli;
+
+/// <summary>One command: its name, one line for the command list, its synopsis, what it does, two examples, and its run step.</summary>
+internal sealed record CommandSpec(string Name, string Summary, string[] Synopsis, string Description, string[] Examples)
+{
+    /// <summary>Runs the command on one input (null for completion, which reads no files).</summary>
+    public Action<ParsedArgs, FileJob>? RunFile { get; init; }
+
+    /// <summary>Checks what the table cannot (options that go together) before any work.</summary>
+    public Action<ParsedArgs>? Validate { get; init; }
+
+    /// <summary>The extension of each output in a folder (<c>-o DIR</c>), from the options.</summary>
+    public Func<ParsedArgs, string> Extension { get; init; } = _ => ".txt";
+}

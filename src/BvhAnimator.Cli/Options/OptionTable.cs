@@ -1,0 +1,77 @@
+namespace BvhAnimator.Cli;
+
+/// <summary>
+/// Every option of every command, declared once: the parser, the range checks, each command's help,
+/// "did you mean", the shell completions and the README's option table all come from here.
+/// </summary>
+internal static class OptionTable
+{
+    public const string Positions = "positions";
+    public const string Info = "info";
+    public const string Sample = "sample";
+    public const string Matrices = "matrices";
+    public const string Convert = "convert";
+    public const string Render = "render";
+    public const string Completion = "completion";
+
+    /// <summary>The commands that read BVH files.</summary>
+    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Convert, Render];
+
+    private static readonly string[] s_all = [.. FileCommands, Completion];
+    private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
+
+    public static readonly OptionSpec[] All =
+    [
+        new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each", FileCommands),
+        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Render])
+        {
+            Choices = ["text", "csv", "json"],
+            Default = "text",
+            Variants = new Dictionary<string, OptionVariant>(StringComparer.Ordinal)
+            {
+                [Info] = new(["text", "json"], "text", "text: the tree; json: one document (schema in the README)"),
+                [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
+                [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take (default: from the -o name; svg for a folder)"),
+                [Positions] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document"),
+            },
+        },
+        new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
+        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Convert]),
+        new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET (the input's convention for convert)", s_poses) { Choices = ["replace", "add"], Default = "replace" },
+        new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
+        new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (loads the whole file)", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
+        new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame (with --fps for positions and convert)", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
+        new("--time", "-T", OptionKind.Times, "T[,T2...]", "playback times in seconds (repeatable)", [Sample]),
+        new("--speed", null, OptionKind.Number, "S", "playback speed (2 = twice as fast)", [Sample]) { Min = OptionRanges.MinSpeed, Max = OptionRanges.MaxSpeed, Default = "1" },
+        new("--end", null, OptionKind.Choice, "", "past the last frame: hold it, loop, or fail", [Sample]) { Choices = ["clamp", "loop", "error"], Default = "clamp" },
+        new("--axes", null, OptionKind.Choice, "", "change of axes; unity = Unity's left-handed frame (x' = -x)", [Convert]) { Choices = ["y-up-to-z-up", "z-up-to-y-up", "unity"] },
+        new("--rotation-order", null, OptionKind.Choice, "", "every joint's rotations in one Euler order", [Convert]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
+        new("--scale", null, OptionKind.Scale, "S", "multiply every length by S", [Convert]),
+        new("--to-translation", null, OptionKind.Choice, "", "rewrite position channels to the other convention", [Convert]) { Choices = ["replace", "add"] },
+        new("--decimals", null, OptionKind.Int, "N", "decimals written", [Convert]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
+        new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Min = int.MinValue, Max = int.MaxValue, Default = "0" },
+        new("--view", null, OptionKind.Choice, "", "the camera (front looks along -Z, Y up)", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },
+        new("--yaw", null, OptionKind.Number, "D", "camera degrees about +Y (with --pitch, in place of --view)", [Render]) { Min = -3600, Max = 3600 },
+        new("--pitch", null, OptionKind.Number, "D", "camera elevation in degrees (90 looks down)", [Render]) { Min = -90, Max = 90 },
+        new("--width", null, OptionKind.Int, "W", "picture width in pixels", [Render]) { Min = 64, Max = 8192, Default = "800" },
+        new("--height", null, OptionKind.Int, "H", "picture height in pixels", [Render]) { Min = 64, Max = 8192, Default = "800" },
+        new("--labels", null, OptionKind.Flag, "", "joint names in the SVG", [Render]),
+        new("--no-grid", null, OptionKind.Flag, "", "no ground grid", [Render]),
+        new("--lenient", null, OptionKind.Flag, "", "salvage damaged motion data, each problem a warning", FileCommands),
+        new("--recursive", "-r", OptionKind.Flag, "", "walk folders' subfolders too, mirroring the tree under -o DIR", FileCommands),
+        new("--threads", "-j", OptionKind.Int, "N", "threads (files in parallel for many inputs); 0 = one per core, at most 4 per core used", FileCommands) { Min = 0, Max = OptionRanges.MaxThreadsOption, Default = "0" },
+        new("--shard", null, OptionKind.Shard, "K/N", "only shard K of N (1-based) of the inputs, by a stable hash of each path below its folder", FileCommands),
+        new("--report", null, OptionKind.Text, "FILE.json", "write a JSON report: per input its status, output, frames, warnings and error", FileCommands),
+        new("--quiet", "-q", OptionKind.Flag, "", "print errors only: no warnings, no summary", FileCommands),
+        new("--help", "-h", OptionKind.Flag, "", "this help", s_all),
+    ];
+
+    /// <summary>The option named <paramref name="name"/> (long name or alias), or null.</summary>
+    public static OptionSpec? Find(string name) => All.FirstOrDefault(o => o.Name == name || o.Short == name);
+
+    /// <summary>The options <paramref name="command"/> takes, in table order.</summary>
+    public static IEnumerable<OptionSpec> For(string command) => All.Where(o => o.Commands.Contains(command));
+
+    /// <summary>The spec of an option by long name (a programming error if missing).</summary>
+    public static OptionSpec Get(string name) => Find(name) ?? throw new InvalidOperationException($"no option {name}");
+}
