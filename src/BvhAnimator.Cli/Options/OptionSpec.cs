@@ -51,6 +51,7 @@ internal sealed record OptionSpec(string Name, string? Short, OptionKind Kind, s
     /// <summary>The range of a numeric option in words, or null.</summary>
     public string? RangeText => Kind switch
     {
+        OptionKind.Int when Min <= int.MinValue => "any whole number",
         OptionKind.Int => string.Create(CultureInfo.InvariantCulture, $"whole number, {Bound(Min)} to {Bound(Max)}"),
         OptionKind.Number => string.Create(CultureInfo.InvariantCulture, $"{Bound(Min)} to {Bound(Max)}"),
         OptionKind.Scale => string.Create(CultureInfo.InvariantCulture, $"size {OptionRanges.MinScale:0.##########} to {OptionRanges.MaxScale:0.##########}, either sign"),
@@ -58,6 +59,5 @@ internal sealed record OptionSpec(string Name, string? Short, OptionKind Kind, s
         _ => null,
     };
 
-    private static string Bound(double value) =>
-        value <= int.MinValue ? "any" : value >= int.MaxValue ? "any" : value.ToString("0.##########", CultureInfo.InvariantCulture);
+    private static string Bound(double value) => value.ToString("0.##########", CultureInfo.InvariantCulture);
 }

@@ -10,7 +10,6 @@ public sealed class CliRenderTests
 
     [Theory]
     [InlineData("--fromat", "--format")]
-    [InlineData("--frame", "--frames")]
     [InlineData("--precison", "--precision")]
     [InlineData("--lenent", "--lenient")]
     public void Run_MistypedOption_SuggestsTheClosest(string typo, string suggestion)
@@ -18,6 +17,14 @@ public sealed class CliRenderTests
         CliResult result = CliRunner.Run(s_kneel, typo, "1");
         Assert.Equal(2, result.ExitCode);
         Assert.Contains($"unknown option '{typo}'; did you mean '{suggestion}'?", result.Stderr, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Run_OptionOfAnotherCommand_NamesThatCommandAndSuggestsTheClosest()
+    {
+        CliResult result = CliRunner.Run(s_kneel, "--frame", "1");
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains("'--frame' is an option of render; positions does not take it; did you mean '--frames'?", result.Stderr, StringComparison.Ordinal);
     }
 
     [Fact]

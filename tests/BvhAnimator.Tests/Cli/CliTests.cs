@@ -242,11 +242,11 @@ public sealed class CliTests
     }
 
     [Fact]
-    public void Info_Folder_ExitsOne()
+    public void Info_FolderWithoutOutputFolder_IsAUsageError()
     {
-        CliResult result = CliRunner.Run("info", TestPaths.DataDir);
-        Assert.Equal(1, result.ExitCode);
-        Assert.Contains("is a folder", result.Stderr, StringComparison.Ordinal);
+        CliResult result = CliRunner.Run("info", Path.GetDirectoryName(s_kneel)!);
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains("inputs need -o FOLDER", result.Stderr, StringComparison.Ordinal);
     }
 
     [Theory]
@@ -403,7 +403,7 @@ public sealed class CliTests
             CliResult result = CliRunner.Run(inputs, TestPaths.DataFile("dme_cmu_rest_1frame.bvh"), "-f", "csv", "-o", outputs);
             Assert.Equal(1, result.ExitCode);
             Assert.Contains("bad.bvh(2,5): error: ROOT needs a name on the same line", result.Stderr, StringComparison.Ordinal);
-            Assert.EndsWith("3 of 4 files written to " + outputs + "; 1 failed", result.Stderr.Trim(), StringComparison.Ordinal);
+            Assert.EndsWith($"3 of 4 files written to {outputs}; 1 failed:\n{Path.Combine(inputs, "bad.bvh")}(2,5): error: ROOT needs a name on the same line", result.Stderr.Trim().ReplaceLineEndings("\n"), StringComparison.Ordinal);
             Assert.Equal(["a.csv", "b.csv", "dme_cmu_rest_1frame.csv"], Directory.GetFiles(outputs).Select(Path.GetFileName).Order(StringComparer.Ordinal));
             Assert.Equal(CliRunner.Run(s_kneel, "-f", "csv").StdoutBytes, File.ReadAllBytes(Path.Combine(outputs, "b.csv")));
         }
