@@ -1,8 +1,10 @@
+using BvhAnimator.Cli;
+
 namespace BvhAnimator.Tests;
 
 /// <summary>
-/// Random argument vectors for the command-line fuzz, from a table of every command and every option
-/// (as <c>HelpText</c> and the commands' switches name them) with valid and hostile values.
+/// Random argument vectors for the command-line fuzz, from the CLI's option table (every command and
+/// every option it takes) with valid and hostile values.
 /// </summary>
 internal sealed class CliFuzzArguments
 {
@@ -33,67 +35,33 @@ internal sealed class CliFuzzArguments
         ["fps"] = ["30", "24", "60", "0.5", "120"],
         ["range"] = ["0", "1", "-1", "0:1", "1:", "-1:", ":2", "0:0", "0:2"],
         ["time"] = ["0", "0.5", "0.02", "1,2", "0.01,0.03"],
-        ["format"] = ["text", "csv", "json"],
-        ["layout"] = ["long", "wide"],
-        ["translation"] = ["replace", "add"],
-        ["interpolate"] = ["slerp", "nearest"],
-        ["end"] = ["clamp", "loop", "error"],
-        ["axes"] = ["y-up-to-z-up", "z-up-to-y-up", "unity"],
-        ["order"] = ["XYZ", "ZYX", "YXZ"],
-        ["view"] = ["front", "side", "top", "three-quarter"],
-        ["renderformat"] = ["svg", "html"],
+        ["shard"] = ["1/1", "1/2", "2/2", "1/3", "3/3"],
     };
 
     /// <summary>--fps values whose frame count no output cap bounds once the output is a file or a buffer.</summary>
     private static readonly HashSet<string> s_hugeFps = ["1e308", "2147483647", "2147483648", "99999999999999999999999", "1000"];
 
+    /// <summary>Hostile words for the options that take a word, by option name; the table's choices are the valid ones.</summary>
     private static readonly Dictionary<string, string[]> s_words = new(StringComparer.Ordinal)
     {
-        ["format"] = ["text", "csv", "json", "JSON", "Csv", "xml", "svg", "html", "", "-"],
-        ["layout"] = ["long", "wide", "WIDE", "tall", ""],
-        ["translation"] = ["replace", "add", "ADD", "subtract", ""],
-        ["interpolate"] = ["slerp", "nearest", "NEAREST", "cubic", ""],
-        ["end"] = ["clamp", "loop", "error", "LOOP", "wrap", ""],
-        ["axes"] = ["y-up-to-z-up", "z-up-to-y-up", "unity", "left-handed", "x-up", ""],
-        ["order"] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "zyx", "XXY", "XY", ""],
-        ["view"] = ["front", "side", "top", "three-quarter", "THREE-QUARTER", "back", ""],
-        ["renderformat"] = ["svg", "html", "SVG", "png", ""],
+        ["--format"] = ["text", "csv", "json", "JSON", "Csv", "xml", "svg", "html", "", "-"],
+        ["--layout"] = ["long", "wide", "WIDE", "tall", ""],
+        ["--translation"] = ["replace", "add", "ADD", "subtract", ""],
+        ["--to-translation"] = ["replace", "add", "ADD", "subtract", ""],
+        ["--interpolate"] = ["slerp", "nearest", "NEAREST", "cubic", ""],
+        ["--end"] = ["clamp", "loop", "error", "LOOP", "wrap", ""],
+        ["--axes"] = ["y-up-to-z-up", "z-up-to-y-up", "unity", "left-handed", "x-up", ""],
+        ["--rotation-order"] = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "zyx", "XXY", "XY", ""],
+        ["--view"] = ["front", "side", "top", "three-quarter", "THREE-QUARTER", "back", ""],
     };
 
-    /// <summary>Every command's options: name, and the kind of value it takes (null for a switch).</summary>
-    private static readonly Dictionary<string, (string Name, string? Kind)[]> s_commands = new(StringComparer.Ordinal)
-    {
-        ["positions"] =
-        [
-            ("-f", "format"), ("--format", "format"), ("--layout", "layout"), ("--frames", "range"), ("-t", "translation"), ("--translation", "translation"),
-            ("-p", "int"), ("--precision", "int"), ("-o", "output"), ("--output", "output"), ("-j", "int"), ("--threads", "int"), ("--lenient", null),
-            ("--fps", "fps"), ("--interpolate", "interpolate"), ("-h", null), ("--help", null),
-        ],
-        ["info"] = [("--lenient", null), ("-h", null), ("--help", null)],
-        ["sample"] =
-        [
-            ("--time", "time"), ("-T", "time"), ("--interpolate", "interpolate"), ("--speed", "number"), ("--end", "end"), ("-f", "format"), ("--format", "format"),
-            ("-p", "int"), ("--precision", "int"), ("-t", "translation"), ("--translation", "translation"), ("-o", "output"), ("--output", "output"),
-            ("--lenient", null), ("--frames", "range"), ("-h", null), ("--help", null),
-        ],
-        ["matrices"] =
-        [
-            ("-f", "format"), ("--format", "format"), ("--frames", "range"), ("-p", "int"), ("--precision", "int"), ("-t", "translation"),
-            ("--translation", "translation"), ("-o", "output"), ("--output", "output"), ("--lenient", null), ("-h", null), ("--help", null),
-        ],
-        ["convert"] =
-        [
-            ("--frames", "range"), ("--fps", "fps"), ("--interpolate", "interpolate"), ("--axes", "axes"), ("--rotation-order", "order"), ("--scale", "number"),
-            ("--to-translation", "translation"), ("-t", "translation"), ("--translation", "translation"), ("--decimals", "int"), ("-o", "output"),
-            ("--output", "output"), ("--lenient", null), ("-h", null), ("--help", null),
-        ],
-        ["render"] =
-        [
-            ("-o", "output"), ("--output", "output"), ("-f", "renderformat"), ("--format", "renderformat"), ("--frame", "int"), ("--view", "view"),
-            ("--yaw", "number"), ("--pitch", "number"), ("--width", "int"), ("--height", "int"), ("--labels", null), ("--no-grid", null),
-            ("-t", "translation"), ("--translation", "translation"), ("--lenient", null), ("-h", null), ("--help", null),
-        ],
-    };
+    private static readonly string[] s_shards = ["0/1", "2/1", "1/0", "1", "a/b", "-1/2", "1/1000001", "", "1/2/3"];
+
+    /// <summary>Every command's options, from the CLI's own option table: name, and the kind of value it takes (null for a switch).</summary>
+    private static readonly Dictionary<string, (string Name, string? Kind)[]> s_commands = OptionTable.FileCommands.ToDictionary(
+        c => c,
+        c => OptionTable.For(c).SelectMany(o => o.Names.Select(n => (n, KindOf(o, c)))).ToArray(),
+        StringComparer.Ordinal);
 
     private static readonly string[] s_commandNames = [.. s_commands.Keys];
 
@@ -135,7 +103,7 @@ internal sealed class CliFuzzArguments
 
         string command = s_commandNames[_random.Next(s_commandNames.Length)];
         var args = new List<string>();
-        int inputs = _random.Next(20) switch { 0 => 0, 1 => 2, 2 when command == "positions" => 3, 3 when command == "positions" => 2, _ => 1 };
+        int inputs = _random.Next(20) switch { 0 => 0, 1 => 2, 2 => 3, 3 => 2, _ => 1 };
         for (int i = 0; i < inputs; i++)
         {
             args.Insert(_random.Next(args.Count + 1), Input());
@@ -172,6 +140,7 @@ internal sealed class CliFuzzArguments
         2 => [Pick(["-h", "--help", "help"])],
         3 => ["help", Pick([.. s_commandNames, "bogus", "", "--help"])],
         4 => [Pick(s_junk), .. _random.Next(2) == 0 ? [Input()] : Array.Empty<string>()],
+        5 when _random.Next(2) == 0 => ["completion", Pick(["bash", "zsh", "pwsh", "fish", "", "-h"])],
         _ => [Pick(["posiitons", "rendr", "inf", "convrt", "sampel", "matrix"]), Input()],
     };
 
@@ -230,7 +199,31 @@ internal sealed class CliFuzzArguments
         "range" => Pick(s_ranges),
         "time" => Pick(s_times),
         "output" => Pick(_outputs),
-        _ => Pick(s_words[kind]),
+        "shard" => Pick(s_shards),
+        _ when kind.StartsWith("choice:", StringComparison.Ordinal) => Choice(kind),
+        _ => throw new InvalidOperationException(kind),
+    };
+
+    /// <summary>A word for <c>choice:COMMAND:OPTION</c>: mostly one of the table's choices for that command.</summary>
+    private string Choice(string kind)
+    {
+        string[] parts = kind.Split(':');
+        OptionSpec option = OptionTable.Get(parts[2]);
+        return _random.Next(4) < 3 ? Pick(option.ChoicesFor(parts[1])) : Pick(s_words.GetValueOrDefault(option.Name) ?? [.. option.ChoicesFor(parts[1]), "", "bogus"]);
+    }
+
+    private static string? KindOf(OptionSpec option, string command) => option.Kind switch
+    {
+        OptionKind.Flag => null,
+        OptionKind.Text => "output", // -o and --report: both confined to the fuzz's output folder
+        OptionKind.Choice => $"choice:{command}:{option.Name}",
+        OptionKind.Int => "int",
+        OptionKind.Number => option.Name == "--fps" ? "fps" : "number",
+        OptionKind.Scale => "number",
+        OptionKind.Times => "time",
+        OptionKind.Frames => "range",
+        OptionKind.Shard => "shard",
+        _ => throw new InvalidOperationException(option.Kind.ToString()),
     };
 
     /// <summary>
@@ -242,6 +235,12 @@ internal sealed class CliFuzzArguments
     private string[] Bound(string command, List<string> args)
     {
         Confine(args);
+        if (args.Any(a => a is "-r" or "--recursive"))
+        {
+            // Below the root are the huge files and the outputs themselves: recursion takes the inputs' folder.
+            args = [.. args.Select(a => a == _files.Root + "/" ? _files.InFolder : a)];
+        }
+
         for (int i = 1; i < args.Count; i++)
         {
             // 2^31 frames per second asks for a legitimately endless output (some 10^8 frames here);
@@ -252,7 +251,7 @@ internal sealed class CliFuzzArguments
         }
 
         bool toFile = command is "render" or "convert"
-            || args.Any(a => a.StartsWith("--frames", StringComparison.Ordinal))
+            || args.Any(a => a.StartsWith("--frames", StringComparison.Ordinal) || a.StartsWith("--shard", StringComparison.Ordinal) || a.StartsWith("--report", StringComparison.Ordinal))
             || args.Any(a => a == _files.InFolder || a == _files.Root + "/")
             || args.Count(a => _files.Bounded.Contains(a) || _files.Huge.Contains(a)) > 1;
         for (int i = 0; i < args.Count && !toFile; i++)
@@ -282,7 +281,7 @@ internal sealed class CliFuzzArguments
     {
         for (int i = 0; i < args.Count; i++)
         {
-            if (args[i] is "-o" or "--output" && i + 1 < args.Count)
+            if (args[i] is "-o" or "--output" or "--report" && i + 1 < args.Count)
             {
                 args[i + 1] = Inside(args[i + 1]);
                 i++;
@@ -290,6 +289,10 @@ internal sealed class CliFuzzArguments
             else if (args[i].StartsWith("--output=", StringComparison.Ordinal))
             {
                 args[i] = "--output=" + Inside(args[i]["--output=".Length..]);
+            }
+            else if (args[i].StartsWith("--report=", StringComparison.Ordinal))
+            {
+                args[i] = "--report=" + Inside(args[i]["--report=".Length..]);
             }
         }
     }

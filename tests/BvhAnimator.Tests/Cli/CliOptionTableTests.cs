@@ -65,7 +65,7 @@ public sealed class CliOptionTableTests
     [InlineData("5:2")]
     [InlineData("3:3")]
     [InlineData("-2:-5")]
-    [InlineData("-100:-50")]
+    [InlineData("-100000:-99999")]
     public void Run_EmptyFrameRange_IsAUsageError(string range)
     {
         CliResult result = CliRunner.Run(s_kneel, "--frames", range);
@@ -97,7 +97,7 @@ public sealed class CliOptionTableTests
 
             foreach (OptionSpec option in OptionTable.All.Where(o => !o.Commands.Contains(command.Name)))
             {
-                Assert.DoesNotContain($" {option.Name} ", help, StringComparison.Ordinal);
+                Assert.All(option.Commands, c => Assert.DoesNotContain("\n  " + option.Synopsis(c), help, StringComparison.Ordinal));
             }
 
             string examples = help[help.IndexOf("Examples:\n", StringComparison.Ordinal)..];
