@@ -67,6 +67,41 @@ public sealed class CliFormatTests
     }
 
     [Theory]
+    [InlineData("positions")]
+    [InlineData("info")]
+    [InlineData("matrices")]
+    [InlineData("sample", "--time", "0")]
+    [InlineData("convert", "-o", "-")]
+    [InlineData("render", "-o", "-", "-f", "svg")]
+    public void Run_EndOfOptions_EveryCommandTakesTheNextArgumentAsAFile(string command, params string[] options)
+    {
+        CliResult result = CliRunner.Run([command, .. options, "--", "-missing.bvh"]);
+        Assert.Equal(1, result.ExitCode);
+        Assert.Equal("./-missing.bvh: error: no such file", result.Stderr.Trim());
+    }
+
+    [Fact]
+    public void Run_ReportForOneInput_DescribesItAndTheOutput()
+    {
+        string report = Path.Combine(Path.GetTempPath(), $"bvhanimator-report-{Guid.NewGuid():N}.json");
+        try
+        {
+            CliResult result = CliRunner.Run("matrices", s_kneel, "--frames", "0:2", "--report", report);
+            Assert.Equal(0, result.ExitCode);
+            using var json = JsonDocument.Parse(File.ReadAllBytes(report));
+            JsonElement file = Assert.Single(json.RootElement.GetProperty("files").EnumerateArray());
+            Assert.Equal(s_kneel, file.GetProperty("input").GetString());
+            Assert.Equal("ok", file.GetProperty("status").GetString());
+            Assert.Equal(JsonValueKind.Null, file.GetProperty("output").ValueKind);
+            Assert.Equal(2, file.GetProperty("frames").GetInt32());
+        }
+        finally
+        {
+            File.Delete(report);
+        }
+    }
+
+    [Theory]
     [InlineData("bash")]
     [InlineData("zsh")]
     [InlineData("pwsh")]
