@@ -83,7 +83,7 @@ internal static class Completion
         s.Append("    $commands = @(").AppendJoin(", ", Commands.Select(c => $"'{c}'")).Append(")\n");
         s.Append("    $cmd = 'positions'\n");
         s.Append("    foreach ($w in $words) { if ($commands -contains $w) { $cmd = $w; break } }\n");
-        s.Append("    $before = if ($wordToComplete) { $words[0..($words.Count - 2)] } else { $words }\n");
+        s.Append("    $before = if ($wordToComplete) { @($words | Select-Object -First ([Math]::Max(0, $words.Count - 1))) } else { $words }\n");
         s.Append("    $prev = if ($before.Count -gt 0) { $before[-1] } else { '' }\n");
         s.Append("    $candidates = if ($bvhanimatorChoices.ContainsKey(\"$cmd $prev\")) { $bvhanimatorChoices[\"$cmd $prev\"] }\n");
         s.Append("        elseif ($cmd -eq 'completion' -and $wordToComplete -notlike '-*') { @(").AppendJoin(", ", Shells.Select(c => $"'{c}'")).Append(") }\n");
