@@ -25,40 +25,7 @@ internal static class CliApp
     {
         try
         {
-            if (args.Length == 0)
-            {
-                stderr.WriteLine("bvhanimator: error: no input file");
-                stderr.WriteLine(HelpText.TryHelp);
-                return BadUsage;
-            }
-
-            string first = args[0];
-            string[] rest = args[1..];
-            switch (first)
-            {
-                case "-h" or "--help" or "help":
-                    WriteText(stdout, rest.Length == 0 ? HelpText.Main : rest[0] == OptionsTableArgument ? HelpText.MarkdownTable() : HelpText.ForCommand(rest[0]));
-                    return Success;
-                case "--version":
-                    WriteText(stdout, $"bvhanimator {Version}\n");
-                    return Success;
-                case OptionTable.Completion:
-                    return RunCompletion(rest, stdout);
-                default:
-                    if (CommandTable.Find(first) is CommandSpec command)
-                    {
-                        return RunCommand(command, rest, stdin, stdout, stderr);
-                    }
-
-                    // Not a command: a file. A word close to a command name that is no file is a typo.
-                    if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
-                        && Suggest.Closest(first, Suggest.Commands) is string closest)
-                    {
-                        throw new UsageException($"unknown command '{first}'; did you mean '{closest}'?");
-                    }
-
-                    return RunCommand(CommandTable.Find(OptionTable.Positions)!, args, stdin, stdout, stderr);
-            }
+            return Dispatch(args, stdin, stdout, stderr);
         }
         catch (UsageException e)
         {
@@ -66,19 +33,10 @@ internal static class CliApp
             stderr.WriteLine(HelpText.TryHelp);
             return BadUsage;
         }
-        catch (BvhFormatException e)
+        catch (Exception e) when (e is BvhFormatException or CliErrorException or BvhOverflowException)
         {
+            // Bad input: the messages already name the file (and line and column, or frame and joint).
             WriteError(stderr, e.Message);
-            return BadInput;
-        }
-        catch (CliErrorException e)
-        {
-            WriteError(stderr, e.Message);
-            return BadInput;
-        }
-        catch (BvhOverflowException e)
-        {
-            stderr.WriteLine(e.Message);
             return BadInput;
         }
         catch (IOException e) when (IsBrokenPipe(e))
@@ -96,6 +54,45 @@ internal static class CliApp
         {
             WriteError(stderr, $"bvhanimator: error: {e.Message}");
             return BadInput;
+        }
+    }
+
+    /// <summary>Picks the command (or help, version, completion) for the arguments and runs it.</summary>
+    private static int Dispatch(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    {
+        if (args.Length == 0)
+        {
+            stderr.WriteLine("bvhanimator: error: no input file");
+            stderr.WriteLine(HelpText.TryHelp);
+            return BadUsage;
+        }
+
+        string first = args[0];
+        string[] rest = args[1..];
+        switch (first)
+        {
+            case "-h" or "--help" or "help":
+                WriteText(stdout, rest.Length == 0 ? HelpText.Main : rest[0] == OptionsTableArgument ? HelpText.MarkdownTable() : HelpText.ForCommand(rest[0]));
+                return Success;
+            case "--version":
+                WriteText(stdout, $"bvhanimator {Version}\n");
+                return Success;
+            case OptionTable.Completion:
+                return RunCompletion(rest, stdout);
+            default:
+                if (CommandTable.Find(first) is CommandSpec command)
+                {
+                    return RunCommand(command, rest, stdin, stdout, stderr);
+                }
+
+                // Not a command: a file. A word close to a command name that is no file is a typo.
+                if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
+                    && Suggest.Closest(first, Suggest.Commands) is string closest)
+                {
+                    throw new UsageException($"unknown command '{first}'; did you mean '{closest}'?");
+                }
+
+                return RunCommand(CommandTable.Find(OptionTable.Positions)!, args, stdin, stdout, stderr);
         }
     }
 
