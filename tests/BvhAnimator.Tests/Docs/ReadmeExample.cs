@@ -9,15 +9,14 @@ internal static class ReadmeExample
     // README begin
     public static void PrintHeadPath(string path, TextWriter output)
     {
-        BvhData data = BvhParser.ParseFile(path);
-        var kinematics = new ForwardKinematics(data.Skeleton); // BvhTranslationMode.Replace by default
-        var positions = new Vector3d[kinematics.NodeCount];    // one per joint and End Site
-        BvhJoint head = data.Skeleton.FindJoint("head_End")!;
+        BvhData data = BvhParser.ParseFile(path);          // a path; ParseText reads BVH text
+        var kinematics = new ForwardKinematics(data);        // BvhTranslationMode.Replace by default
+        BvhJoint head = data["head_End"];                    // the End Site above the head; throws with a suggestion if absent
 
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{data.FrameCount} frames, {1.0 / data.FrameTime:0} fps"));
         for (int frame = 0; frame < data.FrameCount; frame += 30)
         {
-            kinematics.ComputePositions(data.GetFrame(frame), positions); // allocates nothing
+            Vector3d[] positions = kinematics.ComputePositions(frame); // one per joint and End Site, 0-based frames
             output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"frame {frame,2}: top of head at {positions[head.Index]:F2}"));
         }
     }
