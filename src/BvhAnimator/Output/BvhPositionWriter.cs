@@ -5,7 +5,7 @@ namespace BvhAnimator.Output;
 /// <summary>Writes world positions, frame by frame, as UTF-8 text.</summary>
 /// <remarks>
 /// <para>
-/// Rows follow HIERARCHY order (<see cref="BvhJoint.Index"/>), End Sites included; frames are numbered
+/// Rows follow HIERARCHY order (<see cref="BvhJoint.Index"/>), End Sites included (only the <see cref="Nodes"/> selected, when a selection is given); frames are numbered
 /// 0-based as in the file and <c>time = frame * FrameTime</c> seconds. Numbers are written with the
 /// invariant culture and a fixed number of decimals (<see cref="Precision"/>; times with at least 6);
 /// a value that rounds to zero is written without a minus sign.
@@ -19,7 +19,8 @@ public abstract class BvhPositionWriter
     /// <param name="skeleton">The hierarchy whose nodes are written.</param>
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
-    protected BvhPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision)
+    /// <param name="nodes">The nodes written, of <paramref name="skeleton"/>; every node when null.</param>
+    protected BvhPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
@@ -29,6 +30,7 @@ public abstract class BvhPositionWriter
         Skeleton = skeleton;
         FrameTime = frameTime;
         Precision = precision;
+        Nodes = Selection(skeleton, nodes);
     }
 
     /// <summary>The hierarchy whose nodes are written.</summary>
@@ -39,6 +41,9 @@ public abstract class BvhPositionWriter
 
     /// <summary>Decimals per coordinate.</summary>
     public int Precision { get; }
+
+    /// <summary>The nodes written, in HIERARCHY order: every node unless a selection was given.</summary>
+    public NodeSelection Nodes { get; }
 
     /// <summary>The stream written to.</summary>
     protected Stream Output { get; }
@@ -62,16 +67,18 @@ public abstract class BvhPositionWriter
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="sourceName">The source's name (written by the JSON format).</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
+    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; every node when null.</param>
     /// <returns>A new writer.</returns>
-    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
+    /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton.</exception>
+    public static BvhPositionWriter Create(PositionFormat format, Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(sourceName);
         return format switch
         {
-            PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision),
-            PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision),
-            PositionFormat.WideCsv => new WideCsvPositionWriter(output, skeleton, frameTime, precision),
-            PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision),
+            PositionFormat.Text => new TextPositionWriter(output, skeleton, frameTime, precision, nodes),
+            PositionFormat.Csv => new CsvPositionWriter(output, skeleton, frameTime, precision, nodes),
+            PositionFormat.WideCsv => new WideCsvPositionWriter(output, skeleton, frameTime, precision, nodes),
+            PositionFormat.Json => new JsonPositionWriter(output, skeleton, frameTime, sourceName, precision, nodes),
             _ => throw new ArgumentOutOfRangeException(nameof(format), format, "Unknown position format."),
         };
     }
@@ -110,6 +117,23 @@ public abstract class BvhPositionWriter
         {
             throw new ArgumentException($"{Skeleton.Joints.Count} positions are needed; {positions.Length} were given.", nameof(positions));
         }
+    }
+
+    /// <summary>The selection's indices, for the formatting loops.</summary>
+    internal int[] NodeIndices => Nodes.IndexArray;
+
+    /// <summary>The selected nodes, in HIERARCHY order.</summary>
+    internal IEnumerable<BvhJoint> SelectedJoints => Nodes.IndexArray.Select(i => Skeleton.Joints[i]);
+
+    /// <summary><paramref name="nodes"/>, checked to belong to <paramref name="skeleton"/>, or every node.</summary>
+    internal static NodeSelection Selection(BvhSkeleton skeleton, NodeSelection? nodes)
+    {
+        if (nodes is null)
+        {
+            return NodeSelection.All(skeleton);
+        }
+
+        return ReferenceEquals(nodes.Skeleton, skeleton) ? nodes : throw new ArgumentException("The selection is of another skeleton.", nameof(nodes));
     }
 
     /// <summary>Whether frames can be formatted apart, in any order and on several threads, with <see cref="FormatFrame"/>.</summary>

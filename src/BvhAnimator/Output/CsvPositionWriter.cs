@@ -9,16 +9,19 @@ namespace BvhAnimator.Output;
 public sealed class CsvPositionWriter : FrameFormattingWriter
 {
     private readonly byte[][] _names;
+    private readonly int[] _nodes;
 
     /// <summary>Creates the writer and writes the header line.</summary>
     /// <param name="output">The stream written to.</param>
     /// <param name="skeleton">The hierarchy whose nodes are written.</param>
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
-    public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
-        : base(output, skeleton, frameTime, precision)
+    /// <param name="nodes">The nodes written, of <paramref name="skeleton"/>; every node when null.</param>
+    public CsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6, NodeSelection? nodes = null)
+        : base(output, skeleton, frameTime, precision, nodes)
     {
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
+        _nodes = NodeIndices;
+        _names = [.. SelectedJoints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
         WriteHeader("frame,time,joint,x,y,z\n"u8);
     }
 
@@ -32,7 +35,7 @@ public sealed class CsvPositionWriter : FrameFormattingWriter
             sink.Append(prefix);
             sink.Append(_names[i]);
             Span<byte> free = sink.Free;
-            int n = FormatCsvPoint(positions[i], free);
+            int n = FormatCsvPoint(positions[_nodes[i]], free);
             free[n++] = (byte)'\n';
             sink.Advance(n);
         }

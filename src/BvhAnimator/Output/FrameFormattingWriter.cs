@@ -8,8 +8,8 @@ public abstract class FrameFormattingWriter : BvhPositionWriter
 {
     private readonly Utf8Buffer _buffer;
 
-    private protected FrameFormattingWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision)
-        : base(output, skeleton, frameTime, precision)
+    private protected FrameFormattingWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision, NodeSelection? nodes)
+        : base(output, skeleton, frameTime, precision, nodes)
     {
         _buffer = new Utf8Buffer(output);
     }

@@ -8,7 +8,7 @@ namespace BvhAnimator.Output;
 /// "frames": [{"frame", "time", "positions": [[x, y, z], ...]}, ...]}</c>, written with
 /// <see cref="Utf8JsonWriter"/>.
 /// </summary>
-/// <remarks>Coordinates have the digits the text and CSV formats give at <see cref="BvhPositionWriter.Precision"/> decimals (correctly rounded), trailing zeros dropped; a parent index of -1 marks a root.</remarks>
+/// <remarks>Coordinates have the digits the text and CSV formats give at <see cref="BvhPositionWriter.Precision"/> decimals (correctly rounded), trailing zeros dropped; a parent index of -1 marks a root. With a <see cref="NodeSelection"/>, "joints" and "positions" hold the selected nodes only and each parent is the nearest selected ancestor's index among them (-1 when none is selected).</remarks>
 public sealed class JsonPositionWriter : BvhPositionWriter
 {
     private readonly Utf8JsonWriter _json;
@@ -19,11 +19,12 @@ public sealed class JsonPositionWriter : BvhPositionWriter
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="sourceName">The source's name.</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
-    public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6)
-        : base(output, skeleton, frameTime, precision)
+    /// <param name="nodes">The nodes written, of <paramref name="skeleton"/>; every node when null.</param>
+    public JsonPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, int precision = 6, NodeSelection? nodes = null)
+        : base(output, skeleton, frameTime, precision, nodes)
     {
         ArgumentNullException.ThrowIfNull(sourceName);
-        _json = JsonNumbers.StartDocument(output, skeleton, frameTime, sourceName);
+        _json = JsonNumbers.StartDocument(output, Nodes, frameTime, sourceName);
     }
 
     /// <inheritdoc/>
@@ -34,8 +35,10 @@ public sealed class JsonPositionWriter : BvhPositionWriter
         _json.WriteNumber("frame", frame);
         JsonNumbers.WriteTime(_json, frame, time, Precision);
         _json.WriteStartArray("positions");
-        for (int i = 0; i < Skeleton.Joints.Count; i++)
+        int[] nodes = NodeIndices;
+        for (int k = 0; k < nodes.Length; k++)
         {
+            int i = nodes[k];
             Vector3d p = positions[i];
             _json.WriteStartArray();
             JsonNumbers.WriteFixed(_json, p.X, Precision, Skeleton.Joints[i].Name);

@@ -17,6 +17,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
     public const int MaxPaddedWidth = 32;
 
     private readonly byte[][] _paddedNames;
+    private readonly int[] _nodes;
     private readonly int _width;
 
     /// <summary>Creates the writer.</summary>
@@ -24,10 +25,12 @@ public sealed class TextPositionWriter : FrameFormattingWriter
     /// <param name="skeleton">The hierarchy whose nodes are written.</param>
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
-    public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
-        : base(output, skeleton, frameTime, precision)
+    /// <param name="nodes">The nodes written, of <paramref name="skeleton"/>; every node when null.</param>
+    public TextPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6, NodeSelection? nodes = null)
+        : base(output, skeleton, frameTime, precision, nodes)
     {
-        string[] names = [.. skeleton.Joints.Select(j => BvhText.EscapeControls(j.UniqueName))];
+        _nodes = NodeIndices;
+        string[] names = [.. SelectedJoints.Select(j => BvhText.EscapeControls(j.UniqueName))];
         int nameWidth = Math.Min(MaxPaddedWidth, names.Max(n => n.Length <= MaxPaddedWidth ? n.Length : 0));
         _paddedNames = [.. names.Select(n => Encoding.UTF8.GetBytes("  " + n.PadRight(nameWidth)))];
         _width = precision + 7;
@@ -53,7 +56,7 @@ public sealed class TextPositionWriter : FrameFormattingWriter
         for (int i = 0; i < _paddedNames.Length; i++)
         {
             sink.Append(_paddedNames[i]);
-            Vector3d p = positions[i];
+            Vector3d p = positions[_nodes[i]];
             AppendColumn(sink, p.X, number);
             AppendColumn(sink, p.Y, number);
             AppendColumn(sink, p.Z, number);

@@ -14,11 +14,12 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
     /// <param name="skeleton">The hierarchy whose nodes are written.</param>
     /// <param name="frameTime">Seconds per frame.</param>
     /// <param name="precision">Decimals per coordinate, 0 to 15.</param>
-    public WideCsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6)
-        : base(output, skeleton, frameTime, precision)
+    /// <param name="nodes">The nodes written, of <paramref name="skeleton"/>; every node when null.</param>
+    public WideCsvPositionWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision = 6, NodeSelection? nodes = null)
+        : base(output, skeleton, frameTime, precision, nodes)
     {
         var header = new StringBuilder("frame,time");
-        foreach (BvhJoint joint in skeleton.Joints)
+        foreach (BvhJoint joint in SelectedJoints)
         {
             foreach (string axis in new[] { ".x", ".y", ".z" })
             {
@@ -37,10 +38,10 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         free[n++] = (byte)',';
         n += FormatTime(time, free[n..]);
         sink.Advance(n);
-        int count = Skeleton.Joints.Count;
-        for (int i = 0; i < count; i++)
+        int[] nodes = NodeIndices;
+        for (int i = 0; i < nodes.Length; i++)
         {
-            sink.Advance(FormatCsvPoint(positions[i], sink.Free));
+            sink.Advance(FormatCsvPoint(positions[nodes[i]], sink.Free));
         }
 
         sink.Append((byte)'\n');

@@ -10,6 +10,7 @@ namespace BvhAnimator.Output;
 /// CSV: header <c>frame,time,joint,m11,m12,...,m44</c>, one row per node per frame, the 16 elements
 /// row by row (column-vector convention, <c>p' = M' * p</c>: the translation is <c>m14, m24, m34</c>). JSON:
 /// <c>{"source", "frameTime", "joints", "parents", "frames": [{"frame", "time", "matrices": [[16 numbers], ...]}]}</c>.
+/// A <see cref="NodeSelection"/> limits the nodes written (JSON parents then index the selection, as <see cref="NodeSelection.ParentIndices"/> says).
 /// Numbers use the invariant culture and a fixed number of decimals; frames are 0-based and times in seconds.
 /// </para>
 /// <para>
@@ -27,6 +28,7 @@ public sealed class WorldMatrixWriter
     private readonly Utf8Buffer? _csv;
     private readonly Utf8JsonWriter? _json;
     private readonly byte[][] _names;
+    private readonly int[] _nodes;
 
     /// <summary>Creates the writer and writes what comes before the first frame.</summary>
     /// <param name="output">The stream written to; flushed, not closed, by <see cref="Complete"/>.</param>
@@ -35,7 +37,9 @@ public sealed class WorldMatrixWriter
     /// <param name="sourceName">The source's name (written by JSON).</param>
     /// <param name="format">CSV or JSON.</param>
     /// <param name="precision">Decimals, 0 to 15.</param>
-    public WorldMatrixWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, MatrixFormat format, int precision = 6)
+    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; every node when null.</param>
+    /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton.</exception>
+    public WorldMatrixWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, MatrixFormat format, int precision = 6, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
@@ -46,10 +50,12 @@ public sealed class WorldMatrixWriter
         _output = output;
         _skeleton = skeleton;
         _precision = precision;
-        _names = [.. skeleton.Joints.Select(j => Encoding.UTF8.GetBytes(CsvText.Quote(j.UniqueName)))];
+        Nodes = BvhPositionWriter.Selection(skeleton, nodes);
+        _nodes = Nodes.IndexArray;
+        _names = [.. _nodes.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(skeleton.Joints[i].UniqueName)))];
         if (format == MatrixFormat.Json)
         {
-            _json = JsonNumbers.StartDocument(output, skeleton, frameTime, sourceName);
+            _json = JsonNumbers.StartDocument(output, Nodes, frameTime, sourceName);
         }
         else
         {
@@ -60,6 +66,9 @@ public sealed class WorldMatrixWriter
 
     /// <summary>The hierarchy written.</summary>
     public BvhSkeleton Skeleton => _skeleton;
+
+    /// <summary>The nodes written, in HIERARCHY order: every node unless a selection was given.</summary>
+    public NodeSelection Nodes { get; }
 
     /// <summary>Writes every frame's world matrices to a stream, then flushes it; it is not closed.</summary>
     /// <param name="data">The take.</param>
@@ -137,9 +146,9 @@ public sealed class WorldMatrixWriter
     /// <param name="world">Every node's world matrix, by <see cref="BvhJoint.Index"/>.</param>
     public void WriteFrame(int frame, double time, ReadOnlySpan<Matrix4d> world)
     {
-        if (world.Length < _names.Length)
+        if (world.Length < _skeleton.Joints.Count)
         {
-            throw new ArgumentException($"{_names.Length} matrices are needed; {world.Length} were given.", nameof(world));
+            throw new ArgumentException($"{_skeleton.Joints.Count} matrices are needed; {world.Length} were given.", nameof(world));
         }
 
         if (_json is not null)
@@ -171,7 +180,7 @@ public sealed class WorldMatrixWriter
         json.WriteNumber("frame", frame);
         JsonNumbers.WriteTime(json, frame, time, _precision);
         json.WriteStartArray("matrices");
-        for (int i = 0; i < _names.Length; i++)
+        foreach (int i in _nodes)
         {
             json.WriteStartArray();
             for (int e = 0; e < 16; e++)
@@ -192,10 +201,11 @@ public sealed class WorldMatrixWriter
         BvhOverflowException.CheckTime(time, frame);
         Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
         prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
-        for (int i = 0; i < _names.Length; i++)
+        for (int k = 0; k < _nodes.Length; k++)
         {
+            int i = _nodes[k];
             csv.Append(prefix);
-            csv.Append(_names[i]);
+            csv.Append(_names[k]);
             for (int e = 0; e < 16; e++)
             {
                 Span<byte> free = csv.Free;

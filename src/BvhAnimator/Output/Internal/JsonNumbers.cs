@@ -1,3 +1,4 @@
+using BvhAnimator.Output;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 
@@ -6,24 +7,24 @@ namespace BvhAnimator.Internal;
 /// <summary>The JSON both JSON writers (positions and world matrices) share: the document's head and fixed-digit numbers.</summary>
 internal static class JsonNumbers
 {
-    /// <summary>Starts the JSON document both JSON writers share: source, frame time, joint names and parents, then opens "frames".</summary>
-    public static Utf8JsonWriter StartDocument(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName)
+    /// <summary>Starts the JSON document both JSON writers share: source, frame time, the selected nodes' names and parents (nearest selected ancestor, else -1), then opens "frames".</summary>
+    public static Utf8JsonWriter StartDocument(Stream output, NodeSelection nodes, double frameTime, string sourceName)
     {
         var json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
         json.WriteStartObject();
         json.WriteString("source", sourceName);
         json.WriteNumber("frameTime", frameTime);
         json.WriteStartArray("joints");
-        foreach (BvhJoint joint in skeleton.Joints)
+        foreach (int i in nodes.IndexArray)
         {
-            json.WriteStringValue(joint.UniqueName);
+            json.WriteStringValue(nodes.Skeleton.Joints[i].UniqueName);
         }
 
         json.WriteEndArray();
         json.WriteStartArray("parents");
-        foreach (BvhJoint joint in skeleton.Joints)
+        foreach (int parent in nodes.ParentArray)
         {
-            json.WriteNumberValue(joint.Parent?.Index ?? -1);
+            json.WriteNumberValue(parent);
         }
 
         json.WriteEndArray();
