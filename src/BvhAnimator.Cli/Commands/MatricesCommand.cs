@@ -9,8 +9,9 @@ internal static class MatricesCommand
     {
         using BvhReader bvh = CliApp.Open(job.Input, job.Stdin, args.Lenient);
         (int start, int end) = args.Frames.Resolve(bvh.DeclaredFrameCount);
+        NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
-        var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv, args.Int("--precision"));
+        var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv, args.Int("--precision"), nodes);
         var kinematics = new ForwardKinematics(bvh.Skeleton, OptionValues.Translation(args));
         double[] values = new double[bvh.ChannelCount];
         var world = new Matrix4d[kinematics.NodeCount];

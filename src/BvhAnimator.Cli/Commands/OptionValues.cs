@@ -14,6 +14,30 @@ internal static class OptionValues
         _ => PositionFormat.Text,
     };
 
+    /// <summary>The nodes --joints selects of <paramref name="skeleton"/>, or null (every node) without it.</summary>
+    /// <exception cref="UsageException">A pattern matches no node (the message suggests close names) or is empty.</exception>
+    public static NodeSelection? Nodes(ParsedArgs args, BvhSkeleton skeleton)
+    {
+        if (args.Text("--joints") is not string list)
+        {
+            return null;
+        }
+
+        if (list.Split(',').Any(name => name.Trim().Length == 0))
+        {
+            throw new UsageException(BvhText.EscapeControls($"--joints '{list}' has an empty name"));
+        }
+
+        try
+        {
+            return NodeSelection.Parse(skeleton, list);
+        }
+        catch (KeyNotFoundException e)
+        {
+            throw new UsageException($"--joints: {e.Message}");
+        }
+    }
+
     public static BvhTranslationMode Translation(string? word) => word == "add" ? BvhTranslationMode.Add : BvhTranslationMode.Replace;
 
     public static BvhTranslationMode Translation(ParsedArgs args) => Translation(args.Choice("--translation"));

@@ -31,9 +31,10 @@ internal static class PositionsCommand
 
         using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
         (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
+        NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"));
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"), nodes);
         try
         {
             PositionExport.Write(reader, writer, OptionValues.Translation(args), start, end, job.Threads, job.Progress);
@@ -64,11 +65,12 @@ internal static class PositionsCommand
             throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{job.Input}', more than {int.MaxValue}"));
         }
 
+        NodeSelection? nodes = OptionValues.Nodes(args, data.Skeleton);
         int count = (int)frames;
         (int start, int end) = args.Frames.Resolve(count);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, 1.0 / fps, data.SourceName, args.Int("--precision"));
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, 1.0 / fps, data.SourceName, args.Int("--precision"), nodes);
         var positions = new Vector3d[sampler.NodeCount];
         for (int k = start; k < Math.Min(end, count); k++)
         {

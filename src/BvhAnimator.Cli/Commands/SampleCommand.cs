@@ -24,10 +24,11 @@ internal static class SampleCommand
             throw new CliErrorException($"{job.Input}: error: the file has no frames to sample");
         }
 
+        NodeSelection? nodes = OptionValues.Nodes(args, data.Skeleton);
         double speed = args.Number("--speed") ?? 1.0;
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args), End = OptionValues.End(args), Speed = speed };
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, data.FrameTime, data.SourceName, args.Int("--precision"));
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, data.FrameTime, data.SourceName, args.Int("--precision"), nodes);
         var positions = new Vector3d[sampler.NodeCount];
         for (int i = 0; i < times.Count; i++)
         {

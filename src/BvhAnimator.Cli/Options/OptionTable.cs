@@ -39,6 +39,7 @@ internal static class OptionTable
         new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
         new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
+        new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices]),
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second, loading the whole file", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
         new("--time", "-T", OptionKind.Times, "T[,T2...]", "playback times in seconds; repeatable", [Sample]),
