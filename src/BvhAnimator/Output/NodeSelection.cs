@@ -66,8 +66,9 @@ public sealed class NodeSelection
     }
 
     /// <summary>
-    /// The nodes whose <see cref="BvhJoint.UniqueName"/> or <see cref="BvhJoint.Name"/> matches any of the
-    /// comma-separated patterns, for example <c>Hips,*Hand*,Head_End,Leg~2</c>. Patterns compare ignoring
+    /// The nodes whose output name (<see cref="BvhJoint.UniqueName"/>: the joint's name, <c>&lt;Parent&gt;_End</c> for an
+    /// End Site, <c>Leg~2</c> for a repeated name) matches any of the comma-separated patterns, for example
+    /// <c>Hips,*Hand*,Head_End,Leg~2</c>. Patterns compare ignoring
     /// case; <c>*</c> stands for any run of characters, <c>?</c> for one; spaces around a pattern are dropped.
     /// </summary>
     /// <param name="skeleton">The skeleton.</param>
@@ -92,7 +93,7 @@ public sealed class NodeSelection
             bool any = false;
             foreach (BvhJoint joint in skeleton.Joints)
             {
-                if (Glob.Matches(pattern, joint.UniqueName) || Glob.Matches(pattern, joint.Name))
+                if (Glob.Matches(pattern, joint.UniqueName))
                 {
                     selected[joint.Index] = true;
                     any = true;

@@ -36,7 +36,10 @@ internal sealed class CliFuzzArguments
         ["range"] = ["0", "1", "-1", "0:1", "1:", "-1:", ":2", "0:0", "0:2"],
         ["time"] = ["0", "0.5", "0.02", "1,2", "0.01,0.03"],
         ["shard"] = ["1/1", "1/2", "2/2", "1/3", "3/3"],
+        ["joints"] = ["*", "Hips", "hips,*_End", "?ips", "*Hand*,Hips", "Hips,Hips", "*~2"],
     };
+
+    private static readonly string[] s_joints = ["", ",", "Nope", "**", "Hips,,Spine", "*,", " ", "Hips_End", "\u001b[2J", "[A-Z]*"];
 
     /// <summary>--fps values whose frame count no output cap bounds once the output is a file or a buffer.</summary>
     private static readonly HashSet<string> s_hugeFps = ["1e308", "2147483647", "2147483648", "99999999999999999999999", "1000"];
@@ -200,6 +203,7 @@ internal sealed class CliFuzzArguments
         "time" => Pick(s_times),
         "output" => Pick(_outputs),
         "shard" => Pick(s_shards),
+        "joints" => Pick(s_joints),
         _ when kind.StartsWith("choice:", StringComparison.Ordinal) => Choice(kind),
         _ => throw new InvalidOperationException(kind),
     };
@@ -215,6 +219,7 @@ internal sealed class CliFuzzArguments
     private static string? KindOf(OptionSpec option, string command) => option.Kind switch
     {
         OptionKind.Flag => null,
+        OptionKind.Text when option.Name == "--joints" => "joints",
         OptionKind.Text => "output", // -o and --report: both confined to the fuzz's output folder
         OptionKind.Choice => $"choice:{command}:{option.Name}",
         OptionKind.Int => "int",
