@@ -1,6 +1,6 @@
-using BvhAnimator.Output;
 using System.Text.Encodings.Web;
 using System.Text.Json;
+using BvhAnimator.Output;
 
 namespace BvhAnimator.Internal;
 
