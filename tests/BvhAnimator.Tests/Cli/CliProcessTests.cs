@@ -100,18 +100,7 @@ public sealed class CliProcessTests
 
             // Root reads and writes anything, so run as nobody when the tests run as root, from a copy of
             // the program that nobody can read wherever the checkout is.
-            string run = "$CLI";
-            if (CliProcess.IsRoot)
-            {
-                string app = Path.Combine(dir, "app");
-                Directory.CreateDirectory(app);
-                foreach (string file in Directory.EnumerateFiles(AppContext.BaseDirectory, "BvhAnimator*"))
-                {
-                    File.Copy(file, Path.Combine(app, Path.GetFileName(file)));
-                }
-
-                run = $"{ProcessSupport.AsNobody} dotnet '{Path.Combine(app, "BvhAnimator.Cli.dll")}'";
-            }
+            string run = ProcessSupport.UnprivilegedCli(dir);
 
             (int readCode, _, string readErr) = CliProcess.Bash($"{run} '{secret}'");
             Assert.Equal(1, readCode);

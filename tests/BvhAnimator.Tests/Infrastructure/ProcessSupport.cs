@@ -26,6 +26,30 @@ internal static class ProcessSupport
     /// <summary>The command prefix that runs a program as user 65534 (root only).</summary>
     public const string AsNobody = "setpriv --reuid=65534 --regid=65534 --clear-groups env HOME=/tmp";
 
+    /// <summary>
+    /// The shell command that runs the CLI as a user without root's rights: as root, user 65534 running a
+    /// copy of the program placed in <paramref name="folder"/> (the checkout may sit where that user
+    /// cannot enter); as any other user, the program as it is (<c>$CLI</c>).
+    /// </summary>
+    [System.Runtime.Versioning.UnsupportedOSPlatform("windows")]
+    public static string UnprivilegedCli(string folder)
+    {
+        if (!CliProcess.IsRoot)
+        {
+            return "$CLI";
+        }
+
+        string app = Path.Combine(folder, "app");
+        Directory.CreateDirectory(app);
+        foreach (string file in Directory.EnumerateFiles(AppContext.BaseDirectory, "BvhAnimator*"))
+        {
+            File.Copy(file, Path.Combine(app, Path.GetFileName(file)));
+        }
+
+        File.SetUnixFileMode(app, (UnixFileMode)0b111_101_101);
+        return $"{AsNobody} dotnet '{Path.Combine(app, "BvhAnimator.Cli.dll")}'";
+    }
+
     private static string? ProbeBash()
     {
         if (OperatingSystem.IsWindows())

@@ -208,7 +208,7 @@ public sealed class OutputSafetyTests : IDisposable
         File.SetUnixFileMode(output, (UnixFileMode)0b100_100_100);
         File.SetUnixFileMode(_dir, (UnixFileMode)0b111_111_111);
 
-        (int code, _, string stderr) = CliProcess.Bash($"{UnprivilegedCli()} '{input}' -f csv -o '{output}'");
+        (int code, _, string stderr) = CliProcess.Bash($"{ProcessSupport.UnprivilegedCli(_dir)} '{input}' -f csv -o '{output}'");
 
         Assert.Equal(1, code);
         Assert.Equal($"{output}: error: cannot write '{output}' (permission denied)", stderr.Trim());
@@ -327,27 +327,5 @@ public sealed class OutputSafetyTests : IDisposable
         }
 
         return path;
-    }
-
-    /// <summary>
-    /// The CLI as a user without root's rights: as root, user 65534 running a copy of the program in the
-    /// test folder (the checkout may sit where that user cannot enter); otherwise the program as it is.
-    /// </summary>
-    private string UnprivilegedCli()
-    {
-        if (!CliProcess.IsRoot)
-        {
-            return "$CLI";
-        }
-
-        string app = Path.Combine(_dir, "app");
-        Directory.CreateDirectory(app);
-        foreach (string file in Directory.EnumerateFiles(AppContext.BaseDirectory, "BvhAnimator*"))
-        {
-            File.Copy(file, Path.Combine(app, Path.GetFileName(file)));
-        }
-
-        File.SetUnixFileMode(app, (UnixFileMode)0b111_101_101);
-        return $"{ProcessSupport.AsNobody} dotnet '{Path.Combine(app, "BvhAnimator.Cli.dll")}'";
     }
 }
