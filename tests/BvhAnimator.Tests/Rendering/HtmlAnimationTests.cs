@@ -197,38 +197,9 @@ public sealed class HtmlAnimationTests
     [Fact]
     public void Head_WithoutAJointNamedHead_IsTheHighestEndSite_AsInTheSvg()
     {
-        // Base at the origin, Top 6 up with its End Site 3 further (y = 9), Side at (3, 1) with its End Site at (4, 1).
-        const string Headless = """
-            HIERARCHY
-            ROOT Base
-            {
-              OFFSET 0 0 0
-              CHANNELS 3 Xposition Yposition Zposition
-              JOINT Top
-              {
-                OFFSET 0 6 0
-                CHANNELS 0
-                End Site
-                {
-                  OFFSET 0 3 0
-                }
-              }
-              JOINT Side
-              {
-                OFFSET 3 1 0
-                CHANNELS 0
-                End Site
-                {
-                  OFFSET 1 0 0
-                }
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            0 0 0
-            """;
-        BvhData data = BvhParser.ParseText(Headless);
+        // SvgRendererTests' skeleton: Base at the origin, Top 6 up with its End Site 3 further (y = 9),
+        // Side at (3, 1) with its End Site at (4, 1).
+        BvhData data = BvhParser.ParseText(SvgRendererTests.Headless);
 
         using JsonDocument meta = Meta(HtmlAnimationWriter.WriteToString(data));
 

@@ -57,8 +57,8 @@ public sealed partial class SvgRendererTests
         2 0 0
         """;
 
-    // No joint named like "head": the head is the highest End Site (Top_End at y = 9).
-    private const string Headless = """
+    // No joint named like "head": the head is the highest End Site (Top_End at y = 9). The HTML tests share it.
+    internal const string Headless = """
         HIERARCHY
         ROOT Base
         {
