@@ -39,8 +39,6 @@ internal static class RenderCommand
         double width = args.Int("--width");
         double height = args.Int("--height");
 
-        // The library's 40-pixel margin, narrowed on small pictures so that it always leaves room.
-        double margin = Math.Min(40.0, Math.Min(width, height) / 8.0);
         double? yaw = args.Number("--yaw");
         double? pitch = args.Number("--pitch");
         SkeletonView camera = yaw is not null || pitch is not null ? new SkeletonView(yaw ?? 0.0, pitch ?? 0.0) : OptionValues.View(args);
@@ -55,13 +53,13 @@ internal static class RenderCommand
                 throw new UsageException($"--frame {frame} is outside the file's {data.FrameCount} frames (0 to {data.FrameCount - 1})");
             }
 
-            var options = new SvgRenderOptions { Width = width, Height = height, Margin = margin, View = camera, Labels = args.Flag("--labels"), Grid = !args.Flag("--no-grid"), TranslationMode = translation };
+            var options = new SvgRenderOptions { Width = width, Height = height, View = camera, Labels = args.Flag("--labels"), Grid = !args.Flag("--no-grid"), TranslationMode = translation };
             SvgRenderer.Write(data, n, target.Stream, options);
             job.Frames = 1;
         }
         else
         {
-            var options = new HtmlRenderOptions { Width = width, Height = height, Margin = margin, View = camera, TranslationMode = translation, Title = Path.GetFileName(job.Input) };
+            var options = new HtmlRenderOptions { Width = width, Height = height, View = camera, TranslationMode = translation, Title = Path.GetFileName(job.Input) };
             HtmlAnimationWriter.Write(data, target.Stream, options);
             job.Frames = data.FrameCount;
         }

@@ -8,6 +8,8 @@ namespace BvhAnimator.Rendering;
 /// </remarks>
 public abstract class SkeletonRenderOptions
 {
+    private readonly double? _margin;
+
     private protected SkeletonRenderOptions()
     {
     }
@@ -18,8 +20,15 @@ public abstract class SkeletonRenderOptions
     /// <summary>The picture height in pixels; 800 by default.</summary>
     public double Height { get; init; } = 800;
 
-    /// <summary>Pixels left free on every side of the take's bounding box; 40 by default.</summary>
-    public double Margin { get; init; } = 40;
+    /// <summary>
+    /// Pixels left free on every side of the take's bounding box. By default 40, narrowed to an eighth of
+    /// the smaller side on pictures under 320 pixels, so that any size has room for the take.
+    /// </summary>
+    public double Margin
+    {
+        get => _margin ?? Math.Min(40.0, Math.Min(Width, Height) / 8.0);
+        init => _margin = value;
+    }
 
     /// <summary>The camera direction (see <see cref="SkeletonView"/>); the front view by default.</summary>
     public SkeletonView View { get; init; } = SkeletonView.FromPreset(SkeletonViewPreset.Front);

@@ -326,6 +326,16 @@ public sealed partial class SvgRendererTests
     }
 
     [Fact]
+    public void Margin_Default_IsFortyNarrowedOnSmallPictures()
+    {
+        Assert.Equal(40.0, new SvgRenderOptions().Margin);
+        Assert.Equal(40.0, new SvgRenderOptions { Width = 320, Height = 1000 }.Margin);
+        Assert.Equal(8.0, new HtmlRenderOptions { Width = 64, Height = 100 }.Margin);
+        Assert.Equal(50.0, new SvgRenderOptions { Width = 64, Margin = 50 }.Margin); // given: kept, and refused when written
+        Assert.Equal("svg", XDocument.Parse(SvgRenderer.WriteToString(Kneel, 0, new SvgRenderOptions { Width = 64, Height = 64 })).Root!.Name.LocalName);
+    }
+
+    [Fact]
     public void Write_InvalidOptions_Throw()
     {
         BvhData data = Kneel;
