@@ -1,3 +1,4 @@
+using System.Runtime.ExceptionServices;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
@@ -174,6 +175,8 @@ public static class PositionExport
         (int framesPerBlock, int window) = BlockShape(reader.Skeleton, channels, writer.Precision, workers);
         var pending = new Queue<Task<Block>>();
         var free = new Stack<Block>();
+        double[] skipped = new double[channels];
+        ExceptionDispatchInfo? readFailure = null;
         int written = 0;
         int frame = 0;
         bool more = true;
@@ -184,11 +187,21 @@ public static class PositionExport
                 // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
                 if (more && pending.Count < window)
                 {
-                    Block block = free.Count > 0 ? free.Pop() : new Block(channels, framesPerBlock, reader.Skeleton, mode);
-                    more = Fill(block, reader, framesPerBlock, start, end, ref frame) && frame < end;
+                    Block block = free.Count > 0 ? free.Pop() : new Block(reader, framesPerBlock, mode);
+                    try
+                    {
+                        more = Fill(block, reader, skipped, framesPerBlock, start, end, ref frame) && frame < end;
+                    }
+                    catch (BvhFormatException e)
+                    {
+                        // Frames before the bad place are still written, as the sequential path writes them.
+                        readFailure = ExceptionDispatchInfo.Capture(e);
+                        more = false;
+                    }
+
                     if (block.Count > 0)
                     {
-                        pending.Enqueue(Task.Run(() => block.Format(writer, reader.SourceName)));
+                        pending.Enqueue(Task.Run(() => block.Format(writer)));
                     }
                     else
                     {
@@ -201,7 +214,8 @@ public static class PositionExport
 
                 Block done = pending.Dequeue().GetAwaiter().GetResult();
                 writer.WriteFormatted(done.Output.Written);
-                written += done.Count;
+                written += done.Formatted;
+                done.Failure?.Throw();
                 free.Push(done);
             }
         }
@@ -214,19 +228,27 @@ public static class PositionExport
             }
         }
 
+        readFailure?.Throw();
         return written;
     }
 
-    /// <summary>Reads frames into <paramref name="block"/> until it holds <paramref name="capacity"/> frames of <c>[start, end)</c>.</summary>
+    /// <summary>Reads frames into <paramref name="block"/> until it holds <paramref name="capacity"/> frames of <c>[start, end)</c>, or about <see cref="BlockBytes"/> of text.</summary>
     /// <returns>Whether the input may have more frames.</returns>
-    private static bool Fill(Block block, BvhReader reader, int capacity, int start, int end, ref int frame)
+    /// <remarks>
+    /// In strict mode the frames' lines are only copied here and parsed by the worker; frames before
+    /// <paramref name="start"/> are parsed here, into <paramref name="skipped"/>, to be checked.
+    /// </remarks>
+    private static bool Fill(Block block, BvhReader reader, double[] skipped, int capacity, int start, int end, ref int frame)
     {
         int channels = reader.ChannelCount;
-        block.Count = 0;
-        block.FirstFrame = -1;
-        while (block.Count < capacity && frame < end)
+        bool apart = reader.CanReadFrameLines;
+        block.Clear();
+        while (block.Count < capacity && frame < end && block.Lines.ByteCount < BlockBytes)
         {
-            if (!reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels)))
+            bool read = frame < start ? reader.ReadFrame(skipped)
+                : apart ? reader.ReadFrameLine(block.Lines)
+                : reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels));
+            if (!read)
             {
                 return false;
             }
@@ -258,13 +280,21 @@ public static class PositionExport
         return (framesPerBlock, window);
     }
 
-    /// <summary>A run of consecutive frames with everything needed to evaluate and format them on another thread.</summary>
-    private sealed class Block(int channels, int capacity, BvhSkeleton skeleton, BvhTranslationMode mode)
+    /// <summary>A run of consecutive frames with everything needed to parse, evaluate and format them on another thread.</summary>
+    private sealed class Block(BvhReader reader, int capacity, BvhTranslationMode mode)
     {
-        private readonly ForwardKinematics _kinematics = new(skeleton, mode);
-        private readonly Vector3d[] _positions = new Vector3d[skeleton.Joints.Count];
+        private readonly ForwardKinematics _kinematics = new(reader.Skeleton, mode);
+        private readonly Vector3d[] _positions = new Vector3d[reader.Skeleton.Joints.Count];
+        private readonly BvhSkeleton _skeleton = reader.Skeleton;
+        private readonly string _sourceName = reader.SourceName;
+        private readonly bool _apart = reader.CanReadFrameLines;
+        private readonly int _channels = reader.ChannelCount;
 
-        public double[] Values { get; } = new double[capacity * channels];
+        /// <summary>The frames' values, unless their lines are parsed here (<see cref="Lines"/>).</summary>
+        public double[] Values { get; } = new double[(reader.CanReadFrameLines ? 1 : capacity) * reader.ChannelCount];
+
+        /// <summary>The frames' lines, when they are parsed here.</summary>
+        public FrameLines Lines { get; } = new();
 
         public Utf8Buffer Output { get; } = new(output: null);
 
@@ -272,24 +302,52 @@ public static class PositionExport
 
         public int Count { get; set; }
 
-        public Block Format(BvhPositionWriter writer, string sourceName)
+        /// <summary>The frames formatted into <see cref="Output"/>: all of them, unless <see cref="Failure"/> says why not.</summary>
+        public int Formatted { get; private set; }
+
+        /// <summary>The error at frame <c>FirstFrame + Formatted</c>, if any.</summary>
+        public ExceptionDispatchInfo? Failure { get; private set; }
+
+        public void Clear()
+        {
+            Lines.Clear();
+            Count = 0;
+            FirstFrame = -1;
+        }
+
+        public Block Format(BvhPositionWriter writer)
         {
             Output.Clear();
+            Formatted = 0;
+            Failure = null;
             for (int i = 0; i < Count; i++)
             {
                 int frame = FirstFrame + i;
                 double time = frame * writer.FrameTime;
                 try
                 {
-                    _kinematics.ComputePositions(Values.AsSpan(i * channels, channels), _positions);
+                    Span<double> values = _apart ? Values : Values.AsSpan(i * _channels, _channels);
+                    if (_apart)
+                    {
+                        BvhReader.ParseFrameLine(_skeleton, _sourceName, Lines, i, frame, values);
+                    }
+
+                    _kinematics.ComputePositions(values, _positions);
                     BvhOverflowException.CheckTime(time, frame);
                 }
                 catch (BvhOverflowException e)
                 {
-                    throw e.At(sourceName, frame);
+                    Failure = ExceptionDispatchInfo.Capture(e.At(_sourceName, frame));
+                    break;
+                }
+                catch (BvhFormatException e)
+                {
+                    Failure = ExceptionDispatchInfo.Capture(e);
+                    break;
                 }
 
                 writer.FormatFrame(frame, time, _positions, Output);
+                Formatted++;
             }
 
             return this;

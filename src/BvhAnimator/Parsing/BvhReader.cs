@@ -36,8 +36,13 @@ public sealed partial class BvhReader : IDisposable
     private bool _disposed;
 
     private BvhReader(Stream stream, string sourceName, bool leaveOpen, BvhParseOptions? options)
+        : this(new BvhTokenizer(stream, sourceName, leaveOpen), options)
     {
-        _tokens = new BvhTokenizer(stream, sourceName, leaveOpen);
+    }
+
+    private BvhReader(BvhTokenizer tokens, BvhParseOptions? options)
+    {
+        _tokens = tokens;
         _options = options ?? BvhParseOptions.Default;
     }
 
@@ -120,9 +125,8 @@ public sealed partial class BvhReader : IDisposable
             throw new ArgumentException($"A frame has {ChannelCount} values; the buffer holds {values.Length}.", nameof(values));
         }
 
-        if (_framesRead >= DeclaredFrameCount || _finished)
+        if (!StartFrame())
         {
-            Finish();
             return false;
         }
 
@@ -132,16 +136,6 @@ public sealed partial class BvhReader : IDisposable
         {
             _framesRead++;
             return true;
-        }
-
-        int c = _tokens.SkipWhitespace();
-        if (c < 0)
-        {
-            Problem(
-                _tokens.Position(),
-                $"the file ends after {_framesRead} frame{(_framesRead == 1 ? "" : "s")}, but Frames: on line {_framesLine} declares {DeclaredFrameCount}");
-            Finish();
-            return false;
         }
 
         if (_options.Lenient && _previous.Length != channels)
@@ -161,6 +155,28 @@ public sealed partial class BvhReader : IDisposable
         }
 
         _framesRead++;
+        return true;
+    }
+
+    /// <summary>Moves to the next frame's first value, or finds that there is none.</summary>
+    /// <returns><see langword="false"/> after the declared frames, or when the input ends early (an error unless lenient).</returns>
+    private bool StartFrame()
+    {
+        if (_framesRead >= DeclaredFrameCount || _finished)
+        {
+            Finish();
+            return false;
+        }
+
+        if (ChannelCount > 0 && _tokens.SkipWhitespace() < 0)
+        {
+            Problem(
+                _tokens.Position(),
+                $"the file ends after {_framesRead} frame{(_framesRead == 1 ? "" : "s")}, but Frames: on line {_framesLine} declares {DeclaredFrameCount}");
+            Finish();
+            return false;
+        }
+
         return true;
     }
 

@@ -40,6 +40,23 @@ internal sealed partial class BvhTokenizer : IDisposable
         SkipByteOrderMark();
     }
 
+    /// <summary>A tokenizer over one line cut from a file, reporting positions as in that file.</summary>
+    /// <param name="line">The line's bytes from <paramref name="column"/> on, without its line end.</param>
+    /// <param name="sourceName">The file's name, used in messages.</param>
+    /// <param name="lineNumber">The line's 1-based number in the file.</param>
+    /// <param name="column">The 1-based column of the line's first byte in the file.</param>
+    private BvhTokenizer(byte[] line, string sourceName, int lineNumber, int column)
+    {
+        _stream = new MemoryStream(line, writable: false);
+        SourceName = sourceName;
+        Line = lineNumber;
+        _lineCharsBeforeBuffer = column - 1;
+    }
+
+    /// <inheritdoc cref="BvhTokenizer(byte[], string, int, int)"/>
+    public static BvhTokenizer ForLine(ReadOnlySpan<byte> line, string sourceName, int lineNumber, int column) =>
+        new(line.ToArray(), sourceName, lineNumber, column);
+
     /// <summary>The name of the source, used in messages.</summary>
     public string SourceName { get; }
 
@@ -225,31 +242,40 @@ internal sealed partial class BvhTokenizer : IDisposable
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public bool TryReadNumberLine(Span<double> values)
     {
-        int lineEnd;
+        ReadOnlySpan<byte> line = PeekLine();
+        if (BvhNumber.ParseLine(line, values) != values.Length)
+        {
+            return false;
+        }
+
+        SkipPeekedLine(line.Length);
+        return true;
+    }
+
+    /// <summary>The bytes from the read position to the line end (or the input's end), not consumed.</summary>
+    /// <returns>The line; valid until the next call. <see cref="SkipPeekedLine"/> consumes it and its end.</returns>
+    public ReadOnlySpan<byte> PeekLine()
+    {
         while (true)
         {
             int found = _buffer.AsSpan(_pos, _end - _pos).IndexOfAny((byte)'\n', (byte)'\r');
             if (found >= 0)
             {
-                lineEnd = _pos + found;
-                break;
+                return _buffer.AsSpan(_pos, found);
             }
 
             if (!Fill(_pos))
             {
-                lineEnd = _end;
-                break;
+                return _buffer.AsSpan(_pos, _end - _pos);
             }
         }
+    }
 
-        if (BvhNumber.ParseLine(_buffer.AsSpan(_pos, lineEnd - _pos), values) != values.Length)
-        {
-            return false;
-        }
-
-        _pos = lineEnd;
+    /// <summary>Consumes the <paramref name="length"/> bytes <see cref="PeekLine"/> returned, and the line end after them.</summary>
+    public void SkipPeekedLine(int length)
+    {
+        _pos += length;
         ConsumeLineEnd();
-        return true;
     }
 
     /// <summary>Skips everything up to and including the next line end.</summary>

@@ -1,0 +1,158 @@
+using System.Globalization;
+using System.Text;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>
+/// The parallel export parses frame lines on worker threads; whatever the input, it must do what the
+/// single-threaded path does: the same bytes, and on bad input the same error at the same place,
+/// after the same frames.
+/// </summary>
+public sealed class ParallelExportTests
+{
+    private const int Frames = 3000;
+
+    private const string Hierarchy = """
+        HIERARCHY
+        ROOT Hips
+        {
+          OFFSET 0 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+          JOINT Chest
+          {
+            OFFSET 0 10 0
+            CHANNELS 3 Zrotation Xrotation Yrotation
+            End Site
+            {
+              OFFSET 0 5 0
+            }
+          }
+        }
+        MOTION
+        """;
+
+    public static TheoryData<string, int, string> DamagedLines => new()
+    {
+        { "not a number", 1234, "1 2 3 4 5 6 7 8 x9" },
+        { "too few values", 700, "1 2 3 4 5 6 7 8" },
+        { "too many values", 2999, "1 2 3 4 5 6 7 8 9 10" },
+        { "comma decimal", 5, "1 2 3 4,5 5 6 7 8 9" },
+        { "not finite", 1500, "1 2 3 4 5 6 7 1e999 9" },
+        { "non-ASCII before the bad value", 300, "1 2 3 4 5 6 7 \u00e9\u00e9 9" },
+    };
+
+    [Theory]
+    [MemberData(nameof(DamagedLines))]
+    public void Write_DamagedFrame_ParallelFailsAsSequential(string what, int frame, string line)
+    {
+        string text = Take(frame, line, "\n");
+        (string parallel, byte[] parallelBytes) = Failure(text, threads: 2);
+        (string sequential, byte[] sequentialBytes) = Failure(text, threads: 1);
+        Assert.Equal(sequential, parallel);
+        Assert.True(sequentialBytes.AsSpan().SequenceEqual(parallelBytes), $"{what}: the frames written before the error differ");
+        Assert.Contains($"frame {frame}", parallel + FrameNumberOfLine(text, parallel), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Write_DamagedFrameWithCrLfAndIndent_ReportsSameLineAndColumn()
+    {
+        string text = Take(2048, "  \t1 2 3 4 5 6 7 8 oops", "\r\n").Replace("\r\n\r\n", "\r\n\r\n\r\n", StringComparison.Ordinal);
+        (string parallel, _) = Failure(text, threads: 2);
+        (string sequential, _) = Failure(text, threads: 1);
+        Assert.Equal(sequential, parallel);
+        Assert.Contains("'oops'", parallel, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Write_FileEndsEarly_ParallelWritesEveryFrameThenFailsAsSequential()
+    {
+        string text = Take(-1, "", "\n").Replace($"Frames: {Frames}", $"Frames: {Frames + 10}", StringComparison.Ordinal);
+        (string parallel, byte[] parallelBytes) = Failure(text, threads: 2);
+        (string sequential, byte[] sequentialBytes) = Failure(text, threads: 1);
+        Assert.Equal(sequential, parallel);
+        Assert.Contains($"ends after {Frames} frames", parallel, StringComparison.Ordinal);
+        Assert.True(sequentialBytes.AsSpan().SequenceEqual(parallelBytes), "the frames written before the error differ");
+        Assert.Equal(1 + (3 * Frames), Encoding.UTF8.GetString(parallelBytes).Split('\n', StringSplitOptions.RemoveEmptyEntries).Length); // the header, then 3 nodes a frame
+    }
+
+    [Fact]
+    public void Write_TimeOverflowsMidTake_ParallelFailsAsSequential()
+    {
+        // 1e305 seconds a frame: frame 1798's time is past double's range.
+        string text = Take(-1, "", "\n").Replace("Frame Time: 0.0333333", "Frame Time: 1e305", StringComparison.Ordinal);
+        (string parallel, byte[] parallelBytes) = Failure(text, threads: 2);
+        (string sequential, byte[] sequentialBytes) = Failure(text, threads: 1);
+        Assert.Equal(sequential, parallel);
+        Assert.Contains("frame 1798", parallel, StringComparison.Ordinal);
+        Assert.True(sequentialBytes.AsSpan().SequenceEqual(parallelBytes), "the frames written before the error differ");
+    }
+
+    [Fact]
+    public void Write_DamagedFrameBeforeStart_ParallelFailsAsSequential()
+    {
+        string text = Take(10, "1 2 3 x 5 6 7 8 9", "\n");
+        Assert.Equal(Failure(text, threads: 1, start: 500).Message, Failure(text, threads: 2, start: 500).Message);
+    }
+
+    [Fact]
+    public void Write_ValuesTheFastPathRefuses_ParallelEqualsSequential()
+    {
+        // Form feeds and vertical tabs separate values too; the careful path reads such lines.
+        string text = Take(777, "1\f2\v3 4 5 6 7 8 9", "\n");
+        Assert.Equal(Export(text, threads: 1), Export(text, threads: 2));
+        Assert.Contains("777,", Encoding.UTF8.GetString(Export(text, threads: 2)), StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Write_BlankLinesBetweenFrames_ParallelEqualsSequential()
+    {
+        string text = Take(-1, "", "\n").Replace("\n0.5 ", "\n\n \n0.5 ", StringComparison.Ordinal);
+        Assert.Equal(Export(text, threads: 1), Export(text, threads: 2));
+    }
+
+    /// <summary>A take of <see cref="Frames"/> frames; frame <paramref name="damaged"/> (0-based) is <paramref name="line"/> instead.</summary>
+    private static string Take(int damaged, string line, string newline)
+    {
+        StringBuilder text = new StringBuilder(Hierarchy.ReplaceLineEndings(newline)).Append(newline);
+        text.Append(CultureInfo.InvariantCulture, $"Frames: {Frames}{newline}Frame Time: 0.0333333{newline}");
+        for (int f = 0; f < Frames; f++)
+        {
+            text.Append(f == damaged ? line : string.Create(CultureInfo.InvariantCulture, $"{f % 7 * 0.5} {f % 3} {-f % 5} {f % 90} {f % 45 * 0.1} {f % 30} {f % 60 * -1.5} 12.25 {f % 11}"));
+            text.Append(newline);
+        }
+
+        return text.ToString();
+    }
+
+    private static byte[] Export(string text, int threads, int start = 0)
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+        using var output = new MemoryStream();
+        var writer = BvhPositionWriter.Create(PositionFormat.Csv, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 5);
+        PositionExport.Write(reader, writer, BvhTranslationMode.Replace, start, int.MaxValue, threads);
+        return output.ToArray();
+    }
+
+    /// <summary>The error's message, and the output once the writer is completed after it.</summary>
+    private static (string Message, byte[] Written) Failure(string text, int threads, int start = 0)
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+        using var output = new MemoryStream();
+        var writer = BvhPositionWriter.Create(PositionFormat.Csv, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 5);
+        Exception error = Assert.ThrowsAny<Exception>(() => PositionExport.Write(reader, writer, BvhTranslationMode.Replace, start, int.MaxValue, threads));
+        Assert.True(error is BvhFormatException or BvhOverflowException, $"unexpected {error.GetType().Name}: {error}");
+        writer.Complete();
+        return (error.Message, output.ToArray());
+    }
+
+    /// <summary>For errors that name a line rather than a frame: " frame N" of the line the message names.</summary>
+    private static string FrameNumberOfLine(string text, string message)
+    {
+        int open = message.IndexOf('(', StringComparison.Ordinal);
+        int comma = message.IndexOf(',', open);
+        int line = int.Parse(message.AsSpan(open + 1, comma - open - 1), CultureInfo.InvariantCulture);
+        int firstFrameLine = Array.FindIndex(text.Split('\n'), l => l.StartsWith("Frame Time", StringComparison.Ordinal)) + 2;
+        return $" frame {line - firstFrameLine}";
+    }
+}
