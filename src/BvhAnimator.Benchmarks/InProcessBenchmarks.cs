@@ -20,31 +20,48 @@ internal static class InProcessBenchmarks
         var clock = Stopwatch.StartNew();
         for (int i = 0; i < 3 || clock.Elapsed.TotalSeconds < 1; i++)
         {
-            Measure(path, kinematics: false, runs: 1, frames);
-            Measure(path, kinematics: true, runs: 1, frames);
+            Measure(path, kinematics: false, frames);
+            Measure(path, kinematics: true, frames);
         }
 
         Thread.Sleep(300);
     }
 
-    /// <summary>Median seconds of <paramref name="runs"/> passes; <paramref name="kinematics"/> adds world positions per frame.</summary>
-    public static double Measure(string path, bool kinematics, int runs, int expectedFrames)
+    /// <summary>
+    /// One pass after a full collection: wall seconds, and CPU seconds of this whole process over the pass (all its
+    /// threads: the pass, the GC, background compilation); <paramref name="kinematics"/> adds world positions per frame.
+    /// </summary>
+    public static Sample Measure(string path, bool kinematics, int expectedFrames)
     {
-        List<double> seconds = [];
-        for (int i = 0; i < runs; i++)
+        GC.Collect();
+        GC.WaitForPendingFinalizers();
+        double cpuBefore = CpuSeconds();
+        long start = Stopwatch.GetTimestamp();
+        int frames = kinematics ? ParseWithKinematics(path) : ParseOnly(path);
+        double wall = Stopwatch.GetElapsedTime(start).TotalSeconds;
+        double cpu = CpuSeconds() - cpuBefore;
+        if (frames != expectedFrames)
         {
-            GC.Collect();
-            GC.WaitForPendingFinalizers();
-            var clock = Stopwatch.StartNew();
-            int frames = kinematics ? ParseWithKinematics(path) : ParseOnly(path);
-            seconds.Add(clock.Elapsed.TotalSeconds);
-            if (frames != expectedFrames)
+            throw new InvalidDataException($"{path}: read {frames} frames, expected {expectedFrames}");
+        }
+
+        return new Sample(wall, cpu, null, 0, "");
+    }
+
+    /// <summary>This process's user + system seconds: getrusage on Linux, <see cref="Process.TotalProcessorTime"/> elsewhere.</summary>
+    private static double CpuSeconds()
+    {
+        if (OperatingSystem.IsLinux())
+        {
+            long[] usage = new long[LibC.RusageLongs];
+            if (LibC.GetRusage(0, usage) == 0)
             {
-                throw new InvalidDataException($"{path}: read {frames} frames, expected {expectedFrames}");
+                return usage[0] + (usage[1] / 1e6) + usage[2] + (usage[3] / 1e6);
             }
         }
 
-        return Stats.Median(seconds);
+        using var self = Process.GetCurrentProcess();
+        return self.TotalProcessorTime.TotalSeconds;
     }
 
     private static int ParseOnly(string path)

@@ -4,24 +4,12 @@ using System.Text;
 
 namespace BvhAnimator.Benchmarks;
 
-/// <summary>One table row; a null <see cref="Seconds"/> is a measurement that could not be made (see <see cref="Note"/>).</summary>
-internal sealed record Row(string Measurement, int Frames, long InputBytes, double? Seconds)
-{
-    public int Nodes { get; init; }
-
-    public long? OutputBytes { get; init; }
-
-    public long? PeakBytes { get; init; }
-
-    public double? NativeSeconds { get; init; }
-
-    public string? Note { get; init; }
-}
-
-/// <summary>The Markdown report.</summary>
+/// <summary>The Markdown report: a header, one table per <see cref="PairedGroup"/>, how it was measured.</summary>
 internal static class Report
 {
-    public static string Render(IReadOnlyList<Row> rows, IReadOnlyList<string> header, IReadOnlyList<string> footnotes)
+    private const string NotAvailable = "n/a";
+
+    public static string Render(IReadOnlyList<PairedGroup> groups, IReadOnlyList<string> header, IReadOnlyList<string> methods)
     {
         StringBuilder text = new();
         text.AppendLine("# BvhAnimator benchmark").AppendLine();
@@ -30,54 +18,96 @@ internal static class Report
             text.AppendLine(Inv($"- {line}"));
         }
 
-        text.AppendLine()
-            .AppendLine("| Measurement | Frames | Input MB | Median s | In MB/s | M joint-frames/s | Out MB | Out MB/s | Peak MiB | ours/native |")
-            .AppendLine("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
-        List<string> notes = [];
-        foreach (Row row in rows)
+        foreach (PairedGroup group in groups)
         {
-            string measurement = row.Measurement;
-            if (row.Note is not null)
-            {
-                string note = Inv($"{row.Measurement}: {row.Note}");
-                if (!notes.Contains(note))
-                {
-                    notes.Add(note);
-                }
+            RenderGroup(text, group);
+        }
 
-                measurement += Inv($" [{notes.IndexOf(note) + 1}]");
+        text.AppendLine().AppendLine("## How it is measured").AppendLine();
+        foreach (string method in methods)
+        {
+            text.AppendLine(Inv($"- {method}"));
+        }
+
+        return text.ToString();
+    }
+
+    /// <summary>A progress line for one row.</summary>
+    public static string Describe(PairedGroup group, Variant variant)
+    {
+        string what = Inv($"{group.Title}, {variant.Name}");
+        if (!variant.Measured)
+        {
+            return Inv($"{what}: n/a ({variant.Failure ?? "not run"})");
+        }
+
+        string cpu = variant.Cpu is { } c ? Inv($", CPU {Stats.Median(c):F3} s") : "";
+        string peak = variant.PeakBytes is long p ? Inv($", peak {p / 1048576.0:F1} MiB") : "";
+        string ratio = group.Ratio(variant, cpu: false) is double r ? Inv($", {r:F2}x {group.BaselineLabel} wall") : "";
+        return Inv($"{what}: wall {Stats.Median(variant.Wall):F3} s{cpu}{peak}{ratio}");
+    }
+
+    private static void RenderGroup(StringBuilder text, PairedGroup group)
+    {
+        string input = group.InputBytes > 0 ? Inv($" ({group.InputBytes / 1e6:F1} MB in)") : "";
+        string baseline = group.BaselineLabel;
+        text.AppendLine().AppendLine(Inv($"## {group.Title}{input}")).AppendLine()
+            .AppendLine(Inv($"| Measurement | Wall s | Wall min–max | CPU s | CPU min–max | CPU/wall | In MB/s | M joint-frames/s | Out MB | Peak MiB | wall / {baseline} | CPU / {baseline} |"))
+            .AppendLine("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|");
+        List<string> notes = [];
+        foreach (Variant variant in group.Variants)
+        {
+            string name = variant.Name;
+            if (variant.Failure is not null)
+            {
+                notes.Add(Inv($"{variant.Name}: {variant.Failure}"));
+                name += Inv($" [{notes.Count}]");
             }
 
-            string[] cells = row.Seconds is double s
-                ?
-                [
-                    Inv($"{s:F3}"),
-                    row.InputBytes > 0 ? Inv($"{row.InputBytes / 1e6 / s:F1}") : "",
-                    row.Nodes > 0 ? Inv($"{(double)row.Nodes * row.Frames / s / 1e6:F2}") : "",
-                    row.OutputBytes is long o ? Inv($"{o / 1e6:F1}") : "",
-                    row.OutputBytes is long b ? Inv($"{b / 1e6 / s:F1}") : "",
-                    row.PeakBytes is long p and > 0 ? Inv($"{p / 1048576.0:F1}") : "",
-                    row.NativeSeconds is double n ? Inv($"{s / n:F2}x") : "",
-                ]
-                : ["n/a", "n/a", "n/a", "n/a", "n/a", "n/a", "n/a"];
-            string input = row.InputBytes > 0 ? Inv($"{row.InputBytes / 1e6:F1}") : "";
-            string frames = row.Frames > 0 ? Inv($"{row.Frames:N0}") : "";
-            text.AppendLine(Inv($"| {measurement} | {frames} | {input} | {string.Join(" | ", cells)} |"));
+            text.AppendLine(Inv($"| {name} | {string.Join(" | ", Cells(group, variant))} |"));
         }
 
         text.AppendLine();
-        foreach (string footnote in footnotes)
+        foreach (string note in group.Notes)
         {
-            text.AppendLine(Inv($"- {footnote}"));
+            text.AppendLine(Inv($"- {note}"));
         }
 
         for (int i = 0; i < notes.Count; i++)
         {
             text.AppendLine(Inv($"- [{i + 1}] {notes[i]}"));
         }
-
-        return text.ToString();
     }
+
+    private static string[] Cells(PairedGroup group, Variant variant)
+    {
+        if (!variant.Measured)
+        {
+            return [.. Enumerable.Repeat(NotAvailable, 11)];
+        }
+
+        double wall = Stats.Median(variant.Wall);
+        IReadOnlyList<double>? cpu = variant.Cpu;
+        return
+        [
+            Inv($"{wall:F3}"),
+            Range(variant.Wall),
+            cpu is null ? NotAvailable : Inv($"{Stats.Median(cpu):F3}"),
+            cpu is null ? NotAvailable : Range(cpu),
+            cpu is null ? NotAvailable : Inv($"{Stats.Median(cpu) / wall:F2}"),
+            variant.ReadsInput && group.InputBytes > 0 ? Inv($"{group.InputBytes / 1e6 / wall:F1}") : "",
+            variant.Nodes > 0 ? Inv($"{(double)variant.Nodes * group.Frames / wall / 1e6:F2}") : "",
+            variant.OutputBytes is long o ? Inv($"{o / 1e6:F1}") : "",
+            variant.PeakBytes is long p ? Inv($"{p / 1048576.0:F1}") : variant.PeakRun is null ? "" : NotAvailable,
+            Ratio(group, variant, cpu: false),
+            Ratio(group, variant, cpu: true),
+        ];
+    }
+
+    private static string Range(IReadOnlyList<double> values) => Inv($"{values.Min():F3}–{values.Max():F3}");
+
+    private static string Ratio(PairedGroup group, Variant variant, bool cpu) =>
+        group.Ratio(variant, cpu) is double r ? Inv($"{r:F2}x") : variant.Baseline is null ? "" : NotAvailable;
 
     /// <summary>Core count, CPU model, OS and .NET version for the header.</summary>
     public static string Machine()

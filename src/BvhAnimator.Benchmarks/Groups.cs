@@ -1,0 +1,129 @@
+using static BvhAnimator.Benchmarks.Report;
+
+namespace BvhAnimator.Benchmarks;
+
+/// <summary>Builds the measurement groups: the rows that run side by side, with their command lines.</summary>
+internal sealed class Groups(Programs programs, ChildRunner runner, string work, int nodes)
+{
+    /// <summary>The start-up input size, and the folder measurement: this many copies of an input of this many frames.</summary>
+    public const int StartupFrames = 1000, FolderFrames = 10_000, FolderFiles = 8;
+
+    /// <summary>The CLI rows of every input size: key, name, options after the input.</summary>
+    public static readonly (string Key, string Name, string[] Options)[] CliRows =
+    [
+        ("wide2", "csv wide, 2 threads", ["--format", "csv", "--layout", "wide", "-p", "5", "--threads", "2"]),
+        ("wide1", "csv wide, 1 thread", ["--format", "csv", "--layout", "wide", "-p", "5", "--threads", "1"]),
+        ("long2", "csv long, 2 threads", ["--format", "csv", "-p", "5", "--threads", "2"]),
+    ];
+
+    /// <summary>The folder rows: key suffix, name, options after the folder.</summary>
+    public static readonly (string Key, string Name, string[] Options)[] FolderRows =
+    [
+        ("folder1", "folder, -j 1", ["--format", "csv", "--layout", "wide", "-p", "5", "-j", "1"]),
+        ("folder", "folder, default threads", ["--format", "csv", "--layout", "wide", "-p", "5"]),
+    ];
+
+    /// <summary>The empty console app: the start-up baseline of the JIT CLI.</summary>
+    public static string[] EmptyApp => [Path.Combine(AppContext.BaseDirectory, "BvhAnimator.Benchmarks.dll"), "--empty"];
+
+    /// <summary>The builds of the CLI: key prefix, name, program and the arguments before the input.</summary>
+    public static IEnumerable<(string Prefix, string Name, string File, string[] Head)> CliBuilds(Programs programs)
+    {
+        yield return ("jit", "CLI (JIT)", "dotnet", [programs.Cli]);
+        if (programs.Aot is string aot)
+        {
+            yield return ("aot", "CLI (AOT)", aot, []);
+        }
+    }
+
+    /// <summary>The native reference's csv and the CLI builds' rows on one input (and, at 1,000 frames, the empty app).</summary>
+    public PairedGroup Process(Input input)
+    {
+        List<Variant> variants = [];
+        if (programs.Native is string native)
+        {
+            string output = Path.Combine(work, "out-native.csv");
+            variants.Add(Child("native", "native `csv --stream --fmt fixed5` (one row per frame)", new Command(native, NativeReference.CsvArguments(input.Path, output), output), null));
+        }
+
+        foreach ((string prefix, string name, string file, string[] head) in CliBuilds(programs))
+        {
+            foreach ((string key, string row, string[] options) in CliRows)
+            {
+                string output = Path.Combine(work, $"out-{prefix}-{key}.csv");
+                variants.Add(Child($"{prefix}-{key}", $"{name} {row}", new Command(file, [.. head, input.Path, .. options, "-o", output], output), "native"));
+            }
+        }
+
+        if (input.Frames == StartupFrames)
+        {
+            variants.Add(Child("empty", "empty console app (dotnet)", new Command("dotnet", EmptyApp, null), null, rowNodes: 0, readsInput: false));
+        }
+
+        return new PairedGroup(GroupKind.Process, Inv($"{input.Frames:N0} frames, whole process"), input.Frames, input.Bytes, variants);
+    }
+
+    /// <summary>The in-process passes, each beside the native reference's whole-process run of the same work.</summary>
+    public PairedGroup InProcess(Input input)
+    {
+        List<Variant> variants = [];
+        foreach ((string key, string name, bool kinematics, string native) in new[] { ("parse", "parse", false, "parse"), ("fk", "parse + FK", true, "fk") })
+        {
+            if (programs.Native is string binary)
+            {
+                variants.Add(Child($"native-{key}", $"native `{native}`", new Command(binary, [native, input.Path], null), null, kinematics ? nodes : 0));
+            }
+
+            variants.Add(new Variant(key, $"{name} (in-process, 1 thread)", () => InProcessBenchmarks.Measure(input.Path, kinematics, input.Frames))
+            {
+                Baseline = $"native-{key}",
+                Nodes = kinematics ? nodes : 0,
+            });
+        }
+
+        return new PairedGroup(GroupKind.InProcess, Inv($"{input.Frames:N0} frames, in-process passes"), input.Frames, input.Bytes, variants);
+    }
+
+    /// <summary>A folder of <see cref="FolderFiles"/> copies of one input, with one worker and with the default.</summary>
+    public PairedGroup Folder(Input input)
+    {
+        string folder = Path.Combine(work, "folder");
+        Directory.CreateDirectory(folder);
+        HashSet<string> copies = [.. Enumerable.Range(1, FolderFiles).Select(i => Path.Combine(folder, Inv($"copy{i}.bvh")))];
+        foreach (string stale in Directory.EnumerateFiles(folder).Where(f => !copies.Contains(f)))
+        {
+            File.Delete(stale);
+        }
+
+        foreach (string copy in copies.Where(c => !File.Exists(c) || new FileInfo(c).Length != input.Bytes || File.GetLastWriteTimeUtc(c) < File.GetLastWriteTimeUtc(input.Path)))
+        {
+            File.Copy(input.Path, copy, overwrite: true);
+        }
+
+        List<Variant> variants = [];
+        foreach ((string prefix, string name, string file, string[] head) in CliBuilds(programs))
+        {
+            foreach ((string key, string row, string[] options) in FolderRows)
+            {
+                string output = Path.Combine(work, $"out-{prefix}-{key}");
+                string? baseline = key == FolderRows[0].Key ? null : $"{prefix}-{FolderRows[0].Key}";
+                variants.Add(Child($"{prefix}-{key}", $"{name} {row}", new Command(file, [.. head, folder, .. options, "-o", output], output), baseline));
+            }
+        }
+
+        string title = Inv($"folder of {FolderFiles} files of {input.Frames:N0} frames, whole process");
+        return new PairedGroup(GroupKind.Folder, title, input.Frames * FolderFiles, input.Bytes * FolderFiles, variants) { BaselineLabel = "-j 1" };
+    }
+
+    private Variant Child(string key, string name, Command command, string? baseline) => Child(key, name, command, baseline, nodes);
+
+    private Variant Child(string key, string name, Command command, string? baseline, int rowNodes, bool readsInput = true) =>
+        new(key, name, () => runner.Timed(command))
+        {
+            ReadsInput = readsInput,
+            PeakRun = () => runner.Peak(command),
+            Command = command,
+            Baseline = baseline,
+            Nodes = rowNodes,
+        };
+}

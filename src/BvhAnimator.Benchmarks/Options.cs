@@ -1,0 +1,69 @@
+using System.Globalization;
+
+namespace BvhAnimator.Benchmarks;
+
+/// <summary>Command-line options.</summary>
+internal sealed class Options
+{
+    public const string Usage = """
+        usage: dotnet run -c Release --project src/BvhAnimator.Benchmarks -- [options]
+          --source PATH     BVH whose MOTION lines are repeated (default data/bvh/threejs_pirouette.bvh)
+          --frames LIST     input sizes (default 1000,10000,100000); 1,000 frames (start-up) is always measured
+          --runs N          rounds per measurement, the median reported (default 5; 3 for 100,000+ frames)
+          --work DIR        inputs and outputs (default a folder under the temp folder)
+          --report FILE     also write the Markdown report to FILE
+          --cli PATH        BvhAnimator.Cli.dll to use instead of building it
+          --aot PATH        a Native AOT build of the CLI to use instead of publishing one
+          --no-aot          leave the Native AOT build out
+          --native PATH     a built native_reference binary instead of building it with rustc
+        """;
+
+    public string Source { get; private set; } = "data/bvh/threejs_pirouette.bvh";
+
+    public int[] Frames { get; private set; } = [1000, 10000, 100000];
+
+    public int? Runs { get; private set; }
+
+    public string Work { get; private set; } = Path.Combine(Path.GetTempPath(), "bvhanimator-bench");
+
+    public string? ReportPath { get; private set; }
+
+    public string? Cli { get; private set; }
+
+    public string? Aot { get; private set; }
+
+    public bool NoAot { get; private set; }
+
+    public string? Native { get; private set; }
+
+    public static Options Parse(string[] args)
+    {
+        Options options = new();
+        for (int i = 0; i < args.Length; i++)
+        {
+            string Value() => i + 1 < args.Length ? args[++i] : throw new ArgumentException($"{args[i]} needs a value");
+            switch (args[i])
+            {
+                case "--source": options.Source = Value(); break;
+                case "--frames": options.Frames = [.. Value().Split(',').Select(PositiveInt)]; break;
+                case "--runs": options.Runs = PositiveInt(Value()); break;
+                case "--work": options.Work = Value(); break;
+                case "--report": options.ReportPath = Value(); break;
+                case "--cli": options.Cli = Value(); break;
+                case "--aot": options.Aot = Value(); break;
+                case "--no-aot": options.NoAot = true; break;
+                case "--native": options.Native = Value(); break;
+                default: throw new ArgumentException($"unknown option '{args[i]}'");
+            }
+        }
+
+        return options.NoAot && options.Aot is not null ? throw new ArgumentException("--aot and --no-aot exclude each other") : options;
+    }
+
+    /// <summary>Rounds for an input of <paramref name="frames"/> frames.</summary>
+    public int RunsFor(int frames) => Runs ?? (frames >= 100_000 ? 3 : 5);
+
+    private static int PositiveInt(string text) =>
+        int.TryParse(text.Replace("_", ""), NumberStyles.None, CultureInfo.InvariantCulture, out int n) && n > 0
+            ? n : throw new ArgumentException($"'{text}' is not a positive integer");
+}
