@@ -17,22 +17,58 @@ internal sealed class Benchmark(Options options)
         List<Input> inputs = [.. options.Frames.Append(Groups.StartupFrames).Distinct().Order().Select(n => MakeInput(generator, work, n))];
         Input folderInput = inputs.FirstOrDefault(i => i.Frames == Groups.FolderFrames) ?? MakeInput(generator, work, Groups.FolderFrames);
 
-        var programs = Programs.Prepare(options, root, work);
-        ChildRunner.Prepare(); // after the builds, whose lingering build servers must not become ours
-        int nodes = InProcessBenchmarks.NodeCount(inputs[0].Path);
-        Groups groups = new(programs, new ChildRunner(work), work, nodes);
-        Progress("warming up the in-process passes");
-        InProcessBenchmarks.WarmUp(inputs[0].Path, inputs[0].Frames);
-        foreach (Input input in inputs)
+        // Inputs and the native binary are shared by runs; the AOT build, the outputs and the folder are this run's.
+        DeleteAbandonedScratch(work);
+        string scratch = Path.Combine(work, Inv($"run-{Environment.ProcessId}"));
+        Directory.CreateDirectory(scratch);
+        try
         {
-            Measure(groups.Process(input), options.RunsFor(input.Frames));
-            Measure(groups.InProcess(input), options.RunsFor(input.Frames));
+            var programs = Programs.Prepare(options, root, work, scratch);
+            ChildRunner.Prepare(); // after the builds, whose lingering build servers must not become ours
+            int nodes = InProcessBenchmarks.NodeCount(inputs[0].Path);
+            Groups groups = new(programs, new ChildRunner(scratch), scratch, nodes);
+            Progress("warming up the in-process passes");
+            InProcessBenchmarks.WarmUp(inputs[0].Path, inputs[0].Frames);
+            foreach (Input input in inputs)
+            {
+                Measure(groups.Process(input), options.RunsFor(input.Frames));
+                Measure(groups.InProcess(input), options.RunsFor(input.Frames));
+            }
+
+            Measure(groups.Folder(folderInput), options.RunsFor(Groups.FolderFrames * Groups.FolderFiles));
+            AddNotes();
+            WriteReport(source, work, programs, nodes);
+            return 0;
+        }
+        finally
+        {
+            Directory.Delete(scratch, recursive: true);
+        }
+    }
+
+    /// <summary>Removes the scratch folders of runs that were interrupted (their process is gone).</summary>
+    private static void DeleteAbandonedScratch(string work)
+    {
+        foreach (string folder in Directory.EnumerateDirectories(work, "run-*"))
+        {
+            if (int.TryParse(Path.GetFileName(folder)["run-".Length..], out int pid) && !IsRunning(pid))
+            {
+                Directory.Delete(folder, recursive: true);
+            }
         }
 
-        Measure(groups.Folder(folderInput), options.RunsFor(Groups.FolderFrames * Groups.FolderFiles));
-        AddNotes();
-        WriteReport(source, work, programs, nodes);
-        return 0;
+        static bool IsRunning(int pid)
+        {
+            try
+            {
+                using var process = System.Diagnostics.Process.GetProcessById(pid);
+                return !process.HasExited;
+            }
+            catch (ArgumentException)
+            {
+                return false;
+            }
+        }
     }
 
     private void Measure(PairedGroup group, int runs)

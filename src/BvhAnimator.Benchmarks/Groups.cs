@@ -2,8 +2,8 @@ using static BvhAnimator.Benchmarks.Report;
 
 namespace BvhAnimator.Benchmarks;
 
-/// <summary>Builds the measurement groups: the rows that run side by side, with their command lines.</summary>
-internal sealed class Groups(Programs programs, ChildRunner runner, string work, int nodes)
+/// <summary>Builds the measurement groups: the rows that run side by side, with their command lines; outputs go to the run's scratch folder.</summary>
+internal sealed class Groups(Programs programs, ChildRunner runner, string scratch, int nodes)
 {
     /// <summary>The start-up input size, and the folder measurement: this many copies of an input of this many frames.</summary>
     public const int StartupFrames = 1000, FolderFrames = 10_000, FolderFiles = 8;
@@ -42,7 +42,7 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string work,
         List<Variant> variants = [];
         if (programs.Native is string native)
         {
-            string output = Path.Combine(work, "out-native.csv");
+            string output = Path.Combine(scratch, "out-native.csv");
             variants.Add(Child("native", "native `csv --stream --fmt fixed5` (one row per frame)", new Command(native, NativeReference.CsvArguments(input.Path, output), output), null));
         }
 
@@ -50,7 +50,7 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string work,
         {
             foreach ((string key, string row, string[] options) in CliRows)
             {
-                string output = Path.Combine(work, $"out-{prefix}-{key}.csv");
+                string output = Path.Combine(scratch, $"out-{prefix}-{key}.csv");
                 variants.Add(Child($"{prefix}-{key}", $"{name} {row}", new Command(file, [.. head, input.Path, .. options, "-o", output], output), "native"));
             }
         }
@@ -87,17 +87,11 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string work,
     /// <summary>A folder of <see cref="FolderFiles"/> copies of one input, with one worker and with the default.</summary>
     public PairedGroup Folder(Input input)
     {
-        string folder = Path.Combine(work, "folder");
+        string folder = Path.Combine(scratch, "folder");
         Directory.CreateDirectory(folder);
-        HashSet<string> copies = [.. Enumerable.Range(1, FolderFiles).Select(i => Path.Combine(folder, Inv($"copy{i}.bvh")))];
-        foreach (string stale in Directory.EnumerateFiles(folder).Where(f => !copies.Contains(f)))
+        for (int i = 1; i <= FolderFiles; i++)
         {
-            File.Delete(stale);
-        }
-
-        foreach (string copy in copies.Where(c => !File.Exists(c) || new FileInfo(c).Length != input.Bytes || File.GetLastWriteTimeUtc(c) < File.GetLastWriteTimeUtc(input.Path)))
-        {
-            File.Copy(input.Path, copy, overwrite: true);
+            File.Copy(input.Path, Path.Combine(folder, Inv($"copy{i}.bvh")), overwrite: true);
         }
 
         List<Variant> variants = [];
@@ -105,7 +99,7 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string work,
         {
             foreach ((string key, string row, string[] options) in FolderRows)
             {
-                string output = Path.Combine(work, $"out-{prefix}-{key}");
+                string output = Path.Combine(scratch, $"out-{prefix}-{key}");
                 string? baseline = key == FolderRows[0].Key ? null : $"{prefix}-{FolderRows[0].Key}";
                 variants.Add(Child($"{prefix}-{key}", $"{name} {row}", new Command(file, [.. head, folder, .. options, "-o", output], output), baseline));
             }

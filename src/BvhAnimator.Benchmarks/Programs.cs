@@ -8,10 +8,11 @@ namespace BvhAnimator.Benchmarks;
 /// </summary>
 internal sealed record Programs(string Cli, string? Aot, string AotNote, string? Native, string NativeNote)
 {
-    public static Programs Prepare(Options options, string root, string work)
+    /// <summary>Builds what is not given: the native binary in <paramref name="work"/> (reused while newer than its source), the AOT build in <paramref name="scratch"/>.</summary>
+    public static Programs Prepare(Options options, string root, string work, string scratch)
     {
         string cli = options.Cli is null ? BuildCli(root) : Path.GetFullPath(options.Cli);
-        string? aot = LocateAot(options, root, work, Path.GetFileNameWithoutExtension(cli), out string aotNote);
+        string? aot = LocateAot(options, root, scratch, Path.GetFileNameWithoutExtension(cli), out string aotNote);
         Report.Progress(aot is null ? $"Native AOT build skipped: {aotNote}" : $"Native AOT build: {aot}");
         string? native = NativeReference.Locate(options.Native, root, work, out string nativeNote);
         Report.Progress(native is null ? $"native reference skipped: {nativeNote}" : $"native reference: {native}");
@@ -31,8 +32,8 @@ internal sealed record Programs(string Cli, string? Aot, string AotNote, string?
         return lines[^1];
     }
 
-    /// <summary>The AOT binary: --aot PATH, or a fresh dotnet publish -p:PublishAot=true into WORK/aot; null with the reason.</summary>
-    private static string? LocateAot(Options options, string root, string work, string assemblyName, out string note)
+    /// <summary>The AOT binary: --aot PATH, or a fresh dotnet publish -p:PublishAot=true into SCRATCH/aot; null with the reason.</summary>
+    private static string? LocateAot(Options options, string root, string scratch, string assemblyName, out string note)
     {
         if (options.NoAot)
         {
@@ -46,12 +47,7 @@ internal sealed record Programs(string Cli, string? Aot, string AotNote, string?
             return File.Exists(options.Aot) ? Path.GetFullPath(options.Aot) : Fail($"--aot {options.Aot} does not exist", out note);
         }
 
-        string folder = Path.Combine(work, "aot");
-        if (Directory.Exists(folder))
-        {
-            Directory.Delete(folder, recursive: true); // never time a stale binary
-        }
-
+        string folder = Path.Combine(scratch, "aot");
         string[] arguments = ["publish", "src/BvhAnimator.Cli", "-c", "Release", "-r", RuntimeInformation.RuntimeIdentifier, "-p:PublishAot=true", "-o", folder];
         Report.Progress($"publishing the Native AOT build: dotnet {string.Join(' ', arguments)}");
         ProcessResult publish = ProcessRunner.Run("dotnet", arguments, root);
