@@ -67,7 +67,11 @@ internal static class Report
             text.AppendLine(Inv($"| {name} | {string.Join(" | ", Cells(group, variant))} |"));
         }
 
-        text.AppendLine();
+        if (group.Notes.Count + notes.Count > 0)
+        {
+            text.AppendLine();
+        }
+
         foreach (string note in group.Notes)
         {
             text.AppendLine(Inv($"- {note}"));

@@ -22,7 +22,8 @@ internal static class Targets
         {
             foreach ((string target, string goal, Result result) in Measure(groups, prefix))
             {
-                string measured = result.Value is double v ? Inv($"{v:F2}{result.Unit}") : Inv($"n/a ({result.Missing})");
+                string measured = result.Value is not double v ? Inv($"n/a ({result.Missing})")
+                    : result.Unit == "x" ? Inv($"{v:F2}x") : Inv($"{v:F1}{result.Unit}");
                 string met = result.Value is double m ? Meets(m, goal) ? "met" : "**not met**" : "n/a";
                 text.AppendLine(Inv($"| {target} | {name} | {goal} | {measured} | {met} |"));
             }
