@@ -78,6 +78,7 @@ internal static class FixedFormatter
     /// <summary>Formats <paramref name="value"/> with <paramref name="decimals"/> (0 to 15) decimals.</summary>
     /// <returns>The number of bytes written to <paramref name="destination"/> (at least <see cref="MaxLength"/> long).</returns>
     /// <remarks>Bytes after the returned length may be overwritten.</remarks>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     public static int Format(double value, int decimals, Span<byte> destination)
     {
         if ((uint)decimals > 15)
@@ -99,17 +100,11 @@ internal static class FixedFormatter
             // A minus sign unless the rounded magnitude is 0: n | -n has its top bit set exactly when n != 0.
             start = (byte)'-';
             int position = (int)((BitConverter.DoubleToUInt64Bits(value) & (n | (0 - n))) >> 63);
-            if (n < TenTo8 && (uint)(decimals - 1) < 7)
+            if ((uint)(decimals - 1) < 8)
             {
-                // One block of 8 digits: the whole part's (leading zeros skipped, the last kept), then the decimals.
-                ulong digits = Digits8((uint)n);
-                int skip = BitOperations.TrailingZeroCount(digits | (1UL << (56 - (8 * decimals)))) & ~7;
-                ulong ascii = digits | AsciiZeros;
-                Store(ref start, position, ascii >> skip);
-                position += 8 - decimals - (skip >> 3);
-                Unsafe.Add(ref start, position) = (byte)'.';
-                Store(ref start, position + 1, ascii >> (64 - (8 * decimals)));
-                return position + 1 + decimals;
+                return n < TenTo8 && decimals < 8
+                    ? WriteOneBlock((uint)n, decimals, ref start, position)
+                    : WriteTwoBlocks(n, decimals, ref start, position);
             }
 
             return WriteScaled(n, decimals, ref start, position);
@@ -118,12 +113,61 @@ internal static class FixedFormatter
         return Slow(value, decimals, destination);
     }
 
+    /// <summary>Writes <paramref name="n"/> (below 10^8) / 10^<paramref name="decimals"/> (1 to 7) at <paramref name="position"/>.</summary>
+    /// <returns>The position after the last digit.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static int WriteOneBlock(uint n, int decimals, ref byte destination, int position)
+    {
+        // The block's first 8 - decimals digits are the whole part's: its leading zeros are skipped, its last digit kept.
+        ulong digits = Digits8(n);
+        int skip = BitOperations.TrailingZeroCount(digits | (1UL << (56 - (8 * decimals)))) & ~7;
+        ulong ascii = digits | AsciiZeros;
+        Store(ref destination, position, ascii >> skip);
+        position += 8 - decimals - (skip >> 3);
+        Unsafe.Add(ref destination, position) = (byte)'.';
+        Store(ref destination, position + 1, ascii >> (64 - (8 * decimals)));
+        return position + 1 + decimals;
+    }
+
+    /// <summary>Writes <paramref name="n"/> (below 10^16) / 10^<paramref name="decimals"/> (1 to 8) at <paramref name="position"/>.</summary>
+    /// <returns>The position after the last digit.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static int WriteTwoBlocks(ulong n, int decimals, ref byte destination, int position)
+    {
+        // The 16 digits are a high block and a low one; the decimals are the low block's last ones.
+        ulong highBlock = n / TenTo8;
+        ulong high = Digits8((uint)highBlock);
+        ulong low = Digits8((uint)(n - (highBlock * TenTo8)));
+
+        // Leading zeros: all of a zero high block, then those of the low block's whole digits but the last.
+        // A high block of zeros is still stored (a shift by 64 is one by 0) but not counted.
+        int highSkip = BitOperations.TrailingZeroCount(high) >> 3;
+        ulong lowGuard = (1UL << (56 - (8 * decimals))) | ((high | (0 - high)) >> 63);
+        int lowSkip = BitOperations.TrailingZeroCount(low | lowGuard) & ~7;
+        if (decimals == 8)
+        {
+            // No whole digits in the low block: the high block's last digit is the whole part's last one.
+            highSkip = Math.Min(highSkip, 7);
+            lowSkip = 0;
+        }
+
+        Store(ref destination, position, (high | AsciiZeros) >> (8 * highSkip));
+        position += 8 - highSkip;
+        ulong ascii = low | AsciiZeros;
+        Store(ref destination, position, ascii >> lowSkip);
+        position += 8 - decimals - (lowSkip >> 3);
+        Unsafe.Add(ref destination, position) = (byte)'.';
+        Store(ref destination, position + 1, ascii >> (64 - (8 * decimals)));
+        return position + 1 + decimals;
+    }
+
     /// <summary>Writes <paramref name="n"/> / 10^<paramref name="decimals"/> at <paramref name="position"/>.</summary>
     /// <param name="n">The correctly rounded scaled magnitude, below 2^52.</param>
     /// <param name="decimals">0 to 15.</param>
     /// <param name="destination">At least <see cref="FastRoom"/> bytes.</param>
     /// <param name="position">Where the digits start.</param>
     /// <returns>The position after the last digit.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private static int WriteScaled(ulong n, int decimals, ref byte destination, int position)
     {
         if (decimals == 0)
