@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Runtime.CompilerServices;
+using System.Runtime.InteropServices;
 using System.Text;
 using BvhAnimator.Internal;
 
@@ -15,6 +16,12 @@ public sealed class TextPositionWriter : FrameFormattingWriter
 {
     /// <summary>The widest name column: longer names are not padded to.</summary>
     public const int MaxPaddedWidth = 32;
+
+    /// <summary>
+    /// The bytes a column is written in at once: more than the widest padding and space (the width is
+    /// <c>precision + 7</c>, at most 22), and as many as most numbers take.
+    /// </summary>
+    private const int ColumnBlock = 32;
 
     private readonly byte[][] _paddedNames;
     private readonly int[] _nodes;
@@ -66,14 +73,30 @@ public sealed class TextPositionWriter : FrameFormattingWriter
         sink.Append((byte)'\n');
     }
 
-    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    /// <summary>Writes a space and <paramref name="value"/> right-aligned in <see cref="_width"/> columns.</summary>
+    /// <param name="sink">The output.</param>
+    /// <param name="value">The coordinate.</param>
+    /// <param name="scratch">At least <see cref="FixedFormatter.MaxLength"/> bytes.</param>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private void AppendColumn(Utf8Buffer sink, double value, Span<byte> scratch)
     {
         int length = FormatCoordinate(value, scratch);
         int pad = Math.Max(0, _width - length);
         Span<byte> free = sink.Free;
-        free[..(pad + 1)].Fill((byte)' ');
-        sink.Advance(pad + 1);
-        sink.Append(scratch[..length]);
+        if (length <= ColumnBlock && free.Length >= 2 * ColumnBlock)
+        {
+            // Fixed-size blocks instead of a fill and a copy of the exact lengths: a block of spaces for the
+            // separating space and the padding, then the number's block on it.
+            ref byte target = ref MemoryMarshal.GetReference(free);
+            Unsafe.InitBlockUnaligned(ref target, (byte)' ', ColumnBlock);
+            Unsafe.CopyBlockUnaligned(ref Unsafe.Add(ref target, 1 + pad), ref MemoryMarshal.GetReference(scratch), ColumnBlock);
+        }
+        else
+        {
+            free[..(pad + 1)].Fill((byte)' ');
+            scratch[..length].CopyTo(free[(pad + 1)..]);
+        }
+
+        sink.Advance(pad + 1 + length);
     }
 }

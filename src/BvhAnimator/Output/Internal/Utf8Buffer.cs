@@ -36,6 +36,36 @@ internal sealed class Utf8Buffer(Stream? output)
 
     public void Append(ReadOnlySpan<byte> bytes)
     {
+        // Whatever fits is copied at once; Free makes room (or grows the buffer) only when it is short.
+        if (bytes.Length <= _bytes.Length - _length)
+        {
+            bytes.CopyTo(_bytes.AsSpan(_length));
+            _length += bytes.Length;
+            return;
+        }
+
+        AppendInParts(bytes);
+    }
+
+    public void Append(byte b)
+    {
+        byte[] bytes = _bytes;
+        int length = _length;
+        if ((uint)length < (uint)bytes.Length)
+        {
+            bytes[length] = b;
+            _length = length + 1;
+            return;
+        }
+
+        Free[0] = b;
+        _length++;
+    }
+
+    public void Clear() => _length = 0;
+
+    private void AppendInParts(ReadOnlySpan<byte> bytes)
+    {
         while (bytes.Length > 0)
         {
             Span<byte> free = Free;
@@ -45,14 +75,6 @@ internal sealed class Utf8Buffer(Stream? output)
             bytes = bytes[n..];
         }
     }
-
-    public void Append(byte b)
-    {
-        Free[0] = b;
-        _length++;
-    }
-
-    public void Clear() => _length = 0;
 
     public void Flush()
     {
