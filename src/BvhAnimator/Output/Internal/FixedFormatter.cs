@@ -17,16 +17,19 @@ namespace BvhAnimator.Internal;
 /// an integer. The product's one rounding cannot carry it across a rounding tie: rounding is
 /// monotonic and, below 2^52, every tie k + 0.5 is a double, so an exact product below a tie rounds
 /// to at most that tie, and one above it to at least it. The rounded integer is therefore the
-/// correctly rounded one whenever the product is not itself exactly on a tie; when it is (an exact
-/// binary tie, or a value within half an ulp of one), and for large values, NaN and infinities, the
-/// runtime's formatter decides, so its rule for ties is the one used.
+/// correctly rounded one whenever the rounded product is not itself exactly on a tie (adding 2^52
+/// then rounds it to the nearest integer, the tie rule never coming into play). When it is (an exact
+/// binary tie such as 0.125 at 2 decimals, or a product that rounds onto one), and for large values,
+/// NaN and infinities, the runtime's formatter decides, so its rule for ties is the one used.
 /// </para>
 /// <para>
-/// The integer is split into whole part and decimals by a multiply with a precomputed reciprocal
-/// (none at all for the common case of at most 8 digits in all), and each block of up to 8 digits
-/// is turned into 8 ASCII digits at once in a 64-bit register (SWAR) and written with one unaligned
-/// store: no division by a variable, no digit loop, no per-digit bounds check. The stores may write
-/// up to 8 bytes past the returned length, never past 32 bytes from the start, which the fast path
+/// The digits are made 8 at a time in a 64-bit register (SWAR: three multiply-and-shift steps split
+/// the number into 4, 2 and 1-digit lanes) and written with one unaligned store each, the leading
+/// zeros counted with one trailing-zero count: no division by a variable, no digit loop, no
+/// per-digit bounds check. With 1 to 8 decimals the integer is one block of 8 digits (below 10^8) or
+/// two, the point falling in the last one; with 0 or 9 to 15 it is first split into whole part and
+/// decimals by a multiply with a precomputed reciprocal. The stores may write up to 8 bytes past
+/// the returned length, never past 32 bytes from the start, which the fast path
 /// checks the destination has.
 /// </para>
 /// </remarks>
@@ -161,7 +164,7 @@ internal static class FixedFormatter
         return position + 1 + decimals;
     }
 
-    /// <summary>Writes <paramref name="n"/> / 10^<paramref name="decimals"/> at <paramref name="position"/>.</summary>
+    /// <summary>Writes <paramref name="n"/> / 10^<paramref name="decimals"/> at <paramref name="position"/> (any decimals; <see cref="Format"/> leaves it 0 and 9 to 15).</summary>
     /// <param name="n">The correctly rounded scaled magnitude, below 2^52.</param>
     /// <param name="decimals">0 to 15.</param>
     /// <param name="destination">At least <see cref="FastRoom"/> bytes.</param>
