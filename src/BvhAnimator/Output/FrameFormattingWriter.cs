@@ -6,6 +6,9 @@ namespace BvhAnimator.Output;
 /// <summary>A writer whose frames are formatted independently of each other (so also in parallel).</summary>
 public abstract class FrameFormattingWriter : BvhPositionWriter
 {
+    /// <summary>The room <see cref="FormatCsvPoint"/> needs.</summary>
+    private protected const int CsvPointLength = 3 * (FixedFormatter.MaxLength + 1);
+
     private readonly Utf8Buffer _buffer;
 
     private protected FrameFormattingWriter(Stream output, BvhSkeleton skeleton, double frameTime, int precision, NodeSelection? nodes)
@@ -36,7 +39,7 @@ public abstract class FrameFormattingWriter : BvhPositionWriter
     /// <summary>Writes text before the first frame (a header).</summary>
     private protected void WriteHeader(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);
 
-    /// <summary>Formats <c>,x,y,z</c> with <see cref="BvhPositionWriter.Precision"/> decimals into <paramref name="destination"/>.</summary>
+    /// <summary>Formats <c>,x,y,z</c> with <see cref="BvhPositionWriter.Precision"/> decimals into <paramref name="destination"/> (at least <see cref="CsvPointLength"/> bytes).</summary>
     /// <returns>The number of bytes written.</returns>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private protected int FormatCsvPoint(Vector3d p, Span<byte> destination)

@@ -37,13 +37,21 @@ public sealed class WideCsvPositionWriter : FrameFormattingWriter
         frame.TryFormat(free, out int n, default, CultureInfo.InvariantCulture);
         free[n++] = (byte)',';
         n += FormatTime(time, free[n..]);
-        sink.Advance(n);
         int[] nodes = NodeIndices;
         for (int i = 0; i < nodes.Length; i++)
         {
-            sink.Advance(FormatCsvPoint(positions[nodes[i]], sink.Free));
+            // The buffer's free room is asked for again only when a point might not fit what is left of it.
+            if (free.Length - n < CsvPointLength)
+            {
+                sink.Advance(n);
+                free = sink.Free;
+                n = 0;
+            }
+
+            n += FormatCsvPoint(positions[nodes[i]], free[n..]);
         }
 
+        sink.Advance(n);
         sink.Append((byte)'\n');
     }
 }

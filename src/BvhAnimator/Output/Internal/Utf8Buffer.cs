@@ -3,12 +3,14 @@ namespace BvhAnimator.Internal;
 /// <summary>Collects UTF-8 output: written to a stream in large blocks, or kept in memory when there is no stream.</summary>
 internal sealed class Utf8Buffer(Stream? output)
 {
+    /// <summary>The room <see cref="Free"/> always has.</summary>
+    public const int Reserve = 2048;
+
     private const int Size = 1 << 16;
-    private const int Reserve = 1024;
     private byte[] _bytes = new byte[Size];
     private int _length;
 
-    /// <summary>Room for at least 1 KiB more.</summary>
+    /// <summary>Room for at least <see cref="Reserve"/> bytes more.</summary>
     public Span<byte> Free
     {
         get
