@@ -3,12 +3,14 @@ namespace BvhAnimator.Internal;
 /// <summary>Collects UTF-8 output: written to a stream in large blocks, or kept in memory when there is no stream.</summary>
 internal sealed class Utf8Buffer(Stream? output)
 {
+    /// <summary>The room <see cref="Free"/> always has.</summary>
+    public const int Reserve = 2048;
+
     private const int Size = 1 << 16;
-    private const int Reserve = 1024;
     private byte[] _bytes = new byte[Size];
     private int _length;
 
-    /// <summary>Room for at least 1 KiB more.</summary>
+    /// <summary>Room for at least <see cref="Reserve"/> bytes more.</summary>
     public Span<byte> Free
     {
         get
@@ -36,6 +38,36 @@ internal sealed class Utf8Buffer(Stream? output)
 
     public void Append(ReadOnlySpan<byte> bytes)
     {
+        // Whatever fits is copied at once; Free makes room (or grows the buffer) only when it is short.
+        if (bytes.Length <= _bytes.Length - _length)
+        {
+            bytes.CopyTo(_bytes.AsSpan(_length));
+            _length += bytes.Length;
+            return;
+        }
+
+        AppendInParts(bytes);
+    }
+
+    public void Append(byte b)
+    {
+        byte[] bytes = _bytes;
+        int length = _length;
+        if ((uint)length < (uint)bytes.Length)
+        {
+            bytes[length] = b;
+            _length = length + 1;
+            return;
+        }
+
+        Free[0] = b;
+        _length++;
+    }
+
+    public void Clear() => _length = 0;
+
+    private void AppendInParts(ReadOnlySpan<byte> bytes)
+    {
         while (bytes.Length > 0)
         {
             Span<byte> free = Free;
@@ -45,14 +77,6 @@ internal sealed class Utf8Buffer(Stream? output)
             bytes = bytes[n..];
         }
     }
-
-    public void Append(byte b)
-    {
-        Free[0] = b;
-        _length++;
-    }
-
-    public void Clear() => _length = 0;
 
     public void Flush()
     {
