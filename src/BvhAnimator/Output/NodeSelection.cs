@@ -55,6 +55,10 @@ public sealed class NodeSelection
     /// <summary>The selected parents, for the JSON writers.</summary>
     internal int[] ParentArray => _parents;
 
+    /// <summary>The selected nodes that satisfy <paramref name="keep"/>, parents recomputed among them.</summary>
+    internal NodeSelection Where(Func<BvhJoint, bool> keep) =>
+        new(Skeleton, [.. _indices.Where(i => keep(Skeleton.Joints[i]))]);
+
     /// <summary>Every node of <paramref name="skeleton"/>.</summary>
     /// <param name="skeleton">The skeleton.</param>
     /// <returns>The selection of all its nodes.</returns>

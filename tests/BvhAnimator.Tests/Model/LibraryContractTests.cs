@@ -175,6 +175,7 @@ public sealed class LibraryContractTests
             new MemoryStream(),
             Data()),
         _ when type == typeof(WorldMatrixWriter) => Activator.CreateInstance(type, new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv, 6)!,
+        _ when type == typeof(RotationWriter) => new RotationWriter(new MemoryStream(), Data().Skeleton, 0.1, "x"),
         _ => Sample(type) ?? throw new InvalidOperationException($"no instance of {type.Name}"),
     };
 
@@ -221,6 +222,8 @@ public sealed class LibraryContractTests
             _ when type == typeof(BvhWriteOptions) => new BvhWriteOptions(),
             _ when type == typeof(PositionWriteOptions) => new PositionWriteOptions(),
             _ when type == typeof(WorldMatrixWriteOptions) => new WorldMatrixWriteOptions(),
+            _ when type == typeof(RotationWriteOptions) => new RotationWriteOptions(),
+            _ when type == typeof(RotationWriter) => Instance(type),
             _ when type == typeof(SvgRenderOptions) => new SvgRenderOptions(),
             _ when type == typeof(HtmlRenderOptions) => new HtmlRenderOptions(),
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new

@@ -7,8 +7,8 @@ namespace BvhAnimator.Internal;
 /// <summary>The JSON both JSON writers (positions and world matrices) share: the document's head and fixed-digit numbers.</summary>
 internal static class JsonNumbers
 {
-    /// <summary>Starts the JSON document both JSON writers share: source, frame time, the selected nodes' names and parents (nearest selected ancestor, else -1), then opens "frames".</summary>
-    public static Utf8JsonWriter StartDocument(Stream output, NodeSelection nodes, double frameTime, string sourceName)
+    /// <summary>Starts the JSON document the JSON writers share: source, frame time, the selected nodes' names and parents (nearest selected ancestor, else -1), what <paramref name="head"/> adds, then opens "frames".</summary>
+    public static Utf8JsonWriter StartDocument(Stream output, NodeSelection nodes, double frameTime, string sourceName, Action<Utf8JsonWriter>? head = null)
     {
         var json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, Encoder = JavaScriptEncoder.UnsafeRelaxedJsonEscaping });
         json.WriteStartObject();
@@ -28,6 +28,7 @@ internal static class JsonNumbers
         }
 
         json.WriteEndArray();
+        head?.Invoke(json);
         json.WriteStartArray("frames");
         return json;
     }
