@@ -39,6 +39,15 @@ internal static class CommandTable
             RunFile = MatricesCommand.Run,
             Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
+        new(OptionTable.Rotations, "every joint's local or world rotation, every frame",
+            ["bvhanimator rotations FILE.bvh [options]"],
+            "Prints every joint's rotation per frame (End Sites have none): local, the R of M = T * R,\nthe rotation channels composed in CHANNELS order (Zrotation Xrotation Yrotation: R = Rz * Rx * Ry,\ncolumn vectors); world, parent world * local. As quaternions (w >= 0), Euler angles in degrees\nor 3x3 matrices.",
+            ["bvhanimator rotations walk.bvh --space world --as euler -f csv", "bvhanimator rotations walk.bvh --joints 'Hips,*Arm' --as quaternion --quaternion-order xyzw -f json"])
+        {
+            RunFile = RotationsCommand.Run,
+            Validate = RotationsCommand.Validate,
+            Extension = a => OptionValues.Extension(a.Choice("--format")),
+        },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale",
             ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [edits]"],
             "Rewrites a BVH file; every edit keeps the world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.",

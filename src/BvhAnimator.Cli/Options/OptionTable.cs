@@ -10,12 +10,13 @@ internal static class OptionTable
     public const string Info = "info";
     public const string Sample = "sample";
     public const string Matrices = "matrices";
+    public const string Rotations = "rotations";
     public const string Convert = "convert";
     public const string Render = "render";
     public const string Completion = "completion";
 
     /// <summary>The commands that read BVH files.</summary>
-    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Convert, Render];
+    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Convert, Render];
 
     private static readonly string[] s_all = [.. FileCommands, Completion];
     private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
@@ -23,7 +24,7 @@ internal static class OptionTable
     public static readonly OptionSpec[] All =
     [
         new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each", FileCommands),
-        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Render])
+        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render])
         {
             Choices = ["text", "csv", "json"],
             Default = "text",
@@ -31,15 +32,20 @@ internal static class OptionTable
             {
                 [Info] = new(["text", "json"], "text", "text: the tree; json: one document (schema in the README)"),
                 [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
+                [Rotations] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
                 [Positions] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document"),
             },
         },
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
-        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Convert]),
+        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
-        new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
-        new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices]),
+        new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices, Rotations]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
+        new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
+        new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
+        new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
+        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w)", [Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
+        new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second, loading the whole file", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
         new("--time", "-T", OptionKind.Times, "T[,T2...]", "playback times in seconds; repeatable", [Sample]),

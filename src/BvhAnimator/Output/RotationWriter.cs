@@ -139,8 +139,12 @@ public sealed class RotationWriter
 
     private bool IsEuler => _layout.Representation == RotationRepresentation.Euler;
 
-    private byte[][] CsvNames() =>
-        [.. _joints.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(Skeleton.Joints[i].UniqueName)))];
+    private byte[][] CsvNames()
+    {
+        string order = IsEuler ? ",order" : "";
+        _buffer!.Append(Encoding.UTF8.GetBytes($"frame,time,joint,space{order},{string.Join(',', _layout.ComponentNames)}\n"));
+        return [.. _joints.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(Skeleton.Joints[i].UniqueName)))];
+    }
 
     private byte[][] TextNames()
     {
