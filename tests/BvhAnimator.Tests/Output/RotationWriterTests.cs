@@ -1,0 +1,276 @@
+using System.Globalization;
+using System.Text;
+using System.Text.Json;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>RotationWriter and RotationExport: hand-computed rotations, Euler round trips, world = parent world * local, agreement with the world matrices.</summary>
+public sealed class RotationWriterTests
+{
+    // Hips Zrotation 90; Arm Xrotation 90 (channels Zrotation Xrotation Yrotation); an End Site under Arm.
+    private const string TwoJoints = """
+        HIERARCHY
+        ROOT Hips
+        {
+          OFFSET 0 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+          JOINT Arm
+          {
+            OFFSET 1 0 0
+            CHANNELS 3 Zrotation Xrotation Yrotation
+            End Site
+            {
+              OFFSET 0 1 0
+            }
+          }
+        }
+        MOTION
+        Frames: 1
+        Frame Time: 0.5
+        5 6 7 90 0 0 0 90 0
+        """;
+
+    public static TheoryData<string> DataFiles => new(Directory.GetFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Select(Path.GetFileName)!);
+
+    public static TheoryData<EulerOrder> Orders => new(Enum.GetValues<EulerOrder>());
+
+    [Fact]
+    public void WriteToString_Zrotation90_GivesCos45AndSin45AndComposedWorld()
+    {
+        string csv = RotationExport.WriteToString(BvhParser.ParseText(TwoJoints), new RotationWriteOptions { Format = RotationFormat.Csv, Space = RotationSpace.Both });
+
+        // Local Hips: (cos 45, 0, 0, sin 45). World Arm: Rz(90) Rx(90) = (0.5, 0.5, 0.5, 0.5) as (w, x, y, z).
+        Assert.Equal(
+            """
+            frame,time,joint,space,qw,qx,qy,qz
+            0,0.000000,Hips,local,0.707107,0.000000,0.000000,0.707107
+            0,0.000000,Hips,world,0.707107,0.000000,0.000000,0.707107
+            0,0.000000,Arm,local,0.707107,0.707107,0.000000,0.000000
+            0,0.000000,Arm,world,0.500000,0.500000,0.500000,0.500000
+
+            """.ReplaceLineEndings("\n"),
+            csv);
+    }
+
+    [Fact]
+    public void WriteToString_QuaternionXyzwAndNegativeW_ScalarLastAndMadeNonNegative()
+    {
+        // Zrotation 270: the product's quaternion is (0, 0, sin 135, cos 135), w < 0; written as -q, a -90 degree turn.
+        BvhData data = BvhParser.ParseText(TwoJoints.Replace("5 6 7 90 0 0 0 90 0", "0 0 0 270 0 0 0 0 0", StringComparison.Ordinal));
+        string csv = RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Csv, QuaternionOrder = QuaternionOrder.Xyzw }, NodeSelection.Parse(data.Skeleton, "Hips"));
+        Assert.Equal("frame,time,joint,space,qx,qy,qz,qw\n0,0.000000,Hips,local,0.000000,0.000000,-0.707107,0.707107\n", csv);
+    }
+
+    [Fact]
+    public void WriteToString_Text_LegendThenAlignedBlockPerFrame()
+    {
+        string text = RotationExport.WriteToString(BvhParser.ParseText(TwoJoints), new RotationWriteOptions { Representation = RotationRepresentation.Euler, Space = RotationSpace.World, Precision = 2 });
+        Assert.Equal(
+            """
+              joint space order        rx        ry        rz
+            Frame 0 (t = 0.000000 s)
+              Hips  world   ZXY      0.00      0.00     90.00
+              Arm   world   ZXY     90.00      0.00     90.00
+
+
+            """.ReplaceLineEndings("\n"),
+            text);
+    }
+
+    [Theory]
+    [MemberData(nameof(Orders))]
+    public void WriteToString_EulerInEveryChannelOrder_GivesTheChannelValuesBack(EulerOrder order)
+    {
+        string axes = order.ToString();
+        double[] angles = [31.5, -42.25, 117.75]; // first, second, third: away from gimbal lock
+        string channels = string.Join(' ', axes.Select(a => $"{a}rotation"));
+        string bvh = $"HIERARCHY\nROOT J\n{{\n  OFFSET 0 0 0\n  CHANNELS 3 {channels}\n  End Site\n  {{\n    OFFSET 0 1 0\n  }}\n}}\nMOTION\nFrames: 1\nFrame Time: 0.1\n"
+            + string.Join(' ', angles.Select(a => a.ToString(CultureInfo.InvariantCulture))) + "\n";
+
+        string[] row = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 12 }))[0];
+
+        Assert.Equal(axes, row[4]);
+        for (int position = 0; position < 3; position++)
+        {
+            int axis = order.Axis(position);
+            Approx.Equal(angles[position], double.Parse(row[5 + axis], CultureInfo.InvariantCulture), 1e-9, $"{order} r{"xyz"[axis]}");
+        }
+    }
+
+    [Theory]
+    [MemberData(nameof(Orders))]
+    public void WriteToString_EulerOrderOption_ReproducesTheRotation(EulerOrder order)
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        using var json = JsonDocument.Parse(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Json, Representation = RotationRepresentation.Euler, Space = RotationSpace.World, EulerOrder = order, Precision = 12 }));
+        var kinematics = new ForwardKinematics(data);
+        Assert.All(json.RootElement.GetProperty("eulerOrders").EnumerateArray(), o => Assert.Equal(order.ToString(), o.GetString()));
+        int frame = 40;
+        QuaternionD[] world = kinematics.ComputeWorldRotations(frame);
+        JsonElement rows = json.RootElement.GetProperty("frames")[frame].GetProperty("world");
+        int k = 0;
+        foreach (BvhJoint joint in data.Joints.Where(j => !j.IsEndSite))
+        {
+            double[] byAxis = [.. rows[k++].EnumerateArray().Select(v => v.GetDouble())];
+            Matrix4d back = EulerAngles.ToMatrix(order, byAxis[order.Axis(0)], byAxis[order.Axis(1)], byAxis[order.Axis(2)]);
+            Approx.Equal(world[joint.Index].ToMatrix(), back, 1e-9, $"{order} {joint.Name} frame {frame}");
+        }
+    }
+
+    [Fact]
+    public void WriteToString_GimbalLock_MiddleIs90ThirdIsZeroAndTheRotationIsKept()
+    {
+        // Zrotation 30, Xrotation 90, Yrotation 20: in gimbal lock only z + y is determined; it goes to the first angle.
+        BvhData data = BvhParser.ParseText(TwoJoints.Replace("5 6 7 90 0 0 0 90 0", "0 0 0 30 90 20 0 0 0", StringComparison.Ordinal));
+        string[] row = Rows(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 9 }))[0];
+        Assert.Equal("ZXY", row[4]);
+        Approx.Equal(90.0, double.Parse(row[5], CultureInfo.InvariantCulture), 1e-6, "rx (the middle angle)");
+        Approx.Equal(0.0, double.Parse(row[6], CultureInfo.InvariantCulture), 1e-6, "ry (the third angle)");
+        Approx.Equal(50.0, double.Parse(row[7], CultureInfo.InvariantCulture), 1e-6, "rz (the first angle, z + y)");
+    }
+
+    [Fact]
+    public void Constructor_PartialRotationChannels_OwnOrderIsListedAxesThenMissingOnes()
+    {
+        const string bvh = """
+            HIERARCHY
+            ROOT A
+            {
+              OFFSET 0 0 0
+              CHANNELS 2 Yrotation Xrotation
+              JOINT B
+              {
+                OFFSET 0 1 0
+                CHANNELS 1 Zrotation
+                JOINT C
+                {
+                  OFFSET 0 1 0
+                  CHANNELS 0
+                  End Site
+                  {
+                    OFFSET 0 1 0
+                  }
+                }
+              }
+            }
+            MOTION
+            Frames: 1
+            Frame Time: 0.1
+            25 -35 45
+            """;
+        string[][] rows = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler }));
+        Assert.Equal(["A,YXZ,-35.000000,25.000000,0.000000", "B,ZXY,0.000000,0.000000,45.000000", "C,XYZ,0.000000,0.000000,0.000000"], rows.Select(r => string.Join(',', r[2], r[4], r[5], r[6], r[7])));
+    }
+
+    [Theory]
+    [MemberData(nameof(DataFiles))]
+    public void Write_RealFiles_WorldIsParentWorldTimesLocalAndAgreesWithWorldMatrices(string file)
+    {
+        var options = new RotationWriteOptions { Format = RotationFormat.Json, Space = RotationSpace.Both, Representation = RotationRepresentation.Matrix, Precision = 15 };
+        using var json = JsonDocument.Parse(Stream(file, options, 0, 40));
+        JsonElement root = json.RootElement;
+        int[] parents = [.. root.GetProperty("parents").EnumerateArray().Select(p => p.GetInt32())];
+        string[] names = [.. root.GetProperty("joints").EnumerateArray().Select(n => n.GetString()!)];
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
+        var kinematics = new ForwardKinematics(data);
+        Assert.Equal(data.Joints.Where(j => !j.IsEndSite).Select(j => j.UniqueName), names);
+        foreach (JsonElement frame in root.GetProperty("frames").EnumerateArray())
+        {
+            int f = frame.GetProperty("frame").GetInt32();
+            Matrix4d[] expected = kinematics.ComputeWorldMatrices(f);
+            Matrix4d[] local = Matrices(frame.GetProperty("local"));
+            Matrix4d[] world = Matrices(frame.GetProperty("world"));
+            for (int k = 0; k < names.Length; k++)
+            {
+                Matrix4d composed = parents[k] < 0 ? local[k] : world[parents[k]] * local[k];
+                Approx.Equal(composed, world[k], 1e-9, $"{file} frame {f} {names[k]}: parent world * local vs world");
+                Approx.Equal(RotationBlock(expected[data[names[k]].Index]), world[k], 1e-9, $"{file} frame {f} {names[k]}: world vs ComputeWorldMatrices");
+            }
+        }
+    }
+
+    [Theory]
+    [MemberData(nameof(DataFiles))]
+    public void Write_RealFilesQuaternions_AreUnitWithNonNegativeWAndMatchComputeWorldRotations(string file)
+    {
+        var options = new RotationWriteOptions { Format = RotationFormat.Csv, Space = RotationSpace.World, Precision = 15 };
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
+        var kinematics = new ForwardKinematics(data);
+        foreach (string[] row in Rows(Stream(file, options, 0, 25)))
+        {
+            string what = $"{file} frame {row[0]} {row[2]}";
+            double[] q = [.. row[4..].Select(v => double.Parse(v, CultureInfo.InvariantCulture))];
+            QuaternionD expected = kinematics.ComputeWorldRotations(int.Parse(row[0], CultureInfo.InvariantCulture))[data[row[2]].Index];
+            Assert.True(q[0] >= 0.0, $"{what}: w = {q[0]}");
+            Approx.Equal(1.0, Math.Sqrt(q.Sum(c => c * c)), 1e-12, $"{what} |q|");
+            Assert.True(new QuaternionD(q[1], q[2], q[3], q[0]).IsSameRotation(expected, 1e-12), $"{what}: {string.Join(',', q)} vs {expected}");
+        }
+    }
+
+    [Fact]
+    public void Write_ReaderWithFrameRange_WritesThoseFramesLikeTheWholeTake()
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        var options = new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Space = RotationSpace.Both };
+        string[] whole = RotationExport.WriteToString(data, options).Split('\n');
+        int perFrame = 2 * data.Joints.Count(j => !j.IsEndSite);
+        string streamed = Stream("opencollar_kneel.bvh", options, 10, 13);
+        Assert.Equal([whole[0], .. whole[(1 + (10 * perFrame))..(1 + (13 * perFrame))], ""], streamed.Split('\n'));
+    }
+
+    [Fact]
+    public void Constructor_SelectionWithEndSites_WritesOnlyJointsWithParentsAmongThem()
+    {
+        BvhData data = BvhParser.ParseText(TwoJoints);
+        using var json = JsonDocument.Parse(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Json }, NodeSelection.Parse(data.Skeleton, "hips,arm*")));
+        JsonElement root = json.RootElement;
+        Assert.Equal(["Hips", "Arm"], root.GetProperty("joints").EnumerateArray().Select(j => j.GetString()));
+        Assert.Equal([-1, 0], root.GetProperty("parents").EnumerateArray().Select(p => p.GetInt32()));
+        Assert.Equal("quaternion", root.GetProperty("representation").GetString());
+        Assert.Equal(["qw", "qx", "qy", "qz"], root.GetProperty("components").EnumerateArray().Select(c => c.GetString()));
+        Assert.Equal(["local"], root.GetProperty("spaces").EnumerateArray().Select(c => c.GetString()));
+        Assert.False(root.TryGetProperty("eulerOrders", out _));
+        JsonElement frame = root.GetProperty("frames")[0];
+        Assert.Equal(0.0, frame.GetProperty("time").GetDouble());
+        Assert.False(frame.TryGetProperty("world", out _));
+        Assert.Equal([0.707107, 0.707107, 0.0, 0.0], frame.GetProperty("local")[1].EnumerateArray().Select(v => v.GetDouble()));
+    }
+
+    [Fact]
+    public void Constructor_OnlyEndSites_ThrowsArgumentException()
+    {
+        BvhData data = BvhParser.ParseText(TwoJoints);
+        Assert.Throws<ArgumentException>(() => new RotationWriter(new MemoryStream(), data.Skeleton, 0.1, "x", null, NodeSelection.Parse(data.Skeleton, "Arm_End")));
+    }
+
+    [Fact]
+    public void WriteFrame_TooFewRotations_ThrowsArgumentException()
+    {
+        BvhData data = BvhParser.ParseText(TwoJoints);
+        var writer = new RotationWriter(new MemoryStream(), data.Skeleton, 0.1, "x");
+        Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new QuaternionD[2]));
+    }
+
+    private static string Stream(string file, RotationWriteOptions options, int start, int end)
+    {
+        using var reader = BvhReader.Open(TestPaths.DataFile(file));
+        using var output = new MemoryStream();
+        var writer = new RotationWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, options);
+        RotationExport.Write(reader, writer, start, end);
+        return Encoding.UTF8.GetString(output.ToArray());
+    }
+
+    private static string[][] Rows(string csv) =>
+        [.. csv.Split('\n', StringSplitOptions.RemoveEmptyEntries).Skip(1).Select(l => l.Split(','))];
+
+    private static Matrix4d[] Matrices(JsonElement rows) =>
+        [.. rows.EnumerateArray().Select(r =>
+        {
+            double[] e = [.. r.EnumerateArray().Select(v => v.GetDouble())];
+            return new Matrix4d(e[0], e[1], e[2], 0, e[3], e[4], e[5], 0, e[6], e[7], e[8], 0, 0, 0, 0, 1);
+        })];
+
+    private static Matrix4d RotationBlock(Matrix4d m) =>
+        new(m[0, 0], m[0, 1], m[0, 2], 0, m[1, 0], m[1, 1], m[1, 2], 0, m[2, 0], m[2, 1], m[2, 2], 0, 0, 0, 0, 1);
+}
