@@ -16,6 +16,8 @@ public sealed partial class ReadmeTests
     [InlineData("info")]
     [InlineData("sample")]
     [InlineData("matrices")]
+    [InlineData("rotations")]
+    [InlineData("rotations-euler")]
     public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
     {
         string[] block = Block(name);
