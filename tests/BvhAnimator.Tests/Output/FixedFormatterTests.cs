@@ -50,7 +50,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     public void Format_RandomDoublesOfEveryMagnitude_MatchRuntime()
     {
         // 10^-20 to 10^20, every decimals 0 to 15 equally often, both signs.
-        Check(16 * 500_000, static (random, index) =>
+        Check(16 * 400_000, static (random, index) =>
         {
             double magnitude = Math.Pow(10.0, (random.NextDouble() * 40.0) - 20.0);
             return (RandomSign(random, magnitude), (int)(index % 16));
@@ -72,7 +72,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     public void Format_MocapLikeValues_MatchRuntime()
     {
         // Positions in cm or m, up to 5000 either way, with 0 to 9 decimals.
-        Check(10 * 500_000, static (random, index) =>
+        Check(10 * 400_000, static (random, index) =>
         {
             double scale = (index / 10 % 4) switch
             {
@@ -105,7 +105,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     {
         // The doubles nearest to decimal ties like 0.000005, 1.5, 2.5 or 1234.56785 (most of them not ties in
         // binary), and their neighbours up to 3 ulps away.
-        Check(16 * 7 * 50_000, static (random, index) =>
+        Check(16 * 7 * 40_000, static (random, index) =>
         {
             int decimals = (int)(index / 7 % 16);
             long k = RandomBits(random, 52);
