@@ -155,7 +155,7 @@ internal static class CliApp
     private static BvhParseOptions Options(bool lenient) => lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
 
     /// <summary>Turns the ways a file can fail to open into one-line messages.</summary>
-    private static T WithFileErrors<T>(string path, Func<T> open)
+    public static T WithFileErrors<T>(string path, Func<T> open)
     {
         if (path.Length == 0)
         {

@@ -3,7 +3,7 @@ namespace BvhAnimator.Cli;
 /// <summary>"Did you mean ...?" for mistyped options and commands.</summary>
 internal static class Suggest
 {
-    public static readonly string[] Commands = ["positions", "info", "sample", "matrices", "convert", "render", "completion", "help"];
+    public static readonly string[] Commands = ["positions", "info", "sample", "matrices", "channels", "convert", "render", "completion", "help"];
 
     /// <summary>"a", "a and b", "a, b and c".</summary>
     public static string JoinAnd(IReadOnlyList<string> words) => Join(words, "and");

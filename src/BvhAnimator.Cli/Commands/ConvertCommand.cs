@@ -14,11 +14,12 @@ internal static class ConvertCommand
         }
 
         PositionsCommand.Validate(args);
+        ValidateTables(args);
     }
 
     public static void Run(ParsedArgs args, FileJob job)
     {
-        BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
+        BvhData data = args.Text("--hierarchy") is string hierarchy ? LoadTable(job, hierarchy) : CliApp.Load(job.Input, job.Stdin, args.Lenient);
         job.Warn(data.Warnings);
         data = Edit(data, args);
 
@@ -27,6 +28,61 @@ internal static class ConvertCommand
         BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = args.Int("--decimals") });
         job.Frames = data.FrameCount;
         target.Commit();
+    }
+
+    /// <summary>Whether an input is a channel table: a .csv file (standard input is one when --hierarchy is given).</summary>
+    private static bool IsTable(string input) => input.EndsWith(".csv", StringComparison.OrdinalIgnoreCase);
+
+    /// <summary>A channel table needs --hierarchy, and --hierarchy needs channel tables.</summary>
+    private static void ValidateTables(ParsedArgs args)
+    {
+        string? hierarchy = args.Text("--hierarchy");
+        if (hierarchy is null)
+        {
+            if (args.Inputs.FirstOrDefault(IsTable) is string table)
+            {
+                throw new UsageException($"'{table}' is a channel table: convert needs --hierarchy FILE.bvh, the BVH file it was written from");
+            }
+
+            return;
+        }
+
+        if (hierarchy.Length == 0)
+        {
+            throw new UsageException("--hierarchy needs a file name, not an empty string");
+        }
+
+        if (args.Inputs.FirstOrDefault(i => !IsTable(i) && i != "-") is string other)
+        {
+            throw new UsageException($"--hierarchy goes with channel tables (.csv) as input; '{other}' is not a .csv file (a BVH file has its own hierarchy)");
+        }
+
+        if (hierarchy == "-" && args.Inputs.Contains("-"))
+        {
+            throw new UsageException("the channel table and --hierarchy cannot both be standard input ('-')");
+        }
+
+        if (args.Lenient)
+        {
+            throw new UsageException("--lenient salvages damaged BVH motion; a channel table is read strictly");
+        }
+    }
+
+    /// <summary>Rebuilds a take from a channel table on the hierarchy and frame time of <paramref name="hierarchy"/> (only its header is read).</summary>
+    private static BvhData LoadTable(FileJob job, string hierarchy)
+    {
+        BvhSkeleton skeleton;
+        double frameTime;
+        using (BvhReader bvh = CliApp.Open(hierarchy, job.Stdin))
+        {
+            skeleton = bvh.Skeleton;
+            frameTime = bvh.FrameTime;
+            job.Warn(bvh.Warnings);
+        }
+
+        return CliApp.WithFileErrors(job.Input, () => job.Input == "-"
+            ? ChannelTableReader.Read(job.Stdin, skeleton, frameTime, "<stdin>")
+            : ChannelTableReader.ReadFile(job.Input, skeleton, frameTime));
     }
 
     /// <summary>Applies convert's edits in their fixed order (range, rate, axes, rotation order, scale, translation) and checks the result's positions.</summary>

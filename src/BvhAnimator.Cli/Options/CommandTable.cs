@@ -39,9 +39,17 @@ internal static class CommandTable
             RunFile = MatricesCommand.Run,
             Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
+        new(OptionTable.Channels, "the raw channel values, one row per frame (CSV that convert reads back)",
+            ["bvhanimator channels FILE.bvh [-o OUT.csv] [options]", "bvhanimator channels FILE... FOLDER... -o DIR [options]"],
+            "Writes the MOTION values as a table: frame,time, then one column per channel in frame order,\nnamed <joint>.<channel> (Hips.Xposition). Values are in the file's units (length unit, degrees),\neach in the shortest form that reads back exactly: edit them, then\n'bvhanimator convert OUT.csv --hierarchy FILE.bvh -o NEW.bvh' rebuilds the file.",
+            ["bvhanimator channels walk.bvh -o walk.csv", "bvhanimator convert walk.csv --hierarchy walk.bvh -o walk-edited.bvh"])
+        {
+            RunFile = ChannelsCommand.Run,
+            Extension = _ => ".csv",
+        },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale",
-            ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [edits]"],
-            "Rewrites a BVH file; every edit keeps the world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.",
+            ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert TABLE.csv --hierarchy IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [edits]"],
+            "Rewrites a BVH file; every edit keeps the world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.\nA channel table (.csv, from 'channels'; '-' with --hierarchy) is rebuilt into BVH on the\nhierarchy and frame time of --hierarchy FILE.bvh, then edited the same way.",
             ["bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30", "bvhanimator convert walk.bvh -o - --scale 0.01 | bvhanimator info -"])
         {
             RunFile = ConvertCommand.Run,

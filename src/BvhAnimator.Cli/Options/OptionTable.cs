@@ -10,12 +10,13 @@ internal static class OptionTable
     public const string Info = "info";
     public const string Sample = "sample";
     public const string Matrices = "matrices";
+    public const string Channels = "channels";
     public const string Convert = "convert";
     public const string Render = "render";
     public const string Completion = "completion";
 
     /// <summary>The commands that read BVH files.</summary>
-    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Convert, Render];
+    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Channels, Convert, Render];
 
     private static readonly string[] s_all = [.. FileCommands, Completion];
     private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
@@ -36,7 +37,7 @@ internal static class OptionTable
             },
         },
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
-        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Convert]),
+        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Channels, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
         new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices]),
@@ -49,6 +50,7 @@ internal static class OptionTable
         new("--rotation-order", null, OptionKind.Choice, "", "every joint's rotations in one Euler order", [Convert]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--scale", null, OptionKind.Scale, "S", "multiply every length by S", [Convert]),
         new("--to-translation", null, OptionKind.Choice, "", "rewrite position channels to the other convention", [Convert]) { Choices = ["replace", "add"] },
+        new("--hierarchy", null, OptionKind.Text, "FILE.bvh", "with a channel table (.csv) as input: the BVH file whose hierarchy and frame time it goes with", [Convert]),
         new("--decimals", null, OptionKind.Int, "N", "decimals written", [Convert]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
         new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Min = int.MinValue, Max = int.MaxValue, Default = "0" },
         new("--view", null, OptionKind.Choice, "", "the camera; front looks along -Z, Y up", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },
