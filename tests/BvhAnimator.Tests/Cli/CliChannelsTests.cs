@@ -38,7 +38,7 @@ public sealed class CliChannelsTests : IDisposable
         string motionLine = File.ReadAllLines(s_kneel).SkipWhile(l => !l.StartsWith("Frame Time", StringComparison.Ordinal)).ElementAt(2);
         string[] expected = [.. motionLine.Split(' ', StringSplitOptions.RemoveEmptyEntries).Select(v => double.Parse(v, CultureInfo.InvariantCulture).ToString("R", CultureInfo.InvariantCulture))];
         Assert.Equal(["1", "0.100000", .. expected], lines[1].Split(','));
-        Assert.Equal(["", ], lines[2..]);
+        Assert.Equal([""], lines[2..]);
     }
 
     [Fact]

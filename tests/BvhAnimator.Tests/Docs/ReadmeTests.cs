@@ -16,6 +16,7 @@ public sealed partial class ReadmeTests
     [InlineData("info")]
     [InlineData("sample")]
     [InlineData("matrices")]
+    [InlineData("channels")]
     public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
     {
         string[] block = Block(name);
