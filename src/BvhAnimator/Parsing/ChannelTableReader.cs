@@ -120,7 +120,7 @@ public static class ChannelTableReader
     private static double[] ReadRows(CsvRecordReader csv, string[] names, string source, out int frames)
     {
         int channels = names.Length;
-        double[] motion = new double[Math.Min(channels * 256L, Array.MaxLength)];
+        double[] motion = new double[Math.Min(channels * 64L, 1 << 20)];
         int first = -1;
         frames = 0;
         while (csv.ReadRecord())
@@ -139,15 +139,15 @@ public static class ChannelTableReader
             int frame = ReadFrameNumber(csv, first < 0 ? null : first + (long)frames, source);
             first = first < 0 ? frame : first;
             ReadTime(csv, frame, source);
-            if ((long)(frames + 1) * channels > motion.Length)
+            long needed = (long)(frames + 1) * channels;
+            if (needed > motion.Length)
             {
-                long grown = Math.Min(motion.Length * 2L, Array.MaxLength / channels * (long)channels);
-                if (grown < (long)(frames + 1) * channels)
+                if (needed > Array.MaxLength)
                 {
                     BvhFormatException.Throw(source, csv.Line, 1, $"the table holds more values than one array can ({Array.MaxLength})");
                 }
 
-                Array.Resize(ref motion, (int)grown);
+                Array.Resize(ref motion, (int)Math.Min(Math.Max(motion.Length * 2L, needed), Array.MaxLength));
             }
 
             Span<double> values = motion.AsSpan(frames * channels, channels);

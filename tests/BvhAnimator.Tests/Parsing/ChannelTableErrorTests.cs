@@ -100,6 +100,15 @@ public sealed class ChannelTableErrorTests
         Assert.Contains("at most 64 KiB", e.Reason, StringComparison.Ordinal);
     }
 
+    [Fact]
+    public void ReadText_LineOfMillionsOfEmptyFields_LineTooLongError()
+    {
+        string table = new(',', 17 * 1024 * 1024);
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => ChannelTableReader.ReadText(table, s_skeleton, 0.1));
+        Assert.Equal((1, 1), (e.Line, e.Column));
+        Assert.Contains("a line of at most 16 Mi characters", e.Reason, StringComparison.Ordinal);
+    }
+
     [Theory]
     [InlineData(-1.0)]
     [InlineData(double.NaN)]

@@ -80,6 +80,12 @@ internal sealed class CsvRecordReader
             }
 
             _fields.Add(new CsvField(start, _textLength - start, line, column));
+            if (_textLength + _fields.Count > MaxRecordLength)
+            {
+                // Commas count too: a line of empty fields is as long as its commas.
+                BvhFormatException.Throw(_source, Line, 1, $"expected a line of at most 16 Mi characters ({MaxRecordLength}), found a longer one");
+            }
+
             int next = Peek();
             if (next == ',')
             {
