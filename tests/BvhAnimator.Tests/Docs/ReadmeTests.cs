@@ -18,6 +18,7 @@ public sealed partial class ReadmeTests
     [InlineData("matrices")]
     [InlineData("rotations")]
     [InlineData("rotations-euler")]
+    [InlineData("channels")]
     public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
     {
         string[] block = Block(name);
