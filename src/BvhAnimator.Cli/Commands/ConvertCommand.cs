@@ -14,13 +14,20 @@ internal static class ConvertCommand
         }
 
         PositionsCommand.Validate(args);
+        GltfOutput.Validate(args);
     }
 
     public static void Run(ParsedArgs args, FileJob job)
     {
         BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
         job.Warn(data.Warnings);
-        data = Edit(data, args);
+        (data, BvhTranslationMode mode) = Edit(data, args);
+        if (GltfOutput.FormatOf(job.Output, args.Flag("--bin")) is GltfFormat gltf)
+        {
+            GltfOutput.Write(data, mode, args, job, gltf);
+            job.Frames = data.FrameCount;
+            return;
+        }
 
         // The whole input is in memory by now: convert may write over it (input: null).
         using var target = OutputTarget.Open(job.Output, job.Stdout, input: null);
@@ -29,8 +36,8 @@ internal static class ConvertCommand
         target.Commit();
     }
 
-    /// <summary>Applies convert's edits in their fixed order (range, rate, axes, rotation order, scale, translation) and checks the result's positions.</summary>
-    private static BvhData Edit(BvhData data, ParsedArgs args)
+    /// <summary>Applies convert's edits in their fixed order (range, rate, axes, rotation order, scale, translation) and checks the result's positions; returns the result's translation convention too.</summary>
+    private static (BvhData Data, BvhTranslationMode Mode) Edit(BvhData data, ParsedArgs args)
     {
         (int start, int end) = args.Frames.Resolve(data.FrameCount);
         BvhTranslationMode mode = OptionValues.Translation(args);
@@ -81,7 +88,7 @@ internal static class ConvertCommand
             throw e.At(data.SourceName, -1);
         }
 
-        return data;
+        return (data, mode);
     }
 
     /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite times and world positions (a scale can overflow).</summary>

@@ -49,6 +49,8 @@ internal static class OptionTable
         new("--rotation-order", null, OptionKind.Choice, "", "every joint's rotations in one Euler order", [Convert]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--scale", null, OptionKind.Scale, "S", "multiply every length by S", [Convert]),
         new("--to-translation", null, OptionKind.Choice, "", "rewrite position channels to the other convention", [Convert]) { Choices = ["replace", "add"] },
+        new("--bin", null, OptionKind.Flag, "", "with -o OUT.gltf: the buffer in OUT.bin beside it, not embedded as base64", [Convert]),
+        new("--no-mesh", null, OptionKind.Flag, "", "glTF without the bone mesh skinned to the joints (nodes and animation only)", [Convert]),
         new("--decimals", null, OptionKind.Int, "N", "decimals written", [Convert]) { Min = 0, Max = OptionRanges.MaxPrecision, Default = "6" },
         new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Min = int.MinValue, Max = int.MaxValue, Default = "0" },
         new("--view", null, OptionKind.Choice, "", "the camera; front looks along -Z, Y up", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },

@@ -314,7 +314,7 @@ public sealed partial class ForwardKinematics
 
     /// <summary>The <c>T</c> of node <paramref name="index"/>'s <c>M = T * R</c>: the OFFSET with position channels replacing or adding to their axes.</summary>
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    private Vector3d LocalTranslation(ReadOnlySpan<double> frame, int index)
+    internal Vector3d LocalTranslation(ReadOnlySpan<double> frame, int index)
     {
         Vector3d offset = _offsets[index];
         double tx = offset.X;
@@ -344,7 +344,7 @@ public sealed partial class ForwardKinematics
     }
 
     /// <summary>The <c>R</c> of node <paramref name="index"/>'s <c>M = T * R</c> as the product of its rotation channels' quaternions in listed order.</summary>
-    private QuaternionD LocalRotation(ReadOnlySpan<double> frame, int index)
+    internal QuaternionD LocalRotation(ReadOnlySpan<double> frame, int index)
     {
         QuaternionD q = QuaternionD.Identity;
         BvhChannel[] channels = _channels[index];

@@ -1,0 +1,271 @@
+using System.Buffers;
+using System.Text.Json;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Internal;
+
+/// <summary>Writes the glTF JSON document for a <see cref="GltfPlan"/> with <see cref="Utf8JsonWriter"/> (no reflection).</summary>
+internal static class GltfJson
+{
+    /// <summary>Stands for the buffer's URI in the JSON, so that the document can be split around it; the buffer is written last.</summary>
+    public const string UriPlaceholder = "@@BVHANIMATOR-GLTF-BUFFER-URI@@";
+
+    /// <summary>The document as UTF-8; <paramref name="uri"/> is the buffer's URI (null for a GLB's BIN chunk).</summary>
+    public static byte[] Write(BvhData data, GltfPlan plan, GltfWriteOptions options, string? uri)
+    {
+        var buffer = new ArrayBufferWriter<byte>();
+        using (var json = new Utf8JsonWriter(buffer, new JsonWriterOptions { Indented = false, SkipValidation = false }))
+        {
+            json.WriteStartObject();
+            json.WriteStartObject("asset");
+            json.WriteString("version", "2.0");
+            json.WriteString("generator", "BvhAnimator");
+            json.WriteEndObject();
+            json.WriteNumber("scene", 0);
+            WriteScene(json, data, plan);
+            WriteNodes(json, data, plan);
+            WriteMeshes(json, plan);
+            WriteAnimation(json, data, plan, options);
+            WriteAccessors(json, plan);
+            json.WriteStartArray("buffers");
+            json.WriteStartObject();
+            json.WriteNumber("byteLength", plan.BufferLength);
+            if (uri is not null)
+            {
+                json.WriteString("uri", uri);
+            }
+
+            json.WriteEndObject();
+            json.WriteEndArray();
+            json.WriteEndObject();
+        }
+
+        return buffer.WrittenSpan.ToArray();
+    }
+
+    private static void WriteScene(Utf8JsonWriter json, BvhData data, GltfPlan plan)
+    {
+        json.WriteStartArray("scenes");
+        json.WriteStartObject();
+        json.WriteString("name", SourceStem(data.SourceName));
+        json.WriteStartArray("nodes");
+        foreach (BvhJoint root in data.Roots)
+        {
+            json.WriteNumberValue(root.Index);
+        }
+
+        for (int m = 0; m < plan.Meshes.Count; m++)
+        {
+            json.WriteNumberValue(data.Joints.Count + m);
+        }
+
+        json.WriteEndArray();
+        json.WriteEndObject();
+        json.WriteEndArray();
+    }
+
+    /// <summary>One node per joint and End Site (index = <see cref="BvhJoint.Index"/>), its rest translation the OFFSET; then one node per skinned mesh.</summary>
+    private static void WriteNodes(Utf8JsonWriter json, BvhData data, GltfPlan plan)
+    {
+        json.WriteStartArray("nodes");
+        foreach (BvhJoint joint in data.Joints)
+        {
+            json.WriteStartObject();
+            json.WriteString("name", joint.UniqueName);
+            if (joint.Offset != Vector3d.Zero)
+            {
+                WriteNumbers(json, "translation", [joint.Offset.X, joint.Offset.Y, joint.Offset.Z]);
+            }
+
+            if (joint.Children.Count > 0)
+            {
+                json.WriteStartArray("children");
+                foreach (BvhJoint child in joint.Children)
+                {
+                    json.WriteNumberValue(child.Index);
+                }
+
+                json.WriteEndArray();
+            }
+
+            json.WriteEndObject();
+        }
+
+        for (int m = 0; m < plan.Meshes.Count; m++)
+        {
+            json.WriteStartObject();
+            json.WriteString("name", data.Joints[plan.Meshes[m].First].UniqueName + " bones");
+            json.WriteNumber("mesh", m);
+            json.WriteNumber("skin", m);
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+    }
+
+    private static void WriteMeshes(Utf8JsonWriter json, GltfPlan plan)
+    {
+        if (plan.Meshes.Count == 0)
+        {
+            return;
+        }
+
+        json.WriteStartArray("meshes");
+        foreach (GltfSkinnedMesh mesh in plan.Meshes)
+        {
+            json.WriteStartObject();
+            json.WriteStartArray("primitives");
+            json.WriteStartObject();
+            json.WriteStartObject("attributes");
+            json.WriteNumber("POSITION", mesh.Positions);
+            json.WriteNumber("NORMAL", mesh.Normals);
+            json.WriteNumber("JOINTS_0", mesh.Joints);
+            json.WriteNumber("WEIGHTS_0", mesh.Weights);
+            json.WriteEndObject();
+            json.WriteNumber("material", 0);
+            json.WriteEndObject();
+            json.WriteEndArray();
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+        json.WriteStartArray("materials");
+        json.WriteStartObject();
+        json.WriteString("name", "bone");
+        json.WriteStartObject("pbrMetallicRoughness");
+        WriteNumbers(json, "baseColorFactor", [0.8, 0.74, 0.66, 1.0]);
+        json.WriteNumber("metallicFactor", 0.0);
+        json.WriteNumber("roughnessFactor", 0.7);
+        json.WriteEndObject();
+        json.WriteEndObject();
+        json.WriteEndArray();
+        json.WriteStartArray("skins");
+        foreach (GltfSkinnedMesh mesh in plan.Meshes)
+        {
+            json.WriteStartObject();
+            json.WriteNumber("inverseBindMatrices", mesh.InverseBindMatrices);
+            json.WriteNumber("skeleton", mesh.First);
+            json.WriteStartArray("joints");
+            for (int k = 0; k < mesh.Count; k++)
+            {
+                json.WriteNumberValue(mesh.First + k);
+            }
+
+            json.WriteEndArray();
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+    }
+
+    /// <summary>One animation: per animated node a LINEAR rotation sampler and/or translation sampler, all on the frame times.</summary>
+    private static void WriteAnimation(Utf8JsonWriter json, BvhData data, GltfPlan plan, GltfWriteOptions options)
+    {
+        if (plan.TimeInput < 0)
+        {
+            return;
+        }
+
+        var targets = new List<(int Node, string Path, int Output)>();
+        for (int i = 0; i < data.Joints.Count; i++)
+        {
+            if (plan.RotationOutput[i] >= 0)
+            {
+                targets.Add((i, "rotation", plan.RotationOutput[i]));
+            }
+
+            if (plan.TranslationOutput[i] >= 0)
+            {
+                targets.Add((i, "translation", plan.TranslationOutput[i]));
+            }
+        }
+
+        json.WriteStartArray("animations");
+        json.WriteStartObject();
+        json.WriteString("name", options.AnimationName ?? SourceStem(data.SourceName));
+        json.WriteStartArray("samplers");
+        foreach ((_, _, int output) in targets)
+        {
+            json.WriteStartObject();
+            json.WriteNumber("input", plan.TimeInput);
+            json.WriteString("interpolation", "LINEAR");
+            json.WriteNumber("output", output);
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+        json.WriteStartArray("channels");
+        for (int s = 0; s < targets.Count; s++)
+        {
+            json.WriteStartObject();
+            json.WriteNumber("sampler", s);
+            json.WriteStartObject("target");
+            json.WriteNumber("node", targets[s].Node);
+            json.WriteString("path", targets[s].Path);
+            json.WriteEndObject();
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+        json.WriteEndObject();
+        json.WriteEndArray();
+    }
+
+    /// <summary>The accessors, and one buffer view per accessor at the same index.</summary>
+    private static void WriteAccessors(Utf8JsonWriter json, GltfPlan plan)
+    {
+        json.WriteStartArray("accessors");
+        for (int a = 0; a < plan.Blocks.Count; a++)
+        {
+            GltfBlock block = plan.Blocks[a];
+            json.WriteStartObject();
+            json.WriteNumber("bufferView", a);
+            json.WriteNumber("componentType", block.ComponentType);
+            json.WriteNumber("count", block.Count);
+            json.WriteString("type", block.Type);
+            if (block.Min is not null && block.Max is not null)
+            {
+                WriteNumbers(json, "min", block.Min);
+                WriteNumbers(json, "max", block.Max);
+            }
+
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+        json.WriteStartArray("bufferViews");
+        foreach (GltfBlock block in plan.Blocks)
+        {
+            json.WriteStartObject();
+            json.WriteNumber("buffer", 0);
+            json.WriteNumber("byteOffset", block.Offset);
+            json.WriteNumber("byteLength", block.Length);
+            if (block.Target is int target)
+            {
+                json.WriteNumber("target", target);
+            }
+
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+    }
+
+    private static void WriteNumbers(Utf8JsonWriter json, string name, ReadOnlySpan<double> values)
+    {
+        json.WriteStartArray(name);
+        foreach (double v in values)
+        {
+            json.WriteNumberValue(v);
+        }
+
+        json.WriteEndArray();
+    }
+
+    /// <summary>The source's file name without folder and extension ("take" for standard input or an empty name).</summary>
+    public static string SourceStem(string sourceName)
+    {
+        string stem = Path.GetFileNameWithoutExtension(sourceName);
+        return stem.Length == 0 || sourceName == "-" ? "take" : stem;
+    }
+}
