@@ -277,25 +277,10 @@ public sealed class GltfExportTests
     }
 
     /// <summary>
-    /// The tolerance on a world position read back from float32: 1e-4 in the file's unit, or, for files whose
-    /// coordinates reach beyond 100 units, 1e-6 of the largest coordinate (float32 keeps about 7 digits).
+    /// World positions read back from float32 agree with double-precision forward kinematics to this, in the file's
+    /// unit: measured at most 3.8e-5 on every file of data/ and ../shared/data (LAFAN1 in add mode, coordinates to 1007).
     /// </summary>
-    internal static double Tolerance(BvhData data, BvhTranslationMode mode)
-    {
-        var kinematics = new ForwardKinematics(data, mode);
-        var positions = new Vector3d[kinematics.NodeCount];
-        double extent = 0.0;
-        for (int f = 0; f < data.FrameCount; f++)
-        {
-            kinematics.ComputePositions(data.GetFrame(f), positions);
-            foreach (Vector3d p in positions)
-            {
-                extent = Math.Max(extent, Math.Max(Math.Abs(p.X), Math.Max(Math.Abs(p.Y), Math.Abs(p.Z))));
-            }
-        }
-
-        return Math.Max(1e-4, 1e-6 * extent);
-    }
+    internal const double Tolerance = 1e-4;
 
     /// <summary>
     /// Every node's world position from the glTF, at every frame's time (against ForwardKinematics) and at times
@@ -305,7 +290,7 @@ public sealed class GltfExportTests
     {
         GltfTestReader gltf = Read(data, new GltfWriteOptions { TranslationMode = mode });
         var kinematics = new ForwardKinematics(data, mode);
-        double tolerance = Tolerance(data, mode);
+        const double tolerance = Tolerance;
         string file = Path.GetFileName(data.SourceName);
         var expected = new Vector3d[kinematics.NodeCount];
         int step = Math.Max(1, data.FrameCount / 400);
