@@ -109,3 +109,17 @@ public sealed class RootFactAttribute : FactAttribute
     public RootFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, OutputSupport.WhyNotRoot, member);
 }
+
+/// <summary>A fact that runs the glTF-Validator and three.js under Node; skipped, with the reason, when node or the npm packages are missing.</summary>
+public sealed class GltfToolsFactAttribute : FactAttribute
+{
+    public GltfToolsFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, GltfTools.WhyNoTools, member);
+}
+
+/// <summary>A fact that runs the glTF tools on the shared data set; skipped, with the reason, when the tools or the data are missing.</summary>
+public sealed class GltfToolsSharedDataFactAttribute : FactAttribute
+{
+    public GltfToolsSharedDataFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, GltfTools.WhyNoTools ?? ConditionalFacts.WhyNoSharedData, member);
+}

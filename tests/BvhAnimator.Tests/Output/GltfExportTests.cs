@@ -13,7 +13,7 @@ namespace BvhAnimator.Tests;
 public sealed class GltfExportTests
 {
     /// <summary>Every rotation order, position channels on a non-root joint, and two roots.</summary>
-    private const string EveryOrder = """
+    internal const string EveryOrder = """
         HIERARCHY
         ROOT Hips
         {

@@ -1,0 +1,127 @@
+using System.Globalization;
+using System.Text.Json;
+using BvhAnimator.Output;
+using Xunit.Abstractions;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>
+/// What we write, checked by other people's code: the Khronos glTF-Validator must report no error and no warning,
+/// and three.js's GLTFLoader and AnimationMixer must put every node where our forward kinematics does.
+/// </summary>
+public sealed class GltfToolTests(ITestOutputHelper output)
+{
+    [GltfToolsFact]
+    public void Validator_RepositoryFiles_NoErrorsOrWarnings() => Validate(Path.Combine(TestPaths.DataDir, "bvh"));
+
+    [GltfToolsSharedDataFact]
+    public void Validator_SharedFiles_NoErrorsOrWarnings() => Validate(Path.Combine(TestPaths.SharedDataDir, "bvh"));
+
+    [GltfToolsFact]
+    public void ThreeJs_RepositoryFiles_WorldPositionsMatchForwardKinematics()
+    {
+        foreach (string name in GltfExportTests.Files(Path.Combine(TestPaths.DataDir, "bvh")))
+        {
+            CheckThree(BvhParser.ParseFile(Path.Combine(TestPaths.DataDir, "bvh", name)), BvhTranslationMode.Replace);
+        }
+    }
+
+    [GltfToolsSharedDataFact]
+    public void ThreeJs_SharedFiles_WorldPositionsMatchForwardKinematics()
+    {
+        foreach (string name in GltfExportTests.Files(Path.Combine(TestPaths.SharedDataDir, "bvh")))
+        {
+            BvhData data = BvhParser.ParseFile(Path.Combine(TestPaths.SharedDataDir, "bvh", name));
+            CheckThree(data, BvhTranslationMode.Replace);
+            CheckThree(data, BvhTranslationMode.Add);
+        }
+    }
+
+    [GltfToolsFact]
+    public void ThreeJs_EveryRotationOrderTwoRoots_WorldPositionsMatchForwardKinematics()
+    {
+        BvhData data = BvhParser.ParseText(GltfExportTests.EveryOrder, "orders.bvh");
+        CheckThree(data, BvhTranslationMode.Replace);
+        CheckThree(data, BvhTranslationMode.Add);
+    }
+
+    /// <summary>Exports every file of a folder as .glb, .gltf (embedded) and .gltf + .bin, and validates them all in one run.</summary>
+    private void Validate(string folder)
+    {
+        string work = Directory.CreateTempSubdirectory("gltf-validate-").FullName;
+        try
+        {
+            var files = new List<string>();
+            foreach (string name in GltfExportTests.Files(folder))
+            {
+                BvhData data = BvhParser.ParseFile(Path.Combine(folder, name));
+                string stem = Path.Combine(work, Path.GetFileNameWithoutExtension(name));
+                GltfWriter.WriteFile(data, stem + ".glb");
+                GltfWriter.WriteFile(data, stem + ".gltf", new GltfWriteOptions { Format = GltfFormat.Embedded });
+                GltfWriter.WriteFile(data, stem + "-bin.gltf", new GltfWriteOptions { Format = GltfFormat.SeparateBuffer, TranslationMode = BvhTranslationMode.Add });
+                files.AddRange([stem + ".glb", stem + ".gltf", stem + "-bin.gltf"]);
+            }
+
+            string[] lines = GltfTools.Run("validate.mjs", [.. files]).Split('\n', StringSplitOptions.RemoveEmptyEntries);
+            Assert.Equal(files.Count, lines.Length);
+            var problems = new List<string>();
+            foreach (string line in lines)
+            {
+                using var report = JsonDocument.Parse(line);
+                JsonElement r = report.RootElement;
+                string file = Path.GetFileName(r.GetProperty("file").GetString()!);
+                output.WriteLine($"{file}: {r.GetProperty("errors")} errors, {r.GetProperty("warnings")} warnings, {r.GetProperty("infos")} infos, {r.GetProperty("hints")} hints");
+                foreach (JsonElement m in r.GetProperty("messages").EnumerateArray())
+                {
+                    string text = $"{file}: {m.GetProperty("severity").GetString()} {m.GetProperty("code").GetString()} at {m.GetProperty("pointer")}: {m.GetProperty("message").GetString()}";
+                    output.WriteLine("  " + text);
+                    if (m.GetProperty("severity").GetString() is "error" or "warning")
+                    {
+                        problems.Add(text);
+                    }
+                }
+            }
+
+            Assert.True(problems.Count == 0, string.Join('\n', problems.Take(20)));
+        }
+        finally
+        {
+            Directory.Delete(work, recursive: true);
+        }
+    }
+
+    /// <summary>Loads the GLB in three.js, plays the clip with an AnimationMixer, and compares every joint's world position at 12 frames with ours.</summary>
+    private static void CheckThree(BvhData data, BvhTranslationMode mode)
+    {
+        string work = Directory.CreateTempSubdirectory("gltf-three-").FullName;
+        try
+        {
+            string glb = Path.Combine(work, "take.glb");
+            GltfWriter.WriteFile(data, glb, new GltfWriteOptions { TranslationMode = mode });
+            int[] frames = [.. Enumerable.Range(0, 12).Select(k => (int)((long)k * (data.FrameCount - 1) / 11)).Distinct()];
+            string[] times = [.. frames.Select(f => ((double)(float)(f * data.FrameTime)).ToString("R", CultureInfo.InvariantCulture))];
+
+            using var result = JsonDocument.Parse(GltfTools.Run("three-positions.mjs", [glb, .. times]));
+
+            JsonElement samples = result.RootElement.GetProperty("samples");
+            Assert.Equal(frames.Length, samples.GetArrayLength());
+            var kinematics = new ForwardKinematics(data, mode);
+            var expected = new Vector3d[kinematics.NodeCount];
+            for (int s = 0; s < frames.Length; s++)
+            {
+                kinematics.ComputePositions(data.GetFrame(frames[s]), expected);
+                JsonElement positions = samples[s].GetProperty("positions");
+                for (int i = 0; i < expected.Length; i++)
+                {
+                    JsonElement p = positions[i];
+                    var actual = new Vector3d(p[0].GetDouble(), p[1].GetDouble(), p[2].GetDouble());
+                    Approx.Equal(expected[i], actual, GltfExportTests.Tolerance, $"three.js, {Path.GetFileName(data.SourceName)} ({mode}) frame {frames[s]}, node {data.Joints[i].UniqueName}");
+                }
+            }
+        }
+        finally
+        {
+            Directory.Delete(work, recursive: true);
+        }
+    }
+}
