@@ -40,9 +40,9 @@ internal static class CommandTable
             Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale",
-            ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [edits]"],
-            "Rewrites a BVH file; every edit keeps the world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.",
-            ["bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30", "bvhanimator convert walk.bvh -o - --scale 0.01 | bvhanimator info -"])
+            ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert IN.bvh -o OUT.glb|OUT.gltf [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [edits]"],
+            "Rewrites a BVH file, or exports it as glTF 2.0 (-o NAME.glb, or NAME.gltf); every edit keeps the world\npositions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.",
+            ["bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30", "bvhanimator convert walk.bvh -o walk.glb --scale 0.01"])
         {
             RunFile = ConvertCommand.Run,
             Validate = ConvertCommand.Validate,
