@@ -223,6 +223,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(WorldMatrixWriteOptions) => new WorldMatrixWriteOptions(),
             _ when type == typeof(SvgRenderOptions) => new SvgRenderOptions(),
             _ when type == typeof(HtmlRenderOptions) => new HtmlRenderOptions(),
+            _ when type == typeof(GltfWriteOptions) => new GltfWriteOptions(),
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new
             _ when type == typeof(BvhReader) => Instance(type),
             _ when typeof(BvhPositionWriter).IsAssignableFrom(type) => Instance(typeof(TextPositionWriter)),
