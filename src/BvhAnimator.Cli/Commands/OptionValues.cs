@@ -70,6 +70,8 @@ internal static class OptionValues
     public static string Extension(string? format) => format switch
     {
         "json" => ".json",
+        "npy" => ".npy",
+        "npz" => ".npz",
         "text" => ".txt",
         _ => ".csv",
     };

@@ -19,6 +19,33 @@ internal static class PositionsCommand
         {
             throw new UsageException($"--interpolate goes with --fps: {args.Command} interpolates only when it resamples");
         }
+
+        ValidateNumpy(args);
+    }
+
+    /// <summary>npy and npz write float64 (no decimals) and binary (never to a terminal); --quaternion-order is npz's.</summary>
+    private static void ValidateNumpy(ParsedArgs args)
+    {
+        string? format = args.Choice("--format");
+        if (args.Has("--quaternion-order") && format != "npz")
+        {
+            throw new UsageException("--quaternion-order goes with --format npz (the only output with rotations)");
+        }
+
+        if (format is not ("npy" or "npz"))
+        {
+            return;
+        }
+
+        if (args.Has("--precision"))
+        {
+            throw new UsageException($"--precision goes with text, csv and json: --format {format} writes every number as a float64");
+        }
+
+        if (args.Output is null or "-" && !Console.IsOutputRedirected)
+        {
+            throw new UsageException($"--format {format} is binary and standard output is a terminal: write to a file with -o FILE.{format}, or redirect it");
+        }
     }
 
     public static void Run(ParsedArgs args, FileJob job)
@@ -34,6 +61,24 @@ internal static class PositionsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        if (NumpyOptions(args, nodes, start, end, fps: null) is NumpyExportOptions numpy)
+        {
+            try
+            {
+                job.Frames = args.Choice("--format") == "npz"
+                    ? NumpyExport.WriteArchive(reader, target.Stream, numpy, job.Progress)
+                    : NumpyExport.WritePositions(reader, target.Stream, numpy, job.Progress);
+            }
+            finally
+            {
+                job.Progress?.Clear();
+                job.Warn(reader.Warnings);
+            }
+
+            target.Commit();
+            return;
+        }
+
         var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"), nodes);
         try
         {
@@ -69,6 +114,13 @@ internal static class PositionsCommand
         int count = (int)frames;
         (int start, int end) = args.Frames.Resolve(count);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
+        {
+            job.Frames = args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(data, target.Stream, numpy) : NumpyExport.WritePositions(data, target.Stream, numpy);
+            target.Commit();
+            return;
+        }
+
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
         var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, 1.0 / fps, data.SourceName, args.Int("--precision"), nodes);
         var positions = new Vector3d[sampler.NodeCount];
@@ -89,4 +141,19 @@ internal static class PositionsCommand
         job.Frames = Math.Max(0, Math.Min(end, count) - start);
         target.Commit();
     }
+
+    /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
+    private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, int start, int end, double? fps) =>
+        args.Choice("--format") is "npy" or "npz"
+            ? new NumpyExportOptions
+            {
+                TranslationMode = OptionValues.Translation(args),
+                Nodes = nodes,
+                QuaternionOrder = args.Choice("--quaternion-order") == "wxyz" ? QuaternionOrder.Wxyz : QuaternionOrder.Xyzw,
+                Start = start,
+                End = end,
+                Fps = fps,
+                Interpolation = OptionValues.Interpolation(args),
+            }
+            : null;
 }
