@@ -109,3 +109,10 @@ public sealed class RootFactAttribute : FactAttribute
     public RootFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, OutputSupport.WhyNotRoot, member);
 }
+
+/// <summary>A fact that needs Python 3 with NumPy; skipped, with the reason, when there is none.</summary>
+public sealed class NumpyFactAttribute : FactAttribute
+{
+    public NumpyFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, Numpy.WhyNoNumpy, member);
+}

@@ -1,0 +1,171 @@
+using System.IO.Compression;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Tests;
+
+/// <summary><see cref="NumpyExport"/>: every element of the .npy and .npz outputs against forward kinematics, on every file.</summary>
+public sealed class NumpyExportTests
+{
+    private const string ShortFile = """
+        HIERARCHY
+        ROOT Hips
+        {
+          OFFSET 0 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+          JOINT Chest
+          {
+            OFFSET 0 5 0
+            CHANNELS 3 Zrotation Xrotation Yrotation
+            End Site
+            {
+              OFFSET 0 3 0
+            }
+          }
+        }
+        MOTION
+        Frames: 5
+        Frame Time: 0.04
+        0 10 0 0 0 0 0 0 0
+        1 10 0 90 0 0 0 45 0
+        2 10 0 0 30 0 10 20 30
+        """;
+
+    public static TheoryData<string> RepositoryFiles => [.. Directory.EnumerateFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Order(StringComparer.Ordinal)];
+
+    public static TheoryData<string> SharedFiles =>
+        TestPaths.HasSharedData ? [.. Directory.EnumerateFiles(Path.Combine(TestPaths.SharedDataDir, "bvh"), "*.bvh").Order(StringComparer.Ordinal)] : [];
+
+    [Theory]
+    [MemberData(nameof(RepositoryFiles))]
+    public void Write_RepositoryFile_EveryElementEqualsForwardKinematics(string path) => CheckFile(path);
+
+    [SharedDataTheory]
+    [MemberData(nameof(SharedFiles))]
+    public void Write_SharedFile_EveryElementEqualsForwardKinematics(string path) => CheckFile(path);
+
+    [Fact]
+    public void WriteArchive_RangeAndSelection_WritesThoseFramesAndNodes()
+    {
+        string path = TestPaths.DataFile("perfume_A_test.bvh");
+        BvhData data = BvhParser.ParseFile(path);
+        using var reader = BvhReader.Open(path);
+        var nodes = NodeSelection.Parse(reader.Skeleton, "Hips,Chest3,*Wrist*,Head_End"); // of the reader's skeleton; the same indices as data's
+        Assert.Equal(7, nodes.Indices.Count); // Hips, Chest3, both wrists and their End Sites, Head_End
+        var options = new NumpyExportOptions { Nodes = nodes, Start = 100, End = 350, QuaternionOrder = QuaternionOrder.Wxyz };
+        var output = new MemoryStream();
+        Assert.Equal(250, NumpyExport.WriteArchive(reader, output, options));
+        NumpyChecks.Archive(data, NpyReader.ReadArchive(output.ToArray()), nodes, 100, 350, QuaternionOrder.Wxyz, path);
+    }
+
+    [Fact]
+    public void Write_LenientFileEndingEarly_HeaderHasTheFramesRead()
+    {
+        var options = new NumpyExportOptions();
+        using var npy = new MemoryStream();
+        using (var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh", new BvhParseOptions { Lenient = true }))
+        {
+            Assert.Equal(3, NumpyExport.WritePositions(reader, npy, options));
+        }
+
+        using var npz = new MemoryStream();
+        using (var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh", new BvhParseOptions { Lenient = true }))
+        {
+            Assert.Equal(3, NumpyExport.WriteArchive(reader, npz, options));
+        }
+
+        BvhData data = BvhParser.ParseText(ShortFile, "short.bvh", new BvhParseOptions { Lenient = true });
+        Assert.Equal(3, data.FrameCount);
+        NumpyChecks.Positions(data, NpyReader.Read(npy.ToArray()), NodeSelection.All(data.Skeleton), 0, 3, "npy");
+        NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), NodeSelection.All(data.Skeleton), 0, 3, QuaternionOrder.Xyzw, "npz");
+    }
+
+    [Fact]
+    public void Write_StrictFileEndingEarly_ThrowsBvhFormatException()
+    {
+        using var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh");
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => NumpyExport.WritePositions(reader, new MemoryStream()));
+        Assert.Contains("declares 5", e.Message, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Write_Resampled_EqualsPoseSampler()
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        var output = new MemoryStream();
+        int frames = NumpyExport.WriteArchive(data, output, new NumpyExportOptions { Fps = 25, Interpolation = InterpolationMode.Slerp });
+        Assert.Equal(BvhEdit.ResampledFrameCount(data, 25), frames);
+        Dictionary<string, NpyArray> npz = NpyReader.ReadArchive(output.ToArray());
+        Assert.Equal(1.0 / 25, npz["frame_time"].Doubles().Single());
+        double[] positions = npz["positions"].Doubles();
+        double[] rotations = npz["local_rotations"].Doubles();
+        var sampler = new PoseSampler(data);
+        var expected = new Vector3d[sampler.NodeCount];
+        var expectedRotations = new QuaternionD[sampler.NodeCount];
+        int[] joints = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Index)];
+        foreach (int k in new[] { 0, 1, 7, frames - 1 })
+        {
+            sampler.SamplePositions(k / 25.0, expected);
+            sampler.SampleLocalRotations(k / 25.0, expectedRotations);
+            for (int n = 0; n < data.Joints.Count; n++)
+            {
+                Approx.Equal(expected[n], new Vector3d(positions[(((k * data.Joints.Count) + n) * 3) + 0], positions[(((k * data.Joints.Count) + n) * 3) + 1], positions[(((k * data.Joints.Count) + n) * 3) + 2]), 0.0, $"sample {k}, node {n}");
+            }
+
+            for (int j = 0; j < joints.Length; j++)
+            {
+                Approx.Equal(expectedRotations[joints[j]].W, rotations[(((k * joints.Length) + j) * 4) + 3], 0.0, $"sample {k}, joint {j}, w");
+            }
+        }
+    }
+
+    [Fact]
+    public void WriteArchive_Deflated_ReadsBackTheSame()
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        var stored = new MemoryStream();
+        var deflated = new MemoryStream();
+        NumpyExport.WriteArchive(data, stored);
+        NumpyExport.WriteArchive(data, deflated, new NumpyExportOptions { Compression = CompressionLevel.Optimal });
+        Assert.True(deflated.Length < stored.Length, $"deflated {deflated.Length} bytes, stored {stored.Length}");
+        NumpyChecks.Archive(data, NpyReader.ReadArchive(deflated.ToArray()), NodeSelection.All(data.Skeleton), 0, data.FrameCount, QuaternionOrder.Xyzw, "deflated");
+    }
+
+    [Fact]
+    public void WritePositions_ReaderWithFps_ThrowsArgumentException()
+    {
+        using var reader = BvhReader.Open(TestPaths.DataFile("opencollar_kneel.bvh"));
+        Assert.Throws<ArgumentException>(() => NumpyExport.WritePositions(reader, new MemoryStream(), new NumpyExportOptions { Fps = 30 }));
+    }
+
+    [Fact]
+    public void WriteArchive_Run_LeavesNoTemporaryFile()
+    {
+        string[] before = SpillFiles();
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        NumpyExport.WriteArchive(data, new MemoryStream());
+        Assert.Throws<BvhOverflowException>(() => NumpyExport.WriteArchive(BvhParser.ParseText(ShortFile.Replace("OFFSET 0 3 0", "OFFSET 0 1e308 0", StringComparison.Ordinal).Replace("OFFSET 0 5 0", "OFFSET 0 1e308 0", StringComparison.Ordinal), "huge.bvh", new BvhParseOptions { Lenient = true }), new MemoryStream()));
+        Assert.Equal(before, SpillFiles());
+    }
+
+    private static string[] SpillFiles() => [.. Directory.EnumerateFiles(Path.GetTempPath(), $".bvhanimator.{Environment.ProcessId}.*.spill").Order(StringComparer.Ordinal)];
+
+    private static void CheckFile(string path)
+    {
+        BvhData data = BvhParser.ParseFile(path);
+        var all = NodeSelection.All(data.Skeleton);
+        using (var reader = BvhReader.Open(path))
+        {
+            var npy = new MemoryStream();
+            Assert.Equal(data.FrameCount, NumpyExport.WritePositions(reader, npy));
+            NumpyChecks.Positions(data, NpyReader.Read(npy.ToArray()), all, 0, data.FrameCount, path);
+        }
+
+        foreach (QuaternionOrder order in new[] { QuaternionOrder.Xyzw, QuaternionOrder.Wxyz })
+        {
+            using var reader = BvhReader.Open(path);
+            var npz = new MemoryStream();
+            Assert.Equal(data.FrameCount, NumpyExport.WriteArchive(reader, npz, new NumpyExportOptions { QuaternionOrder = order }));
+            NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), all, 0, data.FrameCount, order, $"{path} ({order})");
+        }
+    }
+}
