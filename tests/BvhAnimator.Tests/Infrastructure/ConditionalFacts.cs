@@ -23,6 +23,12 @@ internal static class ConditionalFacts
         ? null
         : $"the shared data set is absent ({TestPaths.SharedDataDir}); set BVHANIMATOR_SHARED_DATA to run this";
 
+    /// <summary>Why there is no util-linux <c>script</c> (to give the CLI a terminal), or null.</summary>
+    public static string? WhyNoScript =>
+        (Environment.GetEnvironmentVariable("PATH") ?? "").Split(Path.PathSeparator, StringSplitOptions.RemoveEmptyEntries).Any(d => File.Exists(Path.Combine(d, "script")))
+            ? null
+            : "no 'script' (util-linux) on PATH to give the program a terminal";
+
     public static string? WhyNoChromium => Chromium.Executable is null ? Chromium.SkipReason : null;
 }
 
@@ -115,4 +121,11 @@ public sealed class NumpyFactAttribute : FactAttribute
 {
     public NumpyFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, Numpy.WhyNoNumpy, member);
+}
+
+/// <summary>A fact that runs the CLI on a pseudo-terminal with util-linux's <c>script</c> through bash; skipped, with the reason, where either is missing.</summary>
+public sealed class TerminalFactAttribute : FactAttribute
+{
+    public TerminalFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash ?? ConditionalFacts.WhyNoScript, member);
 }
