@@ -145,15 +145,20 @@ public sealed class CliNumpyTests
             Assert.Equal(0, CliRunner.Run(input, "-f", "npy", "-o", npy).ExitCode);
             Assert.Equal(0, CliRunner.Run(input, "-f", "npz", "--quaternion-order", "wxyz", "--frames", "5:", "-o", npz).ExitCode);
             const string script = """
-                import json, sys
+                import io, json, sys, zipfile
                 import numpy as np
+                def saved(v):
+                    f = io.BytesIO()
+                    np.save(f, v)
+                    return f.getvalue()
                 out = {"npy": {}, "npz": {}}
                 a = np.load(sys.argv[1])
-                out["npy"]["positions"] = {"shape": list(a.shape), "dtype": a.dtype.str, "c": bool(a.flags.c_contiguous), "sum": float(np.sum(a)), "last": [float(v) for v in a[-1, -1]]}
-                with np.load(sys.argv[2]) as z:
+                out["npy"]["positions"] = {"shape": list(a.shape), "dtype": a.dtype.str, "c": bool(a.flags.c_contiguous), "sum": float(np.sum(a)), "last": [float(v) for v in a[-1, -1]],
+                    "np_save": saved(a) == open(sys.argv[1], "rb").read()}
+                with np.load(sys.argv[2]) as z, zipfile.ZipFile(sys.argv[2]) as raw:
                     for k in z.files:
                         v = z[k]
-                        e = {"shape": list(v.shape), "dtype": v.dtype.str}
+                        e = {"shape": list(v.shape), "dtype": v.dtype.str, "np_save": saved(v) == raw.read(k + ".npy")}
                         if v.dtype.kind == "U":
                             e["values"] = [str(s) for s in v.reshape(-1)]
                         else:
@@ -181,9 +186,10 @@ public sealed class CliNumpyTests
         }
     }
 
-    /// <summary>NumPy's view of an array (shape, dtype, a sum and end values, or the strings) against our reader's.</summary>
+    /// <summary>NumPy's view of an array (shape, dtype, a sum and end values, or the strings) against our reader's; np.save must give our very bytes.</summary>
     private static void CheckLoaded(JsonElement theirs, NpyArray ours, string what)
     {
+        Assert.True(theirs.GetProperty("np_save").GetBoolean(), $"{what}: np.save of what np.load read gives other bytes than ours");
         Assert.Equal(ours.Shape, theirs.GetProperty("shape").EnumerateArray().Select(e => e.GetInt64()));
         Assert.Equal(ours.Descr, theirs.GetProperty("dtype").GetString());
         if (ours.Descr.StartsWith("<U", StringComparison.Ordinal))
