@@ -23,8 +23,9 @@ namespace BvhAnimator.Output;
 /// <para>
 /// Memory stays bounded whatever the take's length. The <c>.npy</c> header needs the frame count first: it is the declared
 /// count (clamped by the range), which a strict reader guarantees (a file that ends early is an error). A lenient reader's file
-/// may end early, so then, and for the archive's two growing arrays always, rows go to a temporary file in the system's temporary
-/// folder (<c>TMPDIR</c>; see <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count.
+/// may end early: then the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>; see
+/// <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count. In the archive, where each array is one
+/// contiguous entry, <c>local_rotations</c> always waits in such a file while <c>positions</c> streams (both wait when the count is unsure).
 /// </para>
 /// <para>
 /// Frames <c>[Start, End)</c> of the options are written; frame numbers are 0-based, and frame <c>k</c> of the array is frame
@@ -158,27 +159,36 @@ public static class NumpyExport
         int[] joints = [.. nodes.Where(i => !poses.Skeleton.Joints[i].IsEndSite)];
         using var npz = new NpzWriter(destination, options.Compression);
         WriteSkeleton(npz, poses, selection, joints, options.QuaternionOrder);
-        NpzStreamedArray positionRows = npz.AddStreamedArray("positions", [nodes.Length, 3]);
-        NpzStreamedArray rotationRows = npz.AddStreamedArray("local_rotations", [joints.Length, 4]);
-        var positions = new Vector3d[poses.Skeleton.Joints.Count];
-        var rotations = new QuaternionD[poses.Skeleton.Joints.Count];
-        double[] positionRow = new double[nodes.Length * 3];
-        double[] rotationRow = new double[joints.Length * 4];
-        bool wxyz = options.QuaternionOrder == QuaternionOrder.Wxyz;
-        while (positionRows.Rows < poses.ExpectedCount || !poses.CountIsCertain)
+        var frame = new ArchiveRows(poses, nodes, joints, options.QuaternionOrder == QuaternionOrder.Wxyz);
+        int written = 0;
+        if (poses.CountIsCertain)
         {
-            if (!poses.Next(positions, rotations))
+            // Positions stream straight into their entry; only the rotations wait in a temporary file.
+            NpzStreamedArray rotationRows = npz.AddStreamedArray("local_rotations", [joints.Length, 4]);
+            npz.WriteArray("positions", NpyDataType.Float64, [poses.ExpectedCount, nodes.Length, 3], writer =>
             {
-                break;
+                while (written < poses.ExpectedCount && frame.Next())
+                {
+                    writer.Write(frame.Positions);
+                    rotationRows.WriteRow(frame.Rotations);
+                    written++;
+                }
+            });
+        }
+        else
+        {
+            NpzStreamedArray positionRows = npz.AddStreamedArray("positions", [nodes.Length, 3]);
+            NpzStreamedArray rotationRows = npz.AddStreamedArray("local_rotations", [joints.Length, 4]);
+            for (; frame.Next(); written++)
+            {
+                positionRows.WriteRow(frame.Positions);
+                rotationRows.WriteRow(frame.Rotations);
             }
-
-            positionRows.WriteRow(PositionRow(positions, nodes, positionRow));
-            rotationRows.WriteRow(RotationRow(rotations, joints, wxyz, rotationRow));
         }
 
         poses.Finish();
         npz.Complete();
-        return checked((int)positionRows.Rows);
+        return written;
     }
 
     /// <summary>The arrays that do not grow with the frames.</summary>
@@ -194,6 +204,29 @@ public static class NumpyExport
         npz.WriteInt64("rotation_nodes", rotationNodes, [joints.Length]);
         npz.WriteScalar("frame_time", poses.FrameTime);
         npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(order == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
+    }
+
+    /// <summary>One frame's rows of the archive's growing arrays, evaluated by <see cref="Next"/>.</summary>
+    private sealed class ArchiveRows(NumpyPoses poses, int[] nodes, int[] joints, bool wxyz)
+    {
+        private readonly Vector3d[] _positions = new Vector3d[poses.Skeleton.Joints.Count];
+        private readonly QuaternionD[] _rotations = new QuaternionD[poses.Skeleton.Joints.Count];
+
+        public double[] Positions { get; } = new double[nodes.Length * 3];
+
+        public double[] Rotations { get; } = new double[joints.Length * 4];
+
+        public bool Next()
+        {
+            if (!poses.Next(_positions, _rotations))
+            {
+                return false;
+            }
+
+            PositionRow(_positions, nodes, Positions);
+            RotationRow(_rotations, joints, wxyz, Rotations);
+            return true;
+        }
     }
 
     private static double[] PositionRow(Vector3d[] positions, int[] nodes, double[] row)

@@ -58,6 +58,26 @@ public sealed partial class ReadmeTests
         Assert.Equal(Block("library-output"), output.ToString().TrimEnd('\n').Split('\n'));
     }
 
+    [NumpyFact]
+    public void Readme_NumpySnippet_PrintsWhatTheReadmeShows()
+    {
+        const string command = "$ dotnet run --project src/BvhAnimator.Cli -- data/bvh/opencollar_kneel.bvh -f npz --quaternion-order wxyz -o kneel.npz";
+        Assert.Contains(command, s_readme, StringComparison.Ordinal);
+        string folder = Directory.CreateTempSubdirectory("bvhanimator-readme-").FullName;
+        try
+        {
+            string[] args = [.. command[CommandPrefix.Length..].Split(' ')[..^1], Path.Combine(folder, "kneel.npz")];
+            (int exitCode, _, string stderr) = CliProcess.Run(TestPaths.RepoRoot, args);
+            Assert.True(exitCode == 0, stderr);
+            string output = Numpy.RunIn(folder, string.Join('\n', Block("numpy-python")));
+            Assert.Equal(Block("numpy-output"), output.ReplaceLineEndings("\n").TrimEnd('\n').Split('\n'));
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
+    }
+
     [Fact]
     public void Readme_TestCommand_IsWhatCiRuns()
     {

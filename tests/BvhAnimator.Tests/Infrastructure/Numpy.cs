@@ -19,9 +19,12 @@ internal static class Numpy
         : null;
 
     /// <summary>Runs a script with the arguments; returns its standard output, failing the test on a non-zero exit.</summary>
-    public static string Run(string script, params string[] args)
+    public static string Run(string script, params string[] args) => RunIn(null, script, args);
+
+    /// <summary>As <see cref="Run"/>, in <paramref name="workingDirectory"/> (this process's current folder when null).</summary>
+    public static string RunIn(string? workingDirectory, string script, params string[] args)
     {
-        (int code, string stdout, string stderr) = Start(Python ?? throw new InvalidOperationException(WhyNoNumpy), ["-c", script, .. args]);
+        (int code, string stdout, string stderr) = Start(Python ?? throw new InvalidOperationException(WhyNoNumpy), ["-c", script, .. args], workingDirectory);
         Assert.True(code == 0, $"python exited with {code}: {stderr}");
         return stdout;
     }
@@ -46,9 +49,9 @@ internal static class Numpy
         }
     }
 
-    private static (int Code, string Stdout, string Stderr) Start(string python, string[] args)
+    private static (int Code, string Stdout, string Stderr) Start(string python, string[] args, string? workingDirectory = null)
     {
-        var start = new ProcessStartInfo(python) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false };
+        var start = new ProcessStartInfo(python) { RedirectStandardOutput = true, RedirectStandardError = true, UseShellExecute = false, WorkingDirectory = workingDirectory ?? "" };
         foreach (string arg in args)
         {
             start.ArgumentList.Add(arg);
