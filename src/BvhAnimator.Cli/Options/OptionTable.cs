@@ -35,7 +35,7 @@ internal static class OptionTable
                 [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
                 [Rotations] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
-                [Positions] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document"),
+                [Positions] = new(["text", "csv", "json", "npy", "npz"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document; npy: NumPy float64 [frames, nodes, 3]; npz: NumPy arrays (positions, local_rotations, names, parents, offsets, frame_time)"),
             },
         },
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
@@ -45,7 +45,16 @@ internal static class OptionTable
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
-        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w)", [Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
+        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w)", [Positions, Rotations])
+        {
+            Choices = ["wxyz", "xyzw"],
+            Default = "wxyz",
+            Variants = new Dictionary<string, OptionVariant>(StringComparer.Ordinal)
+            {
+                [Positions] = new(["xyzw", "wxyz"], "xyzw", "with npz: the component order of local_rotations, scalar last (xyzw, as SciPy) or first (wxyz)"),
+                [Rotations] = new(["wxyz", "xyzw"], "wxyz", "scalar first (w,x,y,z) or last (x,y,z,w)"),
+            },
+        },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second, loading the whole file", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
