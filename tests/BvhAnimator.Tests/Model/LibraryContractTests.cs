@@ -223,6 +223,11 @@ public sealed class LibraryContractTests
             _ when type == typeof(WorldMatrixWriteOptions) => new WorldMatrixWriteOptions(),
             _ when type == typeof(SvgRenderOptions) => new SvgRenderOptions(),
             _ when type == typeof(HtmlRenderOptions) => new HtmlRenderOptions(),
+            _ when type == typeof(NumpyExportOptions) => new NumpyExportOptions(),
+            _ when type == typeof(NpyWriter) => NpyWriter.Create(new MemoryStream(), NpyDataType.Unicode(1), [1]),
+            _ when type == typeof(NpzWriter) => new NpzWriter(new MemoryStream()),
+            _ when type == typeof(NpzStreamedArray) => new NpzWriter(new MemoryStream()).AddStreamedArray("x", [1]),
+            _ when type == typeof(Action<NpyWriter>) => new Action<NpyWriter>(_ => { }),
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new
             _ when type == typeof(BvhReader) => Instance(type),
             _ when typeof(BvhPositionWriter).IsAssignableFrom(type) => Instance(typeof(TextPositionWriter)),
