@@ -226,10 +226,12 @@ public sealed class OutputSafetyTests : IDisposable
         string[] before = Directory.GetFileSystemEntries(_dir);
 
         // Job control (set -m) keeps SIGINT's default for the background job; bash ignores it otherwise.
+        // The input comes through a pipe that stops halfway and stays open, so the run is certainly
+        // still going (its temporary file written in part) when the signal comes, however fast it is.
         (int code, string stdout, string stderr) = CliProcess.Bash(
-            $"set -m; cd '{_dir}'; $CLI '{input}' -f csv -o out.csv & pid=$!; "
+            $"set -m; cd '{_dir}'; {{ head -c 400000 '{input}'; exec sleep 60; }} 2>/dev/null | $CLI - -f csv -o out.csv & pid=$!; feeder=$(jobs -p %1); "
             + "for i in $(seq 1200); do ls -A | grep -q '[.]tmp$' && break; sleep 0.05; done; "
-            + $"ls -A | grep -c '[.]tmp$'; kill -{signal} $pid; wait $pid; echo rc=$?");
+            + $"ls -A | grep -c '[.]tmp$'; kill -{signal} $pid; wait $pid; echo rc=$?; kill $feeder 2>/dev/null; true");
 
         Assert.True(code == 0, stderr);
         Assert.Equal($"1\nrc={status}\n", stdout);
