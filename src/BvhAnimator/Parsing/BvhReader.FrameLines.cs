@@ -10,7 +10,13 @@ public sealed partial class BvhReader
     /// wherever it is parsed. In lenient mode a damaged value takes the previous frame's, so frames
     /// must be parsed in order.
     /// </summary>
-    internal bool CanReadFrameLines => !_options.Lenient && ChannelCount > 0;
+    internal bool CanReadFrameLines => HasEveryDeclaredFrame && ChannelCount > 0;
+
+    /// <summary>
+    /// Whether reading gives every frame <c>Frames:</c> declares or fails: true in strict mode; a
+    /// lenient reader keeps the frames a short file has.
+    /// </summary>
+    internal bool HasEveryDeclaredFrame => !_options.Lenient;
 
     /// <summary>Reads the next frame's line without parsing it, adding it to <paramref name="lines"/>.</summary>
     /// <returns><see langword="false"/> after the declared frames, as <see cref="ReadFrame"/>.</returns>

@@ -35,8 +35,7 @@ internal abstract class NumpyPoses
 
     /// <summary>
     /// Whether <see cref="ExpectedCount"/> is sure. A strict reader fails on a file that ends early, so its count is
-    /// sure; a lenient one keeps the frames it has. <see cref="BvhReader.CanReadFrameLines"/> is false exactly for a
-    /// lenient reader and for a file without channels (at most 100,000 empty frames): both count as unsure.
+    /// sure; a lenient one keeps the frames it has (<see cref="BvhReader.HasEveryDeclaredFrame"/>).
     /// </summary>
     public bool CountIsCertain { get; }
 
@@ -83,7 +82,7 @@ internal abstract class NumpyPoses
     protected abstract bool Evaluate(Span<Vector3d> positions, Span<QuaternionD> rotations);
 
     private sealed class ReaderPoses(BvhReader reader, ForwardKinematics kinematics, int start, int end, int expected, IProgress<int>? progress)
-        : NumpyPoses(reader.Skeleton, reader.SourceName, reader.FrameTime, start, expected, certain: reader.CanReadFrameLines)
+        : NumpyPoses(reader.Skeleton, reader.SourceName, reader.FrameTime, start, expected, certain: reader.HasEveryDeclaredFrame)
     {
         private readonly double[] _values = new double[reader.ChannelCount];
 
