@@ -13,6 +13,9 @@ public sealed class ParallelExportTests
 {
     private const int Frames = 3000;
 
+    /// <summary>The 1-based line of frame 0: after the hierarchy's lines, Frames: and Frame Time:.</summary>
+    private static readonly int s_firstFrameLine = Hierarchy.Split('\n').Length + 3;
+
     private const string Hierarchy = """
         HIERARCHY
         ROOT Hips
@@ -51,7 +54,7 @@ public sealed class ParallelExportTests
         (string sequential, byte[] sequentialBytes) = Failure(text, threads: 1);
         Assert.Equal(sequential, parallel);
         Assert.True(sequentialBytes.AsSpan().SequenceEqual(parallelBytes), $"{what}: the frames written before the error differ");
-        Assert.Contains($"frame {frame}", parallel + FrameNumberOfLine(text, parallel), StringComparison.Ordinal);
+        Assert.StartsWith($"take.bvh({s_firstFrameLine + frame},", parallel, StringComparison.Ordinal); // the damaged frame's own line
     }
 
     [Fact]
@@ -144,15 +147,5 @@ public sealed class ParallelExportTests
         Assert.True(error is BvhFormatException or BvhOverflowException, $"unexpected {error.GetType().Name}: {error}");
         writer.Complete();
         return (error.Message, output.ToArray());
-    }
-
-    /// <summary>For errors that name a line rather than a frame: " frame N" of the line the message names.</summary>
-    private static string FrameNumberOfLine(string text, string message)
-    {
-        int open = message.IndexOf('(', StringComparison.Ordinal);
-        int comma = message.IndexOf(',', open);
-        int line = int.Parse(message.AsSpan(open + 1, comma - open - 1), CultureInfo.InvariantCulture);
-        int firstFrameLine = Array.FindIndex(text.Split('\n'), l => l.StartsWith("Frame Time", StringComparison.Ordinal)) + 2;
-        return $" frame {line - firstFrameLine}";
     }
 }
