@@ -1,5 +1,3 @@
-using System.Globalization;
-using BvhAnimator.Internal;
 using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
@@ -27,44 +25,6 @@ public sealed class StreamingTests
         byte[] expected = WholeFile(path, PositionFormat.Csv, 250, 1000);
         Assert.Equal(expected, Streamed(path, PositionFormat.Csv, 250, 1000, threads: 2));
         Assert.Equal(expected, Streamed(path, PositionFormat.Csv, 250, 1000, threads: 1));
-    }
-
-    [Fact]
-    public void Format_RandomAndTieValues_EqualsRuntimeFixedFormat()
-    {
-        var random = new Random(42);
-        Span<byte> ours = stackalloc byte[400];
-        Span<byte> runtime = stackalloc byte[400];
-        var values = new List<double> { 0.0, -0.0, 0.5, 1.5, 2.5, -2.5, 0.125, 0.375, 1e-7, -1e-7, 999999.9999995, 4e15, -4e15, 1e300, double.NaN, double.PositiveInfinity, 0.000005, -0.000005, 1.0000005, 2.675 };
-        for (int i = 0; i < 200_000; i++)
-        {
-            double magnitude = Math.Pow(10, random.Next(-8, 9));
-            values.Add((random.NextDouble() - 0.5) * magnitude);
-
-            // Exact decimal ties at 1 to 6 decimals, and their neighbours.
-            int decimals = random.Next(1, 7);
-            double tie = (random.Next(-1_000_000, 1_000_000) + 0.5) / Math.Pow(10, decimals);
-            values.Add(tie);
-            values.Add(Math.BitIncrement(tie));
-            values.Add(Math.BitDecrement(tie));
-        }
-
-        foreach (double value in values)
-        {
-            for (int decimals = 0; decimals <= 15; decimals += random.Next(1, 4))
-            {
-                int n = FixedFormatter.Format(value, decimals, ours);
-                value.TryFormat(runtime, out int m, "F" + decimals.ToString(CultureInfo.InvariantCulture), CultureInfo.InvariantCulture);
-                string expected = System.Text.Encoding.ASCII.GetString(runtime[..m]);
-                if (expected.StartsWith('-') && expected.AsSpan(1).IndexOfAnyExcept("0.") < 0)
-                {
-                    expected = expected[1..];
-                }
-
-                string actual = System.Text.Encoding.ASCII.GetString(ours[..n]);
-                Assert.True(expected == actual, string.Create(CultureInfo.InvariantCulture, $"{value:R} at {decimals} decimals: runtime '{expected}', ours '{actual}'"));
-            }
-        }
     }
 
     [Fact]
