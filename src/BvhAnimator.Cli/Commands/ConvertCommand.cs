@@ -18,14 +18,26 @@ internal static class ConvertCommand
         GltfOutput.Validate(args);
     }
 
+    /// <summary>Values read, edited and exported at a time when a glTF streams: 64 KiB of doubles, below the large-object heap's threshold, so each piece is cheap garbage.</summary>
+    private const int ChunkValues = 8192;
+
     public static void Run(ParsedArgs args, FileJob job)
     {
+        GltfFormat? gltf = GltfOutput.FormatOf(args, job.Output);
+        if (gltf is GltfFormat streamed && args.Text("--hierarchy") is null && args.Number("--fps") is null)
+        {
+            RunStreamed(args, job, streamed);
+            return;
+        }
+
         BvhData data = args.Text("--hierarchy") is string hierarchy ? LoadTable(job, hierarchy) : CliApp.Load(job.Input, job.Stdin, args.Lenient);
         job.Warn(data.Warnings);
         (data, BvhTranslationMode mode) = Edit(data, args);
-        if (GltfOutput.FormatOf(job.Output, args.Flag("--bin")) is GltfFormat gltf)
+        if (gltf is GltfFormat format)
         {
-            GltfOutput.Write(data, mode, args, job, gltf);
+            using GltfStreamWriter writer = GltfOutput.Open(data, mode, args, format);
+            GltfOutput.Add(writer, data);
+            GltfOutput.Complete(writer, job);
             job.Frames = data.FrameCount;
             return;
         }
@@ -35,6 +47,33 @@ internal static class ConvertCommand
         BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = args.Int("--decimals") });
         job.Frames = data.FrameCount;
         target.Commit();
+    }
+
+    /// <summary>
+    /// glTF from a BVH file without --fps (the one edit that needs neighbouring frames): read, edited and exported
+    /// <see cref="ChunkValues"/> values at a time, so memory stays bounded whatever the take's length.
+    /// </summary>
+    private static void RunStreamed(ParsedArgs args, FileJob job, GltfFormat format)
+    {
+        using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
+        (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
+        int chunkFrames = Math.Max(1, ChunkValues / Math.Max(1, reader.ChannelCount));
+        while (reader.FramesRead < start && reader.ReadFrames(Math.Min(chunkFrames, start - reader.FramesRead)).FrameCount > 0)
+        {
+            job.Progress?.Report(reader.FramesRead);
+        }
+
+        (BvhData shape, BvhTranslationMode mode) = EditFrames(reader.ReadFrames(0), args, 0);
+        using GltfStreamWriter writer = GltfOutput.Open(shape, mode, args, format);
+        while (reader.ReadFrames(Math.Min(chunkFrames, Math.Max(0, end - reader.FramesRead))) is { FrameCount: > 0 } chunk)
+        {
+            GltfOutput.Add(writer, EditFrames(chunk, args, reader.FramesRead - chunk.FrameCount).Data);
+            job.Progress?.Report(reader.FramesRead);
+        }
+
+        job.Warn(reader.Warnings);
+        GltfOutput.Complete(writer, job);
+        job.Frames = writer.FrameCount;
     }
 
     /// <summary>Whether an input is a channel table: a .csv file (standard input is one when --hierarchy is given).</summary>
@@ -96,7 +135,7 @@ internal static class ConvertCommand
     private static (BvhData Data, BvhTranslationMode Mode) Edit(BvhData data, ParsedArgs args)
     {
         (int start, int end) = args.Frames.Resolve(data.FrameCount);
-        BvhTranslationMode mode = OptionValues.Translation(args);
+        int first = start; // the input's number of the edited take's frame 0, for messages (none once resampled)
         try
         {
             if (start != 0 || end != data.FrameCount)
@@ -113,8 +152,27 @@ internal static class ConvertCommand
                 }
 
                 data = BvhEdit.Resample(data, rate, OptionValues.Interpolation(args));
+                first = 0;
             }
+        }
+        catch (BvhOverflowException e)
+        {
+            throw e.At(data.SourceName, -1);
+        }
 
+        return EditFrames(data, args, first);
+    }
+
+    /// <summary>
+    /// The edits that change each frame on its own (axes, rotation order, scale, translation), so that they apply to a
+    /// whole take or to a piece of one alike, then the check of the result's positions. <paramref name="first"/> is the
+    /// input's number of the piece's first frame, for messages.
+    /// </summary>
+    private static (BvhData Data, BvhTranslationMode Mode) EditFrames(BvhData data, ParsedArgs args, int first)
+    {
+        BvhTranslationMode mode = OptionValues.Translation(args);
+        try
+        {
             if (OptionValues.Axes(args) is Matrix4d b)
             {
                 data = BvhEdit.ChangeBasis(data, b, mode);
@@ -137,7 +195,7 @@ internal static class ConvertCommand
                 mode = to;
             }
 
-            ThrowIfPositionsOverflow(data, mode);
+            ThrowIfPositionsOverflow(data, mode, first);
         }
         catch (BvhOverflowException e)
         {
@@ -147,13 +205,14 @@ internal static class ConvertCommand
         return (data, mode);
     }
 
-    /// <summary>Evaluates every frame of an edited take, so that what convert writes has finite times and world positions (a scale can overflow).</summary>
-    private static void ThrowIfPositionsOverflow(BvhData data, BvhTranslationMode mode)
+    /// <summary>Evaluates every frame of an edited take (frame 0 being frame <paramref name="first"/>), so that what convert writes has finite times and world positions (a scale can overflow).</summary>
+    private static void ThrowIfPositionsOverflow(BvhData data, BvhTranslationMode mode, int first)
     {
         if (data.FrameCount > 0)
         {
             // Frame times grow with the frame: the last one is the largest (the positions output fails there too).
-            BvhOverflowException.CheckTime((data.FrameCount - 1) * data.FrameTime, data.FrameCount - 1);
+            int last = first + data.FrameCount - 1;
+            BvhOverflowException.CheckTime(last * data.FrameTime, last);
         }
 
         var kinematics = new ForwardKinematics(data.Skeleton, mode);
@@ -166,7 +225,7 @@ internal static class ConvertCommand
             }
             catch (BvhOverflowException e)
             {
-                throw e.At(data.SourceName, frame);
+                throw e.At(data.SourceName, first + frame);
             }
         }
     }

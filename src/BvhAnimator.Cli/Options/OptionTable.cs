@@ -25,7 +25,7 @@ internal static class OptionTable
     public static readonly OptionSpec[] All =
     [
         new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each", FileCommands),
-        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render])
+        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render, Convert])
         {
             Choices = ["text", "csv", "json"],
             Default = "text",
@@ -35,6 +35,7 @@ internal static class OptionTable
                 [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
                 [Rotations] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
+                [Convert] = new(["bvh", "glb", "gltf"], null, "bvh; glb: binary glTF 2.0; gltf: glTF JSON, buffer embedded (or beside it with --bin); by default from the -o name, bvh for a folder or -"),
                 [Positions] = new(["text", "csv", "json", "npy", "npz"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document; npy: NumPy float64 [frames, nodes, 3]; npz: NumPy arrays (positions, local_rotations, names, parents, offsets, frame_time)"),
             },
         },

@@ -1,7 +1,3 @@
-using System.Buffers.Binary;
-using System.Text;
-using BvhAnimator.Internal;
-
 namespace BvhAnimator.Output;
 
 /// <summary>Writes a take as glTF 2.0: a node per joint and End Site, one animation, and a bone mesh skinned to the joints.</summary>
@@ -36,18 +32,15 @@ namespace BvhAnimator.Output;
 /// <see cref="BvhEdit.Scale"/>); axes are the file's, and glTF is right-handed with +Y up, as most BVH files are.
 /// </para>
 /// <para>
-/// <b>Memory.</b> The buffer is written front to back as it is computed, never held whole: the JSON (whose size does
-/// not grow with the frames) first, then each sampler's keys over all frames. An embedded buffer is base64-encoded
-/// on the way. Only the <see cref="BvhData"/> itself is in memory.
+/// <b>Memory.</b> The file is written front to back, never held whole: the JSON (whose size does not grow with the
+/// frames) first, then the buffer, each sampler's keys over all frames; an embedded buffer is base64-encoded on the
+/// way. The keys are computed first, through a <see cref="GltfStreamWriter"/> (its first 8 MiB in memory, the rest
+/// in a temporary file), so a take that does not fit glTF is refused before anything is written, and a
+/// <see cref="BvhReader"/> is exported in bounded memory whatever its length.
 /// </para>
 /// </remarks>
 public static class GltfWriter
 {
-    private const uint GlbMagic = 0x46546C67;
-    private const uint JsonChunk = 0x4E4F534A;
-    private const uint BinChunk = 0x004E4942;
-    private static readonly GltfWriteOptions s_defaultOptions = new();
-
     /// <summary>Writes <paramref name="data"/> as a binary (<c>.glb</c>) or embedded-buffer (<c>.gltf</c>) glTF to a stream, then flushes it; it is not closed.</summary>
     /// <param name="data">The take.</param>
     /// <param name="destination">A writable stream, written from its current position.</param>
@@ -60,30 +53,19 @@ public static class GltfWriter
     /// <exception cref="IOException">The stream fails.</exception>
     public static void Write(BvhData data, Stream destination, GltfWriteOptions? options = null)
     {
-        ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
-        options ??= s_defaultOptions;
         if (!destination.CanWrite)
         {
             throw new ArgumentException("The stream is not writable.", nameof(destination));
         }
 
-        if (options.Format == GltfFormat.SeparateBuffer)
+        if (options?.Format == GltfFormat.SeparateBuffer)
         {
             throw new ArgumentException("A separate buffer needs a second stream: use Write(data, json, buffer, bufferUri, options), or WriteFile.", nameof(options));
         }
 
-        (GltfPlan plan, ForwardKinematics kinematics) = Prepare(data, options);
-        if (options.Format == GltfFormat.Binary)
-        {
-            WriteGlb(destination, data, plan, options, kinematics);
-        }
-        else
-        {
-            WriteEmbedded(destination, data, plan, options, kinematics);
-        }
-
-        destination.Flush();
+        using GltfStreamWriter writer = Take(data, options);
+        writer.Complete(destination);
     }
 
     /// <summary>Writes <paramref name="data"/> as a JSON glTF whose buffer goes to a second stream and is named by <paramref name="bufferUri"/>; both are flushed, not closed.</summary>
@@ -97,7 +79,6 @@ public static class GltfWriter
     /// <exception cref="IOException">A stream fails.</exception>
     public static void Write(BvhData data, Stream json, Stream buffer, string bufferUri, GltfWriteOptions? options = null)
     {
-        ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(json);
         ArgumentNullException.ThrowIfNull(buffer);
         ArgumentException.ThrowIfNullOrEmpty(bufferUri);
@@ -106,12 +87,8 @@ public static class GltfWriter
             throw new ArgumentException("The stream is not writable.", json.CanWrite ? nameof(buffer) : nameof(json));
         }
 
-        options ??= s_defaultOptions;
-        (GltfPlan plan, ForwardKinematics kinematics) = Prepare(data, options);
-        json.Write(GltfJson.Write(data, plan, options, bufferUri));
-        json.Flush();
-        GltfBody.Write(buffer, data, plan, kinematics);
-        buffer.Flush();
+        using GltfStreamWriter writer = Take(data, options);
+        writer.Complete(json, buffer, bufferUri);
     }
 
     /// <summary>
@@ -128,76 +105,73 @@ public static class GltfWriter
     /// <exception cref="UnauthorizedAccessException">The file or its folder may not be written.</exception>
     public static void WriteFile(BvhData data, string path, GltfWriteOptions? options = null)
     {
-        ArgumentNullException.ThrowIfNull(data);
         ArgumentException.ThrowIfNullOrEmpty(path);
-        options ??= s_defaultOptions;
-        if (options.Format != GltfFormat.SeparateBuffer)
-        {
-            Prepare(data, options);
-            OutputTargets.ToFile(path, stream => Write(data, stream, options));
-            return;
-        }
-
-        string binPath = Path.ChangeExtension(path, ".bin");
-        if (string.Equals(Path.GetFullPath(binPath), Path.GetFullPath(path), StringComparison.Ordinal))
-        {
-            throw new ArgumentException("The buffer file would be the glTF file itself; give the glTF file another extension than .bin.", nameof(path));
-        }
-
-        Prepare(data, options);
-        using var bin = SafeFileOutput.Open(binPath);
-        using var json = SafeFileOutput.Open(path);
-        Write(data, json.Stream, bin.Stream, Path.GetFileName(binPath), options);
-        bin.Commit(flushToDisk: true);
-        json.Commit(flushToDisk: true);
+        using GltfStreamWriter writer = Take(data, options);
+        writer.CompleteFile(path);
     }
 
-    private static (GltfPlan Plan, ForwardKinematics Kinematics) Prepare(BvhData data, GltfWriteOptions options)
+    /// <summary>Exports the frames <c>[start, end)</c> of a reader as a binary or embedded-buffer glTF, in bounded memory whatever the take's length (see <see cref="GltfStreamWriter"/>).</summary>
+    /// <param name="reader">A reader positioned at its first frame.</param>
+    /// <param name="destination">A writable stream, written forward only once the last frame is read, then flushed; it is not closed.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
+    /// <param name="start">The first frame exported, 0-based; it becomes key time 0.</param>
+    /// <param name="end">One past the last frame exported; frames past the file's end are not an error.</param>
+    /// <returns>The number of frames exported.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="reader"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">As for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>; nothing has been written then.</exception>
+    /// <exception cref="BvhFormatException">The motion data is malformed; nothing has been written.</exception>
+    public static int Write(BvhReader reader, Stream destination, GltfWriteOptions? options = null, int start = 0, int end = int.MaxValue)
     {
-        var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
-        GltfBody.Check(data, kinematics);
-        return (new GltfPlan(data, options), kinematics);
-    }
-
-    private static void WriteGlb(Stream output, BvhData data, GltfPlan plan, GltfWriteOptions options, ForwardKinematics kinematics)
-    {
-        byte[] json = GltfJson.Write(data, plan, options, uri: null);
-        int jsonLength = (json.Length + 3) & ~3;
-        long total = 12 + 8 + jsonLength + 8 + plan.BufferLength;
-        if (total > uint.MaxValue)
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(destination);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        if (!destination.CanWrite)
         {
-            throw new ArgumentException("The GLB would exceed 4 GiB; export fewer frames.", nameof(data));
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
         }
 
-        Span<byte> header = stackalloc byte[20];
-        BinaryPrimitives.WriteUInt32LittleEndian(header, GlbMagic);
-        BinaryPrimitives.WriteUInt32LittleEndian(header[4..], 2);
-        BinaryPrimitives.WriteUInt32LittleEndian(header[8..], (uint)total);
-        BinaryPrimitives.WriteUInt32LittleEndian(header[12..], (uint)jsonLength);
-        BinaryPrimitives.WriteUInt32LittleEndian(header[16..], JsonChunk);
-        output.Write(header);
-        output.Write(json);
-        for (int i = json.Length; i < jsonLength; i++)
+        if (options?.Format == GltfFormat.SeparateBuffer)
         {
-            output.WriteByte((byte)' ');
+            throw new ArgumentException("A separate buffer needs a second stream: feed a GltfStreamWriter and call Complete(json, buffer, bufferUri).", nameof(options));
         }
 
-        BinaryPrimitives.WriteUInt32LittleEndian(header, (uint)plan.BufferLength);
-        BinaryPrimitives.WriteUInt32LittleEndian(header[4..], BinChunk);
-        output.Write(header[..8]);
-        GltfBody.Write(output, data, plan, kinematics);
+        using var writer = new GltfStreamWriter(reader.Skeleton, reader.FrameTime, reader.SourceName, options);
+        double[] values = new double[reader.ChannelCount];
+        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
+        {
+            if (frame >= start)
+            {
+                writer.WriteFrame(values);
+            }
+        }
+
+        if (reader.FramesRead >= reader.DeclaredFrameCount)
+        {
+            reader.Finish(); // every frame was read: check what follows them for warnings
+        }
+
+        writer.Complete(destination);
+        return writer.FrameCount;
     }
 
-    private static void WriteEmbedded(Stream output, BvhData data, GltfPlan plan, GltfWriteOptions options, ForwardKinematics kinematics)
+    /// <summary>A stream writer holding every frame of <paramref name="data"/>.</summary>
+    private static GltfStreamWriter Take(BvhData data, GltfWriteOptions? options)
     {
-        byte[] json = GltfJson.Write(data, plan, options, GltfJson.UriPlaceholder);
-        int at = json.AsSpan().LastIndexOf(Encoding.ASCII.GetBytes(GltfJson.UriPlaceholder));
-        output.Write(json, 0, at);
-        output.Write("data:application/octet-stream;base64,"u8);
-        var base64 = new Base64WriteStream(output);
-        GltfBody.Write(base64, data, plan, kinematics);
-        base64.Complete();
-        int after = at + GltfJson.UriPlaceholder.Length;
-        output.Write(json, after, json.Length - after);
+        ArgumentNullException.ThrowIfNull(data);
+        var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName, options);
+        try
+        {
+            for (int f = 0; f < data.FrameCount; f++)
+            {
+                writer.WriteFrame(data.GetFrame(f));
+            }
+        }
+        catch
+        {
+            writer.Dispose();
+            throw;
+        }
+
+        return writer;
     }
 }

@@ -158,6 +158,42 @@ public sealed partial class BvhReader : IDisposable
         return true;
     }
 
+    /// <summary>Reads up to <paramref name="maxFrames"/> next frames into a <see cref="BvhData"/> of this reader's skeleton: a long take in pieces of bounded size.</summary>
+    /// <param name="maxFrames">The most frames read, 0 or more; 0 gives an empty take (the skeleton, frame time and source name alone).</param>
+    /// <returns>
+    /// The frames read, frame 0 of it being frame <c><see cref="FramesRead"/> - FrameCount</c> of the file; fewer than
+    /// <paramref name="maxFrames"/> (none at all) only at the end of the frames. Once the last declared frame is read, the
+    /// rest of the file has been checked for warnings (<see cref="Warnings"/>). Its own <see cref="BvhData.Warnings"/> are empty.
+    /// </returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="maxFrames"/> is negative.</exception>
+    /// <exception cref="BvhFormatException">A frame is malformed, or the file ends before the declared frames.</exception>
+    /// <exception cref="ObjectDisposedException">The reader has been disposed.</exception>
+    public BvhData ReadFrames(int maxFrames)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(maxFrames);
+        ObjectDisposedException.ThrowIf(_disposed, this);
+        int channels = ChannelCount;
+        int wanted = Math.Min(maxFrames, Math.Max(0, DeclaredFrameCount - _framesRead));
+        double[] motion = new double[(long)wanted * channels];
+        int count = 0;
+        while (count < wanted && ReadFrame(motion.AsSpan(count * channels, channels)))
+        {
+            count++;
+        }
+
+        if (_framesRead >= DeclaredFrameCount)
+        {
+            Finish();
+        }
+
+        if (count < wanted)
+        {
+            Array.Resize(ref motion, count * channels);
+        }
+
+        return new BvhData(Skeleton, count, FrameTime, motion, SourceName);
+    }
+
     /// <summary>Moves to the next frame's first value, or finds that there is none.</summary>
     /// <returns><see langword="false"/> after the declared frames, or when the input ends early (an error unless lenient).</returns>
     private bool StartFrame()

@@ -1,5 +1,8 @@
 using System.Buffers.Binary;
+using System.Globalization;
+using System.Text;
 using System.Text.Json;
+using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
 
@@ -160,5 +163,169 @@ public sealed class GltfCliTests : IDisposable
 
         Assert.Equal(0, result.ExitCode);
         Assert.False(GltfTestReader.Load(output).Root.TryGetProperty("skins", out _));
+    }
+
+    [Fact]
+    public void Convert_StreamedWithEveryFrameEdit_IsTheWholeTakesExport()
+    {
+        string input = TestPaths.DataFile("threejs_pirouette.bvh");
+        string output = Path.Combine(_dir, "pirouette.glb");
+
+        CliResult result = CliRunner.Run("convert", input, "-o", output, "--frames", "7:500", "--axes", "z-up-to-y-up", "--rotation-order", "ZYX", "--scale", "0.01", "--to-translation", "add");
+
+        Assert.Equal(0, result.ExitCode);
+        BvhData edited = BvhEdit.Slice(BvhParser.ParseFile(input), 7, 500);
+        edited = BvhEdit.ConvertTranslation(BvhEdit.Scale(BvhEdit.ChangeRotationOrder(BvhEdit.ChangeBasis(edited, BvhEdit.ZUpToYUp), EulerOrder.ZYX), 0.01), BvhTranslationMode.Replace, BvhTranslationMode.Add);
+        using var expected = new MemoryStream();
+        GltfWriter.Write(edited, expected, new GltfWriteOptions { TranslationMode = BvhTranslationMode.Add });
+        Assert.Equal(expected.ToArray(), File.ReadAllBytes(output));
+    }
+
+    [Fact]
+    public void Convert_FormatToStandardOutput_WritesThatContainer()
+    {
+        string input = TestPaths.DataFile("opencollar_kneel.bvh");
+
+        CliResult glb = CliRunner.Run("convert", input, "-o", "-", "--format", "glb");
+        CliResult gltf = CliRunner.Run("convert", input, "-o", "-", "--format", "gltf");
+
+        Assert.Equal(0, glb.ExitCode);
+        Assert.Equal("glTF"u8.ToArray(), glb.StdoutBytes[..4]);
+        Assert.Equal(0, gltf.ExitCode);
+        Assert.Equal(GltfTestReader.Parse(glb.StdoutBytes).WorldPositions(1.2f), GltfTestReader.Parse(gltf.StdoutBytes).WorldPositions(1.2f));
+    }
+
+    [Fact]
+    public void Convert_FolderWithFormat_WritesOneGltfPerFileThatEvaluatesToItsPositions()
+    {
+        string folder = Path.Combine(TestPaths.DataDir, "bvh");
+        string outputs = Path.Combine(_dir, "out");
+
+        CliResult result = CliRunner.Run("convert", folder, "-o", outputs, "--format", "gltf", "--bin", "--frames", ":40");
+
+        Assert.Equal(0, result.ExitCode);
+        string[] inputs = Directory.GetFiles(folder, "*.bvh");
+        Assert.Equal(2 * inputs.Length, Directory.GetFiles(outputs).Length);
+        foreach (string input in inputs)
+        {
+            BvhData data = BvhParser.ParseFile(input);
+            int frame = Math.Min(data.FrameCount, 40) - 1;
+            var gltf = GltfTestReader.Load(Path.Combine(outputs, Path.GetFileNameWithoutExtension(input) + ".gltf"));
+            Vector3d[] expected = new ForwardKinematics(data).ComputePositions(frame);
+            Vector3d[] actual = gltf.WorldPositions((float)(frame * data.FrameTime));
+            for (int i = 0; i < expected.Length; i++)
+            {
+                Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"{Path.GetFileName(input)} frame {frame}, node {data.Joints[i].UniqueName}");
+            }
+        }
+    }
+
+    [Theory]
+    [InlineData("a.bvh", "glb", null, "does not match -o")]
+    [InlineData("a.glb", "gltf", null, "does not match -o")]
+    [InlineData("-", "gltf", "--bin", "not standard output")]
+    public void Convert_FormatThatCannotBeWritten_IsAUsageError(string output, string format, string? extra, string message)
+    {
+        string[] args = ["convert", TestPaths.DataFile("opencollar_kneel.bvh"), "-o", output == "-" ? "-" : Path.Combine(_dir, output), "--format", format, .. extra is null ? Array.Empty<string>() : [extra]];
+
+        CliResult result = CliRunner.Run(args);
+
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains(message, result.Stderr, StringComparison.Ordinal);
+        Assert.Empty(Directory.GetFiles(_dir));
+        Assert.Empty(result.StdoutBytes);
+    }
+
+    [Fact]
+    public void Convert_OverflowInALaterPiece_NamesItsFrameAndWritesNothing()
+    {
+        string[] lines = GltfExportTests.EveryOrder.ReplaceLineEndings("\n").Split('\n');
+        int motion = Array.FindIndex(lines, l => l.StartsWith("Frame Time:", StringComparison.Ordinal)) + 1;
+        string frame = lines[motion];
+        string bad = "1e305" + frame[frame.IndexOf(' ', StringComparison.Ordinal)..];
+        IEnumerable<string> frames = Enumerable.Range(0, 3000).Select(f => f == 2500 ? bad : frame);
+        string input = Path.Combine(_dir, "long.bvh");
+        File.WriteAllText(input, string.Join('\n', lines[..motion]).Replace("Frames: 4", "Frames: 3000", StringComparison.Ordinal) + "\n" + string.Join('\n', frames) + "\n");
+
+        CliResult result = CliRunner.Run("convert", input, "-o", Path.Combine(_dir, "long.glb"), "--frames", "100:", "--scale", "1e6");
+
+        Assert.Equal(1, result.ExitCode);
+        Assert.Contains("long.bvh: error: frame 2500, joint 'Hips': ", result.Stderr, StringComparison.Ordinal);
+        Assert.Equal(["long.bvh"], Directory.GetFiles(_dir).Select(Path.GetFileName));
+    }
+
+    [Fact]
+    public void Convert_LongTakeWithAnUnusableTemporaryFolder_FailsClearlyAndWritesNothing()
+    {
+        string input = Path.Combine(_dir, "wide.bvh");
+        WriteWideTake(input, joints: 400, frames: 2000, badFrame: null);
+        string missing = Path.Combine(_dir, "no-such-folder");
+
+        (int code, _, string stderr) = CliProcess.Bash($"cd '{_dir}' && $CLI convert wide.bvh -o wide.glb", new Dictionary<string, string> { ["TMPDIR"] = missing + "/" });
+
+        Assert.Equal(1, code);
+        Assert.Contains("cannot create a temporary file in", stderr, StringComparison.Ordinal);
+        Assert.DoesNotContain("   at ", stderr, StringComparison.Ordinal);
+        Assert.Equal(["wide.bvh"], Directory.GetFiles(_dir).Select(Path.GetFileName));
+    }
+
+    [Fact]
+    public void Convert_LongTakeDamagedAfterTheSpill_FailsAtItsLineAndLeavesNoTemporaryFile()
+    {
+        string input = Path.Combine(_dir, "wide.bvh");
+        int line = WriteWideTake(input, joints: 400, frames: 2000, badFrame: 1900);
+        string temporary = Directory.CreateDirectory(Path.Combine(_dir, "tmp")).FullName;
+
+        (int code, _, string stderr) = CliProcess.Bash($"cd '{_dir}' && $CLI convert wide.bvh -o wide.glb", new Dictionary<string, string> { ["TMPDIR"] = temporary + "/" });
+
+        Assert.Equal(1, code);
+        Assert.Contains($"wide.bvh({line},", stderr, StringComparison.Ordinal);
+        Assert.Empty(Directory.GetFileSystemEntries(temporary));
+        Assert.Equal(["wide.bvh"], Directory.GetFiles(_dir).Select(Path.GetFileName));
+    }
+
+    [Fact]
+    public void Convert_LongTakeThroughTheTemporaryFolder_LeavesItEmptyAndEvaluatesToItsPositions()
+    {
+        string input = Path.Combine(_dir, "wide.bvh");
+        WriteWideTake(input, joints: 400, frames: 2000, badFrame: null);
+        string temporary = Directory.CreateDirectory(Path.Combine(_dir, "tmp")).FullName;
+
+        (int code, _, string stderr) = CliProcess.Bash($"cd '{_dir}' && $CLI convert wide.bvh -o wide.glb", new Dictionary<string, string> { ["TMPDIR"] = temporary + "/" });
+
+        Assert.True(code == 0, stderr);
+        Assert.Empty(Directory.GetFileSystemEntries(temporary));
+        BvhData data = BvhParser.ParseFile(input);
+        var gltf = GltfTestReader.Load(Path.Combine(_dir, "wide.glb"));
+        Vector3d[] expected = new ForwardKinematics(data).ComputePositions(1999);
+        Vector3d[] actual = gltf.WorldPositions((float)(1999 * data.FrameTime));
+        for (int i = 0; i < expected.Length; i++)
+        {
+            Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"node {data.Joints[i].UniqueName}");
+        }
+    }
+
+    /// <summary>
+    /// A root with <paramref name="joints"/> rotating children: about 6.4 KB of glTF keys a frame, so 2,000 frames outgrow
+    /// the blocks kept in memory. Frame <paramref name="badFrame"/> holds a word; returns its 1-based line.
+    /// </summary>
+    private static int WriteWideTake(string path, int joints, int frames, int? badFrame)
+    {
+        var text = new StringBuilder("HIERARCHY\nROOT Root\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+        for (int j = 0; j < joints; j++)
+        {
+            text.Append(CultureInfo.InvariantCulture, $"  JOINT J{j}\n  {{\n    OFFSET {j % 7} 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {{\n      OFFSET 0 1 0\n    }}\n  }}\n");
+        }
+
+        text.Append(CultureInfo.InvariantCulture, $"}}\nMOTION\nFrames: {frames}\nFrame Time: 0.01\n");
+        int header = text.ToString().Count(c => c == '\n');
+        string values = string.Join(' ', Enumerable.Range(0, 3 * (joints + 1)).Select(v => (v % 5).ToString(CultureInfo.InvariantCulture)));
+        for (int f = 0; f < frames; f++)
+        {
+            text.Append(f == badFrame ? "oops" + values[1..] : values).Append('\n');
+        }
+
+        File.WriteAllText(path, text.ToString());
+        return header + (badFrame ?? 0) + 1;
     }
 }

@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text.Json;
+using BvhAnimator.Internal;
 using BvhAnimator.Output;
 using Xunit.Sdk;
 
@@ -266,6 +267,74 @@ public sealed class GltfExportTests
         using var stream = new MemoryStream();
 
         Assert.Throws<ArgumentException>(() => GltfWriter.Write(data, stream, new GltfWriteOptions { Format = GltfFormat.SeparateBuffer }));
+    }
+
+    [Theory]
+    [MemberData(nameof(RepositoryFiles))]
+    public void WriteReader_FrameRange_IsTheSlicedTakesGlb(string name)
+    {
+        string path = Path.Combine(TestPaths.DataDir, "bvh", name);
+        BvhData data = BvhParser.ParseFile(path);
+        int start = Math.Min(3, data.FrameCount);
+        int end = Math.Min(start + 500, data.FrameCount);
+        using var expected = new MemoryStream();
+        GltfWriter.Write(BvhEdit.Slice(data, start, end), expected);
+        using var reader = BvhReader.Open(path);
+        using var actual = new MemoryStream();
+
+        int frames = GltfWriter.Write(reader, actual, null, start, end);
+
+        Assert.Equal(end - start, frames);
+        Assert.Equal(expected.ToArray(), actual.ToArray());
+    }
+
+    [Fact]
+    public void Write_TakeLongerThanTheMemoryBlocks_SpillsAndStillMatchesForwardKinematics()
+    {
+        BvhData pirouette = BvhParser.ParseFile(TestPaths.DataFile("threejs_pirouette.bvh"));
+        long keyBytes = pirouette.Joints.Sum(j => (j.HasRotationChannels ? 16L : 0L) + (j.HasPositionChannels ? 12L : 0L));
+        int repeats = (int)((3 * GltfKeys.MemoryLimit / (keyBytes * pirouette.FrameCount)) + 1);
+        double[] motion = [.. Enumerable.Repeat(pirouette.Motion.ToArray(), repeats).SelectMany(m => m)];
+        var data = new BvhData(pirouette.Skeleton, pirouette.FrameCount * repeats, pirouette.FrameTime, motion, "long.bvh");
+        Assert.True(keyBytes * data.FrameCount > 2 * GltfKeys.MemoryLimit, "the keys must outgrow the blocks kept in memory");
+
+        GltfTestReader gltf = CheckPositions(data, BvhTranslationMode.Replace);
+
+        Assert.Equal(data.FrameCount, gltf.Channels[0].Times.Length);
+    }
+
+    [Fact]
+    public void StreamWriter_Misuse_ThrowsAndWritesNothing()
+    {
+        BvhData data = BvhParser.ParseText(EveryOrder, "orders.bvh");
+        var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName);
+        using var stream = new MemoryStream();
+
+        Assert.Throws<ArgumentException>(() => writer.WriteFrame(new double[data.ChannelCount - 1]));
+        writer.WriteFrame(data.GetFrame(0));
+        writer.Complete(stream);
+        long written = stream.Length;
+        Assert.Throws<InvalidOperationException>(() => writer.WriteFrame(data.GetFrame(1)));
+        Assert.Throws<InvalidOperationException>(() => writer.Complete(stream));
+        writer.Dispose();
+        Assert.Throws<ObjectDisposedException>(() => writer.WriteFrame(data.GetFrame(1)));
+        Assert.Single(GltfTestReader.Parse(stream.ToArray()).Channels[0].Times);
+        Assert.Equal(written, stream.Length);
+    }
+
+    [Fact]
+    public void StreamWriter_TranslationBeyondFloat_ThrowsAtThatFrameBeforeWriting()
+    {
+        BvhData data = BvhParser.ParseText(EveryOrder, "orders.bvh");
+        using var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName);
+        double[] frame = data.GetFrame(1).ToArray();
+        frame[0] = 1e39;
+        writer.WriteFrame(data.GetFrame(0));
+
+        ArgumentException e = Assert.Throws<ArgumentException>(() => writer.WriteFrame(frame));
+
+        Assert.Equal("orders.bvh: frame 1, joint 'Hips': a translation does not fit glTF's float32 (its magnitude exceeds 3.4e38)", e.Message);
+        Assert.Equal(1, writer.FrameCount);
     }
 
     /// <summary>Writes a GLB and reads it back.</summary>

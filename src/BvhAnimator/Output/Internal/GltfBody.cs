@@ -1,17 +1,12 @@
 using System.Buffers.Binary;
+using System.Runtime.InteropServices;
 
 namespace BvhAnimator.Internal;
 
 /// <summary>
 /// Writes the glTF buffer a <see cref="GltfPlan"/> lays out, front to back, without holding it: the meshes, the
-/// frame times, then each animated joint's keys over all frames (joint-major, each output contiguous), so memory
-/// stays one small block whatever the length of the take.
+/// frame times, then each target's keys over all frames as <see cref="GltfKeys"/> gives them back.
 /// </summary>
-/// <remarks>
-/// A joint's local rotation and translation depend only on its own channels, so each output is computed on its own,
-/// frame after frame. Rotations are made sign-continuous: a key whose dot product with the previous key is negative
-/// is negated (the same rotation), so that LINEAR (slerp) interpolation takes the short way.
-/// </remarks>
 internal sealed class GltfBody
 {
     private readonly Stream _output;
@@ -21,32 +16,8 @@ internal sealed class GltfBody
 
     private GltfBody(Stream output) => _output = output;
 
-    /// <summary>Checks what would not fit float32 or strictly increasing key times, before anything is written.</summary>
-    /// <exception cref="ArgumentException">A translation overflows float32, or two frame times round to the same float32.</exception>
-    public static void Check(BvhData data, ForwardKinematics kinematics)
-    {
-        int frames = data.FrameCount;
-        for (int f = 1; f < frames; f++)
-        {
-            if (!((float)(f * data.FrameTime) > (float)((f - 1) * data.FrameTime)))
-            {
-                throw new ArgumentException(FormattableString.Invariant(
-                    $"{data.SourceName}: frames {f - 1} and {f} have the same glTF key time ({(float)(f * data.FrameTime):R} s in float32; the frame time is {data.FrameTime:R} s); glTF needs increasing times"));
-            }
-        }
-
-        foreach (BvhJoint joint in data.Joints)
-        {
-            CheckFloat(joint.Offset, data.SourceName, joint, -1);
-            for (int f = 0; joint.HasPositionChannels && f < frames; f++)
-            {
-                CheckFloat(kinematics.LocalTranslation(data.GetFrame(f), joint.Index), data.SourceName, joint, f);
-            }
-        }
-    }
-
-    /// <summary>Writes the whole buffer, <see cref="GltfPlan.BufferLength"/> bytes.</summary>
-    public static void Write(Stream output, BvhData data, GltfPlan plan, ForwardKinematics kinematics)
+    /// <summary>Writes the whole buffer, <see cref="GltfPlan.BufferLength"/> bytes, for the frames <paramref name="keys"/> holds.</summary>
+    public static void Write(Stream output, GltfPlan plan, double frameTime, GltfKeys keys)
     {
         var body = new GltfBody(output);
         foreach (GltfSkinnedMesh mesh in plan.Meshes)
@@ -56,23 +27,12 @@ internal sealed class GltfBody
 
         if (plan.TimeInput >= 0)
         {
-            for (int f = 0; f < data.FrameCount; f++)
+            for (int f = 0; f < keys.FrameCount; f++)
             {
-                body.Float((float)(f * data.FrameTime));
+                body.Float((float)(f * frameTime));
             }
 
-            for (int i = 0; i < data.Joints.Count; i++)
-            {
-                if (plan.RotationOutput[i] >= 0)
-                {
-                    body.WriteRotations(data, kinematics, i);
-                }
-
-                if (plan.TranslationOutput[i] >= 0)
-                {
-                    body.WriteTranslations(data, kinematics, i);
-                }
-            }
+            keys.WriteTo(body);
         }
 
         body.Flush();
@@ -116,33 +76,30 @@ internal sealed class GltfBody
         }
     }
 
-    private void WriteRotations(BvhData data, ForwardKinematics kinematics, int index)
+    public void Floats(ReadOnlySpan<float> values)
     {
-        QuaternionD previous = QuaternionD.Identity;
-        for (int f = 0; f < data.FrameCount; f++)
+        if (!BitConverter.IsLittleEndian)
         {
-            QuaternionD q = kinematics.LocalRotation(data.GetFrame(f), index);
-            if (QuaternionD.Dot(q, previous) < 0.0)
+            foreach (float v in values)
             {
-                q = -q;
+                Float(v);
             }
 
-            previous = q;
-            Float((float)q.X);
-            Float((float)q.Y);
-            Float((float)q.Z);
-            Float((float)q.W);
+            return;
         }
-    }
 
-    private void WriteTranslations(BvhData data, ForwardKinematics kinematics, int index)
-    {
-        for (int f = 0; f < data.FrameCount; f++)
+        ReadOnlySpan<byte> bytes = MemoryMarshal.AsBytes(values);
+        while (bytes.Length > 0)
         {
-            Vector3d t = kinematics.LocalTranslation(data.GetFrame(f), index);
-            Float((float)t.X);
-            Float((float)t.Y);
-            Float((float)t.Z);
+            if (_used == _block.Length)
+            {
+                Flush();
+            }
+
+            int n = Math.Min(bytes.Length, _block.Length - _used);
+            bytes[..n].CopyTo(_block.AsSpan(_used));
+            _used += n;
+            bytes = bytes[n..];
         }
     }
 
@@ -166,14 +123,5 @@ internal sealed class GltfBody
         _output.Write(_block, 0, _used);
         _written += _used;
         _used = 0;
-    }
-
-    private static void CheckFloat(Vector3d v, string source, BvhJoint joint, int frame)
-    {
-        if (!float.IsFinite((float)v.X) || !float.IsFinite((float)v.Y) || !float.IsFinite((float)v.Z))
-        {
-            string where = frame >= 0 ? FormattableString.Invariant($"frame {frame}, ") : "";
-            throw new ArgumentException($"{source}: {where}joint '{BvhText.EscapeControls(joint.UniqueName)}': a translation does not fit glTF's float32 (its magnitude exceeds 3.4e38)");
-        }
     }
 }

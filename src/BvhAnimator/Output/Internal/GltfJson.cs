@@ -11,7 +11,7 @@ internal static class GltfJson
     public const string UriPlaceholder = "@@BVHANIMATOR-GLTF-BUFFER-URI@@";
 
     /// <summary>The document as UTF-8; <paramref name="uri"/> is the buffer's URI (null for a GLB's BIN chunk).</summary>
-    public static byte[] Write(BvhData data, GltfPlan plan, GltfWriteOptions options, string? uri)
+    public static byte[] Write(GltfPlan plan, GltfWriteOptions options, string? uri)
     {
         var buffer = new ArrayBufferWriter<byte>();
         using (var json = new Utf8JsonWriter(buffer, new JsonWriterOptions { Indented = false, SkipValidation = false }))
@@ -22,10 +22,10 @@ internal static class GltfJson
             json.WriteString("generator", "BvhAnimator");
             json.WriteEndObject();
             json.WriteNumber("scene", 0);
-            WriteScene(json, data, plan);
-            WriteNodes(json, data, plan);
+            WriteScene(json, plan);
+            WriteNodes(json, plan);
             WriteMeshes(json, plan);
-            WriteAnimation(json, data, plan, options);
+            WriteAnimation(json, plan, options);
             WriteAccessors(json, plan);
             json.WriteStartArray("buffers");
             json.WriteStartObject();
@@ -43,20 +43,20 @@ internal static class GltfJson
         return buffer.WrittenSpan.ToArray();
     }
 
-    private static void WriteScene(Utf8JsonWriter json, BvhData data, GltfPlan plan)
+    private static void WriteScene(Utf8JsonWriter json, GltfPlan plan)
     {
         json.WriteStartArray("scenes");
         json.WriteStartObject();
-        json.WriteString("name", SourceStem(data.SourceName));
+        json.WriteString("name", SourceStem(plan.SourceName));
         json.WriteStartArray("nodes");
-        foreach (BvhJoint root in data.Roots)
+        foreach (BvhJoint root in plan.Skeleton.Roots)
         {
             json.WriteNumberValue(root.Index);
         }
 
         for (int m = 0; m < plan.Meshes.Count; m++)
         {
-            json.WriteNumberValue(data.Joints.Count + m);
+            json.WriteNumberValue(plan.Skeleton.Joints.Count + m);
         }
 
         json.WriteEndArray();
@@ -65,10 +65,10 @@ internal static class GltfJson
     }
 
     /// <summary>One node per joint and End Site (index = <see cref="BvhJoint.Index"/>), its rest translation the OFFSET; then one node per skinned mesh.</summary>
-    private static void WriteNodes(Utf8JsonWriter json, BvhData data, GltfPlan plan)
+    private static void WriteNodes(Utf8JsonWriter json, GltfPlan plan)
     {
         json.WriteStartArray("nodes");
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in plan.Skeleton.Joints)
         {
             json.WriteStartObject();
             json.WriteString("name", joint.UniqueName);
@@ -94,7 +94,7 @@ internal static class GltfJson
         for (int m = 0; m < plan.Meshes.Count; m++)
         {
             json.WriteStartObject();
-            json.WriteString("name", data.Joints[plan.Meshes[m].First].UniqueName + " bones");
+            json.WriteString("name", plan.Skeleton.Joints[plan.Meshes[m].First].UniqueName + " bones");
             json.WriteNumber("mesh", m);
             json.WriteNumber("skin", m);
             json.WriteEndObject();
@@ -159,32 +159,18 @@ internal static class GltfJson
     }
 
     /// <summary>One animation: per animated node a LINEAR rotation sampler and/or translation sampler, all on the frame times.</summary>
-    private static void WriteAnimation(Utf8JsonWriter json, BvhData data, GltfPlan plan, GltfWriteOptions options)
+    private static void WriteAnimation(Utf8JsonWriter json, GltfPlan plan, GltfWriteOptions options)
     {
         if (plan.TimeInput < 0)
         {
             return;
         }
 
-        var targets = new List<(int Node, string Path, int Output)>();
-        for (int i = 0; i < data.Joints.Count; i++)
-        {
-            if (plan.RotationOutput[i] >= 0)
-            {
-                targets.Add((i, "rotation", plan.RotationOutput[i]));
-            }
-
-            if (plan.TranslationOutput[i] >= 0)
-            {
-                targets.Add((i, "translation", plan.TranslationOutput[i]));
-            }
-        }
-
         json.WriteStartArray("animations");
         json.WriteStartObject();
-        json.WriteString("name", options.AnimationName ?? SourceStem(data.SourceName));
+        json.WriteString("name", options.AnimationName ?? SourceStem(plan.SourceName));
         json.WriteStartArray("samplers");
-        foreach ((_, _, int output) in targets)
+        foreach (int output in plan.TargetOutputs)
         {
             json.WriteStartObject();
             json.WriteNumber("input", plan.TimeInput);
@@ -195,13 +181,13 @@ internal static class GltfJson
 
         json.WriteEndArray();
         json.WriteStartArray("channels");
-        for (int s = 0; s < targets.Count; s++)
+        for (int s = 0; s < plan.Targets.Length; s++)
         {
             json.WriteStartObject();
             json.WriteNumber("sampler", s);
             json.WriteStartObject("target");
-            json.WriteNumber("node", targets[s].Node);
-            json.WriteString("path", targets[s].Path);
+            json.WriteNumber("node", plan.Targets[s].Node);
+            json.WriteString("path", plan.Targets[s].Path);
             json.WriteEndObject();
             json.WriteEndObject();
         }

@@ -4,8 +4,8 @@ namespace BvhAnimator.Internal;
 
 /// <summary>
 /// The layout of the one buffer, computed before anything is written: first the bone meshes and inverse bind
-/// matrices (small, held here), then the frame times, then per animated joint in HIERARCHY order its rotation
-/// output (<c>VEC4</c>, x, y, z, w) and its translation output (<c>VEC3</c>), each contiguous.
+/// matrices (small, held here), then the frame times, then per <see cref="GltfTarget"/> (each animated joint in
+/// HIERARCHY order, its rotation output, <c>VEC4</c> x, y, z, w, then its translation output, <c>VEC3</c>) its keys, contiguous.
 /// </summary>
 internal sealed class GltfPlan
 {
@@ -19,41 +19,43 @@ internal sealed class GltfPlan
     private readonly List<GltfBlock> _blocks = [];
     private long _length;
 
-    public GltfPlan(BvhData data, GltfWriteOptions options)
+    public GltfPlan(BvhSkeleton skeleton, int frames, double frameTime, string sourceName, GltfWriteOptions options)
     {
-        IReadOnlyList<BvhJoint> joints = data.Joints;
+        Skeleton = skeleton;
+        SourceName = sourceName;
         if (options.BoneMesh)
         {
-            AddMeshes(data, options.BoneRadius);
+            AddMeshes(skeleton, options.BoneRadius);
         }
 
-        int frames = data.FrameCount;
-        RotationOutput = new int[joints.Count];
-        TranslationOutput = new int[joints.Count];
-        Array.Fill(RotationOutput, -1);
-        Array.Fill(TranslationOutput, -1);
+        Targets = [.. TargetsOf(skeleton)];
+        TargetOutputs = new int[Targets.Length];
         TimeInput = -1;
-        if (frames == 0 || !joints.Any(j => j.HasRotationChannels || j.HasPositionChannels))
+        if (frames == 0 || Targets.Length == 0)
         {
             return;
         }
 
         double first = (float)0.0;
-        double last = (float)((frames - 1) * data.FrameTime);
+        double last = (float)((frames - 1) * frameTime);
         TimeInput = Add(4L * frames, null, Float, frames, "SCALAR", [first], [last]);
-        for (int i = 0; i < joints.Count; i++)
+        for (int k = 0; k < Targets.Length; k++)
         {
-            if (joints[i].HasRotationChannels)
-            {
-                RotationOutput[i] = Add(16L * frames, null, Float, frames, "VEC4", null, null);
-            }
-
-            if (joints[i].HasPositionChannels)
-            {
-                TranslationOutput[i] = Add(12L * frames, null, Float, frames, "VEC3", null, null);
-            }
+            TargetOutputs[k] = Add(4L * Targets[k].Width * frames, null, Float, frames, Targets[k].IsRotation ? "VEC4" : "VEC3", null, null);
         }
     }
+
+    /// <summary>The hierarchy: node <c>i</c> is joint <c>i</c>.</summary>
+    public BvhSkeleton Skeleton { get; }
+
+    /// <summary>The source's name, for the scene and animation names.</summary>
+    public string SourceName { get; }
+
+    /// <summary>What is animated, in the buffer's order.</summary>
+    public GltfTarget[] Targets { get; }
+
+    /// <summary>Per target, the accessor of its keys (when <see cref="TimeInput"/> is not -1).</summary>
+    public int[] TargetOutputs { get; }
 
     /// <summary>Every accessor, by index (each has the buffer view of the same index).</summary>
     public IReadOnlyList<GltfBlock> Blocks => _blocks;
@@ -67,23 +69,34 @@ internal sealed class GltfPlan
     /// <summary>The frame times' accessor, or -1 when there is no animation.</summary>
     public int TimeInput { get; }
 
-    /// <summary>Per node, the accessor of its rotation keys, or -1.</summary>
-    public int[] RotationOutput { get; }
+    /// <summary>What a skeleton animates, in HIERARCHY order: each joint's rotation (when it has rotation channels), then its translation (when it has position channels).</summary>
+    public static IEnumerable<GltfTarget> TargetsOf(BvhSkeleton skeleton)
+    {
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            if (joint.HasRotationChannels)
+            {
+                yield return new GltfTarget(joint.Index, IsRotation: true);
+            }
 
-    /// <summary>Per node, the accessor of its translation keys, or -1.</summary>
-    public int[] TranslationOutput { get; }
+            if (joint.HasPositionChannels)
+            {
+                yield return new GltfTarget(joint.Index, IsRotation: false);
+            }
+        }
+    }
 
     /// <summary>Where the streamed part (frame times and keys) starts: the mesh data is before it.</summary>
     public long AnimationStart => TimeInput >= 0 ? _blocks[TimeInput].Offset : _length;
 
-    private void AddMeshes(BvhData data, double? radius)
+    private void AddMeshes(BvhSkeleton skeleton, double? radius)
     {
-        IReadOnlyList<BvhJoint> joints = data.Joints;
+        IReadOnlyList<BvhJoint> joints = skeleton.Joints;
         Vector3d[] rest = GltfBoneMesh.RestPositions(joints);
-        for (int r = 0; r < data.Roots.Count; r++)
+        for (int r = 0; r < skeleton.Roots.Count; r++)
         {
-            int first = data.Roots[r].Index;
-            int end = r + 1 < data.Roots.Count ? data.Roots[r + 1].Index : joints.Count;
+            int first = skeleton.Roots[r].Index;
+            int end = r + 1 < skeleton.Roots.Count ? skeleton.Roots[r + 1].Index : joints.Count;
             int count = end - first;
             if (count > ushort.MaxValue + 1 || GltfBoneMesh.Build(joints, first, count, rest, radius) is not GltfBoneMesh mesh)
             {

@@ -79,6 +79,31 @@ internal sealed class SpillFile : IDisposable
         }
     }
 
+    /// <summary>Reads <paramref name="destination"/>'s length of bytes written earlier, from <paramref name="offset"/>; written bytes are flushed first.</summary>
+    /// <exception cref="IOException">The file fails, or holds fewer bytes there.</exception>
+    public void Read(long offset, Span<byte> destination)
+    {
+        try
+        {
+            _stream.Flush();
+            while (destination.Length > 0)
+            {
+                int read = RandomAccess.Read(_stream.SafeFileHandle, destination, offset);
+                if (read == 0)
+                {
+                    throw new IOException("it ended early");
+                }
+
+                destination = destination[read..];
+                offset += read;
+            }
+        }
+        catch (IOException e)
+        {
+            throw new IOException($"cannot read a temporary file in '{Path.GetTempPath()}': {e.Message}", e);
+        }
+    }
+
     public void Dispose()
     {
         _stream.Dispose();
