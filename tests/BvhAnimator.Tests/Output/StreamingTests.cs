@@ -1,3 +1,4 @@
+using System.Text;
 using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
@@ -25,6 +26,61 @@ public sealed class StreamingTests
         byte[] expected = WholeFile(path, PositionFormat.Csv, 250, 1000);
         Assert.Equal(expected, Streamed(path, PositionFormat.Csv, 250, 1000, threads: 2));
         Assert.Equal(expected, Streamed(path, PositionFormat.Csv, 250, 1000, threads: 1));
+    }
+
+    [Theory]
+    [MemberData(nameof(RepositoryFiles))]
+    public void ReadFrames_PiecesOfEverySize_AreTheWholeFilesFrames(string path)
+    {
+        BvhData whole = BvhParser.ParseFile(path);
+        using var reader = BvhReader.Open(path);
+        var values = new List<double>();
+        int[] sizes = [0, 1, 7, 64, 1000];
+        for (int i = 0; reader.FramesRead < whole.FrameCount; i++)
+        {
+            int before = reader.FramesRead;
+            BvhData piece = reader.ReadFrames(sizes[i % sizes.Length]);
+            Assert.Same(reader.Skeleton, piece.Skeleton);
+            Assert.Equal(Math.Min(sizes[i % sizes.Length], whole.FrameCount - before), piece.FrameCount);
+            values.AddRange(piece.Motion.ToArray());
+        }
+
+        Assert.Equal(0, reader.ReadFrames(5).FrameCount);
+        Assert.Equal(whole.Motion.ToArray(), values);
+    }
+
+    [Fact]
+    public void ReadFrames_LastDeclaredFrame_ChecksWhatFollowsAndLenientEndsEarly()
+    {
+        const string Take = """
+            HIERARCHY
+            ROOT Hips
+            {
+                OFFSET 0 0 0
+                CHANNELS 1 Zrotation
+                End Site
+                {
+                    OFFSET 0 1 0
+                }
+            }
+            MOTION
+            Frames: 2
+            Frame Time: 0.1
+            1
+            2
+            3
+            """;
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take)), "extra.bvh");
+        using var lenient = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take.Replace("Frames: 2", "Frames: 5", StringComparison.Ordinal))), "short.bvh", new BvhParseOptions { Lenient = true });
+
+        BvhData piece = reader.ReadFrames(2);
+        BvhData salvaged = lenient.ReadFrames(10);
+
+        Assert.Equal([1.0, 2.0], piece.Motion.ToArray());
+        Assert.Contains("1 more line after the 2 frames", Assert.Single(reader.Warnings).ToString(), StringComparison.Ordinal);
+        Assert.Empty(piece.Warnings);
+        Assert.Equal([1.0, 2.0, 3.0], salvaged.Motion.ToArray());
+        Assert.Contains("the file ends after 3 frames", Assert.Single(lenient.Warnings).ToString(), StringComparison.Ordinal);
     }
 
     [Fact]
