@@ -5,7 +5,7 @@ using BvhAnimator.Internal;
 namespace BvhAnimator.Output;
 
 /// <summary>
-/// A float64 array of an <see cref="NpzWriter"/> that grows along its first axis, one row at a time, and is
+/// A float64 or int64 array of an <see cref="NpzWriter"/> that grows along its first axis, one row at a time, and is
 /// written as an entry when the writer completes, with the number of rows it then holds.
 /// </summary>
 /// <remarks>
@@ -13,16 +13,19 @@ namespace BvhAnimator.Output;
 /// contiguous entry: the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>) and are copied into the
 /// archive at the end, so memory stays at a few buffers whatever the length, and the disk holds the rows once meanwhile.
 /// The file is removed when the array is written or its writer disposed (on Unix it never has a name).
+/// A row of an empty <see cref="RowShape"/> is one element: the array is then one-dimensional, <c>[rows]</c>.
 /// </remarks>
 public sealed class NpzStreamedArray : IDisposable
 {
     private readonly long[] _rowShape;
-    private readonly SpillFile _rows = new();
+    private readonly SpillFile _rows;
     private byte[] _scratch = [];
 
-    internal NpzStreamedArray(string name, ReadOnlySpan<long> rowShape)
+    internal NpzStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape)
     {
+        CheckDataType(dataType);
         Name = name;
+        DataType = dataType;
         _rowShape = rowShape.ToArray();
         long length = 1;
         foreach (long dimension in rowShape)
@@ -32,10 +35,14 @@ public sealed class NpzStreamedArray : IDisposable
         }
 
         RowLength = length;
+        _rows = new SpillFile(); // last: nothing above may throw once the file exists
     }
 
     /// <summary>The array's name in the archive (the entry is <c>Name.npy</c>).</summary>
     public string Name { get; }
+
+    /// <summary>The element type: <see cref="NpyDataType.Float64"/> or <see cref="NpyDataType.Int64"/>.</summary>
+    public NpyDataType DataType { get; }
 
     /// <summary>The shape of one row (the array's shape without its first axis).</summary>
     public IReadOnlyList<long> RowShape => _rowShape;
@@ -46,34 +53,67 @@ public sealed class NpzStreamedArray : IDisposable
     /// <summary>Rows written so far: the array's first dimension.</summary>
     public long Rows { get; private set; }
 
-    /// <summary>Appends one row, in C order.</summary>
+    /// <summary>Appends one row of a float64 array, in C order.</summary>
     /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
+    /// <exception cref="InvalidOperationException">The array holds int64 elements.</exception>
     /// <exception cref="ArgumentException">The row has another length.</exception>
     /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
     /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
     public void WriteRow(ReadOnlySpan<double> row)
     {
-        if (row.Length != RowLength)
-        {
-            throw new ArgumentException($"A row of '{Name}' holds {RowLength} elements, not {row.Length}.", nameof(row));
-        }
-
+        CheckRow(NpyElementKind.Float64, row.Length, nameof(row));
         if (BitConverter.IsLittleEndian)
         {
             _rows.Write(MemoryMarshal.AsBytes(row));
         }
         else
         {
-            _scratch = _scratch.Length == row.Length * 8 ? _scratch : new byte[row.Length * 8];
+            Span<byte> bytes = Scratch(row.Length);
             for (int i = 0; i < row.Length; i++)
             {
-                BinaryPrimitives.WriteDoubleLittleEndian(_scratch.AsSpan(i * 8), row[i]);
+                BinaryPrimitives.WriteDoubleLittleEndian(bytes[(i * 8)..], row[i]);
             }
 
-            _rows.Write(_scratch);
+            _rows.Write(bytes);
         }
 
         Rows++;
+    }
+
+    /// <summary>Appends one row of an int64 array, in C order.</summary>
+    /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
+    /// <exception cref="InvalidOperationException">The array holds float64 elements.</exception>
+    /// <exception cref="ArgumentException">The row has another length.</exception>
+    /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
+    /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
+    public void WriteRow(ReadOnlySpan<long> row)
+    {
+        CheckRow(NpyElementKind.Int64, row.Length, nameof(row));
+        if (BitConverter.IsLittleEndian)
+        {
+            _rows.Write(MemoryMarshal.AsBytes(row));
+        }
+        else
+        {
+            Span<byte> bytes = Scratch(row.Length);
+            for (int i = 0; i < row.Length; i++)
+            {
+                BinaryPrimitives.WriteInt64LittleEndian(bytes[(i * 8)..], row[i]);
+            }
+
+            _rows.Write(bytes);
+        }
+
+        Rows++;
+    }
+
+    /// <exception cref="ArgumentException">The type is not float64 or int64.</exception>
+    internal static void CheckDataType(NpyDataType dataType)
+    {
+        if (dataType.Kind is not (NpyElementKind.Float64 or NpyElementKind.Int64))
+        {
+            throw new ArgumentException($"A streamed array holds float64 or int64 elements, not {dataType.Descr}.", nameof(dataType));
+        }
     }
 
     /// <summary>Discards the rows and removes the temporary file.</summary>
@@ -83,8 +123,32 @@ public sealed class NpzStreamedArray : IDisposable
     internal void WriteTo(Stream output)
     {
         long[] shape = [Rows, .. _rowShape];
-        var writer = NpyWriter.Create(output, NpyDataType.Float64, shape);
+        var writer = NpyWriter.Create(output, DataType, shape);
         _rows.CopyTo(writer);
         writer.Complete();
+    }
+
+    private void CheckRow(NpyElementKind kind, int length, string parameter)
+    {
+        if (kind != DataType.Kind)
+        {
+            throw new InvalidOperationException($"'{Name}' holds {DataType.Descr} elements, not {kind}.");
+        }
+
+        if (length != RowLength)
+        {
+            throw new ArgumentException($"A row of '{Name}' holds {RowLength} elements, not {length}.", parameter);
+        }
+    }
+
+    /// <summary>A buffer for one row's little-endian bytes (big-endian machines only).</summary>
+    private Span<byte> Scratch(int elements)
+    {
+        if (_scratch.Length != elements * 8)
+        {
+            _scratch = new byte[elements * 8];
+        }
+
+        return _scratch;
     }
 }

@@ -14,7 +14,7 @@ namespace BvhAnimator.Output;
 /// <para>
 /// Arrays whose size is known are written at once (<see cref="WriteArray"/>, <see cref="WriteFloat64"/>, <see cref="WriteInt64"/>,
 /// <see cref="WriteScalar"/>, <see cref="WriteStrings"/>), streamed from the caller in any number of pieces. Arrays that
-/// grow together, a row each at a time, are <see cref="AddStreamedArray"/>s: they are written, in the order added, by <see cref="Complete"/>.
+/// grow together, a row each at a time, are <see cref="AddStreamedArray(string, NpyDataType, ReadOnlySpan{long})"/>s (float64 or int64): they are written, in the order added, by <see cref="Complete"/>.
 /// </para>
 /// <para>
 /// The output is written forward only (a pipe will do); it is flushed, not closed, by <see cref="Complete"/>. Without
@@ -119,12 +119,22 @@ public sealed class NpzWriter : IDisposable
     /// <summary>Adds a float64 array that grows by rows; it is written by <see cref="Complete"/>, with the rows it then holds.</summary>
     /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
     /// <param name="rowShape">One row's shape: the array is <c>[rows, rowShape...]</c>.</param>
-    /// <returns>The array, to <see cref="NpzStreamedArray.WriteRow"/> into; this writer disposes it.</returns>
+    /// <returns>The array, to <see cref="NpzStreamedArray.WriteRow(ReadOnlySpan{double})"/> into; this writer disposes it.</returns>
     /// <exception cref="IOException">The temporary file cannot be created.</exception>
-    public NpzStreamedArray AddStreamedArray(string name, ReadOnlySpan<long> rowShape)
+    public NpzStreamedArray AddStreamedArray(string name, ReadOnlySpan<long> rowShape) => AddStreamedArray(name, NpyDataType.Float64, rowShape);
+
+    /// <summary>Adds a float64 or int64 array that grows by rows; it is written by <see cref="Complete"/>, with the rows it then holds.</summary>
+    /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
+    /// <param name="dataType">The element type: <see cref="NpyDataType.Float64"/> or <see cref="NpyDataType.Int64"/>.</param>
+    /// <param name="rowShape">One row's shape: the array is <c>[rows, rowShape...]</c>; empty for one element per row (<c>[rows]</c>).</param>
+    /// <returns>The array, to <see cref="NpzStreamedArray.WriteRow(ReadOnlySpan{double})"/> (or the int64 overload) into; this writer disposes it.</returns>
+    /// <exception cref="ArgumentException"><paramref name="dataType"/> is a string type, or the name is empty, holds '/' or '\', or was used before.</exception>
+    /// <exception cref="IOException">The temporary file cannot be created.</exception>
+    public NpzStreamedArray AddStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape)
     {
+        NpzStreamedArray.CheckDataType(dataType);
         Reserve(name);
-        var array = new NpzStreamedArray(name, rowShape);
+        var array = new NpzStreamedArray(name, dataType, rowShape);
         _streamed.Add(array);
         return array;
     }

@@ -141,7 +141,7 @@ public static class NumpyExport
             return written;
         }
 
-        using var rows = new NpzStreamedArray("positions", [nodes.Length, 3]);
+        using var rows = new NpzStreamedArray("positions", NpyDataType.Float64, [nodes.Length, 3]);
         while (poses.Next(positions, default))
         {
             rows.WriteRow(PositionRow(positions, nodes, row));

@@ -101,4 +101,48 @@ public sealed class NpyWriterTests
         Assert.Equal([0.5], arrays["scale"].Doubles());
         Assert.Equal(["x", "yz"], arrays["names"].Strings());
     }
+
+    [Fact]
+    public void AddStreamedArray_Int64WithScalarRows_WritesAOneDimensionalInt64Array()
+    {
+        using var output = new MemoryStream();
+        using (var npz = new NpzWriter(output))
+        {
+            NpzStreamedArray frames = npz.AddStreamedArray("frames", NpyDataType.Int64, []);
+            NpzStreamedArray pairs = npz.AddStreamedArray("pairs", NpyDataType.Int64, [2]);
+            Assert.Equal(NpyDataType.Int64, frames.DataType);
+            Assert.Equal(1, frames.RowLength);
+            long[] numbers = [7, 8, long.MinValue];
+            foreach (long frame in numbers)
+            {
+                frames.WriteRow([frame]);
+            }
+
+            pairs.WriteRow([-1L, long.MaxValue]);
+            Assert.Throws<InvalidOperationException>(() => frames.WriteRow([1.0]));
+            Assert.Throws<ArgumentException>(() => pairs.WriteRow([1L]));
+            Assert.Throws<ArgumentException>(() => npz.AddStreamedArray("names", NpyDataType.Unicode(4), [1]));
+            npz.WriteStrings("names", ["a"]); // the refused type did not take the name
+            npz.Complete();
+        }
+
+        Dictionary<string, NpyArray> arrays = NpyReader.ReadArchive(output.ToArray());
+        Assert.Equal(["names", "frames", "pairs"], arrays.Keys);
+        Assert.Equal("<i8", arrays["frames"].Descr);
+        Assert.Equal([3], arrays["frames"].Shape);
+        Assert.Equal([7, 8, long.MinValue], arrays["frames"].Int64s());
+        Assert.Equal([1, 2], arrays["pairs"].Shape);
+        Assert.Equal([-1, long.MaxValue], arrays["pairs"].Int64s());
+    }
+
+    [Fact]
+    public void AddStreamedArray_Float64Array_RefusesInt64Rows()
+    {
+        using var npz = new NpzWriter(new MemoryStream());
+        NpzStreamedArray rows = npz.AddStreamedArray("rows", [1]);
+        Assert.Equal(NpyDataType.Float64, rows.DataType);
+        Assert.Throws<InvalidOperationException>(() => rows.WriteRow([1L]));
+        rows.WriteRow([1.0]);
+        Assert.Equal(1, rows.Rows);
+    }
 }
