@@ -59,7 +59,7 @@ public static class RotationExport
         return written;
     }
 
-    /// <summary>Writes every frame's rotations to a stream, then flushes it; it is not closed.</summary>
+    /// <summary>Writes every frame's rotations to a stream (any format, <see cref="RotationFormat.Npz"/> included), then flushes it; it is not closed.</summary>
     /// <param name="data">The take.</param>
     /// <param name="destination">A writable stream, written from its current position.</param>
     /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null.</param>
@@ -71,7 +71,7 @@ public static class RotationExport
     {
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
-        var writer = new RotationWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options, nodes);
+        using var writer = new RotationWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options, nodes);
         var kinematics = new ForwardKinematics(data.Skeleton);
         var rotations = new QuaternionD[kinematics.NodeCount];
         for (int frame = 0; frame < data.FrameCount; frame++)
@@ -93,15 +93,16 @@ public static class RotationExport
     /// <summary>Writes every frame's rotations to a text writer, then flushes it; it is not closed.</summary>
     /// <param name="data">The take.</param>
     /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
-    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null.</param>
+    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null. Not <see cref="RotationFormat.Npz"/>, which is binary.</param>
     /// <param name="nodes">The joints written; every joint when null.</param>
     /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="ArgumentException"><paramref name="nodes"/> is of another skeleton, or holds only End Sites.</exception>
+    /// <exception cref="ArgumentException">The format is <see cref="RotationFormat.Npz"/>, or <paramref name="nodes"/> is of another skeleton, or holds only End Sites.</exception>
     /// <exception cref="BvhOverflowException">A time is not finite.</exception>
     public static void Write(BvhData data, TextWriter destination, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
+        RefuseBinary(options);
         OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options, nodes));
     }
 
@@ -123,15 +124,24 @@ public static class RotationExport
 
     /// <summary>Writes every frame's rotations into a string.</summary>
     /// <param name="data">The take.</param>
-    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null.</param>
+    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null. Not <see cref="RotationFormat.Npz"/>, which is binary.</param>
     /// <param name="nodes">The joints written; every joint when null.</param>
     /// <returns>The whole output.</returns>
     /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
-    /// <exception cref="ArgumentException"><paramref name="nodes"/> is of another skeleton, or holds only End Sites.</exception>
+    /// <exception cref="ArgumentException">The format is <see cref="RotationFormat.Npz"/>, or <paramref name="nodes"/> is of another skeleton, or holds only End Sites.</exception>
     /// <exception cref="BvhOverflowException">A time is not finite.</exception>
     public static string WriteToString(BvhData data, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
+        RefuseBinary(options);
         return OutputTargets.ToText(stream => Write(data, stream, options, nodes));
+    }
+
+    private static void RefuseBinary(RotationWriteOptions? options)
+    {
+        if (options?.Format == RotationFormat.Npz)
+        {
+            throw new ArgumentException("RotationFormat.Npz is binary, not text: write it to a Stream or with WriteFile.", nameof(options));
+        }
     }
 }

@@ -11,4 +11,14 @@ public enum RotationFormat
 
     /// <summary>One JSON document: source, frame time, joints, parents and the representation once, then every frame's rotations.</summary>
     Json,
+
+    /// <summary>A NumPy <c>.npz</c> archive of float64 arrays, the numbers unrounded (<see cref="RotationWriteOptions.Precision"/> does not apply).</summary>
+    /// <remarks>
+    /// Entries in this order: <c>names</c>, <c>parents</c>, <c>frame_time</c>, <c>representation</c>, <c>components</c>,
+    /// <c>euler_orders</c> (Euler only) or <c>quaternion_order</c> (quaternions only), <c>frames</c> (int64, 0-based frame numbers),
+    /// then <c>local_rotations</c> and/or <c>world_rotations</c>: <c>[frames, joints, 4]</c> quaternions, <c>[frames, joints, 3]</c>
+    /// degrees by axis, or <c>[frames, joints, 3, 3]</c> matrices. <see cref="RotationWriter"/>'s remarks give each one.
+    /// Binary: <see cref="RotationExport.WriteToString"/> and the <see cref="TextWriter"/> overload refuse it.
+    /// </remarks>
+    Npz,
 }

@@ -16,7 +16,7 @@ public sealed class RotationWriteOptions
     private readonly EulerOrder? _eulerOrder;
     private readonly int _precision = 6;
 
-    /// <summary>The layout: <see cref="RotationFormat.Text"/> by default, <see cref="RotationFormat.Csv"/> or <see cref="RotationFormat.Json"/>.</summary>
+    /// <summary>The layout: <see cref="RotationFormat.Text"/> by default, <see cref="RotationFormat.Csv"/>, <see cref="RotationFormat.Json"/> or <see cref="RotationFormat.Npz"/> (binary).</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
     public RotationFormat Format
     {
@@ -62,7 +62,7 @@ public sealed class RotationWriteOptions
         init => _eulerOrder = value is BvhAnimator.EulerOrder order ? Guard.Defined(order) : null;
     }
 
-    /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6.</summary>
+    /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
     public int Precision
     {

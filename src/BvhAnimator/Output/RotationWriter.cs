@@ -5,12 +5,12 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
 
-/// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles or 3x3 matrices, in text, CSV or JSON.</summary>
+/// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles or 3x3 matrices, in text, CSV, JSON or a NumPy <c>.npz</c>.</summary>
 /// <remarks>
 /// <para>
 /// Joints only: End Sites have no rotation channels (an End Site's world rotation is its parent's), so they are left out
 /// of any selection. Rows follow HIERARCHY order; with <see cref="RotationSpace.Both"/> each joint's local row comes
-/// before its world row. Frames are 0-based, times in seconds; numbers use the invariant culture and
+/// before its world row. Frames are 0-based, times in seconds; the text formats' numbers use the invariant culture and
 /// <see cref="RotationWriteOptions.Precision"/> decimals, and a value that rounds to zero has no minus sign.
 /// </para>
 /// <para>
@@ -27,9 +27,29 @@ namespace BvhAnimator.Output;
 /// ["eulerOrders",] "frames": [{"frame", "time", "local": [[...], ...], "world": [[...], ...]}]}</c>.
 /// Text: a legend line, then per frame <c>Frame N (t = S s)</c> and one aligned line per joint and space.
 /// </para>
-/// <para>Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>; or use <see cref="RotationExport"/>.</para>
+/// <para>
+/// <see cref="RotationFormat.Npz"/>: a NumPy archive (<see cref="NpzWriter"/>, entries stored) holding, in this order,
+/// <c>names</c> (<c>&lt;U<i>n</i></c> [joints], <see cref="BvhJoint.UniqueName"/>); <c>parents</c> (int64 [joints], the index in
+/// <c>names</c> of the nearest written ancestor, -1 for none, as the JSON output); <c>frame_time</c> (float64 scalar, the
+/// constructor's seconds per frame); <c>representation</c> (string scalar: <c>quaternion</c>, <c>euler</c> or <c>matrix</c>);
+/// <c>components</c> (strings: the CSV's column names, such as <c>qw, qx, qy, qz</c>); <c>euler_orders</c> (<c>&lt;U3</c> [joints],
+/// with Euler angles only); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>wxyz</c> or <c>xyzw</c>, with quaternions only);
+/// <c>frames</c> (int64 [frames], each row's frame number as passed to <see cref="WriteFrame"/>: 0-based, so a range that
+/// starts later starts there); then <c>local_rotations</c> and/or <c>world_rotations</c> (float64, as <see cref="RotationWriteOptions.Space"/> says):
+/// quaternions <c>[frames, joints, 4]</c> in <see cref="RotationWriteOptions.QuaternionOrder"/> with <c>w &gt;= 0</c>, Euler angles
+/// <c>[frames, joints, 3]</c> in degrees by axis (<c>rx, ry, rz</c>) in the orders of <c>euler_orders</c>, matrices
+/// <c>[frames, joints, 3, 3]</c> with <c>[f, k, row, column]</c>. The numbers are those the CSV rounds, unrounded:
+/// <see cref="RotationWriteOptions.Precision"/> does not apply, and the times passed to <see cref="WriteFrame"/> are not
+/// written (a row's time is <c>frames * frame_time</c> when the caller follows that rule, as <see cref="RotationExport"/> does).
+/// Memory stays bounded whatever the take's length: the growing arrays wait in temporary files (see <see cref="NpzStreamedArray"/>)
+/// and are copied into the archive by <see cref="Complete"/>.
+/// </para>
+/// <para>
+/// Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>; or use <see cref="RotationExport"/>.
+/// <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
+/// </para>
 /// </remarks>
-public sealed class RotationWriter
+public sealed class RotationWriter : IDisposable
 {
     private static readonly RotationWriteOptions s_defaultOptions = new();
 
@@ -45,15 +65,20 @@ public sealed class RotationWriter
     private readonly double[] _values;
     private readonly Utf8Buffer? _buffer;
     private readonly Utf8JsonWriter? _json;
+    private readonly NpzWriter? _npz;
+    private readonly NpzStreamedArray? _frameRows;
+    private readonly NpzStreamedArray[] _rotationRows = [];
+    private readonly double[] _row = [];
 
     /// <summary>Creates the writer and writes what comes before the first frame.</summary>
     /// <param name="output">The stream written to; flushed, not closed, by <see cref="Complete"/>.</param>
     /// <param name="skeleton">The hierarchy.</param>
-    /// <param name="frameTime">Seconds per frame (written by JSON).</param>
+    /// <param name="frameTime">Seconds per frame (written by JSON and Npz).</param>
     /// <param name="sourceName">The source's name (written by JSON).</param>
     /// <param name="options">Format, space, representation, orders and decimals; text, local quaternions <c>wxyz</c> and 6 decimals when null.</param>
     /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; every joint when null. End Sites in it are left out.</param>
     /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton, or only End Sites.</exception>
+    /// <exception cref="IOException">Npz: a temporary file cannot be created.</exception>
     public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(output);
@@ -78,6 +103,31 @@ public sealed class RotationWriter
             return;
         }
 
+        if (_format == RotationFormat.Npz)
+        {
+            _names = [];
+            _row = new double[_joints.Length * _layout.ComponentCount];
+            _npz = new NpzWriter(output);
+            try
+            {
+                WriteNpzHead(_npz, frameTime);
+                _frameRows = _npz.AddStreamedArray("frames", NpyDataType.Int64, []);
+                long[] rowShape = _layout.Representation switch
+                {
+                    RotationRepresentation.Matrix => [_joints.Length, 3, 3],
+                    _ => [_joints.Length, _layout.ComponentCount],
+                };
+                _rotationRows = [.. _layout.Spaces.Select(space => _npz.AddStreamedArray(RotationLayout.SpaceName(space) + "_rotations", rowShape))];
+            }
+            catch
+            {
+                _npz.Dispose();
+                throw;
+            }
+
+            return;
+        }
+
         _buffer = new Utf8Buffer(output);
         _names = _format == RotationFormat.Csv ? CsvNames() : TextNames();
     }
@@ -93,10 +143,11 @@ public sealed class RotationWriter
 
     /// <summary>Writes one frame's rotations.</summary>
     /// <param name="frame">The 0-based frame number.</param>
-    /// <param name="time">The frame's time in seconds.</param>
+    /// <param name="time">The frame's time in seconds (not written by <see cref="RotationFormat.Npz"/>, but checked all the same).</param>
     /// <param name="localRotations">Every node's local rotation, by <see cref="BvhJoint.Index"/>, as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/> gives them; world rotations are composed from them.</param>
     /// <exception cref="ArgumentException"><paramref name="localRotations"/> holds fewer rotations than the skeleton has nodes.</exception>
     /// <exception cref="BvhOverflowException">The time is not finite.</exception>
+    /// <exception cref="IOException">Npz: a temporary file cannot be written (a full disk).</exception>
     public void WriteFrame(int frame, double time, ReadOnlySpan<QuaternionD> localRotations)
     {
         _kinematics.CheckBuffer(localRotations.Length, nameof(localRotations));
@@ -111,6 +162,10 @@ public sealed class RotationWriter
         {
             WriteJsonFrame(_json, frame, time, localRotations);
         }
+        else if (_npz is not null)
+        {
+            WriteNpzFrame(frame, localRotations);
+        }
         else if (_format == RotationFormat.Csv)
         {
             WriteCsvFrame(_buffer!, frame, time, localRotations);
@@ -122,6 +177,7 @@ public sealed class RotationWriter
     }
 
     /// <summary>Writes what follows the last frame and flushes.</summary>
+    /// <exception cref="IOException">Npz: the output or a temporary file cannot be written or read.</exception>
     public void Complete()
     {
         if (_json is not null)
@@ -130,9 +186,18 @@ public sealed class RotationWriter
             return;
         }
 
+        if (_npz is not null)
+        {
+            _npz.Complete(); // copies the growing arrays in, writes the zip's directory, flushes
+            return;
+        }
+
         _buffer!.Flush();
         _output.Flush();
     }
+
+    /// <summary>Discards an unfinished <c>.npz</c>'s temporary files; nothing for the other formats. The output is not closed.</summary>
+    public void Dispose() => _npz?.Dispose();
 
     private QuaternionD Rotation(RotationSpace space, ReadOnlySpan<QuaternionD> local, int node) =>
         space == RotationSpace.World ? _world[node] : local[node];
@@ -193,6 +258,44 @@ public sealed class RotationWriter
             }
 
             json.WriteEndArray();
+        }
+    }
+
+    /// <summary>The arrays that do not grow with the frames.</summary>
+    private void WriteNpzHead(NpzWriter npz, double frameTime)
+    {
+        npz.WriteStrings("names", [.. _joints.Select(i => Skeleton.Joints[i].UniqueName)]);
+        npz.WriteInt64("parents", [.. _layout.Selection.ParentArray.Select(p => (long)p)], [_joints.Length]);
+        npz.WriteScalar("frame_time", frameTime);
+        WriteNpzString(npz, "representation", _layout.Representation.ToString().ToLowerInvariant());
+        npz.WriteStrings("components", _layout.ComponentNames);
+        if (IsEuler)
+        {
+            npz.WriteStrings("euler_orders", [.. _layout.Orders.Select(o => o.ToString())]);
+        }
+        else if (_layout.Representation == RotationRepresentation.Quaternion)
+        {
+            WriteNpzString(npz, "quaternion_order", _layout.QuaternionOrder == QuaternionOrder.Wxyz ? "wxyz" : "xyzw");
+        }
+    }
+
+    private static void WriteNpzString(NpzWriter npz, string name, string value) =>
+        npz.WriteArray(name, NpyDataType.Unicode(value.Length), [], writer => writer.Write(value));
+
+    /// <summary>One row of each growing array: the frame number, then per space every joint's components (the numbers the CSV rounds).</summary>
+    private void WriteNpzFrame(int frame, ReadOnlySpan<QuaternionD> local)
+    {
+        _frameRows!.WriteRow([(long)frame]);
+        int count = _layout.ComponentCount;
+        for (int s = 0; s < _rotationRows.Length; s++)
+        {
+            RotationSpace space = _layout.Spaces[s];
+            for (int k = 0; k < _joints.Length; k++)
+            {
+                _layout.Fill(Rotation(space, local, _joints[k]), k, _row.AsSpan(k * count, count));
+            }
+
+            _rotationRows[s].WriteRow(_row);
         }
     }
 

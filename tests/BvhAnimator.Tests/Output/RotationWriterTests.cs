@@ -252,6 +252,74 @@ public sealed class RotationWriterTests
         Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new QuaternionD[2]));
     }
 
+    [Fact]
+    public void Write_NpzToStream_HoldsEveryEntryAndTheRotationsOfForwardKinematics()
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("threejs_pirouette.bvh"));
+        using var output = new MemoryStream();
+        RotationExport.Write(data, output, new RotationWriteOptions { Format = RotationFormat.Npz });
+        RotationNpzChecks.Check(data, NpyReader.ReadArchive(output.ToArray()), new RotationNpzExpectation("quaternion", "local"), "pirouette");
+    }
+
+    [Theory]
+    [InlineData(RotationRepresentation.Euler, RotationSpace.Both)]
+    [InlineData(RotationRepresentation.Matrix, RotationSpace.World)]
+    public void Write_NpzReaderWithFrameRange_WritesThoseFramesNumberedAsInTheTake(RotationRepresentation representation, RotationSpace space)
+    {
+        var options = new RotationWriteOptions { Format = RotationFormat.Npz, Representation = representation, Space = space };
+        using var reader = BvhReader.Open(TestPaths.DataFile("opencollar_kneel.bvh"));
+        using var output = new MemoryStream();
+        using (var writer = new RotationWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, options))
+        {
+            Assert.Equal(20, RotationExport.Write(reader, writer, 30, 50));
+        }
+
+        var expected = new RotationNpzExpectation(representation.ToString().ToLowerInvariant(), space.ToString().ToLowerInvariant()) { Start = 30, End = 50 };
+        RotationNpzChecks.Check(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), NpyReader.ReadArchive(output.ToArray()), expected, "kneel 30:50");
+    }
+
+    [Fact]
+    public void WriteFrame_Npz_RowsWaitOnDiskNotInTheOutputOrInMemory()
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        var kinematics = new ForwardKinematics(data);
+        QuaternionD[] local = kinematics.ComputeLocalRotations(12);
+        using var output = new MemoryStream();
+        using var writer = new RotationWriter(output, data.Skeleton, data.FrameTime, "kneel", new RotationWriteOptions { Format = RotationFormat.Npz, Space = RotationSpace.Both, Representation = RotationRepresentation.Euler });
+        for (int frame = 0; frame < 100; frame++)
+        {
+            writer.WriteFrame(frame, frame * data.FrameTime, local); // warm up: buffers, lazily made objects
+        }
+
+        long head = output.Length;
+        const int frames = 20_000;
+        long before = GC.GetAllocatedBytesForCurrentThread();
+        for (int frame = 100; frame < 100 + frames; frame++)
+        {
+            writer.WriteFrame(frame, frame * data.FrameTime, local);
+        }
+
+        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+
+        // Each frame's rows are 8 + 2 * 19 * 3 * 8 = 920 bytes; keeping them (in a list, a memory stream, the archive's
+        // buffers) would allocate at least that per frame. They go to temporary files: no output, and no allocation per frame.
+        Assert.Equal(head, output.Length);
+        Assert.True(allocated < frames, $"{allocated} bytes allocated over {frames} frames");
+        writer.Complete();
+        Dictionary<string, NpyArray> npz = NpyReader.ReadArchive(output.ToArray());
+        Assert.Equal([100 + frames, 19, 3], npz["world_rotations"].Shape);
+        Assert.Equal(Enumerable.Range(0, 100 + frames).Select(f => (long)f), npz["frames"].Int64s());
+    }
+
+    [Fact]
+    public void WriteToString_Npz_ThrowsArgumentExceptionForTheBinaryFormat()
+    {
+        BvhData data = BvhParser.ParseText(TwoJoints);
+        var options = new RotationWriteOptions { Format = RotationFormat.Npz };
+        Assert.Equal("options", Assert.Throws<ArgumentException>(() => RotationExport.WriteToString(data, options)).ParamName);
+        Assert.Equal("options", Assert.Throws<ArgumentException>(() => RotationExport.Write(data, new StringWriter(), options)).ParamName);
+    }
+
     private static string Stream(string file, RotationWriteOptions options, int start, int end)
     {
         using var reader = BvhReader.Open(TestPaths.DataFile(file));
