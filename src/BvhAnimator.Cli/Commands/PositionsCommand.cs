@@ -23,29 +23,15 @@ internal static class PositionsCommand
         ValidateNumpy(args);
     }
 
-    /// <summary>npy and npz write float64 (no decimals) and binary (never to a terminal); --quaternion-order is npz's.</summary>
+    /// <summary>--quaternion-order is npz's; then what every NumPy output asks (<see cref="NumpyOutput.Validate"/>).</summary>
     private static void ValidateNumpy(ParsedArgs args)
     {
-        string? format = args.Choice("--format");
-        if (args.Has("--quaternion-order") && format != "npz")
+        if (args.Has("--quaternion-order") && args.Choice("--format") != "npz")
         {
             throw new UsageException("--quaternion-order goes with --format npz (the only output with rotations)");
         }
 
-        if (format is not ("npy" or "npz"))
-        {
-            return;
-        }
-
-        if (args.Has("--precision"))
-        {
-            throw new UsageException($"--precision goes with text, csv and json: --format {format} writes every number as a float64");
-        }
-
-        if (args.Output is null or "-" && !Console.IsOutputRedirected)
-        {
-            throw new UsageException($"--format {format} is binary and standard output is a terminal: write to a file with -o FILE.{format}, or redirect it");
-        }
+        NumpyOutput.Validate(args);
     }
 
     public static void Run(ParsedArgs args, FileJob job)
@@ -144,7 +130,7 @@ internal static class PositionsCommand
 
     /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
     private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, int start, int end, double? fps) =>
-        args.Choice("--format") is "npy" or "npz"
+        NumpyOutput.IsNumpy(args.Choice("--format"))
             ? new NumpyExportOptions
             {
                 TranslationMode = OptionValues.Translation(args),

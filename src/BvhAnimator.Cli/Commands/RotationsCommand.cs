@@ -16,6 +16,8 @@ internal static class RotationsCommand
         {
             throw new UsageException("--quaternion-order goes with --as quaternion");
         }
+
+        NumpyOutput.Validate(args);
     }
 
     public static void Run(ParsedArgs args, FileJob job)
@@ -30,7 +32,7 @@ internal static class RotationsCommand
 
         RotationWriteOptions options = Options(args);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
-        var writer = new RotationWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, options, nodes);
+        using var writer = new RotationWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, options, nodes);
         job.Frames = RotationExport.Write(bvh, writer, start, end);
         job.Warn(bvh.Warnings);
         target.Commit();
@@ -42,6 +44,7 @@ internal static class RotationsCommand
         {
             "csv" => RotationFormat.Csv,
             "json" => RotationFormat.Json,
+            "npz" => RotationFormat.Npz,
             _ => RotationFormat.Text,
         },
         Space = args.Choice("--space") switch

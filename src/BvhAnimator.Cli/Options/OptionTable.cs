@@ -33,7 +33,7 @@ internal static class OptionTable
             {
                 [Info] = new(["text", "json"], "text", "text: the tree; json: one document (schema in the README)"),
                 [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
-                [Rotations] = new(["text", "csv", "json"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document"),
+                [Rotations] = new(["text", "csv", "json", "npz"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document; npz: NumPy arrays (local_rotations and/or world_rotations, frames, names, parents, frame_time, components)"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
                 [Positions] = new(["text", "csv", "json", "npy", "npz"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document; npy: NumPy float64 [frames, nodes, 3]; npz: NumPy arrays (positions, local_rotations, names, parents, offsets, frame_time)"),
             },
