@@ -62,24 +62,12 @@ public sealed partial class ReadmeTests
     }
 
     [NumpyFact]
-    public void Readme_NumpySnippet_PrintsWhatTheReadmeShows()
-    {
-        const string command = "$ dotnet run --project src/BvhAnimator.Cli -- data/bvh/opencollar_kneel.bvh -f npz --quaternion-order wxyz -o kneel.npz";
-        Assert.Contains(command, s_readme, StringComparison.Ordinal);
-        string folder = Directory.CreateTempSubdirectory("bvhanimator-readme-").FullName;
-        try
-        {
-            string[] args = [.. command[CommandPrefix.Length..].Split(' ')[..^1], Path.Combine(folder, "kneel.npz")];
-            (int exitCode, _, string stderr) = CliProcess.Run(TestPaths.RepoRoot, args);
-            Assert.True(exitCode == 0, stderr);
-            string output = Numpy.RunIn(folder, string.Join('\n', Block("numpy-python")));
-            Assert.Equal(Block("numpy-output"), output.ReplaceLineEndings("\n").TrimEnd('\n').Split('\n'));
-        }
-        finally
-        {
-            Directory.Delete(folder, recursive: true);
-        }
-    }
+    public void Readme_NumpySnippet_PrintsWhatTheReadmeShows() =>
+        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- data/bvh/opencollar_kneel.bvh -f npz --quaternion-order wxyz -o kneel.npz", "numpy");
+
+    [NumpyFact]
+    public void Readme_RotationsNumpySnippet_PrintsWhatTheReadmeShows() =>
+        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- rotations data/bvh/opencollar_kneel.bvh --as euler --space both --frames 10: -f npz -o kneel-rotations.npz", "rotations-numpy");
 
     [Fact]
     public void Readme_TestCommand_IsWhatCiRuns()
@@ -87,6 +75,29 @@ public sealed partial class ReadmeTests
         Assert.Contains("$ dotnet test BvhAnimator.sln", s_readme, StringComparison.Ordinal);
         string ci = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, ".ci", "run"));
         Assert.Contains("dotnet test BvhAnimator.sln", ci, StringComparison.Ordinal);
+    }
+
+    /// <summary>
+    /// Runs the README's <paramref name="command"/> (its last argument, the .npz, in a temporary folder), then the
+    /// Python of block <c>NAME-python</c> there; it must print block <c>NAME-output</c>.
+    /// </summary>
+    private static void RunNumpySnippet(string command, string name)
+    {
+        Assert.Contains(command, s_readme, StringComparison.Ordinal);
+        string folder = Directory.CreateTempSubdirectory("bvhanimator-readme-").FullName;
+        try
+        {
+            string[] words = command[CommandPrefix.Length..].Split(' ');
+            string[] args = [.. words[..^1], Path.Combine(folder, words[^1])];
+            (int exitCode, _, string stderr) = CliProcess.Run(TestPaths.RepoRoot, args);
+            Assert.True(exitCode == 0, stderr);
+            string output = Numpy.RunIn(folder, string.Join('\n', Block(name + "-python")));
+            Assert.Equal(Block(name + "-output"), output.ReplaceLineEndings("\n").TrimEnd('\n').Split('\n'));
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
     }
 
     /// <summary>The lines of the fenced block after <c>&lt;!-- readme-example: name --&gt;</c>.</summary>
