@@ -19,6 +19,16 @@ internal sealed class OutputTarget : IDisposable
 
     public Stream Stream { get; }
 
+    /// <summary>Refuses binary output (--format <paramref name="format"/>) to standard output when it is a terminal.</summary>
+    /// <exception cref="UsageException">The output is standard output (<paramref name="path"/> null or "-") and a terminal.</exception>
+    public static void RefuseTerminal(string? path, string format)
+    {
+        if (path is null or "-" && !Console.IsOutputRedirected)
+        {
+            throw new UsageException($"--format {format} is binary and standard output is a terminal: write to a file with -o FILE.{format}, or redirect it");
+        }
+    }
+
     /// <summary>Opens <paramref name="path"/> (standard output for null or "-").</summary>
     /// <param name="path">The <c>-o</c> value.</param>
     /// <param name="stdout">Standard output.</param>

@@ -58,9 +58,9 @@ internal static class GltfOutput
             throw new UsageException("--bin writes a second file beside the .gltf: use -o OUT.gltf, not standard output");
         }
 
-        if (format == GltfFormat.Binary && args.Output == "-" && !Console.IsOutputRedirected)
+        if (format == GltfFormat.Binary && args.Output == "-")
         {
-            throw new UsageException("--format glb is binary and standard output is a terminal: write to a file with -o FILE.glb, or redirect it");
+            OutputTarget.RefuseTerminal(args.Output, "glb");
         }
 
         if (args.Text("--axes") == "unity")
