@@ -62,22 +62,7 @@ public sealed class NpzStreamedArray : IDisposable
     public void WriteRow(ReadOnlySpan<double> row)
     {
         CheckRow(NpyElementKind.Float64, row.Length, nameof(row));
-        if (BitConverter.IsLittleEndian)
-        {
-            _rows.Write(MemoryMarshal.AsBytes(row));
-        }
-        else
-        {
-            Span<byte> bytes = Scratch(row.Length);
-            for (int i = 0; i < row.Length; i++)
-            {
-                BinaryPrimitives.WriteDoubleLittleEndian(bytes[(i * 8)..], row[i]);
-            }
-
-            _rows.Write(bytes);
-        }
-
-        Rows++;
+        Append(MemoryMarshal.Cast<double, long>(row)); // the same 8 bytes, so the same little-endian order
     }
 
     /// <summary>Appends one row of an int64 array, in C order.</summary>
@@ -89,6 +74,12 @@ public sealed class NpzStreamedArray : IDisposable
     public void WriteRow(ReadOnlySpan<long> row)
     {
         CheckRow(NpyElementKind.Int64, row.Length, nameof(row));
+        Append(row);
+    }
+
+    /// <summary>Appends a checked row of 8-byte elements, little-endian.</summary>
+    private void Append(ReadOnlySpan<long> row)
+    {
         if (BitConverter.IsLittleEndian)
         {
             _rows.Write(MemoryMarshal.AsBytes(row));

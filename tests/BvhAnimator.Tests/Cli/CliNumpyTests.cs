@@ -6,7 +6,8 @@ namespace BvhAnimator.Tests;
 /// <summary>The positions command's --format npy and npz: options, ranges, selections, folders, usage errors, and NumPy itself reading the files.</summary>
 public sealed class CliNumpyTests
 {
-    private const string ShortFile = """
+    /// <summary>Declares 4 frames and holds 2: a lenient run keeps them.</summary>
+    internal const string ShortFile = """
         HIERARCHY
         ROOT Hips
         {

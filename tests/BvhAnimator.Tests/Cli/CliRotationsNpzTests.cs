@@ -9,23 +9,7 @@ namespace BvhAnimator.Tests;
 public sealed class CliRotationsNpzTests
 {
     // Declares 4 frames and holds 2: a lenient run keeps them.
-    private const string ShortFile = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          End Site
-          {
-            OFFSET 0 3 0
-          }
-        }
-        MOTION
-        Frames: 4
-        Frame Time: 0.5
-        0 10 0 0 0 0
-        1 10 0 90 0 0
-        """;
+    private const string ShortFile = CliNumpyTests.ShortFile;
 
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 
