@@ -24,7 +24,8 @@ internal static class ConvertCommand
     public static void Run(ParsedArgs args, FileJob job)
     {
         GltfFormat? gltf = GltfOutput.FormatOf(args, job.Output);
-        if (gltf is GltfFormat streamed && args.Text("--hierarchy") is null && args.Number("--fps") is null)
+        // A lenient reader may end early, and resampling needs the frame count first: that one loads the take.
+        if (gltf is GltfFormat streamed && args.Text("--hierarchy") is null && !(args.Lenient && args.Has("--fps")))
         {
             RunStreamed(args, job, streamed);
             return;
@@ -50,25 +51,57 @@ internal static class ConvertCommand
     }
 
     /// <summary>
-    /// glTF from a BVH file without --fps (the one edit that needs neighbouring frames): read, edited and exported
-    /// <see cref="ChunkValues"/> values at a time, so memory stays bounded whatever the take's length.
+    /// glTF from a BVH file: read, resampled (--fps), edited and exported <see cref="ChunkValues"/> values at a time,
+    /// so memory stays bounded whatever the take's length.
     /// </summary>
     private static void RunStreamed(ParsedArgs args, FileJob job, GltfFormat format)
     {
         using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
         (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
-        int chunkFrames = Math.Max(1, ChunkValues / Math.Max(1, reader.ChannelCount));
+        end = Math.Min(end, reader.DeclaredFrameCount);
+        int channels = reader.ChannelCount;
+        int chunkFrames = Math.Max(1, ChunkValues / Math.Max(1, channels));
         while (reader.FramesRead < start && reader.ReadFrames(Math.Min(chunkFrames, start - reader.FramesRead)).FrameCount > 0)
         {
             job.Progress?.Report(reader.FramesRead);
         }
 
-        (BvhData shape, BvhTranslationMode mode) = EditFrames(reader.ReadFrames(0), args, 0);
+        BvhResampler? resampler = args.Number("--fps") is double rate
+            ? new BvhResampler(reader.Skeleton, Math.Max(0, end - start), reader.FrameTime, rate, OptionValues.Interpolation(args))
+            : null;
+        double frameTime = resampler?.FrameTime ?? reader.FrameTime;
+        (BvhData shape, BvhTranslationMode mode) = EditFrames(new BvhData(reader.Skeleton, 0, frameTime, [], reader.SourceName), args, 0);
         using GltfStreamWriter writer = GltfOutput.Open(shape, mode, args, format);
+        void Export(BvhData piece, int first) => GltfOutput.Add(writer, EditFrames(piece, args, first).Data);
+
+        double[] resampled = new double[chunkFrames * channels];
+        int held = 0;
         while (reader.ReadFrames(Math.Min(chunkFrames, Math.Max(0, end - reader.FramesRead))) is { FrameCount: > 0 } chunk)
         {
-            GltfOutput.Add(writer, EditFrames(chunk, args, reader.FramesRead - chunk.FrameCount).Data);
+            if (resampler is null)
+            {
+                Export(chunk, reader.FramesRead - chunk.FrameCount);
+            }
+
+            for (int f = 0; resampler is not null && f < chunk.FrameCount; f++)
+            {
+                resampler.Add(chunk.GetFrame(f));
+                while (resampler.TryRead(resampled.AsSpan(held * channels, channels)))
+                {
+                    if (++held == chunkFrames)
+                    {
+                        Export(new BvhData(reader.Skeleton, held, frameTime, resampled, reader.SourceName), (int)resampler.FramesRead - held);
+                        held = 0;
+                    }
+                }
+            }
+
             job.Progress?.Report(reader.FramesRead);
+        }
+
+        if (held > 0)
+        {
+            Export(new BvhData(reader.Skeleton, held, frameTime, resampled[..(held * channels)], reader.SourceName), (int)resampler!.FramesRead - held);
         }
 
         job.Warn(reader.Warnings);

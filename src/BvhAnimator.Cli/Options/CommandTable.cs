@@ -58,7 +58,7 @@ internal static class CommandTable
         },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale",
             ["bvhanimator convert IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert IN.bvh -o OUT.glb|OUT.gltf [edits]", "bvhanimator convert TABLE.csv --hierarchy IN.bvh -o OUT.bvh|- [edits]", "bvhanimator convert FILE... FOLDER... -o DIR [--format bvh|glb|gltf] [edits]"],
-            "Rewrites a BVH file, or exports it as glTF 2.0 (-o NAME.glb or NAME.gltf, or --format glb|gltf: a\nfolder's files, standard output), streamed in bounded memory unless --fps is given; every edit keeps\nthe world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.\nA channel table (.csv, from 'channels'; '-' with --hierarchy) is rebuilt into BVH on the\nhierarchy and frame time of --hierarchy FILE.bvh, then edited the same way.",
+            "Rewrites a BVH file, or exports it as glTF 2.0 (-o NAME.glb or NAME.gltf, or --format glb|gltf: a\nfolder's files, standard output), streamed in bounded memory (--fps too, unless --lenient); every\nedit keeps the world positions (after the scale or axis change).\nEdits apply in this order: --frames, --fps, --axes, --rotation-order, --scale, --to-translation.\nA channel table (.csv, from 'channels'; '-' with --hierarchy) is rebuilt into BVH on the\nhierarchy and frame time of --hierarchy FILE.bvh, then edited the same way.",
             ["bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30", "bvhanimator convert walk.bvh -o walk.glb --scale 0.01"])
         {
             RunFile = ConvertCommand.Run,

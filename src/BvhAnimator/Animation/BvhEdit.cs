@@ -66,7 +66,11 @@ public static class BvhEdit
     /// <param name="interpolation">Nearest frame, or SLERP (rotations) and linear (positions) per joint.</param>
     /// <returns>Frames at <c>k / fps</c> seconds, up to the last frame's time.</returns>
     /// <exception cref="ArgumentOutOfRangeException">The result would exceed <see cref="MaxResampledFrames"/> frames or <see cref="MaxResampledValues"/> values (checked before anything is allocated).</exception>
-    /// <remarks>A joint whose three rotation channels form an Euler order is interpolated through quaternions and written back in its own order; one with fewer rotation channels has its angles interpolated linearly.</remarks>
+    /// <remarks>
+    /// A joint whose three rotation channels form an Euler order is interpolated through quaternions and written back in its own order;
+    /// one with fewer rotation channels has its angles interpolated linearly. <see cref="BvhResampler"/> does the same for frames that
+    /// arrive one at a time.
+    /// </remarks>
     public static BvhData Resample(BvhData data, double fps, InterpolationMode interpolation = InterpolationMode.Slerp)
     {
         ArgumentNullException.ThrowIfNull(data);
@@ -82,31 +86,26 @@ public static class BvhEdit
             return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), 0, 1.0 / fps, [], data.SourceName);
         }
 
-        long frames = ResampledFrameCount(data, fps);
+        var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, fps, interpolation);
+        long frames = resampler.FrameCount;
         int channels = data.ChannelCount;
         if (frames > MaxResampledFrames || frames * channels > MaxResampledValues)
         {
             throw new ArgumentOutOfRangeException(nameof(fps), fps, $"Resampling makes {frames} frames of {channels} channels; at most {MaxResampledFrames} frames and {MaxResampledValues} values are made.");
         }
 
-        int count = (int)frames;
-        double[] motion = new double[(long)count * channels];
-        double[] scratch = new double[channels];
-        for (int k = 0; k < count; k++)
+        double[] motion = new double[frames * channels];
+        int k = 0;
+        for (int f = 0; f < data.FrameCount; f++)
         {
-            double u = FrameTiming.FrameAt(FrameTiming.SampleTime(k, fps), data.FrameTime, data.FrameCount, 1.0, PlaybackEnd.Clamp);
-            (int First, int Second, double Weight) bracket = FrameTiming.Bracket(u, data.FrameCount, loop: false);
-            Span<double> target = motion.AsSpan(k * channels, channels);
-            if (bracket.Weight == 0.0 || bracket.First == bracket.Second || interpolation == InterpolationMode.Nearest)
+            resampler.Add(data.GetFrame(f));
+            while (k < frames && resampler.TryRead(motion.AsSpan(k * channels, channels)))
             {
-                data.GetFrame(interpolation == InterpolationMode.Nearest ? FrameTiming.Nearest(bracket) : bracket.First).CopyTo(target);
-                continue;
+                k++;
             }
-
-            InterpolateChannels(data, data.GetFrame(bracket.First), data.GetFrame(bracket.Second), bracket.Weight, target);
         }
 
-        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), count, 1.0 / fps, motion, data.SourceName);
+        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), k, resampler.FrameTime, motion, data.SourceName);
     }
 
     /// <summary>Scales every length uniformly: OFFSETs and position channels.</summary>
@@ -296,45 +295,6 @@ public static class BvhEdit
             target[column++] = a;
             target[column++] = b;
             target[column] = c;
-        }
-    }
-
-    /// <summary>Interpolates one frame's channel values between two frames.</summary>
-    private static void InterpolateChannels(BvhData data, ReadOnlySpan<double> a, ReadOnlySpan<double> b, double w, Span<double> target)
-    {
-        Span<int> columns = stackalloc int[3];
-        foreach (BvhJoint joint in data.Joints)
-        {
-            int start = joint.ChannelOffset;
-            bool slerp = joint.RotationOrder.HasValue;
-            for (int k = 0; k < joint.Channels.Count; k++)
-            {
-                int column = start + k;
-                if (joint.Channels[k].IsPosition() || !slerp)
-                {
-                    target[column] = a[column] + ((b[column] - a[column]) * w);
-                }
-            }
-
-            if (slerp)
-            {
-                EulerOrder order = joint.RotationOrder.GetValueOrDefault();
-                int n = 0;
-                for (int k = 0; k < joint.Channels.Count; k++)
-                {
-                    if (joint.Channels[k].IsRotation())
-                    {
-                        columns[n++] = start + k;
-                    }
-                }
-
-                var qa = QuaternionD.FromEuler(order, a[columns[0]], a[columns[1]], a[columns[2]]);
-                var qb = QuaternionD.FromEuler(order, b[columns[0]], b[columns[1]], b[columns[2]]);
-                (double x, double y, double z) = QuaternionD.Slerp(qa, qb, w).ToEuler(order);
-                target[columns[0]] = x;
-                target[columns[1]] = y;
-                target[columns[2]] = z;
-            }
         }
     }
 

@@ -165,6 +165,62 @@ public sealed class AnimationTests
         }
     }
 
+    [Theory]
+    [InlineData(7.0)]
+    [InlineData(1000.0)]
+    public void BvhResampler_FramesOneAtATime_MatchPoseSamplerAtEveryNewFrame(double fps)
+    {
+        BvhData data = FirstFrames(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), 20);
+        var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, fps);
+        var frames = new List<double[]>();
+        double[] buffer = new double[data.ChannelCount];
+        for (int f = 0; f < data.FrameCount; f++)
+        {
+            resampler.Add(data.GetFrame(f));
+            while (resampler.TryRead(buffer))
+            {
+                frames.Add([.. buffer]);
+            }
+        }
+
+        Assert.Equal(resampler.FrameCount, frames.Count);
+        Assert.Equal(Math.Floor((data.FrameCount - 1) * data.FrameTime * fps) + 1, frames.Count);
+        var sampler = new PoseSampler(data);
+        var fk = new ForwardKinematics(data.Skeleton);
+        var expected = new Vector3d[fk.NodeCount];
+        var actual = new Vector3d[fk.NodeCount];
+        for (int k = 0; k < frames.Count; k++)
+        {
+            sampler.SamplePositions(k / fps, expected);
+            fk.ComputePositions(frames[k], actual);
+            for (int i = 0; i < actual.Length; i++)
+            {
+                Approx.Equal(expected[i], actual[i], 1e-6, $"{fps} fps, frame {k}, {data.Joints[i].Name}");
+            }
+        }
+    }
+
+    [Fact]
+    public void BvhResampler_Misuse_Throws()
+    {
+        BvhData data = FirstFrames(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), 3);
+        var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, 100.0);
+        double[] buffer = new double[data.ChannelCount];
+
+        Assert.Throws<ArgumentException>(() => resampler.Add(new double[data.ChannelCount + 1]));
+        resampler.Add(data.GetFrame(0));
+        Assert.False(resampler.TryRead(buffer)); // frame 0 at 0 s is known only with frame 1 beside it
+        resampler.Add(data.GetFrame(1));
+        Assert.Throws<InvalidOperationException>(() => resampler.Add(data.GetFrame(2))); // frames are ready: read them first
+        while (resampler.TryRead(buffer))
+        {
+        }
+
+        resampler.Add(data.GetFrame(2));
+        Assert.Throws<InvalidOperationException>(() => resampler.Add(data.GetFrame(2)));
+        Assert.Throws<ArgumentException>(() => resampler.TryRead(new double[data.ChannelCount - 1]));
+    }
+
     [Fact]
     public void Slice_Range_KeepsThoseFrames()
     {

@@ -177,6 +177,7 @@ public sealed class LibraryContractTests
         _ when type == typeof(WorldMatrixWriter) => Activator.CreateInstance(type, new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv, 6)!,
         _ when type == typeof(RotationWriter) => new RotationWriter(new MemoryStream(), Data().Skeleton, 0.1, "x"),
         _ when type == typeof(GltfStreamWriter) => new GltfStreamWriter(Data().Skeleton, 0.1, "x"),
+        _ when type == typeof(BvhResampler) => new BvhResampler(Data().Skeleton, 2, 0.1, 30.0),
         _ => Sample(type) ?? throw new InvalidOperationException($"no instance of {type.Name}"),
     };
 

@@ -181,6 +181,39 @@ public sealed class GltfCliTests : IDisposable
         Assert.Equal(expected.ToArray(), File.ReadAllBytes(output));
     }
 
+    [Theory]
+    [InlineData("24", "slerp")]
+    [InlineData("240", "nearest")]
+    public void Convert_StreamedWithFps_IsTheResampledTakesExport(string fps, string interpolation)
+    {
+        string input = TestPaths.DataFile("threejs_pirouette.bvh");
+        string output = Path.Combine(_dir, "pirouette.glb");
+
+        CliResult result = CliRunner.Run("convert", input, "-o", output, "--frames", "7:500", "--fps", fps, "--interpolate", interpolation, "--scale", "0.01");
+
+        Assert.Equal(0, result.ExitCode);
+        InterpolationMode mode = interpolation == "nearest" ? InterpolationMode.Nearest : InterpolationMode.Slerp;
+        BvhData edited = BvhEdit.Scale(BvhEdit.Resample(BvhEdit.Slice(BvhParser.ParseFile(input), 7, 500), double.Parse(fps, CultureInfo.InvariantCulture), mode), 0.01);
+        using var expected = new MemoryStream();
+        GltfWriter.Write(edited, expected);
+        Assert.Equal(expected.ToArray(), File.ReadAllBytes(output));
+    }
+
+    [Fact]
+    public void Convert_LenientWithFps_ResamplesTheFramesTheFileHas()
+    {
+        string input = Path.Combine(_dir, "short.bvh");
+        File.WriteAllText(input, GltfExportTests.EveryOrder.Replace("Frames: 4", "Frames: 9", StringComparison.Ordinal));
+        string output = Path.Combine(_dir, "short.glb");
+
+        CliResult result = CliRunner.Run("convert", input, "-o", output, "--lenient", "--fps", "25");
+
+        Assert.Equal(0, result.ExitCode);
+        Assert.Contains("the file ends after 4 frames", result.Stderr, StringComparison.Ordinal);
+        BvhData salvaged = BvhParser.ParseText(GltfExportTests.EveryOrder, "short.bvh");
+        Assert.Equal(BvhEdit.Resample(salvaged, 25.0).FrameCount, GltfTestReader.Load(output).Channels[0].Times.Length);
+    }
+
     [Fact]
     public void Convert_FormatToStandardOutput_WritesThatContainer()
     {
