@@ -72,6 +72,13 @@ internal static class ConvertCommand
         double frameTime = resampler?.FrameTime ?? reader.FrameTime;
         (BvhData shape, BvhTranslationMode mode) = EditFrames(new BvhData(reader.Skeleton, 0, frameTime, [], reader.SourceName), args, 0);
         using GltfStreamWriter writer = GltfOutput.Open(shape, mode, args, format);
+        long frames = resampler?.FrameCount ?? end - start;
+        if (frames > writer.MaxFrames)
+        {
+            string atRate = resampler is null ? "" : string.Create(CultureInfo.InvariantCulture, $" at {args.Number("--fps"):R} fps");
+            throw new CliErrorException($"{reader.SourceName}: error: {frames} frames{atRate} do not fit one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
+        }
+
         void Export(BvhData piece, int first) => GltfOutput.Add(writer, EditFrames(piece, args, first).Data);
 
         double[] resampled = new double[chunkFrames * channels];

@@ -77,6 +77,10 @@ public sealed class GltfStreamWriter : IDisposable
     /// <summary>The frames taken so far.</summary>
     public int FrameCount => _keys.FrameCount;
 
+    /// <summary>The most frames this skeleton's glTF can hold: its buffer's lengths are 32-bit (about 4 GiB, less the bone mesh).</summary>
+    /// <remarks>Check a take's frame count against it before its frames are read; <see cref="WriteFrame"/> refuses frame <c>MaxFrames</c>.</remarks>
+    public int MaxFrames => _keys.MaxFrames;
+
     /// <summary>Takes the next frame's channel values, frame <see cref="FrameCount"/>.</summary>
     /// <param name="channels">The frame's values, <see cref="BvhSkeleton.ChannelCount"/> of them in CHANNELS order (as <see cref="BvhData.GetFrame(int)"/> and <see cref="BvhReader.ReadFrame(Span{double})"/> give them).</param>
     /// <exception cref="ArgumentException">

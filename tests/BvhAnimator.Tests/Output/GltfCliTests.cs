@@ -200,6 +200,19 @@ public sealed class GltfCliTests : IDisposable
     }
 
     [Fact]
+    public void Convert_MoreFramesThanAGltfHolds_FailsBeforeReadingThem()
+    {
+        string input = Path.Combine(_dir, "wide.bvh");
+        WriteWideTake(input, joints: 400, frames: 2000, badFrame: null);
+
+        CliResult result = CliRunner.Run("convert", input, "-o", Path.Combine(_dir, "wide.glb"), "--fps", "100000");
+
+        Assert.Equal(1, result.ExitCode);
+        Assert.Matches(@"wide\.bvh: error: 1999001 frames at 100000 fps do not fit one glTF of this skeleton \(at most \d+: its buffer's lengths are 32-bit\)", result.Stderr);
+        Assert.Equal(["wide.bvh"], Directory.GetFiles(_dir).Select(Path.GetFileName));
+    }
+
+    [Fact]
     public void Convert_LenientWithFps_ResamplesTheFramesTheFileHas()
     {
         string input = Path.Combine(_dir, "short.bvh");

@@ -73,6 +73,9 @@ internal sealed class GltfKeys : IDisposable
     /// <summary>Frames per block.</summary>
     public int FramesPerBlock { get; }
 
+    /// <summary>The most frames whose keys and times fit the buffer (<see cref="GltfPlan.MaxBufferLength"/>).</summary>
+    public int MaxFrames => (int)Math.Min(int.MaxValue, (GltfPlan.MaxBufferLength - _fixedBytes) / (4L + (4L * FloatsPerFrame)));
+
     /// <summary>The outputs, in the buffer's order.</summary>
     public IReadOnlyList<GltfTarget> Outputs => _outputs;
 
@@ -81,18 +84,13 @@ internal sealed class GltfKeys : IDisposable
     public void Add(ReadOnlySpan<double> frame)
     {
         int f = FrameCount;
-        if (f == int.MaxValue)
-        {
-            throw new ArgumentException($"{_sourceName}: glTF export takes at most {int.MaxValue} frames");
-        }
-
         if (f > 0 && !((float)(f * _frameTime) > (float)((f - 1) * _frameTime)))
         {
             throw new ArgumentException(FormattableString.Invariant(
                 $"{_sourceName}: frames {f - 1} and {f} have the same glTF key time ({(float)(f * _frameTime):R} s in float32; the frame time is {_frameTime:R} s); glTF needs increasing times"));
         }
 
-        if (_fixedBytes + ((f + 1L) * (4L + (4L * FloatsPerFrame))) > GltfPlan.MaxBufferLength)
+        if (f >= MaxFrames)
         {
             throw new ArgumentException($"{_sourceName}: the glTF buffer would exceed {GltfPlan.MaxBufferLength} bytes at frame {f}; export fewer frames (--frames) or a lower rate (--fps).");
         }
