@@ -70,7 +70,7 @@ internal static class ConvertCommand
             ? new BvhResampler(reader.Skeleton, Math.Max(0, end - start), reader.FrameTime, rate, OptionValues.Interpolation(args))
             : null;
         double frameTime = resampler?.FrameTime ?? reader.FrameTime;
-        (BvhData shape, BvhTranslationMode mode) = EditFrames(new BvhData(reader.Skeleton, 0, frameTime, [], reader.SourceName), args, 0);
+        (BvhData shape, BvhTranslationMode mode) = EditFrames(new BvhData(reader.Skeleton, 0, frameTime, [], reader.SourceName), args);
         using GltfStreamWriter writer = GltfOutput.Open(shape, mode, args, format);
         long frames = resampler?.FrameCount ?? end - start;
         if (frames > writer.MaxFrames)
@@ -79,7 +79,12 @@ internal static class ConvertCommand
             throw new CliErrorException($"{reader.SourceName}: error: {frames} frames{atRate} do not fit one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
         }
 
-        void Export(BvhData piece, int first) => GltfOutput.Add(writer, EditFrames(piece, args, first).Data);
+        void Export(BvhData piece, int first)
+        {
+            BvhData edited = EditFrames(piece, args).Data;
+            ThrowIfTranslationsOverflow(edited, mode, first);
+            GltfOutput.Add(writer, edited);
+        }
 
         double[] resampled = new double[chunkFrames * channels];
         int held = 0;
@@ -200,15 +205,13 @@ internal static class ConvertCommand
             throw e.At(data.SourceName, -1);
         }
 
-        return EditFrames(data, args, first);
+        (data, BvhTranslationMode mode) = EditFrames(data, args);
+        ThrowIfPositionsOverflow(data, mode, first);
+        return (data, mode);
     }
 
-    /// <summary>
-    /// The edits that change each frame on its own (axes, rotation order, scale, translation), so that they apply to a
-    /// whole take or to a piece of one alike, then the check of the result's positions. <paramref name="first"/> is the
-    /// input's number of the piece's first frame, for messages.
-    /// </summary>
-    private static (BvhData Data, BvhTranslationMode Mode) EditFrames(BvhData data, ParsedArgs args, int first)
+    /// <summary>The edits that change each frame on its own (axes, rotation order, scale, translation), so that they apply to a whole take or to a piece of one alike.</summary>
+    private static (BvhData Data, BvhTranslationMode Mode) EditFrames(BvhData data, ParsedArgs args)
     {
         BvhTranslationMode mode = OptionValues.Translation(args);
         try
@@ -234,8 +237,6 @@ internal static class ConvertCommand
                 data = BvhEdit.ConvertTranslation(data, mode, to);
                 mode = to;
             }
-
-            ThrowIfPositionsOverflow(data, mode, first);
         }
         catch (BvhOverflowException e)
         {
@@ -252,7 +253,14 @@ internal static class ConvertCommand
         {
             // Frame times grow with the frame: the last one is the largest (the positions output fails there too).
             int last = first + data.FrameCount - 1;
-            BvhOverflowException.CheckTime(last * data.FrameTime, last);
+            try
+            {
+                BvhOverflowException.CheckTime(last * data.FrameTime, last);
+            }
+            catch (BvhOverflowException e)
+            {
+                throw e.At(data.SourceName, last);
+            }
         }
 
         var kinematics = new ForwardKinematics(data.Skeleton, mode);
@@ -266,6 +274,28 @@ internal static class ConvertCommand
             catch (BvhOverflowException e)
             {
                 throw e.At(data.SourceName, first + frame);
+            }
+        }
+    }
+
+    /// <summary>
+    /// The streamed glTF's check, cheaper than <see cref="ThrowIfPositionsOverflow"/>: glTF stores local translations, not
+    /// world positions, and a take whose local translations fit float32 (which the writer checks) has finite world
+    /// positions. This names a translation an edit made infinite with the input's frame (frame 0 being <paramref name="first"/>).
+    /// </summary>
+    private static void ThrowIfTranslationsOverflow(BvhData data, BvhTranslationMode mode, int first)
+    {
+        var kinematics = new ForwardKinematics(data.Skeleton, mode);
+        var translations = new Vector3d[kinematics.NodeCount];
+        for (int frame = 0; frame < data.FrameCount; frame++)
+        {
+            kinematics.ComputeLocalTranslations(data.GetFrame(frame), translations);
+            for (int i = 0; i < translations.Length; i++)
+            {
+                if (!double.IsFinite(translations[i].X) || !double.IsFinite(translations[i].Y) || !double.IsFinite(translations[i].Z))
+                {
+                    throw new BvhOverflowException(data.SourceName, first + frame, data.Joints[i].Name, "local translation");
+                }
             }
         }
     }
