@@ -225,18 +225,48 @@ public sealed class OutputSafetyTests : IDisposable
         string input = WriteLongInput(60_000);
         string[] before = Directory.GetFileSystemEntries(_dir);
 
-        // Job control (set -m) keeps SIGINT's default for the background job; bash ignores it otherwise.
-        // The input comes through a pipe that stops halfway and stays open, so the run is certainly
-        // still going (its temporary file written in part) when the signal comes, however fast it is.
-        (int code, string stdout, string stderr) = CliProcess.Bash(
-            $"set -m; cd '{_dir}'; {{ head -c 400000 '{input}'; exec sleep 60; }} 2>/dev/null | $CLI - -f csv -o out.csv & pid=$!; feeder=$(jobs -p %1); "
-            + "for i in $(seq 1200); do ls -A | grep -q '[.]tmp$' && break; sleep 0.05; done; "
-            + $"ls -A | grep -c '[.]tmp$'; kill -{signal} $pid; wait $pid; echo rc=$?; kill $feeder 2>/dev/null; true");
+        (int code, string stdout, string stderr) = CliProcess.Bash(SignalDuringRun(input, "-f csv -o out.csv", signal, "ls -A | grep -c '[.]tmp$'"));
 
         Assert.True(code == 0, stderr);
         Assert.Equal($"1\nrc={status}\n", stdout);
         Assert.Equal(before, Directory.GetFileSystemEntries(_dir));
     }
+
+    [BashTheory]
+    [InlineData("TERM", 143, "-f csv -o out.csv")]
+    [InlineData("HUP", 129, "-f npz -o out.npz")]
+    [InlineData("INT", 130, "-f csv -o out.csv")]
+    public void Positions_SignalDuringALongRun_LeavesNothingInTmpdir(string signal, int status, string output)
+    {
+        // The runtime of a JIT build makes its diagnostics pipes and socket in TMPDIR (clr-debug-pipe-PID-*,
+        // dotnet-diagnostic-PID-*), and removes them only on a normal exit: the program's signal handler does.
+        string input = WriteLongInput(60_000);
+        string tmp = Path.Combine(_dir, "tmp");
+        Directory.CreateDirectory(tmp);
+
+        (int code, string stdout, string stderr) = CliProcess.Bash(
+            SignalDuringRun(input, output, signal, "ls -A tmp | grep -c ."),
+            new Dictionary<string, string> { ["TMPDIR"] = tmp });
+
+        Assert.True(code == 0, stderr);
+        Assert.Matches($"^[0-9]+\nrc={status}\n$", stdout);
+        Assert.Empty(Directory.GetFileSystemEntries(tmp));
+        Assert.False(File.Exists(Path.Combine(_dir, Path.GetFileName(output.Split(' ')[^1]))));
+    }
+
+    /// <summary>
+    /// A script that runs the CLI on <paramref name="input"/> through a FIFO that stops halfway and stays open,
+    /// so that the run is certainly still going (its temporary file written in part) when
+    /// <paramref name="signal"/> comes, however fast it is; it prints <paramref name="probe"/>'s output at that
+    /// moment, then <c>rc=</c> and the CLI's exit status. Job control (<c>set -m</c>) keeps SIGINT's default
+    /// for the background jobs (bash ignores it otherwise); the feeder is a job of its own, so that
+    /// <c>wait</c> waits for the CLI alone and the script ends as soon as the CLI does.
+    /// </summary>
+    private string SignalDuringRun(string input, string arguments, string signal, string probe) =>
+        $"set -m; cd '{_dir}'; mkfifo feed; {{ head -c 400000 '{input}'; exec sleep 60; }} >feed 2>/dev/null & feeder=$!; "
+        + $"$CLI - {arguments} <feed & pid=$!; "
+        + "for i in $(seq 1200); do ls -A | grep -q '[.]tmp$' && break; sleep 0.05; done; "
+        + $"{probe}; kill -{signal} $pid; wait $pid; echo rc=$?; kill $feeder; wait $feeder 2>/dev/null; rm feed; true";
 
     [BashFact]
     public void Positions_FileSizeLimit_IsAOneLineErrorAndLeavesNoTemporaryFile()

@@ -11,7 +11,8 @@ namespace BvhAnimator.Internal;
 /// where the process may); an existing file the user could not open for writing is refused;</item>
 /// <item>a symbolic link is followed: its final target is replaced and the link stays a link;</item>
 /// <item>anything else (a FIFO, a device, a socket) is opened and written in place, never replaced;</item>
-/// <item>the temporary file is deleted on every failure, and on SIGINT, SIGTERM and SIGHUP.</item>
+/// <item>the temporary file is deleted on every failure and on disposal, and by <see cref="BvhAnimator.Output.TemporaryOutputFiles.Abandon"/>
+/// (which a host calls from its own signal handler).</item>
 /// </list>
 /// </summary>
 internal sealed class SafeFileOutput : IDisposable
@@ -123,7 +124,12 @@ internal sealed class SafeFileOutput : IDisposable
         _stream.FlushAndClose(flushToDisk);
         if (_temporary is not null)
         {
-            TemporaryFiles.TryCommit(_temporary, () => File.Move(_temporary, _target, overwrite: true));
+            bool committed = TemporaryFiles.TryCommit(_temporary, () => File.Move(_temporary, _target, overwrite: true));
+            _done = true;
+            if (!committed)
+            {
+                throw new IOException("the process is ending");
+            }
         }
 
         _done = true;

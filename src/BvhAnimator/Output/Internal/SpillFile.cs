@@ -4,7 +4,7 @@ namespace BvhAnimator.Internal;
 /// A temporary file in the system's temporary folder (<c>TMPDIR</c>) that holds data to be copied later,
 /// for arrays whose length is known only once they are complete. Nothing outlives it: on Unix the file is
 /// unlinked as soon as it is opened (so not even a killed process leaves it behind); elsewhere it is
-/// deleted on close and on SIGINT, SIGTERM and SIGHUP.
+/// deleted on close and by <see cref="BvhAnimator.Output.TemporaryOutputFiles.Abandon"/>.
 /// </summary>
 internal sealed class SpillFile : IDisposable
 {

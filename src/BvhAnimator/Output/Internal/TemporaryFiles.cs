@@ -1,44 +1,28 @@
-using System.Runtime.InteropServices;
-
 namespace BvhAnimator.Internal;
 
 /// <summary>
-/// The process's live temporary output files. On SIGINT, SIGTERM or SIGHUP they are deleted, and the
-/// signal's default action then ends the process as it would have without them (exit status 128+n).
-/// SIGXFSZ (a file-size limit, <c>ulimit -f</c>) is ignored, so that the write fails with EFBIG and the
-/// temporary file is deleted like on any other write error, instead of the signal killing the process.
+/// The process's live temporary output files: each is recorded while it exists, so that
+/// <see cref="BvhAnimator.Output.TemporaryOutputFiles.Abandon"/> can delete them all when the host ends the process.
 /// </summary>
+/// <remarks>
+/// The library registers no signal handler and changes no signal disposition: a host decides what a
+/// signal does. Writers remove their own temporary files on every failure and on disposal; a host that
+/// wants them gone on a signal too calls <see cref="BvhAnimator.Output.TemporaryOutputFiles.Abandon"/> from its handler.
+/// </remarks>
 internal static class TemporaryFiles
 {
     private static readonly object s_lock = new(); // not System.Threading.Lock: the library also targets .NET 8
     private static readonly HashSet<string> s_live = new(StringComparer.Ordinal);
-    private static readonly List<PosixSignalRegistration> s_registrations = [];
-    private static bool s_ending;
+    private static bool s_abandoned;
 
-    /// <summary>SIGXFSZ's number on Linux, macOS and the BSDs (<see cref="PosixSignal"/> has no name for it).</summary>
-    private const int SigXfsz = 25;
-
-    /// <summary>Records <paramref name="path"/> as live; false when a signal is ending the process (create nothing then).</summary>
+    /// <summary>Records <paramref name="path"/> as live; false once the host has abandoned every output (create nothing then).</summary>
     public static bool TryAdd(string path)
     {
         lock (s_lock)
         {
-            if (s_ending)
+            if (s_abandoned)
             {
                 return false;
-            }
-
-            if (s_registrations.Count == 0 && !OperatingSystem.IsWindows() && !OperatingSystem.IsBrowser())
-            {
-                foreach (PosixSignal signal in (ReadOnlySpan<PosixSignal>)[PosixSignal.SIGINT, PosixSignal.SIGTERM, PosixSignal.SIGHUP])
-                {
-                    s_registrations.Add(PosixSignalRegistration.Create(signal, OnSignal));
-                }
-
-                if (OperatingSystem.IsLinux() || OperatingSystem.IsMacOS() || OperatingSystem.IsFreeBSD())
-                {
-                    s_registrations.Add(PosixSignalRegistration.Create((PosixSignal)SigXfsz, context => context.Cancel = true));
-                }
             }
 
             s_live.Add(path);
@@ -48,13 +32,13 @@ internal static class TemporaryFiles
 
     /// <summary>
     /// Runs <paramref name="commit"/> (the rename that makes the file final) and forgets <paramref name="path"/>,
-    /// unless a signal is ending the process: then the file is already gone and nothing is renamed.
+    /// unless the host has abandoned every output: then the file is already gone and nothing is renamed.
     /// </summary>
     public static bool TryCommit(string path, Action commit)
     {
         lock (s_lock)
         {
-            if (s_ending)
+            if (s_abandoned)
             {
                 return false;
             }
@@ -75,20 +59,22 @@ internal static class TemporaryFiles
         }
     }
 
-    private static void OnSignal(PosixSignalContext context)
+    /// <summary>Deletes every live temporary file and refuses any new one or any commit from now on.</summary>
+    /// <returns>The number of files that were live.</returns>
+    public static int Abandon()
     {
         lock (s_lock)
         {
-            s_ending = true;
+            s_abandoned = true;
+            int count = s_live.Count;
             foreach (string path in s_live)
             {
                 TryDelete(path);
             }
 
             s_live.Clear();
+            return count;
         }
-
-        // context.Cancel stays false: the runtime then carries out the signal's default action.
     }
 
     private static void TryDelete(string path)
