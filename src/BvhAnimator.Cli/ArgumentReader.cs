@@ -72,7 +72,7 @@ internal sealed class ArgumentReader(IReadOnlyList<string> args)
         string text = TakeValue(option);
         if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) || value < min || value > max)
         {
-            throw new UsageException($"{option} takes a whole number from {min} to {max}, not '{text}'");
+            throw new UsageException($"{option} takes a whole number from {min} to {max}, not {BvhText.Quote(text)}");
         }
 
         return value;

@@ -89,7 +89,7 @@ internal static class CliApp
                 if (!File.Exists(first) && !Directory.Exists(first) && first != "-" && !first.Contains('.', StringComparison.Ordinal)
                     && Suggest.Closest(first, Suggest.Commands) is string closest)
                 {
-                    throw new UsageException($"unknown command '{first}'; did you mean '{closest}'?");
+                    throw new UsageException($"unknown command {BvhText.Quote(first)}; did you mean '{closest}'?");
                 }
 
                 return RunCommand(CommandTable.Find(OptionTable.Positions)!, args, stdin, stdout, stderr);

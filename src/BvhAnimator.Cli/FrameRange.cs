@@ -70,7 +70,7 @@ internal readonly record struct FrameRange(int? Start, int? End, bool Single)
     {
         if (!int.TryParse(part, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value))
         {
-            throw new UsageException($"--frames takes A:B, A:, :B or N (0-based frame numbers, end exclusive), not '{whole}'");
+            throw new UsageException($"--frames takes A:B, A:, :B or N (0-based frame numbers, end exclusive), not {BvhText.Quote(whole)}");
         }
 
         return value;

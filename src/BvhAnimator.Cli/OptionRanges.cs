@@ -43,7 +43,7 @@ internal static class OptionRanges
     {
         if (!TryParse(text, out double value) || value < min || value > max)
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a number from {min:0.##########} to {max:0.##########}, not '{text}'"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a number from {min:0.##########} to {max:0.##########}, not {BvhText.Quote(text)}"));
         }
 
         return value;
@@ -51,14 +51,14 @@ internal static class OptionRanges
 
     /// <summary>Any finite number (a time in seconds).</summary>
     public static double Finite(string option, string text) =>
-        TryParse(text, out double value) ? value : throw new UsageException($"{option} takes a finite number, not '{text}'");
+        TryParse(text, out double value) ? value : throw new UsageException($"{option} takes a finite number, not {BvhText.Quote(text)}");
 
     /// <summary>A scale factor: non-zero, its size in <c>[MinScale, MaxScale]</c>.</summary>
     public static double Scale(string option, string text)
     {
         if (!TryParse(text, out double value) || !(Math.Abs(value) >= MinScale && Math.Abs(value) <= MaxScale))
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a factor from {MinScale:0.##########} to {MaxScale:0.##########} (or -{MaxScale:0.##########} to -{MinScale:0.##########}), not '{text}'"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a factor from {MinScale:0.##########} to {MaxScale:0.##########} (or -{MaxScale:0.##########} to -{MinScale:0.##########}), not {BvhText.Quote(text)}"));
         }
 
         return value;

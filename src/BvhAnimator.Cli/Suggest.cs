@@ -18,7 +18,7 @@ internal static class Suggest
     public static UsageException UnknownOption(string option, IEnumerable<string> valid)
     {
         string? closest = Closest(option, valid);
-        return new UsageException(closest is null ? $"unknown option '{option}'" : $"unknown option '{option}'; did you mean '{closest}'?");
+        return new UsageException(closest is null ? $"unknown option {BvhText.Quote(option)}" : $"unknown option {BvhText.Quote(option)}; did you mean '{closest}'?");
     }
 
     /// <summary>The candidate within a small edit distance (a third of the word, at least 2), or null.</summary>

@@ -25,7 +25,7 @@ internal static class OptionValues
 
         if (list.Split(',').Any(name => name.Trim().Length == 0))
         {
-            throw new UsageException(BvhText.EscapeControls($"--joints '{list}' has an empty name"));
+            throw new UsageException($"--joints {BvhText.Quote(list)} has an empty name");
         }
 
         try
@@ -53,7 +53,7 @@ internal static class OptionValues
 
     /// <summary>The camera preset of --view (the table restricts the word to the presets).</summary>
     public static SkeletonView View(ParsedArgs args) =>
-        SkeletonView.TryParse(args.Choice("--view") ?? "front", out SkeletonView view) ? view : throw new UsageException($"--view takes front, side, top or three-quarter, not '{args.Choice("--view")}'");
+        SkeletonView.TryParse(args.Choice("--view") ?? "front", out SkeletonView view) ? view : throw new UsageException($"--view takes front, side, top or three-quarter, not {BvhText.Quote(args.Choice("--view"))}");
 
     public static EulerOrder? Order(ParsedArgs args) =>
         args.Text("--rotation-order") is string text && EulerOrders.TryParse(text, out EulerOrder order) ? order : null;

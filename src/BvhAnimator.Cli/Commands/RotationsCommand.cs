@@ -27,7 +27,7 @@ internal static class RotationsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         if (nodes is not null && nodes.Indices.All(i => bvh.Skeleton.Joints[i].IsEndSite))
         {
-            throw new UsageException($"--joints '{BvhText.EscapeControls(args.Text("--joints")!)}' selects only End Sites, which have no rotation; name joints");
+            throw new UsageException($"--joints {BvhText.Quote(args.Text("--joints"))} selects only End Sites, which have no rotation; name joints");
         }
 
         RotationWriteOptions options = Options(args);

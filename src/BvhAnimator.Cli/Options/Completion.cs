@@ -12,7 +12,7 @@ internal static class Completion
         "bash" => Bash(),
         "zsh" => "#compdef bvhanimator\n# zsh runs the bash completion through bashcompinit.\nautoload -U +X bashcompinit && bashcompinit\n" + Bash(),
         "pwsh" => Pwsh(),
-        _ => throw new UsageException($"completion takes {Suggest.JoinOr(Shells)}, not '{shell}'"),
+        _ => throw new UsageException($"completion takes {Suggest.JoinOr(Shells)}, not {BvhText.Quote(shell)}"),
     };
 
     private static string[] Commands => [.. CommandTable.All.Select(c => c.Name), "help"];

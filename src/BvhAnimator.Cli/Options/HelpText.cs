@@ -37,7 +37,7 @@ internal static class HelpText
     public static string ForCommand(string name)
     {
         CommandSpec command = CommandTable.Find(name)
-            ?? throw new UsageException($"no help for '{name}'; the commands are {Suggest.JoinAnd([.. CommandTable.All.Select(c => c.Name)])}");
+            ?? throw new UsageException($"no help for {BvhText.Quote(name)}; the commands are {Suggest.JoinAnd([.. CommandTable.All.Select(c => c.Name)])}");
         var text = new StringBuilder();
         text.Append("Usage: ").AppendJoin("\n       ", command.Synopsis).Append("\n\n");
         text.Append(command.Description).Append("\n\nOptions:\n");

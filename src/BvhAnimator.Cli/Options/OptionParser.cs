@@ -54,7 +54,7 @@ internal static class OptionParser
             throw new UsageException($"'{arg}' is an option of {Suggest.JoinAnd(spec.Commands)}; {command} does not take it{hint}");
         }
 
-        throw new UsageException($"unknown option '{arg}'{hint}");
+        throw new UsageException($"unknown option {BvhText.Quote(arg)}{hint}");
     }
 
     private static object Value(OptionSpec spec, string command, string option, string text, object? previous) => spec.Kind switch
@@ -74,14 +74,14 @@ internal static class OptionParser
     {
         string[] choices = spec.ChoicesFor(command);
         return choices.FirstOrDefault(c => string.Equals(c, text, StringComparison.OrdinalIgnoreCase))
-            ?? throw new UsageException($"{option} takes {Suggest.JoinOr(choices)}, not '{text}'");
+            ?? throw new UsageException($"{option} takes {Suggest.JoinOr(choices)}, not {BvhText.Quote(text)}");
     }
 
     private static int Int(OptionSpec spec, string option, string text)
     {
         if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) || value < spec.Min || value > spec.Max)
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a whole number from {spec.Min} to {spec.Max}, not '{text}'"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a whole number from {spec.Min} to {spec.Max}, not {BvhText.Quote(text)}"));
         }
 
         return value;

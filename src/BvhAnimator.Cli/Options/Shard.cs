@@ -23,7 +23,7 @@ internal readonly record struct Shard(int Index, int Count)
             return new Shard(k, n);
         }
 
-        throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes K/N, 1 <= K <= N <= {MaxCount} (shard K of N), not '{text}'"));
+        throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes K/N, 1 <= K <= N <= {MaxCount} (shard K of N), not {BvhText.Quote(text)}"));
     }
 
     /// <summary>Whether the input at <paramref name="relativePath"/> belongs to this shard.</summary>

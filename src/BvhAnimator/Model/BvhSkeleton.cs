@@ -182,6 +182,6 @@ public sealed class BvhSkeleton
         string hint = closest.Count == 0
             ? $"; the skeleton has {Joints.Count} nodes, the first '{Root.UniqueName}'"
             : $"; did you mean {string.Join(" or ", closest.Select(n => $"'{n}'"))}?";
-        return new KeyNotFoundException(BvhText.EscapeControls($"no joint '{name}'{hint}"));
+        return new KeyNotFoundException(BvhText.EscapeControls($"no joint {BvhText.Quote(name)}{hint}"));
     }
 }

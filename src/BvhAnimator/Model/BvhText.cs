@@ -37,6 +37,40 @@ public static class BvhText
         return escaped.ToString();
     }
 
+    /// <summary>The most characters of a value that a message quotes; a longer value is cut there, followed by "...".</summary>
+    internal const int MaxQuoted = 40;
+
+    /// <summary>
+    /// Quotes a value for a message: in single quotes, control characters escaped (as <see cref="EscapeControls"/>
+    /// says), cut after <see cref="MaxQuoted"/> characters (never inside a surrogate pair) with "..." after it.
+    /// The one rule for every value a message echoes (option values, patterns, tokens, fields).
+    /// </summary>
+    /// <param name="text">The value.</param>
+    /// <param name="showReplacement">Show U+FFFD (what undecodable bytes became) as <c>\uFFFD</c>.</param>
+    internal static string Quote(ReadOnlySpan<char> text, bool showReplacement = false)
+    {
+        int keep = Math.Min(text.Length, MaxQuoted);
+        if (keep < text.Length && char.IsHighSurrogate(text[keep - 1]) && char.IsLowSurrogate(text[keep]))
+        {
+            keep--;
+        }
+
+        StringBuilder quoted = new StringBuilder(keep + 6).Append('\'');
+        foreach (char c in text[..keep])
+        {
+            if (showReplacement && c == '\uFFFD')
+            {
+                quoted.Append("\\uFFFD");
+            }
+            else
+            {
+                AppendEscaped(quoted, c);
+            }
+        }
+
+        return quoted.Append(keep < text.Length ? "...'" : "'").ToString();
+    }
+
     /// <summary>Appends <paramref name="c"/>, escaped as <see cref="EscapeControls"/> says when it is a control character.</summary>
     internal static void AppendEscaped(StringBuilder text, char c)
     {

@@ -91,7 +91,7 @@ public sealed class NodeSelection
             string pattern = raw.Trim();
             if (pattern.Length == 0)
             {
-                throw new ArgumentException($"an empty joint name in '{BvhText.EscapeControls(patterns)}'", nameof(patterns));
+                throw new ArgumentException($"an empty joint name in {BvhText.Quote(patterns)}", nameof(patterns));
             }
 
             bool any = false;
@@ -108,7 +108,7 @@ public sealed class NodeSelection
             {
                 // The indexer's message names the pattern and suggests the closest names.
                 _ = skeleton[pattern];
-                throw new KeyNotFoundException(BvhText.EscapeControls($"no joint '{pattern}'"));
+                throw new KeyNotFoundException($"no joint {BvhText.Quote(pattern)}");
             }
         }
 

@@ -217,7 +217,7 @@ public static class ChannelTableReader
     private static bool TryParseNumber(ReadOnlySpan<char> text, out double value) =>
         double.TryParse(text.Trim(" \t"), NumberStyle, CultureInfo.InvariantCulture, out value);
 
-    /// <summary>A field's text for a message, quoted and cut to 40 characters; "nothing" for an empty field.</summary>
+    /// <summary>A field's text for a message, quoted as <see cref="BvhText.Quote"/> says; "nothing" for an empty field.</summary>
     internal static string Found(ReadOnlySpan<char> text) =>
-        text.Length == 0 ? "nothing" : text.Length <= 40 ? $"'{text}'" : $"'{text[..40]}...'";
+        text.Length == 0 ? "nothing" : BvhText.Quote(text);
 }

@@ -16,34 +16,8 @@ internal sealed partial class BvhTokenizer
         BvhFormatException.Throw(SourceName, at.Line, at.Column, reason);
 
     /// <summary>Quotes a token for a message: printable ASCII as is, other bytes escaped, long text cut.</summary>
-    public static string Describe(ReadOnlySpan<byte> token)
-    {
-        const int MaxShown = 40;
-        var text = new StringBuilder("'");
-        string decoded = Encoding.UTF8.GetString(token[..Math.Min(token.Length, MaxShown * 4)]);
-        int shown = 0;
-        foreach (char c in decoded)
-        {
-            if (shown == MaxShown)
-            {
-                text.Append("...");
-                break;
-            }
-
-            if (c == '\uFFFD')
-            {
-                text.Append("\\uFFFD");
-            }
-            else
-            {
-                BvhText.AppendEscaped(text, c);
-            }
-
-            shown++;
-        }
-
-        return text.Append('\'').ToString();
-    }
+    public static string Describe(ReadOnlySpan<byte> token) =>
+        BvhText.Quote(Encoding.UTF8.GetString(token[..Math.Min(token.Length, (BvhText.MaxQuoted + 1) * 4)]), showReplacement: true);
 
     private void FailTooLong(int start, int length) =>
         Fail(
