@@ -25,7 +25,7 @@ internal sealed class OutputTarget : IDisposable
     {
         if (path is null or "-" && !Console.IsOutputRedirected)
         {
-            throw new UsageException($"--format {format} is binary and standard output is a terminal: write to a file with -o FILE.{format}, or redirect it");
+            throw TerminalRefused("standard output", format);
         }
     }
 
@@ -36,10 +36,19 @@ internal sealed class OutputTarget : IDisposable
     /// The input being read, which the output may not be (refused as a usage error); null for a command
     /// that reads its whole input before writing (convert) and may therefore write in place.
     /// </param>
-    public static OutputTarget Open(string? path, Stream stdout, string? input)
+    /// <param name="binary">
+    /// The --format word of a binary output (npy, npz, glb), which is refused when what was opened is a terminal,
+    /// whatever its name (<c>-</c>, <c>/dev/stdout</c>, <c>/dev/tty</c>); null for text.
+    /// </param>
+    public static OutputTarget Open(string? path, Stream stdout, string? input, string? binary = null)
     {
         if (path is null || path == "-")
         {
+            if (binary is not null && stdout is FileStream direct && UnixNative.IsTerminal(direct.SafeFileHandle))
+            {
+                throw TerminalRefused("standard output", binary);
+            }
+
             return new OutputTarget(stdout, null);
         }
 
@@ -53,16 +62,27 @@ internal sealed class OutputTarget : IDisposable
             throw new UsageException($"the output '{path}' is the input '{input}'; write to another file");
         }
 
+        SafeFileOutput file;
         try
         {
-            var file = SafeFileOutput.Open(path);
-            return new OutputTarget(file.Stream, file);
+            file = SafeFileOutput.Open(path);
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
             throw new CliErrorException($"{path}: error: {e.Message}");
         }
+
+        if (binary is not null && file.IsTerminal)
+        {
+            file.Dispose();
+            throw TerminalRefused($"-o '{path}'", binary);
+        }
+
+        return new OutputTarget(file.Stream, file);
     }
+
+    private static UsageException TerminalRefused(string what, string format) =>
+        new($"--format {format} is binary and {what} is a terminal: write to a file with -o FILE.{format}, or redirect it");
 
     public void Commit()
     {

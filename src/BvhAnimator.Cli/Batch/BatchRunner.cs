@@ -14,6 +14,7 @@ internal static class BatchRunner
             throw new UsageException(command.Name == OptionTable.Positions ? "no input file" : $"{command.Name} needs an input file");
         }
 
+        OutputPlan.CheckReportName(args);
         command.Validate?.Invoke(args);
         int threads = OptionRanges.EffectiveThreads(args.Int("--threads"));
         bool many = args.Inputs.Count > 1 || args.Shard is not null || args.Inputs.Any(i => i != "-" && Directory.Exists(i));
@@ -23,6 +24,7 @@ internal static class BatchRunner
     private static int RunOne(CommandSpec command, ParsedArgs args, int threads, Stream stdin, Stream stdout, TextWriter stderr)
     {
         string input = args.Inputs[0];
+        OutputPlan.Check(args, [input], [args.Output], folder: null);
         using var progress = ProgressLine.Create(stderr, input);
         var job = new FileJob(input, args.Output, stdin, stdout, stderr) { Threads = threads, Progress = progress, Quiet = args.Quiet };
         string? report = args.Text("--report");
@@ -59,6 +61,7 @@ internal static class BatchRunner
         }
 
         string[] outputs = OutputPaths(inputs, folder, command.Extension(args));
+        OutputPlan.Check(args, [.. inputs.Select(i => i.Path)], outputs, folder);
         CreateFolder(folder);
         var results = new BatchResult[inputs.Count];
         var messages = new Lock();
@@ -160,7 +163,7 @@ internal static class BatchRunner
     }
 
     private static BatchResult Result(FileJob job, string? error) =>
-        new(job.Input, job.Output is null or "-" ? null : job.Output, error is null ? job.Frames : 0, job.Warnings, error);
+        new(job.Input, error is not null || job.Output is null or "-" ? null : job.Output, error is null ? job.Frames : 0, job.Warnings, error);
 
     private static bool IsFileFailure(Exception e) =>
         e is BvhFormatException or CliErrorException or BvhOverflowException or UsageException or IOException or UnauthorizedAccessException;

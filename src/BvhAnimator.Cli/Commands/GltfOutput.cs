@@ -1,3 +1,4 @@
+using BvhAnimator.Internal;
 using BvhAnimator.Output;
 
 namespace BvhAnimator.Cli;
@@ -98,21 +99,35 @@ internal static class GltfOutput
         string output = job.Output!;
         if (writer.Options.Format != GltfFormat.SeparateBuffer)
         {
-            using var target = OutputTarget.Open(output, job.Stdout, job.Input);
+            using var target = OutputTarget.Open(output, job.Stdout, job.Input, writer.Options.Format == GltfFormat.Binary ? "glb" : null);
             Refused(job.Input, () => writer.Complete(target.Stream));
             target.Commit();
             return;
         }
 
-        string binPath = Path.ChangeExtension(output, ".bin");
+        string binPath = BufferPath(output);
         using var bin = OutputTarget.Open(binPath, job.Stdout, job.Input);
         using var json = OutputTarget.Open(output, job.Stdout, job.Input);
-        writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath));
+        Refused(job.Input, () => writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath)));
         bin.Commit();
         json.Commit();
     }
 
-    /// <summary>Runs <paramref name="work"/>, turning the library's "does not fit glTF" (<see cref="ArgumentException"/>) into the input's error.</summary>
+    /// <summary>
+    /// Where <c>--bin</c> writes the buffer of <paramref name="gltf"/>: beside it, named after it with <c>.bin</c>;
+    /// for a symbolic link, beside the link's final target and named after the target, so that the glTF's
+    /// reference to it holds where the file really is.
+    /// </summary>
+    public static string BufferPath(string gltf)
+    {
+        string target = SafeFileOutput.ResolveTarget(Path.GetFullPath(gltf));
+        return Path.ChangeExtension(string.Equals(target, Path.GetFullPath(gltf), StringComparison.Ordinal) ? gltf : target, ".bin");
+    }
+
+    /// <summary>
+    /// Runs <paramref name="work"/>, turning the library's "does not fit glTF" (<see cref="ArgumentException"/>) into the
+    /// input's error, in the form <c>file: error: ...</c>, without .NET's "(Parameter ...)".
+    /// </summary>
     private static void Refused(string source, Action work)
     {
         try
@@ -121,7 +136,14 @@ internal static class GltfOutput
         }
         catch (ArgumentException e)
         {
-            throw new CliErrorException(e.Message.StartsWith(source + ":", StringComparison.Ordinal) ? e.Message : $"{source}: error: {e.Message}");
+            string message = e.ParamName is string name && e.Message.EndsWith($" (Parameter '{name}')", StringComparison.Ordinal)
+                ? e.Message[..^$" (Parameter '{name}')".Length]
+                : e.Message;
+            string prefix = source + ": ";
+            message = message.StartsWith(prefix + "error: ", StringComparison.Ordinal) ? message[(prefix.Length + "error: ".Length)..]
+                : message.StartsWith(prefix, StringComparison.Ordinal) ? message[prefix.Length..]
+                : message;
+            throw new CliErrorException($"{prefix}error: {message}");
         }
     }
 }

@@ -46,7 +46,7 @@ internal static class PositionsCommand
         (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
         NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
-        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         if (NumpyOptions(args, nodes, start, end, fps: null) is NumpyExportOptions numpy)
         {
             try
@@ -99,7 +99,7 @@ internal static class PositionsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, data.Skeleton);
         int count = (int)frames;
         (int start, int end) = args.Frames.Resolve(count);
-        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
         {
             job.Frames = args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(data, target.Stream, numpy) : NumpyExport.WritePositions(data, target.Stream, numpy);
@@ -127,6 +127,9 @@ internal static class PositionsCommand
         job.Frames = Math.Max(0, Math.Min(end, count) - start);
         target.Commit();
     }
+
+    /// <summary>The --format word when it is binary (npy, npz), else null.</summary>
+    private static string? BinaryFormat(ParsedArgs args) => NumpyOutput.IsNumpy(args.Choice("--format")) ? args.Choice("--format") : null;
 
     /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
     private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, int start, int end, double? fps) =>

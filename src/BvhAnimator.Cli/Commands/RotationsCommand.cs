@@ -31,7 +31,7 @@ internal static class RotationsCommand
         }
 
         RotationWriteOptions options = Options(args);
-        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, args.Choice("--format") == "npz" ? "npz" : null);
         using var writer = new RotationWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, options, nodes);
         job.Frames = RotationExport.Write(bvh, writer, start, end);
         job.Warn(bvh.Warnings);

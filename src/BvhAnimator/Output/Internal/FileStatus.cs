@@ -11,6 +11,9 @@ internal readonly record struct FileStatus(bool Exists, uint Mode, uint Uid, uin
     /// <summary>A folder (S_IFDIR).</summary>
     public bool IsFolder => (Mode & TypeMask) == 0x4000;
 
+    /// <summary>A character device (S_IFCHR): a terminal, <c>/dev/null</c>.</summary>
+    public bool IsCharacterDevice => (Mode & TypeMask) == 0x2000;
+
     /// <summary>The permission bits, with set-user-ID, set-group-ID and sticky.</summary>
     public uint Permissions => Mode & 0xFFF;
 

@@ -84,6 +84,12 @@ internal sealed class GltfKeys : IDisposable
     public void Add(ReadOnlySpan<double> frame)
     {
         int f = FrameCount;
+        if (!float.IsFinite((float)(f * _frameTime)))
+        {
+            throw new ArgumentException(FormattableString.Invariant(
+                $"{_sourceName}: frame {f}'s time ({f * _frameTime:R} s) does not fit glTF's float32 (its magnitude exceeds 3.4e38); export fewer frames (--frames)"));
+        }
+
         if (f > 0 && !((float)(f * _frameTime) > (float)((f - 1) * _frameTime)))
         {
             throw new ArgumentException(FormattableString.Invariant(

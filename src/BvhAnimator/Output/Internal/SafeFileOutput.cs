@@ -36,6 +36,9 @@ internal sealed class SafeFileOutput : IDisposable
     /// <summary>Where the bytes go until <see cref="Commit"/>.</summary>
     public Stream Stream => _stream;
 
+    /// <summary>Whether the file opened is a terminal (a device written in place, such as <c>/dev/tty</c>, or <c>/dev/stdout</c> on one).</summary>
+    public bool IsTerminal => _file is FileStream file && UnixNative.IsTerminal(file.SafeFileHandle);
+
     /// <summary>Opens <paramref name="path"/> for writing under the rules above.</summary>
     /// <exception cref="ArgumentException">The path is empty.</exception>
     /// <exception cref="DirectoryNotFoundException">The folder does not exist.</exception>
@@ -171,7 +174,7 @@ internal sealed class SafeFileOutput : IDisposable
     }
 
     /// <summary>The full path with every symbolic link followed to its final target (which need not exist).</summary>
-    private static string ResolveTarget(string full)
+    internal static string ResolveTarget(string full)
     {
         try
         {

@@ -68,6 +68,24 @@ internal static partial class UnixNative
         }
     }
 
+    /// <summary>Whether the open file is a terminal (<c>isatty</c>); false where that cannot be asked.</summary>
+    public static bool IsTerminal(SafeHandle file)
+    {
+        if (OperatingSystem.IsWindows() || file.IsInvalid)
+        {
+            return false;
+        }
+
+        try
+        {
+            return NativeIsatty(checked((int)file.DangerousGetHandle())) == 1;
+        }
+        catch (Exception e) when (e is EntryPointNotFoundException or DllNotFoundException)
+        {
+            return false;
+        }
+    }
+
     private static uint ReadUInt32(ReadOnlySpan<byte> b) =>
         BitConverter.IsLittleEndian ? BinaryPrimitives.ReadUInt32LittleEndian(b) : BinaryPrimitives.ReadUInt32BigEndian(b);
 
@@ -76,6 +94,9 @@ internal static partial class UnixNative
 
     [LibraryImport("libc", EntryPoint = "statx", SetLastError = true, StringMarshalling = StringMarshalling.Utf8)]
     private static partial int NativeStatx(int dirfd, string path, int flags, uint mask, [Out] byte[] buffer);
+
+    [LibraryImport("libc", EntryPoint = "isatty")]
+    private static partial int NativeIsatty(int fd);
 
     [LibraryImport("libc", EntryPoint = "fchown", SetLastError = true)]
     private static partial int NativeFchown(int fd, uint owner, uint group);

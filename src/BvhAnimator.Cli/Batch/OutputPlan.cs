@@ -1,0 +1,239 @@
+using BvhAnimator.Internal;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Cli;
+
+/// <summary>
+/// The one output rule, checked before any work: every file a run writes (each input's output, a glTF's
+/// <c>.bin</c>, the <c>--report</c>) is none of the run's inputs and none of its other outputs, judged by
+/// device and inode (a file that does not exist yet by its folder's and its name), so hard and symbolic
+/// links count. Character devices (<c>/dev/null</c>, a terminal) may take several outputs: nothing is lost there.
+/// </summary>
+internal static class OutputPlan
+{
+    /// <summary>Refuses an empty <c>--report</c>, before anything else is looked at.</summary>
+    public static void CheckReportName(ParsedArgs args)
+    {
+        if (args.Text("--report") is "")
+        {
+            throw new UsageException("--report needs a file name, not an empty string");
+        }
+    }
+
+    /// <summary>Checks the run's outputs against its inputs and each other.</summary>
+    /// <param name="args">The command line (its <c>--report</c>, <c>--hierarchy</c>, <c>--bin</c>).</param>
+    /// <param name="inputs">The files the run reads (standard input as "-").</param>
+    /// <param name="outputs">Each input's output path; null or "-" for standard output.</param>
+    /// <param name="folder">The <c>-o</c> folder of a run with several inputs, else null.</param>
+    /// <exception cref="UsageException">An output would replace an input or another output, or --bin has no file to go beside.</exception>
+    public static void Check(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder)
+    {
+        string? report = args.Text("--report");
+        var taken = new Dictionary<string, string>(StringComparer.Ordinal);
+        foreach (string input in inputs.Append(args.Text("--hierarchy") ?? "-").Where(i => i != "-"))
+        {
+            Claim(taken, input, $"the input '{input}'");
+        }
+
+        if (folder is not null)
+        {
+            Claim(taken, folder, $"the -o folder '{folder}'");
+        }
+
+        bool toStdout = false;
+        string? binary = BinaryFormat(args);
+        foreach (string? output in outputs)
+        {
+            if (output is null or "-")
+            {
+                toStdout = true;
+                continue;
+            }
+
+            if ((binary ?? (GltfOutput.FormatOf(args, output) == GltfFormat.Binary ? "glb" : null)) is string format)
+            {
+                RefuseTerminal(output, format);
+            }
+
+            if (report is not null && report != "-" && Same(report, output))
+            {
+                throw new UsageException($"--report '{report}' is the output '{output}' of this run; write the report to another file");
+            }
+        }
+
+        List<string> bins = [.. outputs.OfType<string>().Where(o => o != "-" && GltfOutput.FormatOf(args, o) == GltfFormat.SeparateBuffer).Select(o => CheckBin(o, report, taken))];
+        if (report is null)
+        {
+            return;
+        }
+
+        if (report == "-")
+        {
+            if (toStdout || outputs.OfType<string>().Any(o => o != "-" && Same(o, "/dev/stdout")))
+            {
+                throw new UsageException("--report - writes to standard output, where the output goes too: give --report FILE.json, or -o FILE");
+            }
+
+            return;
+        }
+
+        if (Directory.Exists(report))
+        {
+            throw new UsageException($"--report '{report}' is a folder; give a file name: --report FILE.json");
+        }
+
+        if (Identity(report) is string key && taken.TryGetValue(key, out string? what))
+        {
+            throw new UsageException($"--report '{report}' is {what}; write the report to another file");
+        }
+
+        if (toStdout && Same(report, "/dev/stdout"))
+        {
+            throw new UsageException($"--report '{report}' is standard output, where the output goes too: give --report FILE.json, or -o FILE");
+        }
+
+        if (bins.FirstOrDefault(b => Same(report, b)) is string bin)
+        {
+            throw new UsageException($"--report '{report}' is the glTF buffer '{bin}' of this run; write the report to another file");
+        }
+    }
+
+    /// <summary>The <c>.bin</c> of <paramref name="gltf"/>, refused when it would be the glTF itself, an input or the report, or when there is no file to go beside.</summary>
+    private static string CheckBin(string gltf, string? report, Dictionary<string, string> taken)
+    {
+        if (!IsRegularFilePath(gltf))
+        {
+            throw new UsageException($"--bin writes a second file beside the .gltf, and -o '{gltf}' is not a regular file (a device, a FIFO, standard output): use -o OUT.gltf");
+        }
+
+        string bin = GltfOutput.BufferPath(gltf);
+        if (Same(bin, gltf))
+        {
+            throw new UsageException($"--bin writes the buffer to '{bin}', which is the glTF file itself: name the output OUT.gltf");
+        }
+
+        if (Identity(bin) is string key && taken.TryGetValue(key, out string? what))
+        {
+            throw new UsageException($"--bin writes the buffer to '{bin}', which is {what}; name the output otherwise");
+        }
+
+        if (report is not null && report != "-" && Same(bin, report))
+        {
+            throw new UsageException($"--bin writes the buffer to '{bin}', which is the --report file; write the report to another file");
+        }
+
+        if (!IsRegularFilePath(bin))
+        {
+            throw new UsageException($"--bin writes the buffer to '{bin}', which is not a regular file (a device, a FIFO): name the output otherwise");
+        }
+
+        return bin;
+    }
+
+    /// <summary>The --format word of a command's binary output (npy, npz), else null (glTF's is told by each output).</summary>
+    private static string? BinaryFormat(ParsedArgs args) =>
+        args.Command is OptionTable.Positions or OptionTable.Rotations && args.Choice("--format") is "npy" or "npz" ? args.Choice("--format") : null;
+
+    /// <summary>
+    /// Binary output to an existing device that is a terminal (<c>/dev/tty</c>, <c>/dev/stdout</c> on one), whatever its name,
+    /// is refused before any work: the device is opened and asked (as <see cref="OutputTarget.Open"/> asks again).
+    /// </summary>
+    private static void RefuseTerminal(string output, string format)
+    {
+        if (output.Length == 0 || UnixNative.Statx(FullPath(output), out _) is not { IsCharacterDevice: true })
+        {
+            return;
+        }
+
+        bool terminal;
+        try
+        {
+            using var device = new FileStream(output, FileMode.Open, FileAccess.Write, FileShare.ReadWrite, bufferSize: 0);
+            terminal = UnixNative.IsTerminal(device.SafeFileHandle);
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            return; // opening it for the output reports why it cannot be written
+        }
+
+        if (terminal)
+        {
+            throw new UsageException($"--format {format} is binary and -o '{output}' is a terminal: write to a file with -o FILE.{format}, or redirect it");
+        }
+    }
+
+    /// <summary>Whether <paramref name="path"/> is, or would be created as, a regular file: not a device, FIFO, socket or open descriptor's name.</summary>
+    public static bool IsRegularFilePath(string path)
+    {
+        string full = FullPath(path);
+        if (!OperatingSystem.IsWindows() && ((full.StartsWith("/dev/", StringComparison.Ordinal) && !full.StartsWith("/dev/shm/", StringComparison.Ordinal)) || full.StartsWith("/proc/", StringComparison.Ordinal)))
+        {
+            return false;
+        }
+
+        return UnixNative.Statx(full, out _) is not { Exists: true } status || status.IsRegular || status.IsFolder;
+    }
+
+    private static void Claim(Dictionary<string, string> taken, string path, string what)
+    {
+        if (Identity(path) is string key)
+        {
+            taken.TryAdd(key, what);
+        }
+    }
+
+    /// <summary>Whether two paths name the same file (character devices excepted).</summary>
+    private static bool Same(string a, string b) => Identity(a) is string x && Identity(b) is string y && x == y;
+
+    /// <summary>
+    /// What a path names, through its symbolic links: "device:inode" for an existing file, the deepest existing
+    /// folder's "device:inode" and the rest of the path for a new one, the resolved full path where statx is
+    /// unavailable; null for a character device.
+    /// </summary>
+    private static string? Identity(string path)
+    {
+        if (path.Length == 0)
+        {
+            return null; // refused when it is opened
+        }
+
+        string full = FullPath(path);
+        if (UnixNative.Statx(full, out _) is not FileStatus status)
+        {
+            string resolved = SafeFileOutput.ResolveTarget(full);
+            return OperatingSystem.IsLinux() ? resolved : resolved.ToUpperInvariant();
+        }
+
+        if (status.Exists)
+        {
+            return status.IsCharacterDevice ? null : $"{status.DeviceMajor}:{status.DeviceMinor}:{status.Inode}";
+        }
+
+        // A new file, or a link to one: its folder's identity and its name.
+        string target = SafeFileOutput.ResolveTarget(full);
+        string rest = Path.GetFileName(target);
+        for (string? folder = Path.GetDirectoryName(target); folder is not null; folder = Path.GetDirectoryName(folder))
+        {
+            if (UnixNative.Statx(folder, out _) is { Exists: true } found)
+            {
+                return $"{found.DeviceMajor}:{found.DeviceMinor}:{found.Inode}/{rest}";
+            }
+
+            rest = Path.GetFileName(folder) + "/" + rest;
+        }
+
+        return target;
+    }
+
+    private static string FullPath(string path)
+    {
+        try
+        {
+            return Path.GetFullPath(path);
+        }
+        catch (ArgumentException)
+        {
+            return path;
+        }
+    }
+}
