@@ -55,13 +55,14 @@ internal static class BatchRunner
 
         List<BatchInput> inputs = InputExpander.Expand(args.Inputs, args.Flag("--recursive"));
         string folder = OutputFolder(args, inputs.Count);
+        string[] read = [.. inputs.Select(i => i.Path)]; // every input, this shard's or not, is kept from the outputs
         if (args.Shard is Shard shard)
         {
             inputs = [.. inputs.Where(i => shard.Contains(i.Relative))];
         }
 
         string[] outputs = OutputPaths(inputs, folder, command.Extension(args));
-        OutputPlan.Check(args, [.. inputs.Select(i => i.Path)], outputs, folder);
+        OutputPlan.Check(args, read, outputs, folder);
         CreateFolder(folder);
         var results = new BatchResult[inputs.Count];
         var messages = new Lock();

@@ -79,6 +79,17 @@ public sealed class CliOutputRuleTests : IDisposable
         Assert.False(File.Exists(At("out.csv")));
     }
 
+    [Theory]
+    [InlineData("1/2")]
+    [InlineData("2/2")]
+    public void Report_IsAnInputOfAnyShard_IsUsageErrorAndTheInputIsKept(string shard)
+    {
+        byte[] before = File.ReadAllBytes(Walk);
+        CliResult result = CliRunner.Run(Walk, "--shard", shard, "-o", At("out"), "--report", Walk);
+        Assert.Equal(2, result.ExitCode);
+        Assert.Equal(before, File.ReadAllBytes(Walk));
+    }
+
     [Fact]
     public void Report_IsALinkToTheExistingOutput_IsUsageErrorAndTheOutputIsKept()
     {
