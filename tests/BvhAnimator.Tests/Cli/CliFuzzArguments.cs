@@ -58,6 +58,9 @@ internal sealed class CliFuzzArguments
         ["--view"] = ["front", "side", "top", "three-quarter", "THREE-QUARTER", "back", ""],
     };
 
+    /// <summary>glTF outputs for convert: names in the output folder, and two that are not regular files.</summary>
+    private static readonly string[] s_gltfOutputs = ["x.gltf", "x.glb", "x.bin", "X.GLTF", "noext", "sub.gltf", "-", "/dev/null"];
+
     private static readonly string[] s_shards = ["0/1", "2/1", "1/0", "1", "a/b", "-1/2", "1/1000001", "", "1/2/3"];
 
     /// <summary>Every command's options, from the CLI's own option table: name, and the kind of value it takes (null for a switch).</summary>
@@ -123,6 +126,16 @@ internal sealed class CliFuzzArguments
             AddRequired(args, command);
         }
 
+        if (command == "convert" && _random.Next(3) == 0)
+        {
+            AddGltfOutput(args);
+        }
+
+        if (_random.Next(6) == 0)
+        {
+            AddReport(args);
+        }
+
         if (_random.Next(25) == 0)
         {
             args.Insert(_random.Next(args.Count + 1), Pick(s_junk));
@@ -166,6 +179,53 @@ internal sealed class CliFuzzArguments
             _ => [],
         };
         args.InsertRange(_random.Next(args.Count + 1), required);
+    }
+
+    /// <summary>
+    /// A glTF output for convert (a .gltf, .glb, a name ending in .bin, no extension, a device, standard output),
+    /// often with <c>--bin</c> (its side buffer) and <c>--format</c>; the last <c>-o</c> is the one that counts.
+    /// </summary>
+    private void AddGltfOutput(List<string> args)
+    {
+        string output = Pick(s_gltfOutputs);
+        string path = output is "-" or "/dev/null" ? output : Path.Combine(_files.OutFolder, output);
+        args.AddRange(["-o", path]);
+        if (_random.Next(3) != 0)
+        {
+            args.Add("--bin");
+        }
+
+        if (_random.Next(3) == 0)
+        {
+            args.AddRange(["--format", Pick(["gltf", "glb", "bvh"])]);
+        }
+    }
+
+    /// <summary>
+    /// A <c>--report</c> that the output rule must judge: a new file, standard output, one of the run's inputs, the
+    /// <c>-o</c> path, a glTF's <c>.bin</c>, a file a folder run writes, the output folder itself, or an empty name.
+    /// </summary>
+    private void AddReport(List<string> args)
+    {
+        string? output = null;
+        for (int i = 0; i + 1 < args.Count; i++)
+        {
+            output = args[i] is "-o" or "--output" ? args[i + 1] : output;
+        }
+
+        string[] inputs = [.. args.Where(a => _files.Bounded.Contains(a))];
+        string report = _random.Next(8) switch
+        {
+            0 => "-",
+            1 => "",
+            2 when inputs.Length > 0 => Pick(inputs),
+            3 when output is not null => output,
+            4 when output is not null && output.Length > 0 => Path.ChangeExtension(output, ".bin"),
+            5 when output is not null && inputs.Length > 0 => Path.Combine(output, Path.ChangeExtension(Path.GetFileName(Pick(inputs)), Pick([".txt", ".csv", ".bvh", ".json", ".gltf", ".bin"]))),
+            6 => _files.OutFolder,
+            _ => Path.Combine(_files.OutFolder, "report.json"),
+        };
+        args.InsertRange(_random.Next(args.Count + 1), _random.Next(4) == 0 ? [$"--report={report}"] : ["--report", report]);
     }
 
     private void AddOption(List<string> args, string command)
@@ -303,7 +363,7 @@ internal sealed class CliFuzzArguments
     }
 
     private string Inside(string path) =>
-        path is "-" or "" || path.StartsWith(_files.Root, StringComparison.Ordinal) ? path : Path.Combine(_files.OutFolder, path.Replace('/', '_'));
+        path is "-" or "" or "/dev/null" || path.StartsWith(_files.Root, StringComparison.Ordinal) ? path : Path.Combine(_files.OutFolder, path.Replace('/', '_'));
 
     private T Pick<T>(T[] items) => items[_random.Next(items.Length)];
 }

@@ -43,10 +43,7 @@ internal sealed class CliFuzzInputs : IDisposable
         Directory.CreateDirectory(OutFolder);
         Directory.CreateDirectory(EmptyFolder);
         Directory.CreateDirectory(Path.Combine(Root, "folder.bvh"));
-        foreach ((string name, byte[] bytes) in Hostile().Concat(RealCuts()))
-        {
-            File.WriteAllBytes(Path.Combine(InFolder, name), bytes);
-        }
+        Restore();
 
         foreach ((string name, string text) in HugeDeclared())
         {
@@ -60,6 +57,15 @@ internal sealed class CliFuzzInputs : IDisposable
     }
 
     public string Root { get; }
+
+    /// <summary>Writes the small inputs (again): after a run that wrote over one, the next runs read what they expect.</summary>
+    public void Restore()
+    {
+        foreach ((string name, byte[] bytes) in Hostile().Concat(RealCuts()))
+        {
+            File.WriteAllBytes(Path.Combine(InFolder, name), bytes);
+        }
+    }
 
     public string InFolder => Path.Combine(Root, "in");
 

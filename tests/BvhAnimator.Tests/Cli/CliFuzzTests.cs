@@ -1,5 +1,6 @@
 using System.Diagnostics;
 using System.Globalization;
+using System.Text.Json;
 using BvhAnimator.Cli;
 using Xunit.Abstractions;
 
@@ -45,6 +46,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         var failures = new Dictionary<string, FuzzFailure>(StringComparer.Ordinal);
         var tally = new FuzzTally();
         string[] before = Directory.GetFiles(Environment.CurrentDirectory);
+        Dictionary<string, (long, DateTime)> inputs = Snapshot();
         var clock = Stopwatch.StartNew();
         int runs = 0;
         while (runs < iterations)
@@ -54,7 +56,8 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             var run = Stopwatch.StartNew();
             (int code, string? failure, string stderr) = RunOnce(args, stdin);
             tally.Add(code, run.Elapsed.TotalSeconds, Show(args), code == CliApp.BadUsage ? Normalize(FirstLine(stderr)) : null);
-            failure ??= LeftBehind() ?? (code == CliApp.Success ? Unreadable(converted) : null);
+            tally.AddOutputs(args, code);
+            failure ??= LeftBehind() ?? (code == CliApp.Success ? Unreadable(converted, args) : null) ?? Unformatted(code, stderr) ?? InputChanged(inputs, args);
             if (failure is not null)
             {
                 Record(failures, failure, args, stderr, runs);
@@ -185,6 +188,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     private static string? StackTraceIn(string stderr) =>
         stderr.Split('\n').FirstOrDefault(l => l.StartsWith("   at ", StringComparison.Ordinal)) is string at ? $"a stack trace on stderr ({at.Trim()})"
         : stderr.Contains("Exception", StringComparison.Ordinal) ? "an exception type named on stderr"
+        : stderr.Contains("(Parameter '", StringComparison.Ordinal) || stderr.Contains("JsonSerializer", StringComparison.Ordinal) || stderr.Contains("microsoft.com", StringComparison.Ordinal) ? ".NET's own text on stderr"
         : null;
 
     /// <summary>The file a convert run will write (the last <c>-o</c>), removed first so that only this run can make it.</summary>
@@ -196,25 +200,107 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             target = args[i - 1] is "-o" or "--output" ? args[i] : args[i].StartsWith("--output=", StringComparison.Ordinal) ? args[i]["--output=".Length..] : target;
         }
 
-        if (target is null || !target.StartsWith(_files.OutFolder, StringComparison.Ordinal) || !File.Exists(target))
+        if (target is null || !target.StartsWith(_files.OutFolder, StringComparison.Ordinal))
         {
-            return target;
+            return null; // standard output, a device, or a path that is no file: nothing to read back
         }
 
-        File.Delete(target);
+        foreach (string file in (string[])[target, Path.ChangeExtension(target, ".bin")]) // a glTF's side buffer must be this run's too
+        {
+            if (File.Exists(file))
+            {
+                File.Delete(file);
+            }
+        }
+
         return target;
     }
 
-    /// <summary>What a successful convert wrote must read back: <c>info OUT</c> exits 0.</summary>
-    private static string? Unreadable(string? converted)
+    /// <summary>What a successful convert wrote must read back: <c>info OUT</c> exits 0; a glTF loads, its <c>.bin</c> too.</summary>
+    private static string? Unreadable(string? converted, string[] args)
     {
         if (converted is null || !File.Exists(converted))
         {
             return null;
         }
 
+        if (IsGltf(converted, args))
+        {
+            try
+            {
+                GltfTestReader.Load(converted);
+                return null;
+            }
+            catch (Exception e) when (e is IOException or JsonException or InvalidOperationException or KeyNotFoundException or FormatException or ArgumentException)
+            {
+                return $"convert wrote a glTF that does not load ({e.GetType().Name}: {FirstLine(e.Message)})";
+            }
+        }
+
         CliResult info = CliRunner.Run("info", converted);
         return info.ExitCode == CliApp.Success ? null : $"convert wrote a file that does not read back (info: exit {info.ExitCode})";
+    }
+
+    /// <summary>Whether convert wrote glTF: --format glb or gltf (the last one given), else the output's extension.</summary>
+    private static bool IsGltf(string output, string[] args)
+    {
+        string? format = null;
+        for (int i = 0; i < args.Length; i++)
+        {
+            format = args[i] is "--format" or "-f" && i + 1 < args.Length ? args[i + 1].ToLowerInvariant()
+                : args[i].StartsWith("--format=", StringComparison.Ordinal) ? args[i]["--format=".Length..].ToLowerInvariant()
+                : format;
+        }
+
+        return format is "glb" or "gltf" || (format is null && Path.GetExtension(output).ToLowerInvariant() is ".glb" or ".gltf");
+    }
+
+    /// <summary>A refusal (exit 1 or 2) says why in the documented form: a line with <c>file: error: ...</c> or <c>file(line,col): error: ...</c>.</summary>
+    private static string? Unformatted(int code, string stderr) =>
+        code is CliApp.BadInput or CliApp.BadUsage
+        && !stderr.Split('\n').Any(l => System.Text.RegularExpressions.Regex.IsMatch(l, @"^.+?(\([0-9]+,[0-9]+\))?: error: \S"))
+            ? $"exit {code} without a 'file: error: ...' line"
+            : null;
+
+    /// <summary>The fuzz's inputs, by length and time of last write, to tell whether a run replaced one.</summary>
+    private Dictionary<string, (long, DateTime)> Snapshot() =>
+        Directory.EnumerateFiles(_files.InFolder).ToDictionary(f => f, f => (new FileInfo(f).Length, File.GetLastWriteTimeUtc(f)), StringComparer.Ordinal);
+
+    /// <summary>An input a run with an output option (--report, -o, --bin) wrote over: the output rule failed.</summary>
+    private string? InputChanged(Dictionary<string, (long, DateTime)> inputs, string[] args)
+    {
+        if (args.Contains("--bin") && File.Exists("/dev/null.bin"))
+        {
+            File.Delete("/dev/null.bin");
+            return "--bin wrote /dev/null.bin beside a device";
+        }
+
+        if (!args.Any(a => a.StartsWith("--report", StringComparison.Ordinal) || a.StartsWith("--bin", StringComparison.Ordinal) || a.StartsWith("-o", StringComparison.Ordinal) || a.StartsWith("--output", StringComparison.Ordinal)))
+        {
+            return null;
+        }
+
+        Dictionary<string, (long, DateTime)> now = Snapshot();
+        string? changed = inputs.Keys.Concat(now.Keys).Distinct().FirstOrDefault(f => !inputs.TryGetValue(f, out (long, DateTime) a) || !now.TryGetValue(f, out (long, DateTime) b) || a != b);
+        if (changed is null)
+        {
+            return null;
+        }
+
+        // Put the inputs back as they were found, so that one failure does not become every later run's.
+        _files.Restore();
+        foreach (string stray in now.Keys.Except(inputs.Keys))
+        {
+            File.Delete(stray);
+        }
+
+        inputs.Clear();
+        foreach ((string file, (long, DateTime) state) in Snapshot())
+        {
+            inputs[file] = state;
+        }
+
+        return $"an input was replaced, created or removed in the input folder ({Path.GetFileName(changed)})";
     }
 
     /// <summary>A temporary file an interrupted or failed run left in the output folder; removed.</summary>
@@ -282,8 +368,24 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     {
         private readonly SortedDictionary<int, int> _exitCodes = [];
         private readonly Dictionary<string, int> _usageErrors = new(StringComparer.Ordinal);
+        private readonly SortedDictionary<int, int> _reports = [];
+        private readonly SortedDictionary<int, int> _bins = [];
         private double _slowest;
         private string _slowestArgs = "";
+
+        /// <summary>Counts the runs that draw --report or --bin, by exit code, to show the output rule is exercised.</summary>
+        public void AddOutputs(string[] args, int code)
+        {
+            if (args.Any(a => a.StartsWith("--report", StringComparison.Ordinal)))
+            {
+                _reports[code] = _reports.GetValueOrDefault(code) + 1;
+            }
+
+            if (args.Contains("--bin"))
+            {
+                _bins[code] = _bins.GetValueOrDefault(code) + 1;
+            }
+        }
 
         public void Add(int code, double seconds, string args, string? usageError)
         {
@@ -302,6 +404,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         public override string ToString() => string.Create(
             CultureInfo.InvariantCulture,
             $"{string.Join(", ", _exitCodes.Select(p => $"exit {p.Key}: {p.Value}"))} (-1: an exception escaped or the run never ended)\n"
+            + $"with --report: {string.Join(", ", _reports.Select(p => $"exit {p.Key}: {p.Value}"))}; with --bin: {string.Join(", ", _bins.Select(p => $"exit {p.Key}: {p.Value}"))}\n"
             + $"slowest run {_slowest * 1000:F0} ms: {_slowestArgs}\n"
             + $"most frequent usage errors: {string.Join("; ", _usageErrors.OrderByDescending(p => p.Value).Take(6).Select(p => $"{p.Value}x {p.Key}"))}");
     }
