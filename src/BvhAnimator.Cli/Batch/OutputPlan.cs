@@ -29,6 +29,23 @@ internal static class OutputPlan
     public static void Check(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder)
     {
         string? report = args.Text("--report");
+        string? binary = BinaryFormat(args);
+        bool toStdout = false;
+        foreach (string? output in outputs)
+        {
+            toStdout |= output is null or "-";
+            if (output is not (null or "-") && (binary ?? (GltfOutput.FormatOf(args, output) == GltfFormat.Binary ? "glb" : null)) is string format)
+            {
+                RefuseTerminal(output, format);
+            }
+        }
+
+        bool separateBuffers = outputs.Any(o => o is not (null or "-") && GltfOutput.FormatOf(args, o) == GltfFormat.SeparateBuffer);
+        if (report is null && !separateBuffers)
+        {
+            return; // nothing more to check: each output is checked against its input when it is opened
+        }
+
         var taken = new Dictionary<string, string>(StringComparer.Ordinal);
         foreach (string input in inputs.Append(args.Text("--hierarchy") ?? "-").Where(i => i != "-"))
         {
@@ -40,25 +57,10 @@ internal static class OutputPlan
             Claim(taken, folder, $"the -o folder '{folder}'");
         }
 
-        bool toStdout = false;
-        string? binary = BinaryFormat(args);
-        foreach (string? output in outputs)
+        string? reportKey = report is null or "-" ? null : Identity(report);
+        if (reportKey is not null && outputs.FirstOrDefault(o => o is not (null or "-") && Identity(o) == reportKey) is string same)
         {
-            if (output is null or "-")
-            {
-                toStdout = true;
-                continue;
-            }
-
-            if ((binary ?? (GltfOutput.FormatOf(args, output) == GltfFormat.Binary ? "glb" : null)) is string format)
-            {
-                RefuseTerminal(output, format);
-            }
-
-            if (report is not null && report != "-" && Same(report, output))
-            {
-                throw new UsageException($"--report '{report}' is the output '{output}' of this run; write the report to another file");
-            }
+            throw new UsageException($"--report '{report}' is the output '{same}' of this run; write the report to another file");
         }
 
         List<string> bins = [.. outputs.OfType<string>().Where(o => o != "-" && GltfOutput.FormatOf(args, o) == GltfFormat.SeparateBuffer).Select(o => CheckBin(o, report, taken))];
@@ -82,7 +84,7 @@ internal static class OutputPlan
             throw new UsageException($"--report '{report}' is a folder; give a file name: --report FILE.json");
         }
 
-        if (Identity(report) is string key && taken.TryGetValue(key, out string? what))
+        if (reportKey is not null && taken.TryGetValue(reportKey, out string? what))
         {
             throw new UsageException($"--report '{report}' is {what}; write the report to another file");
         }
