@@ -27,11 +27,11 @@ internal static class RotationsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         if (nodes is not null && nodes.Indices.All(i => bvh.Skeleton.Joints[i].IsEndSite))
         {
-            throw new UsageException($"--joints '{BvhText.EscapeControls(args.Text("--joints")!)}' selects only End Sites, which have no rotation; name joints");
+            throw new UsageException($"--joints {BvhText.Quote(args.Text("--joints"))} selects only End Sites, which have no rotation; name joints");
         }
 
         RotationWriteOptions options = Options(args);
-        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
+        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, args.Choice("--format") == "npz" ? "npz" : null);
         using var writer = new RotationWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, options, nodes);
         job.Frames = RotationExport.Write(bvh, writer, start, end);
         job.Warn(bvh.Warnings);
