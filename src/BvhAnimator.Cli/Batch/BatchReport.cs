@@ -4,11 +4,12 @@ namespace BvhAnimator.Cli;
 
 /// <summary>
 /// <c>--report FILE.json</c>: <c>{"command", "inputs", "failed", "files": [{"input", "status" ("ok" or "failed"),
-/// "output" (null for standard output), "frames", "warningCount", "warnings": [texts], "error" (null when ok)}]}</c>.
+/// "output" (null for standard output), "frames", "warningCount", "warnings": [texts], "error" (null when ok)}],
+/// "warnings": [the folders' walk: what it skipped]}</c>.
 /// </summary>
 internal static class BatchReport
 {
-    public static void Write(string path, string command, IReadOnlyList<BatchResult> results, Stream stdout)
+    public static void Write(string path, string command, IReadOnlyList<BatchResult> results, Stream stdout, IReadOnlyList<string>? walkWarnings = null)
     {
         using var target = OutputTarget.Open(path, stdout, input: null);
         using (var json = new Utf8JsonWriter(target.Stream, new JsonWriterOptions { Indented = true }))
@@ -35,6 +36,13 @@ internal static class BatchReport
                 json.WriteEndArray();
                 json.WriteString("error", result.Error);
                 json.WriteEndObject();
+            }
+
+            json.WriteEndArray();
+            json.WriteStartArray("warnings");
+            foreach (string warning in walkWarnings ?? [])
+            {
+                json.WriteStringValue(warning);
             }
 
             json.WriteEndArray();

@@ -51,8 +51,9 @@ internal static class BatchRunner
             throw new UsageException("standard input ('-') cannot be one of several inputs");
         }
 
-        List<BatchInput> inputs = InputExpander.Expand(args.Inputs, args.Flag("--recursive"));
-        string folder = OutputFolder(args, inputs.Count);
+        InputWalk walk = InputExpander.Expand(args.Inputs, args.Flag("--recursive"), args.Output);
+        List<BatchInput> inputs = walk.Files;
+        string folder = OutputFolder(args, walk.Count);
         if (args.Shard is Shard shard)
         {
             inputs = [.. inputs.Where(i => shard.Contains(i.Relative))];
@@ -60,6 +61,8 @@ internal static class BatchRunner
 
         string[] outputs = OutputPaths(inputs, folder, command.Extension(args));
         CreateFolder(folder);
+        string[] walkWarnings = walk.Warnings(args.Shard);
+        Array.ForEach(args.Quiet ? [] : walkWarnings, w => CliApp.WriteError(stderr, w));
         var results = new BatchResult[inputs.Count];
         var messages = new Lock();
         int done = 0;
@@ -79,10 +82,11 @@ internal static class BatchRunner
         });
 
         progress?.Clear();
+        results = [.. walk.Failures(args.Shard), .. results];
         Summarize(args, folder, results, stderr);
         if (args.Text("--report") is string report)
         {
-            BatchReport.Write(report, command.Name, results, stdout);
+            BatchReport.Write(report, command.Name, results, stdout, walkWarnings);
         }
 
         return results.All(r => r.Ok) ? CliApp.Success : CliApp.BadInput;
