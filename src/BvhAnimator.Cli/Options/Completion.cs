@@ -21,9 +21,11 @@ internal static class Completion
     {
         var s = new StringBuilder();
         s.Append("# bash completion for bvhanimator: source <(bvhanimator completion bash)\n");
+        s.Append(Dequote);
         s.Append("_bvhanimator() {\n");
-        s.Append("    local cur=\"${COMP_WORDS[COMP_CWORD]}\" prev=\"${COMP_WORDS[COMP_CWORD-1]}\" cmd=positions w\n");
-        s.Append("    for w in \"${COMP_WORDS[@]:1:COMP_CWORD-1}\"; do\n");
+        s.Append("    local cur=\"${COMP_WORDS[COMP_CWORD]}\" prev=\"${COMP_WORDS[COMP_CWORD-1]}\" cmd=positions w i\n");
+        // An index loop: zsh (bashcompinit) reads the length in ${COMP_WORDS[@]:1:COMP_CWORD-1} as a modifier.
+        s.Append("    for ((i = 1; i < COMP_CWORD; i++)); do\n        w=\"${COMP_WORDS[i]}\"\n");
         s.Append("        case \"$w\" in ").Append(string.Join('|', Commands)).Append(") cmd=\"$w\"; break ;; esac\n");
         s.Append("    done\n");
         s.Append("    case \"$prev\" in\n");
@@ -49,10 +51,46 @@ internal static class Completion
         s.Append("        esac\n        return\n    fi\n");
         s.Append("    if [[ \"$cmd\" == completion ]]; then COMPREPLY=($(compgen -W \"").AppendJoin(' ', Shells).Append("\" -- \"$cur\")); return; fi\n");
         s.Append("    if [[ \"$COMP_CWORD\" -eq 1 ]]; then COMPREPLY=($(compgen -W \"").AppendJoin(' ', Commands).Append("\" -- \"$cur\")); fi\n");
-        s.Append("    COMPREPLY+=($(compgen -f -- \"$cur\"))\n");
+        // One file name a line, each one word: never split at spaces nor expanded as a pattern.
+        s.Append("    local REPLY\n    _bvhanimator_dequote \"$cur\"\n");
+        s.Append("    if [[ -n ${ZSH_VERSION-} ]]; then\n");
+        // zsh's compgen -f (bashcompinit) reads the typed prefix as a pattern: list the files here instead,
+        // the prefix taken literally; zsh keeps the part after the last '/' and quotes what it inserts.
+        s.Append("        setopt localoptions nullglob\n");
+        s.Append("        [[ $REPLY == '~/'* ]] && REPLY=\"$HOME/${REPLY#??}\"\n");
+        s.Append("        for w in \"$REPLY\"*; do COMPREPLY+=(\"$w\"); done\n");
+        s.Append("    else\n");
+        s.Append("        while IFS= read -r w; do COMPREPLY+=(\"$w\"); done < <(compgen -f -- \"$REPLY\")\n");
+        s.Append("    fi\n");
         s.Append("}\ncomplete -o filenames -F _bvhanimator bvhanimator\n");
         return s.ToString();
     }
+
+    /// <summary>
+    /// The word being completed as typed (<c>my\ fi</c>, <c>"my fi</c>, <c>'my fi</c>) without its quotes, in
+    /// <c>$REPLY</c>, for <c>compgen -f</c>, which takes its prefix literally; nothing is evaluated.
+    /// </summary>
+    private const string Dequote = """
+        _bvhanimator_dequote() {
+            local s="$1" c q="" i
+            REPLY=""
+            for ((i = 0; i < ${#s}; i++)); do
+                c="${s:$i:1}"
+                if [[ $q == "'" ]]; then
+                    if [[ $c == "'" ]]; then q=""; else REPLY+="$c"; fi
+                elif [[ $c == '\' && ( -z $q || '$`"\' == *"${s:$((i + 1)):1}"* ) ]]; then
+                    REPLY+="${s:$((i + 1)):1}"; i=$((i + 1))
+                elif [[ $c == '"' ]]; then
+                    if [[ -z $q ]]; then q='"'; else q=""; fi
+                elif [[ $c == "'" && -z $q ]]; then
+                    q="'"
+                else
+                    REPLY+="$c"
+                fi
+            done
+        }
+
+        """;
 
     private static string Pwsh()
     {
