@@ -29,6 +29,12 @@ internal static class ConditionalFacts
             ? null
             : "no 'script' (util-linux) on PATH to give the program a terminal";
 
+    /// <summary>Why there is no zsh on PATH (for the completion test), or null.</summary>
+    public static string? WhyNoZsh =>
+        (Environment.GetEnvironmentVariable("PATH") ?? "").Split(Path.PathSeparator, StringSplitOptions.RemoveEmptyEntries).Any(d => File.Exists(Path.Combine(d, "zsh")))
+            ? null
+            : "no zsh on PATH (apt-get install zsh) to complete file names in";
+
     public static string? WhyNoChromium => Chromium.Executable is null ? Chromium.SkipReason : null;
 }
 
@@ -142,4 +148,11 @@ public sealed class TerminalFactAttribute : FactAttribute
 {
     public TerminalFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash ?? ConditionalFacts.WhyNoScript, member);
+}
+
+/// <summary>A fact that types into an interactive zsh on a pseudo-terminal (util-linux's <c>script</c>); skipped, with the reason, where bash, script or zsh is missing.</summary>
+public sealed class ZshTerminalFactAttribute : FactAttribute
+{
+    public ZshTerminalFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash ?? ConditionalFacts.WhyNoScript ?? ConditionalFacts.WhyNoZsh, member);
 }
