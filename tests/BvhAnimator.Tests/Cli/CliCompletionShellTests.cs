@@ -56,7 +56,7 @@ public sealed partial class CliCompletionShellTests : IDisposable
         string keys = string.Concat(s_cases.Select(c => $"printf '%s\\t' {Quote("bvhanimator " + c.Typed)}; sleep 0.6; printf '\\n'; sleep 0.2; "));
         string function = "bvhanimator() { printf '[%s]\\n' \"$@\"; }";
         string script = $"cd {Quote(_dir)} && {{ sleep 0.5; printf '%s\\n' {Quote(setup)} {Quote(function)}; sleep 0.8; {keys}printf 'exit\\n'; }}"
-            + $" | env -i PATH=\"$PATH\" HOME={Quote(_dir)} TERM=dumb timeout -k 5 60 script -qec {Quote(shell)} /dev/null";
+            + $" | env -i PATH=\"$PATH\" HOME={Quote(_dir)} TERM=dumb timeout -k 5 20 script -qec {Quote(shell)} /dev/null";
         (int code, string stdout, string stderr) = CliProcess.Bash(script);
         Assert.True(code == 0, $"exit {code}: {stderr}\n{stdout}");
         return [.. stdout.ReplaceLineEndings("\n").Split('\n').Select(l => PrintedArgument().Match(l)).Where(m => m.Success).Select(m => m.Groups[1].Value.TrimEnd('/'))];
