@@ -88,12 +88,12 @@ public sealed class CliTreeFuzzTests(ITestOutputHelper output) : IDisposable
         File.Copy(native, copy);
         File.SetUnixFileMode(app, (UnixFileMode)0b111_101_101);
         File.SetUnixFileMode(copy, (UnixFileMode)0b111_101_101);
-        return $"{ProcessSupport.AsNobody} '{copy}'";
+        return $"setpriv --reuid=65534 --regid=65534 --clear-groups '{copy}'"; // no env: the batch script sets HOME
     }
 
     private static (List<string> Failures, int Runs) RunBatch(Draw[] batch, string cli, string scriptPath)
     {
-        var script = new StringBuilder("set -u\n");
+        var script = new StringBuilder("set -u\nexport HOME=/tmp\n");
         var before = new Dictionary<string, string>[batch.Length];
         for (int i = 0; i < batch.Length; i++)
         {
@@ -125,8 +125,7 @@ public sealed class CliTreeFuzzTests(ITestOutputHelper output) : IDisposable
                 failures.Add(failure);
             }
 
-            CliProcess.Bash($"chmod -R u+rwx '{batch[i].Root}'");
-            Directory.Delete(batch[i].Root, recursive: true);
+            Directory.Delete(batch[i].Root, recursive: true); // the script gave the unreadable folders their rights back
         }
 
         return (failures, runs);
