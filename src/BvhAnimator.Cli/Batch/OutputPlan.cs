@@ -25,8 +25,9 @@ internal static class OutputPlan
     /// <param name="inputs">The files the run reads (standard input as "-").</param>
     /// <param name="outputs">Each input's output path; null or "-" for standard output.</param>
     /// <param name="folder">The <c>-o</c> folder of a run with several inputs, else null.</param>
+    /// <param name="ownInputs">In a folder run, each output's own input (parallel to <paramref name="outputs"/>).</param>
     /// <exception cref="UsageException">An output would replace an input or another output, or --bin has no file to go beside.</exception>
-    public static void Check(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder)
+    public static void Check(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder, IReadOnlyList<string>? ownInputs = null)
     {
         string? report = args.Text("--report");
         string? binary = BinaryFormat(args);
@@ -41,9 +42,9 @@ internal static class OutputPlan
         }
 
         bool separateBuffers = outputs.Any(o => o is not (null or "-") && GltfOutput.FormatOf(args, o) == GltfFormat.SeparateBuffer);
-        if (report is null && !separateBuffers)
+        if (report is null && !separateBuffers && folder is null)
         {
-            return; // nothing more to check: each output is checked against its input when it is opened
+            return; // nothing more to check: one output is checked against its input when it is opened
         }
 
         var taken = new Dictionary<string, string>(StringComparer.Ordinal);
@@ -54,6 +55,18 @@ internal static class OutputPlan
 
         if (folder is not null)
         {
+            // A folder run's outputs mirror its inputs' tree: with -o above an input folder, one file's
+            // output can land on another input (convert -r in/sub -o in writes in/sub/sub/a.bvh's to in/sub/a.bvh).
+            // convert to BVH reads its whole input first and may rewrite it in place, as with one input.
+            for (int i = 0; i < outputs.Count; i++)
+            {
+                if (outputs[i] is string output && Identity(output) is string key && taken.TryGetValue(key, out string? input)
+                    && !(ownInputs is not null && Same(output, ownInputs[i]) && args.Command == OptionTable.Convert && GltfOutput.FormatOf(args, output) is null))
+                {
+                    throw new UsageException($"the output '{output}' would replace {input}: choose an -o folder outside the inputs' folders");
+                }
+            }
+
             Claim(taken, folder, $"the -o folder '{folder}'");
         }
 
