@@ -33,6 +33,7 @@ public sealed class GltfStreamWriter : IDisposable
     private readonly GltfKeys _keys;
     private readonly string _sourceName;
     private readonly double _frameTime;
+    private readonly long _meshBytes;
     private bool _completed;
     private bool _disposed;
 
@@ -64,8 +65,8 @@ public sealed class GltfStreamWriter : IDisposable
             }
         }
 
-        long meshBytes = new GltfPlan(skeleton, 0, frameTime, sourceName, Options).BufferLength;
-        _keys = new GltfKeys(skeleton, Options.TranslationMode, frameTime, sourceName, meshBytes);
+        _meshBytes = new GltfPlan(skeleton, 0, frameTime, sourceName, Options).BufferLength;
+        _keys = new GltfKeys(skeleton, Options.TranslationMode, frameTime, sourceName, _meshBytes);
     }
 
     /// <summary>The hierarchy written.</summary>
@@ -80,6 +81,14 @@ public sealed class GltfStreamWriter : IDisposable
     /// <summary>The most frames this skeleton's glTF can hold: its buffer's lengths are 32-bit (about 4 GiB, less the bone mesh).</summary>
     /// <remarks>Check a take's frame count against it before its frames are read; <see cref="WriteFrame"/> refuses frame <c>MaxFrames</c>.</remarks>
     public int MaxFrames => _keys.MaxFrames;
+
+    /// <summary>
+    /// The length in bytes of the buffer a <c>Complete</c> overload would write now, for the frames taken so far: the
+    /// bone mesh, the key times and the keys. 0 when there is nothing to buffer (no bone mesh, and no frames or no
+    /// channels): glTF allows no empty buffer, so the file then has none (no <c>buffers</c>, no GLB BIN chunk), nothing is
+    /// written to <see cref="Complete(Stream, Stream, string)"/>'s buffer stream and <see cref="CompleteFile"/> writes no <c>.bin</c>.
+    /// </summary>
+    public long BufferLength => _meshBytes + (_keys.FrameCount > 0 && _keys.FloatsPerFrame > 0 ? 4L * _keys.FrameCount * (1L + _keys.FloatsPerFrame) : 0L);
 
     /// <summary>Takes the next frame's channel values, frame <see cref="FrameCount"/>.</summary>
     /// <param name="channels">The frame's values, <see cref="BvhSkeleton.ChannelCount"/> of them in CHANNELS order (as <see cref="BvhData.GetFrame(int)"/> and <see cref="BvhReader.ReadFrame(Span{double})"/> give them).</param>
@@ -164,7 +173,8 @@ public sealed class GltfStreamWriter : IDisposable
     /// <summary>
     /// Writes the glTF to a file atomically, as <see cref="BvhWriter.WriteFile"/> does (a temporary file renamed over
     /// <paramref name="path"/> when complete). With <see cref="GltfFormat.SeparateBuffer"/> the buffer goes to
-    /// <c>Path.ChangeExtension(path, ".bin")</c>, also atomically, renamed before the JSON.
+    /// <c>Path.ChangeExtension(path, ".bin")</c>, also atomically, renamed before the JSON; when there is nothing to
+    /// buffer (<see cref="BufferLength"/> is 0) no <c>.bin</c> is written.
     /// </summary>
     /// <param name="path">The file; an existing one is replaced. Its folder must exist.</param>
     /// <exception cref="ArgumentNullException"><paramref name="path"/> is null.</exception>
@@ -186,6 +196,13 @@ public sealed class GltfStreamWriter : IDisposable
         if (string.Equals(Path.GetFullPath(binPath), Path.GetFullPath(path), StringComparison.Ordinal))
         {
             throw new ArgumentException("The buffer file would be the glTF file itself; give the glTF file another extension than .bin.", nameof(path));
+        }
+
+        if (BufferLength == 0)
+        {
+            // Nothing to buffer (no bone mesh, no animation): the JSON names no buffer and no .bin is written.
+            OutputTargets.ToFile(path, stream => Complete(stream, Stream.Null, Path.GetFileName(binPath)));
+            return;
         }
 
         using var bin = SafeFileOutput.Open(binPath);
@@ -219,7 +236,7 @@ public sealed class GltfStreamWriter : IDisposable
     {
         byte[] json = GltfJson.Write(plan, Options, uri: null);
         int jsonLength = (json.Length + 3) & ~3;
-        long total = 12 + 8 + jsonLength + 8 + plan.BufferLength;
+        long total = 12 + 8 + jsonLength + (plan.BufferLength > 0 ? 8 + plan.BufferLength : 0);
         if (total > uint.MaxValue)
         {
             throw new ArgumentException($"{_sourceName}: the GLB would exceed 4 GiB; export fewer frames.");
@@ -238,6 +255,11 @@ public sealed class GltfStreamWriter : IDisposable
             output.WriteByte((byte)' ');
         }
 
+        if (plan.BufferLength == 0)
+        {
+            return; // glTF wants no BIN chunk rather than an empty one
+        }
+
         BinaryPrimitives.WriteUInt32LittleEndian(header, (uint)plan.BufferLength);
         BinaryPrimitives.WriteUInt32LittleEndian(header[4..], BinChunk);
         output.Write(header[..8]);
@@ -247,6 +269,12 @@ public sealed class GltfStreamWriter : IDisposable
     private void WriteEmbedded(Stream output, GltfPlan plan)
     {
         byte[] json = GltfJson.Write(plan, Options, GltfJson.UriPlaceholder);
+        if (plan.BufferLength == 0)
+        {
+            output.Write(json); // no buffer, so no URI to fill in
+            return;
+        }
+
         int at = json.AsSpan().LastIndexOf(Encoding.ASCII.GetBytes(GltfJson.UriPlaceholder));
         output.Write(json, 0, at);
         output.Write("data:application/octet-stream;base64,"u8);

@@ -19,7 +19,9 @@ namespace BvhAnimator.Output;
 /// under <see cref="GltfWriteOptions.TranslationMode"/>. So a viewer's world positions at a frame's time are
 /// <see cref="ForwardKinematics.ComputePositions(ReadOnlySpan{double}, Span{Vector3d})"/>'s to float32 precision, and
 /// between frames <see cref="PoseSampler"/>'s (glTF's LINEAR is slerp for rotations). A take without frames or
-/// channels has no animation; a frame time of 0 with more than one frame is refused (glTF times must increase).
+/// channels has no animation, and without a bone mesh as well no buffer at all (glTF allows no empty accessor, buffer
+/// view, buffer or GLB BIN chunk: the file is then nodes only, and no <c>.bin</c> is written); a frame time of 0 with
+/// more than one frame is refused (glTF times must increase).
 /// </para>
 /// <para>
 /// <b>Bone mesh</b> (<see cref="GltfWriteOptions.BoneMesh"/>): per root, a mesh of octahedra along the bones in the

@@ -89,6 +89,12 @@ internal sealed class GltfTestReader
             Assert.Equal(0x4E4F534Au, BinaryPrimitives.ReadUInt32LittleEndian(bytes.AsSpan(16)));
             Assert.Equal(0, jsonLength % 4);
             int bin = 20 + jsonLength;
+            if (bytes.Length == bin)
+            {
+                Assert.False(JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement.TryGetProperty("buffers", out _), "a buffer without a BIN chunk");
+                return new GltfTestReader(JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement, []);
+            }
+
             int binLength = (int)BinaryPrimitives.ReadUInt32LittleEndian(bytes.AsSpan(bin));
             Assert.Equal(0x004E4942u, BinaryPrimitives.ReadUInt32LittleEndian(bytes.AsSpan(bin + 4)));
             Assert.Equal(bytes.Length, bin + 8 + binLength);
@@ -97,6 +103,11 @@ internal sealed class GltfTestReader
         }
 
         JsonElement root = JsonDocument.Parse(bytes).RootElement;
+        if (!root.TryGetProperty("buffers", out _))
+        {
+            return new GltfTestReader(root, []);
+        }
+
         string uri = root.GetProperty("buffers")[0].GetProperty("uri").GetString()!;
         const string prefix = "data:application/octet-stream;base64,";
         byte[] buffer = uri.StartsWith(prefix, StringComparison.Ordinal)

@@ -260,6 +260,80 @@ public sealed class GltfExportTests
         Assert.Equal(2, gltf.Root.GetProperty("skins").GetArrayLength());
     }
 
+    /// <summary>Takes with nothing to animate: a skeleton without channels (3 frames), and a take of 0 frames.</summary>
+    internal static readonly string[] DegenerateTakes =
+    [
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 0\n JOINT Spine\n {\n  OFFSET 0 1 0\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n\n\n\n",
+        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n",
+    ];
+
+    /// <summary>Every degenerate take, with and without the bone mesh, in each container.</summary>
+    public static TheoryData<int, bool, GltfFormat> DegenerateCases()
+    {
+        var cases = new TheoryData<int, bool, GltfFormat>();
+        for (int take = 0; take < DegenerateTakes.Length; take++)
+        {
+            foreach (bool mesh in new[] { true, false })
+            {
+                foreach (GltfFormat format in Enum.GetValues<GltfFormat>())
+                {
+                    cases.Add(take, mesh, format);
+                }
+            }
+        }
+
+        return cases;
+    }
+
+    [Theory]
+    [MemberData(nameof(DegenerateCases))]
+    public void WriteFile_DegenerateTake_NoEmptyAccessorBufferViewBufferOrBinChunk(int take, bool mesh, GltfFormat format)
+    {
+        BvhData data = BvhParser.ParseText(DegenerateTakes[take], "take.bvh");
+        string folder = Directory.CreateTempSubdirectory("gltf-degenerate-").FullName;
+        try
+        {
+            string path = Path.Combine(folder, format == GltfFormat.Binary ? "take.glb" : "take.gltf");
+            GltfWriter.WriteFile(data, path, new GltfWriteOptions { Format = format, BoneMesh = mesh });
+
+            byte[] bytes = File.ReadAllBytes(path);
+            JsonElement root;
+            if (format == GltfFormat.Binary)
+            {
+                int jsonLength = BitConverter.ToInt32(bytes, 12);
+                root = JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement;
+                bool hasBin = bytes.Length > 20 + jsonLength;
+                Assert.Equal(root.TryGetProperty("buffers", out _), hasBin);
+                Assert.True(!hasBin || BitConverter.ToInt32(bytes, 20 + jsonLength) > 0, "an empty BIN chunk");
+            }
+            else
+            {
+                root = JsonDocument.Parse(bytes).RootElement;
+            }
+
+            foreach (JsonProperty property in root.EnumerateObject().Where(p => p.Value.ValueKind == JsonValueKind.Array))
+            {
+                Assert.True(property.Value.GetArrayLength() > 0, $"an empty '{property.Name}' array");
+            }
+
+            foreach ((string array, string field) in new[] { ("accessors", "count"), ("bufferViews", "byteLength"), ("buffers", "byteLength") })
+            {
+                if (root.TryGetProperty(array, out JsonElement items))
+                {
+                    Assert.All(items.EnumerateArray(), item => Assert.True(item.GetProperty(field).GetInt64() > 0, $"a '{array}' entry with {field} 0"));
+                }
+            }
+
+            Assert.Equal(root.TryGetProperty("buffers", out _), mesh);
+            Assert.Equal(format == GltfFormat.SeparateBuffer && mesh, File.Exists(Path.Combine(folder, "take.bin")));
+            Assert.Equal(data.Joints.Count + (mesh ? 1 : 0), GltfTestReader.Load(path).NodeCount);
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
+    }
+
     [Fact]
     public void Write_SeparateBufferToOneStream_Throws()
     {

@@ -18,6 +18,13 @@ public sealed class GltfToolTests(ITestOutputHelper output)
     public void Validator_SharedFiles_NoErrorsOrWarnings() => Validate(Path.Combine(TestPaths.SharedDataDir, "bvh"));
 
     [GltfToolsFact]
+    public void Validator_DegenerateTakesWithAndWithoutMesh_NoErrorsOrWarnings()
+    {
+        BvhData[] takes = [.. GltfExportTests.DegenerateTakes.Select((text, i) => BvhParser.ParseText(text, $"degenerate{i}.bvh"))];
+        Validate(takes, true, false);
+    }
+
+    [GltfToolsFact]
     public void ThreeJs_RepositoryFiles_WorldPositionsMatchForwardKinematics()
     {
         foreach (string name in GltfExportTests.Files(Path.Combine(TestPaths.DataDir, "bvh")))
@@ -46,20 +53,26 @@ public sealed class GltfToolTests(ITestOutputHelper output)
     }
 
     /// <summary>Exports every file of a folder as .glb, .gltf (embedded) and .gltf + .bin, and validates them all in one run.</summary>
-    private void Validate(string folder)
+    private void Validate(string folder) =>
+        Validate([.. GltfExportTests.Files(folder).Select(name => BvhParser.ParseFile(Path.Combine(folder, name)))], true);
+
+    /// <summary>Exports every take, with and/or without the bone mesh, as .glb, .gltf (embedded) and .gltf + .bin (in add mode), and validates them all in one run.</summary>
+    private void Validate(IReadOnlyList<BvhData> takes, params bool[] meshes)
     {
         string work = Directory.CreateTempSubdirectory("gltf-validate-").FullName;
         try
         {
             var files = new List<string>();
-            foreach (string name in GltfExportTests.Files(folder))
+            foreach (BvhData data in takes)
             {
-                BvhData data = BvhParser.ParseFile(Path.Combine(folder, name));
-                string stem = Path.Combine(work, Path.GetFileNameWithoutExtension(name));
-                GltfWriter.WriteFile(data, stem + ".glb");
-                GltfWriter.WriteFile(data, stem + ".gltf", new GltfWriteOptions { Format = GltfFormat.Embedded });
-                GltfWriter.WriteFile(data, stem + "-bin.gltf", new GltfWriteOptions { Format = GltfFormat.SeparateBuffer, TranslationMode = BvhTranslationMode.Add });
-                files.AddRange([stem + ".glb", stem + ".gltf", stem + "-bin.gltf"]);
+                foreach (bool mesh in meshes)
+                {
+                    string stem = Path.Combine(work, Path.GetFileNameWithoutExtension(data.SourceName) + (mesh ? "" : "-no-mesh"));
+                    GltfWriter.WriteFile(data, stem + ".glb", new GltfWriteOptions { BoneMesh = mesh });
+                    GltfWriter.WriteFile(data, stem + ".gltf", new GltfWriteOptions { Format = GltfFormat.Embedded, BoneMesh = mesh });
+                    GltfWriter.WriteFile(data, stem + "-bin.gltf", new GltfWriteOptions { Format = GltfFormat.SeparateBuffer, TranslationMode = BvhTranslationMode.Add, BoneMesh = mesh });
+                    files.AddRange([stem + ".glb", stem + ".gltf", stem + "-bin.gltf"]);
+                }
             }
 
             string[] lines = GltfTools.Run("validate.mjs", [.. files]).Split('\n', StringSplitOptions.RemoveEmptyEntries);

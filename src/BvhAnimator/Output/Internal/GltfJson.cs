@@ -11,6 +11,10 @@ internal static class GltfJson
     public const string UriPlaceholder = "@@BVHANIMATOR-GLTF-BUFFER-URI@@";
 
     /// <summary>The document as UTF-8; <paramref name="uri"/> is the buffer's URI (null for a GLB's BIN chunk).</summary>
+    /// <remarks>
+    /// glTF forbids empty arrays and a buffer of 0 bytes: a plan without blocks (no bone mesh, no animation) has no
+    /// <c>accessors</c>, <c>bufferViews</c> nor <c>buffers</c>, and then the URI is not written.
+    /// </remarks>
     public static byte[] Write(GltfPlan plan, GltfWriteOptions options, string? uri)
     {
         var buffer = new ArrayBufferWriter<byte>();
@@ -27,16 +31,20 @@ internal static class GltfJson
             WriteMeshes(json, plan);
             WriteAnimation(json, plan, options);
             WriteAccessors(json, plan);
-            json.WriteStartArray("buffers");
-            json.WriteStartObject();
-            json.WriteNumber("byteLength", plan.BufferLength);
-            if (uri is not null)
+            if (plan.BufferLength > 0)
             {
-                json.WriteString("uri", uri);
+                json.WriteStartArray("buffers");
+                json.WriteStartObject();
+                json.WriteNumber("byteLength", plan.BufferLength);
+                if (uri is not null)
+                {
+                    json.WriteString("uri", uri);
+                }
+
+                json.WriteEndObject();
+                json.WriteEndArray();
             }
 
-            json.WriteEndObject();
-            json.WriteEndArray();
             json.WriteEndObject();
         }
 
@@ -200,6 +208,11 @@ internal static class GltfJson
     /// <summary>The accessors, and one buffer view per accessor at the same index.</summary>
     private static void WriteAccessors(Utf8JsonWriter json, GltfPlan plan)
     {
+        if (plan.Blocks.Count == 0)
+        {
+            return;
+        }
+
         json.WriteStartArray("accessors");
         for (int a = 0; a < plan.Blocks.Count; a++)
         {
