@@ -1,5 +1,4 @@
 using System.Globalization;
-using System.Text;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator;
@@ -27,13 +26,12 @@ namespace BvhAnimator;
 /// differs from the hierarchy's channels (naming the column, what the hierarchy has there and, for a
 /// column out of place, where it belongs), a row with too few or too many fields, a frame number out of
 /// sequence, a value that is not a number or not finite (<c>nan</c>, <c>inf</c>, <c>1e999</c>), bytes that
-/// are not UTF-8.
+/// are not UTF-8 (from a file or stream: at the first bad byte's line and column).
 /// </para>
 /// </remarks>
 public static class ChannelTableReader
 {
     private const NumberStyles NumberStyle = NumberStyles.AllowLeadingSign | NumberStyles.AllowDecimalPoint | NumberStyles.AllowExponent;
-    private static readonly UTF8Encoding s_strictUtf8 = new(encoderShouldEmitUTF8Identifier: false, throwOnInvalidBytes: true);
 
     /// <summary>Reads a channel table from a file (UTF-8).</summary>
     /// <param name="path">The file's path; messages name it as given.</param>
@@ -66,7 +64,9 @@ public static class ChannelTableReader
     public static BvhData Read(Stream stream, BvhSkeleton skeleton, double frameTime, string sourceName = "<stream>")
     {
         ArgumentNullException.ThrowIfNull(stream);
-        using var reader = new StreamReader(stream, s_strictUtf8, detectEncodingFromByteOrderMarks: false, bufferSize: 1 << 16, leaveOpen: true);
+        // Not a StreamReader: it throws on invalid UTF-8 for its whole buffer, before the table's reader has seen any of
+        // it, so the error could not name the bad byte's line and column.
+        using var reader = new StrictUtf8Reader(stream);
         return Read(reader, skeleton, frameTime, sourceName);
     }
 

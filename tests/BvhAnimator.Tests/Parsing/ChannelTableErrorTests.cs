@@ -91,6 +91,44 @@ public sealed class ChannelTableErrorTests
         Assert.Contains("expected UTF-8 text", e.Reason, StringComparison.Ordinal);
     }
 
+    [Theory]
+    [InlineData("\n", new byte[] { 0xFF })]
+    [InlineData("\r\n", new byte[] { 0xC3, 0x28 })]
+    [InlineData("\r", new byte[] { 0xED, 0xA0, 0x80 })]
+    public void Read_InvalidUtf8DeepInALargeFile_ErrorAtTheBadByte(string lineEnd, byte[] bad)
+    {
+        // About 700 KB: the bad byte is far beyond the first read buffer (64 KiB); the header's two- and four-byte
+        // characters (a 24,000-character joint name, twice) straddle a buffer boundary on the way.
+        string name = "Arm, " + string.Concat(Enumerable.Repeat("\u00e9\U0001F600", 8000));
+        var table = new StringBuilder(Header.Replace("Arm, left", name, StringComparison.Ordinal) + lineEnd);
+        for (int f = 0; f < 20_000; f++)
+        {
+            table.Append(f).Append(",0,1,2,3,4,5").Append(lineEnd);
+        }
+
+        byte[] head = Encoding.UTF8.GetBytes(table.ToString() + "20000,0,1,2,");
+        byte[] bytes = [.. head, .. bad, .. "3,4,5"u8, .. Encoding.UTF8.GetBytes(lineEnd)];
+        BvhSkeleton skeleton = BvhParser.ParseText(Hierarchy.Replace("Arm, left", name, StringComparison.Ordinal)).Skeleton;
+        string path = Path.Combine(Path.GetTempPath(), $"bad-utf8-{Guid.NewGuid():N}.csv");
+        File.WriteAllBytes(path, bytes);
+        try
+        {
+            using var stream = new MemoryStream(bytes);
+            BvhFormatException fromStream = Assert.Throws<BvhFormatException>(() => ChannelTableReader.Read(stream, skeleton, 0.1, "t.csv"));
+            BvhFormatException fromFile = Assert.Throws<BvhFormatException>(() => ChannelTableReader.ReadFile(path, skeleton, 0.1));
+
+            foreach (BvhFormatException e in new[] { fromStream, fromFile })
+            {
+                Assert.Equal((20_002, 13), (e.Line, e.Column));
+                Assert.Contains("expected UTF-8 text", e.Reason, StringComparison.Ordinal);
+            }
+        }
+        finally
+        {
+            File.Delete(path);
+        }
+    }
+
     [Fact]
     public void ReadText_FieldLongerThan64KiB_Error()
     {

@@ -26,6 +26,7 @@ internal sealed class CsvRecordReader
     private bool _started;
     private int _line = 1;
     private int _column = 1;
+    private bool _afterCr;
 
     public CsvRecordReader(TextReader reader, string source)
     {
@@ -192,17 +193,20 @@ internal sealed class CsvRecordReader
             return c;
         }
 
+        // A CR ends its line at once and the LF of a CR LF pair counts for nothing, so that nothing is read ahead here:
+        // the line and column are always those of the next character, even when reading it fails (bytes that are not UTF-8).
         _position++;
-        if (c == '\n' || (c == '\r' && Peek() != '\n'))
+        if (c == '\r' || (c == '\n' && !_afterCr))
         {
             _line++;
             _column = 1;
         }
-        else
+        else if (c != '\n')
         {
             _column++;
         }
 
+        _afterCr = c == '\r';
         return c;
     }
 
