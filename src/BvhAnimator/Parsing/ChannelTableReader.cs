@@ -85,8 +85,8 @@ public static class ChannelTableReader
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
         CheckFrameTime(frameTime);
-        var csv = new CsvRecordReader(reader, sourceName);
         string[] names = ChannelColumns.Names(skeleton);
+        var csv = new CsvRecordReader(reader, sourceName, maxFields: names.Length + 3); // frame, time, the channels, and one too many for the message
         ChannelTableHeader.Check(csv, names, sourceName);
         double[] motion = ReadRows(csv, names, sourceName, out int frames);
         return new BvhData(skeleton, frames, frameTime, motion, sourceName);

@@ -7,7 +7,9 @@ internal readonly record struct CsvField(int Start, int Length, int Line, int Co
 /// Reads RFC 4180 CSV records one at a time, with the 1-based line and column of each field: fields
 /// separated by commas, optionally quoted (<c>"a, ""b"""</c>), records ending with LF, CR LF or CR (a
 /// quoted field may hold them). A UTF-8 byte order mark at the start is skipped. Fields are capped at
-/// 64 KiB and records at 16 Mi characters, so memory stays bounded whatever the input.
+/// 64 KiB and records at 16 Mi characters, and fields past <c>maxFields</c> are counted but neither kept nor
+/// their text stored, so memory stays bounded by what the caller can use whatever the input (a line of
+/// 16 million commas is 16 million fields).
 /// </summary>
 internal sealed class CsvRecordReader
 {
@@ -20,7 +22,10 @@ internal sealed class CsvRecordReader
     private readonly List<CsvField> _fields = [];
     private char[] _text = new char[1024];
     private int _textLength;
-    private int _fieldStart;
+    private readonly int _maxFields;
+    private int _count;
+    private int _recordLength;
+    private int _fieldLength;
     private int _position;
     private int _end;
     private bool _started;
@@ -28,14 +33,18 @@ internal sealed class CsvRecordReader
     private int _column = 1;
     private bool _afterCr;
 
-    public CsvRecordReader(TextReader reader, string source)
+    /// <param name="reader">The text.</param>
+    /// <param name="source">The name used in messages.</param>
+    /// <param name="maxFields">How many fields of a record are kept (<see cref="Field"/> and <see cref="Text"/>); later ones are only counted.</param>
+    public CsvRecordReader(TextReader reader, string source, int maxFields = int.MaxValue)
     {
         _reader = reader;
         _source = source;
+        _maxFields = Math.Max(maxFields, 1);
     }
 
-    /// <summary>The number of fields of the record read last.</summary>
-    public int Count => _fields.Count;
+    /// <summary>The number of fields of the record read last, kept or not.</summary>
+    public int Count => _count;
 
     /// <summary>The record's first line.</summary>
     public int Line => _fields.Count > 0 ? _fields[0].Line : _line;
@@ -46,7 +55,7 @@ internal sealed class CsvRecordReader
     /// <summary>Whether the record read last is an empty line.</summary>
     public bool IsBlank { get; private set; }
 
-    /// <summary>A field of the record read last.</summary>
+    /// <summary>A field of the record read last (one of the first <c>maxFields</c>).</summary>
     public CsvField Field(int index) => _fields[index];
 
     /// <summary>The unquoted text of a field of the record read last.</summary>
@@ -59,6 +68,8 @@ internal sealed class CsvRecordReader
     {
         _fields.Clear();
         _textLength = 0;
+        _count = 0;
+        _recordLength = 0;
         if (Peek() < 0)
         {
             return false;
@@ -69,7 +80,8 @@ internal sealed class CsvRecordReader
         {
             int line = _line;
             int column = _column;
-            int start = _fieldStart = _textLength;
+            int start = _textLength;
+            _fieldLength = 0;
             quoted = Peek() == '"';
             if (quoted)
             {
@@ -80,8 +92,12 @@ internal sealed class CsvRecordReader
                 ReadUnquoted();
             }
 
-            _fields.Add(new CsvField(start, _textLength - start, line, column));
-            if (_textLength + _fields.Count > MaxRecordLength)
+            if (_count++ < _maxFields)
+            {
+                _fields.Add(new CsvField(start, _textLength - start, line, column));
+            }
+
+            if (_recordLength + _count > MaxRecordLength)
             {
                 // Commas count too: a line of empty fields is as long as its commas.
                 BvhFormatException.Throw(_source, Line, 1, $"expected a line of at most 16 Mi characters ({MaxRecordLength}), found a longer one");
@@ -101,7 +117,7 @@ internal sealed class CsvRecordReader
 
             End = (_line, _column);
             ReadLineEnd();
-            IsBlank = _fields.Count == 1 && _fields[0].Length == 0 && !quoted;
+            IsBlank = _count == 1 && _fields[0].Length == 0 && !quoted;
             return true;
         }
     }
@@ -156,14 +172,21 @@ internal sealed class CsvRecordReader
 
     private void Append(char c, int line, int column)
     {
-        if (_textLength - _fieldStart >= MaxFieldLength)
+        if (_fieldLength >= MaxFieldLength)
         {
             BvhFormatException.Throw(_source, line, column, $"expected a field of at most 64 KiB ({MaxFieldLength} characters), found a longer one");
         }
 
-        if (_textLength >= MaxRecordLength)
+        if (_recordLength >= MaxRecordLength)
         {
             BvhFormatException.Throw(_source, Line, 1, $"expected a line of at most 16 Mi characters ({MaxRecordLength}), found a longer one");
+        }
+
+        _fieldLength++;
+        _recordLength++;
+        if (_count >= _maxFields)
+        {
+            return; // a field past those kept: counted, its text not stored
         }
 
         if (_textLength == _text.Length)
