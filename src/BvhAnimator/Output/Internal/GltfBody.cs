@@ -42,24 +42,33 @@ internal sealed class GltfBody
         }
     }
 
+    /// <summary>The mesh's blocks in the plan's order: positions, normals, joints, weights, inverse bind matrices, each computed as it is written.</summary>
     private void WriteMesh(GltfBoneMesh mesh)
     {
-        foreach (float v in mesh.Positions)
+        Span<float> positions = stackalloc float[3 * GltfBoneMesh.VerticesPerBone];
+        Span<float> normals = stackalloc float[3 * GltfBoneMesh.VerticesPerBone];
+        for (int b = 0; b < mesh.BoneCount; b++)
         {
-            Float(v);
+            mesh.Fill(b, positions, normals);
+            Floats(positions);
         }
 
-        foreach (float v in mesh.Normals)
+        for (int b = 0; b < mesh.BoneCount; b++)
         {
-            Float(v);
+            mesh.Fill(b, positions, normals);
+            Floats(normals);
         }
 
-        foreach (ushort joint in mesh.Joints)
+        for (int b = 0; b < mesh.BoneCount; b++)
         {
-            Room(8);
-            BinaryPrimitives.WriteUInt16LittleEndian(_block.AsSpan(_used), joint);
-            _block.AsSpan(_used + 2, 6).Clear();
-            _used += 8;
+            ushort joint = mesh.JointOf(b);
+            for (int v = 0; v < GltfBoneMesh.VerticesPerBone; v++)
+            {
+                Room(8);
+                BinaryPrimitives.WriteUInt16LittleEndian(_block.AsSpan(_used), joint);
+                _block.AsSpan(_used + 2, 6).Clear();
+                _used += 8;
+            }
         }
 
         for (int v = 0; v < mesh.VertexCount; v++)
@@ -70,9 +79,11 @@ internal sealed class GltfBody
             Float(0f);
         }
 
-        foreach (float v in mesh.InverseBindMatrices)
+        Span<float> matrix = stackalloc float[16];
+        for (int k = 0; k < mesh.Count; k++)
         {
-            Float(v);
+            mesh.InverseBindMatrix(k, matrix);
+            Floats(matrix);
         }
     }
 

@@ -5,83 +5,112 @@ namespace BvhAnimator.Internal;
 /// per bone of non-zero length, an octahedron from the parent joint to the child, flat-shaded (3 vertices per
 /// face, 8 faces), each vertex weighted 1 to the parent; and the tree's inverse bind matrices.
 /// </summary>
-/// <remarks>Coordinates are the rest pose's world coordinates (the skinned mesh node has no transform).</remarks>
+/// <remarks>
+/// Coordinates are the rest pose's world coordinates (the skinned mesh node has no transform). Nothing is held but
+/// the bones' node indices: each bone's 24 vertices are computed again when written (<see cref="Fill"/>), so a
+/// skeleton of 60,000 joints (a 70 MB mesh) costs no more memory than its rest positions.
+/// </remarks>
 internal sealed class GltfBoneMesh
 {
+    /// <summary>Vertices per bone: 8 triangles.</summary>
+    public const int VerticesPerBone = 24;
+
     /// <summary>Where the octahedron's waist sits along the bone, as a fraction of its length.</summary>
     private const double Waist = 0.15;
 
     /// <summary>The waist's half-width as a fraction of the bone's length, when no radius is given.</summary>
     private const double DefaultRadiusRatio = 0.08;
 
-    private GltfBoneMesh(float[] positions, float[] normals, ushort[] joints, float[] inverseBindMatrices)
+    private readonly IReadOnlyList<BvhJoint> _joints;
+    private readonly Vector3d[] _rest;
+    private readonly int[] _bones;
+    private readonly double? _radius;
+
+    private GltfBoneMesh(IReadOnlyList<BvhJoint> joints, Vector3d[] rest, int first, int count, int[] bones, double? radius)
     {
-        Positions = positions;
-        Normals = normals;
-        Joints = joints;
-        InverseBindMatrices = inverseBindMatrices;
+        _joints = joints;
+        _rest = rest;
+        First = first;
+        Count = count;
+        _bones = bones;
+        _radius = radius;
+        Span<float> positions = stackalloc float[3 * VerticesPerBone];
+        Span<float> normals = stackalloc float[3 * VerticesPerBone];
+        double[] min = [double.MaxValue, double.MaxValue, double.MaxValue];
+        double[] max = [double.MinValue, double.MinValue, double.MinValue];
+        for (int b = 0; b < bones.Length; b++)
+        {
+            Fill(b, positions, normals);
+            for (int i = 0; i < positions.Length; i++)
+            {
+                min[i % 3] = Math.Min(min[i % 3], positions[i]);
+                max[i % 3] = Math.Max(max[i % 3], positions[i]);
+            }
+        }
+
+        Min = min;
+        Max = max;
     }
 
-    /// <summary>x, y, z per vertex.</summary>
-    public float[] Positions { get; }
+    /// <summary>The tree's first node (its root).</summary>
+    public int First { get; }
 
-    /// <summary>Unit face normals, x, y, z per vertex.</summary>
-    public float[] Normals { get; }
+    /// <summary>The tree's number of nodes, the skin's joints.</summary>
+    public int Count { get; }
 
-    /// <summary>The joint (index into the skin's joints) per vertex; the other three JOINTS_0 slots are 0 with weight 0.</summary>
-    public ushort[] Joints { get; }
-
-    /// <summary>One column-major 4x4 matrix per node of the tree, in HIERARCHY order: the inverse of its rest world transform.</summary>
-    public float[] InverseBindMatrices { get; }
+    /// <summary>The number of bones, each <see cref="VerticesPerBone"/> vertices.</summary>
+    public int BoneCount => _bones.Length;
 
     /// <summary>The number of vertices (a multiple of 3, non-indexed triangles).</summary>
-    public int VertexCount => Joints.Length;
+    public int VertexCount => VerticesPerBone * _bones.Length;
+
+    /// <summary>The per-axis minimum of the float32 positions.</summary>
+    public double[] Min { get; }
+
+    /// <summary>The per-axis maximum of the float32 positions.</summary>
+    public double[] Max { get; }
 
     /// <summary>Builds the mesh of the tree of nodes <paramref name="first"/> to <paramref name="first"/> + <paramref name="count"/> - 1.</summary>
     /// <returns>The mesh, or null when the tree has no bone of non-zero length.</returns>
     public static GltfBoneMesh? Build(IReadOnlyList<BvhJoint> joints, int first, int count, Vector3d[] rest, double? radius)
     {
-        var positions = new List<float>();
-        var normals = new List<float>();
-        var weightsTo = new List<ushort>();
+        var bones = new List<int>();
         for (int i = first + 1; i < first + count; i++)
         {
-            int parent = joints[i].Parent!.Index;
-            Vector3d from = rest[parent];
-            Vector3d to = rest[i];
-            double length = (to - from).Length;
-            if (!(length > 0.0) || !double.IsFinite(length))
+            double length = (rest[i] - rest[joints[i].Parent!.Index]).Length;
+            if (length > 0.0 && double.IsFinite(length))
             {
-                continue;
-            }
-
-            AddOctahedron(positions, normals, from, to, radius ?? (DefaultRadiusRatio * length));
-            for (int v = 0; v < 24; v++)
-            {
-                weightsTo.Add((ushort)(parent - first));
+                bones.Add(i);
             }
         }
 
-        if (weightsTo.Count == 0)
-        {
-            return null;
-        }
+        return bones.Count == 0 ? null : new GltfBoneMesh(joints, rest, first, count, [.. bones], radius);
+    }
 
-        float[] ibm = new float[16 * count];
-        for (int k = 0; k < count; k++)
-        {
-            Vector3d p = rest[first + k];
-            Span<float> m = ibm.AsSpan(16 * k, 16);
-            m[0] = 1f;
-            m[5] = 1f;
-            m[10] = 1f;
-            m[15] = 1f;
-            m[12] = (float)-p.X;
-            m[13] = (float)-p.Y;
-            m[14] = (float)-p.Z;
-        }
+    /// <summary>The skin's joint (index into the skin's joints) that bone <paramref name="bone"/>'s vertices are weighted to: its parent.</summary>
+    public ushort JointOf(int bone) => (ushort)(_joints[_bones[bone]].Parent!.Index - First);
 
-        return new GltfBoneMesh([.. positions], [.. normals], [.. weightsTo], ibm);
+    /// <summary>Bone <paramref name="bone"/>'s 24 vertices: x, y, z positions and unit face normals, 72 floats each.</summary>
+    public void Fill(int bone, Span<float> positions, Span<float> normals)
+    {
+        int i = _bones[bone];
+        Vector3d from = _rest[_joints[i].Parent!.Index];
+        Vector3d to = _rest[i];
+        AddOctahedron(positions, normals, from, to, _radius ?? (DefaultRadiusRatio * (to - from).Length));
+    }
+
+    /// <summary>Node <paramref name="k"/> of the tree's inverse bind matrix, column-major: the inverse of its rest world transform (a translation).</summary>
+    public void InverseBindMatrix(int k, Span<float> m)
+    {
+        Vector3d p = _rest[First + k];
+        m.Clear();
+        m[0] = 1f;
+        m[5] = 1f;
+        m[10] = 1f;
+        m[15] = 1f;
+        m[12] = (float)-p.X;
+        m[13] = (float)-p.Y;
+        m[14] = (float)-p.Z;
     }
 
     /// <summary>The rest-pose world positions of every node: the sums of OFFSETs from its root.</summary>
@@ -97,7 +126,7 @@ internal sealed class GltfBoneMesh
         return rest;
     }
 
-    private static void AddOctahedron(List<float> positions, List<float> normals, Vector3d from, Vector3d to, double radius)
+    private static void AddOctahedron(Span<float> positions, Span<float> normals, Vector3d from, Vector3d to, double radius)
     {
         Vector3d axis = to - from;
         Vector3d d = axis.Normalized();
@@ -113,17 +142,18 @@ internal sealed class GltfBoneMesh
             waist - (v * radius),
         ];
         Vector3d centre = waist;
+        int at = 0;
         for (int k = 0; k < 4; k++)
         {
             Vector3d a = ring[k];
             Vector3d b = ring[(k + 1) % 4];
-            AddFace(positions, normals, centre, from, b, a);
-            AddFace(positions, normals, centre, to, a, b);
+            AddFace(positions, normals, ref at, centre, from, b, a);
+            AddFace(positions, normals, ref at, centre, to, a, b);
         }
     }
 
-    /// <summary>Adds a triangle wound counter-clockwise seen from outside (away from <paramref name="centre"/>) with its flat normal.</summary>
-    private static void AddFace(List<float> positions, List<float> normals, Vector3d centre, Vector3d a, Vector3d b, Vector3d c)
+    /// <summary>Adds a triangle wound counter-clockwise seen from outside (away from <paramref name="centre"/>) with its flat normal, at float <paramref name="at"/>.</summary>
+    private static void AddFace(Span<float> positions, Span<float> normals, ref int at, Vector3d centre, Vector3d a, Vector3d b, Vector3d c)
     {
         var n = Vector3d.Cross(b - a, c - a);
         if (Vector3d.Dot(n, ((a + b + c) / 3.0) - centre) < 0.0)
@@ -135,12 +165,13 @@ internal sealed class GltfBoneMesh
         n = n.Normalized();
         foreach (Vector3d p in (ReadOnlySpan<Vector3d>)[a, b, c])
         {
-            positions.Add((float)p.X);
-            positions.Add((float)p.Y);
-            positions.Add((float)p.Z);
-            normals.Add((float)n.X);
-            normals.Add((float)n.Y);
-            normals.Add((float)n.Z);
+            positions[at] = (float)p.X;
+            positions[at + 1] = (float)p.Y;
+            positions[at + 2] = (float)p.Z;
+            normals[at] = (float)n.X;
+            normals[at + 1] = (float)n.Y;
+            normals[at + 2] = (float)n.Z;
+            at += 3;
         }
     }
 }

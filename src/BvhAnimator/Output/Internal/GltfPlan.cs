@@ -104,8 +104,7 @@ internal sealed class GltfPlan
             }
 
             int n = mesh.VertexCount;
-            (double[] min, double[] max) = Bounds(mesh.Positions);
-            int positions = Add(12L * n, ArrayBuffer, Float, n, "VEC3", min, max);
+            int positions = Add(12L * n, ArrayBuffer, Float, n, "VEC3", mesh.Min, mesh.Max);
             int normals = Add(12L * n, ArrayBuffer, Float, n, "VEC3", null, null);
             int jointIndices = Add(8L * n, ArrayBuffer, UnsignedShort, n, "VEC4", null, null);
             int weights = Add(16L * n, ArrayBuffer, Float, n, "VEC4", null, null);
@@ -124,18 +123,5 @@ internal sealed class GltfPlan
         }
 
         return _blocks.Count - 1;
-    }
-
-    private static (double[] Min, double[] Max) Bounds(float[] xyz)
-    {
-        double[] min = [double.MaxValue, double.MaxValue, double.MaxValue];
-        double[] max = [double.MinValue, double.MinValue, double.MinValue];
-        for (int i = 0; i < xyz.Length; i++)
-        {
-            min[i % 3] = Math.Min(min[i % 3], xyz[i]);
-            max[i % 3] = Math.Max(max[i % 3], xyz[i]);
-        }
-
-        return (min, max);
     }
 }
