@@ -1,5 +1,4 @@
 using System.Buffers.Binary;
-using System.Text;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
@@ -164,7 +163,7 @@ public sealed class GltfStreamWriter : IDisposable
 
         _completed = true;
         GltfPlan plan = Plan();
-        json.Write(GltfJson.Write(plan, Options, bufferUri));
+        GltfJson.Write(json, plan, Options, bufferUri);
         json.Flush();
         GltfBody.Write(buffer, plan, _frameTime, _keys);
         buffer.Flush();
@@ -234,8 +233,10 @@ public sealed class GltfStreamWriter : IDisposable
 
     private void WriteGlb(Stream output, GltfPlan plan)
     {
-        byte[] json = GltfJson.Write(plan, Options, uri: null);
-        int jsonLength = (json.Length + 3) & ~3;
+        // The JSON is written twice, to nowhere for its length (the header needs it) and then to the output: a large
+        // skeleton's JSON (30 MB for 60,000 joints) is never held.
+        long jsonBytes = GltfJson.Length(plan, Options);
+        long jsonLength = (jsonBytes + 3) & ~3L;
         long total = 12 + 8 + jsonLength + (plan.BufferLength > 0 ? 8 + plan.BufferLength : 0);
         if (total > uint.MaxValue)
         {
@@ -249,8 +250,8 @@ public sealed class GltfStreamWriter : IDisposable
         BinaryPrimitives.WriteUInt32LittleEndian(header[12..], (uint)jsonLength);
         BinaryPrimitives.WriteUInt32LittleEndian(header[16..], JsonChunk);
         output.Write(header);
-        output.Write(json);
-        for (int i = json.Length; i < jsonLength; i++)
+        GltfJson.Write(output, plan, Options, uri: null);
+        for (long i = jsonBytes; i < jsonLength; i++)
         {
             output.WriteByte((byte)' ');
         }
@@ -266,22 +267,12 @@ public sealed class GltfStreamWriter : IDisposable
         GltfBody.Write(output, plan, _frameTime, _keys);
     }
 
-    private void WriteEmbedded(Stream output, GltfPlan plan)
-    {
-        byte[] json = GltfJson.Write(plan, Options, GltfJson.UriPlaceholder);
-        if (plan.BufferLength == 0)
+    private void WriteEmbedded(Stream output, GltfPlan plan) =>
+        GltfJson.Write(output, plan, Options, uri: null, embed: stream =>
         {
-            output.Write(json); // no buffer, so no URI to fill in
-            return;
-        }
-
-        int at = json.AsSpan().LastIndexOf(Encoding.ASCII.GetBytes(GltfJson.UriPlaceholder));
-        output.Write(json, 0, at);
-        output.Write("data:application/octet-stream;base64,"u8);
-        var base64 = new Base64WriteStream(output);
-        GltfBody.Write(base64, plan, _frameTime, _keys);
-        base64.Complete();
-        int after = at + GltfJson.UriPlaceholder.Length;
-        output.Write(json, after, json.Length - after);
-    }
+            stream.Write("data:application/octet-stream;base64,"u8);
+            var base64 = new Base64WriteStream(stream);
+            GltfBody.Write(base64, plan, _frameTime, _keys);
+            base64.Complete();
+        });
 }

@@ -1,4 +1,3 @@
-using System.Buffers;
 using System.Text.Json;
 using BvhAnimator.Output;
 
@@ -7,48 +6,71 @@ namespace BvhAnimator.Internal;
 /// <summary>Writes the glTF JSON document for a <see cref="GltfPlan"/> with <see cref="Utf8JsonWriter"/> (no reflection).</summary>
 internal static class GltfJson
 {
-    /// <summary>Stands for the buffer's URI in the JSON, so that the document can be split around it; the buffer is written last.</summary>
-    public const string UriPlaceholder = "@@BVHANIMATOR-GLTF-BUFFER-URI@@";
+    /// <summary>The length in bytes of the document <see cref="Write"/> writes for a GLB (no URI), found by writing it to nowhere.</summary>
+    public static long Length(GltfPlan plan, GltfWriteOptions options)
+    {
+        var counter = new CountingStream();
+        Write(counter, plan, options, uri: null);
+        return counter.Count;
+    }
 
-    /// <summary>The document as UTF-8; <paramref name="uri"/> is the buffer's URI (null for a GLB's BIN chunk).</summary>
+    /// <summary>
+    /// Writes the document as UTF-8 to <paramref name="output"/>, through a small buffer flushed as it fills (a skeleton of
+    /// 60,000 joints makes some 30 MB of JSON, never held). <paramref name="uri"/> is the buffer's URI (null for a GLB's
+    /// BIN chunk); or <paramref name="embed"/> writes the URI's characters itself, straight to the stream, between the
+    /// quotes (a data URI of the whole buffer, base64).
+    /// </summary>
     /// <remarks>
     /// glTF forbids empty arrays and a buffer of 0 bytes: a plan without blocks (no bone mesh, no animation) has no
-    /// <c>accessors</c>, <c>bufferViews</c> nor <c>buffers</c>, and then the URI is not written.
+    /// <c>accessors</c>, <c>bufferViews</c> nor <c>buffers</c>, and then no URI is written.
     /// </remarks>
-    public static byte[] Write(GltfPlan plan, GltfWriteOptions options, string? uri)
+    public static void Write(Stream output, GltfPlan plan, GltfWriteOptions options, string? uri, Action<Stream>? embed = null)
     {
-        var buffer = new ArrayBufferWriter<byte>();
-        using (var json = new Utf8JsonWriter(buffer, new JsonWriterOptions { Indented = false, SkipValidation = false }))
+        using var json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, SkipValidation = false });
+        json.WriteStartObject();
+        json.WriteStartObject("asset");
+        json.WriteString("version", "2.0");
+        json.WriteString("generator", "BvhAnimator");
+        json.WriteEndObject();
+        json.WriteNumber("scene", 0);
+        WriteScene(json, plan);
+        WriteNodes(json, plan);
+        WriteMeshes(json, plan);
+        WriteAnimation(json, plan, options);
+        WriteAccessors(json, plan);
+        if (plan.BufferLength > 0)
         {
+            json.WriteStartArray("buffers");
             json.WriteStartObject();
-            json.WriteStartObject("asset");
-            json.WriteString("version", "2.0");
-            json.WriteString("generator", "BvhAnimator");
-            json.WriteEndObject();
-            json.WriteNumber("scene", 0);
-            WriteScene(json, plan);
-            WriteNodes(json, plan);
-            WriteMeshes(json, plan);
-            WriteAnimation(json, plan, options);
-            WriteAccessors(json, plan);
-            if (plan.BufferLength > 0)
+            json.WriteNumber("byteLength", plan.BufferLength);
+            if (embed is not null)
             {
-                json.WriteStartArray("buffers");
-                json.WriteStartObject();
-                json.WriteNumber("byteLength", plan.BufferLength);
-                if (uri is not null)
-                {
-                    json.WriteString("uri", uri);
-                }
-
-                json.WriteEndObject();
-                json.WriteEndArray();
+                json.WritePropertyName("uri");
+                json.WriteRawValue("\"", skipInputValidation: true); // the opening quote; the characters go straight to the stream
+                json.Flush();
+                embed(output);
+                output.WriteByte((byte)'"');
+            }
+            else if (uri is not null)
+            {
+                json.WriteString("uri", uri);
             }
 
             json.WriteEndObject();
+            json.WriteEndArray();
         }
 
-        return buffer.WrittenSpan.ToArray();
+        json.WriteEndObject();
+        json.Flush();
+    }
+
+    /// <summary>Hands what the writer holds to its stream once it passes 64 KiB, so that memory does not grow with the document.</summary>
+    private static void Drain(Utf8JsonWriter json)
+    {
+        if (json.BytesPending > (1 << 16))
+        {
+            json.Flush();
+        }
     }
 
     private static void WriteScene(Utf8JsonWriter json, GltfPlan plan)
@@ -60,6 +82,7 @@ internal static class GltfJson
         foreach (BvhJoint root in plan.Skeleton.Roots)
         {
             json.WriteNumberValue(root.Index);
+            Drain(json);
         }
 
         for (int m = 0; m < plan.Meshes.Count; m++)
@@ -91,12 +114,14 @@ internal static class GltfJson
                 foreach (BvhJoint child in joint.Children)
                 {
                     json.WriteNumberValue(child.Index);
+                    Drain(json);
                 }
 
                 json.WriteEndArray();
             }
 
             json.WriteEndObject();
+            Drain(json);
         }
 
         for (int m = 0; m < plan.Meshes.Count; m++)
@@ -157,6 +182,7 @@ internal static class GltfJson
             for (int k = 0; k < mesh.Count; k++)
             {
                 json.WriteNumberValue(mesh.First + k);
+                Drain(json);
             }
 
             json.WriteEndArray();
@@ -185,6 +211,7 @@ internal static class GltfJson
             json.WriteString("interpolation", "LINEAR");
             json.WriteNumber("output", output);
             json.WriteEndObject();
+            Drain(json);
         }
 
         json.WriteEndArray();
@@ -198,6 +225,7 @@ internal static class GltfJson
             json.WriteString("path", plan.Targets[s].Path);
             json.WriteEndObject();
             json.WriteEndObject();
+            Drain(json);
         }
 
         json.WriteEndArray();
@@ -229,6 +257,7 @@ internal static class GltfJson
             }
 
             json.WriteEndObject();
+            Drain(json);
         }
 
         json.WriteEndArray();
@@ -245,6 +274,7 @@ internal static class GltfJson
             }
 
             json.WriteEndObject();
+            Drain(json);
         }
 
         json.WriteEndArray();
