@@ -1,3 +1,5 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Cli;
 
 /// <summary>"Did you mean ...?" for mistyped options and commands.</summary>
@@ -21,46 +23,6 @@ internal static class Suggest
         return new UsageException(closest is null ? $"unknown option '{option}'" : $"unknown option '{option}'; did you mean '{closest}'?");
     }
 
-    /// <summary>The candidate within a small edit distance (a third of the word, at least 2), or null.</summary>
-    public static string? Closest(string word, IEnumerable<string> candidates)
-    {
-        string? best = null;
-        int bestDistance = int.MaxValue;
-        foreach (string candidate in candidates)
-        {
-            int distance = Distance(word, candidate);
-            if (distance < bestDistance)
-            {
-                bestDistance = distance;
-                best = candidate;
-            }
-        }
-
-        return bestDistance <= Math.Max(2, word.Length / 3) ? best : null;
-    }
-
-    /// <summary>Levenshtein distance, ordinal.</summary>
-    private static int Distance(string a, string b)
-    {
-        int[] previous = new int[b.Length + 1];
-        int[] current = new int[b.Length + 1];
-        for (int j = 0; j <= b.Length; j++)
-        {
-            previous[j] = j;
-        }
-
-        for (int i = 1; i <= a.Length; i++)
-        {
-            current[0] = i;
-            for (int j = 1; j <= b.Length; j++)
-            {
-                int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-                current[j] = Math.Min(Math.Min(current[j - 1] + 1, previous[j] + 1), previous[j - 1] + cost);
-            }
-
-            (previous, current) = (current, previous);
-        }
-
-        return previous[b.Length];
-    }
+    /// <summary>The candidate within a small edit distance (a third of the word, at least 2), case counting, or null: the library's one search (<see cref="NameSuggestions"/>).</summary>
+    public static string? Closest(string word, IEnumerable<string> candidates) => NameSuggestions.ClosestWord(word, candidates);
 }

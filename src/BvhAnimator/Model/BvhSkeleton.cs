@@ -178,7 +178,7 @@ public sealed class BvhSkeleton
 
     private KeyNotFoundException NotFound(string name)
     {
-        List<string> closest = JointNameSuggestions.Closest(name, Joints);
+        List<string> closest = NameSuggestions.Closest(name, Joints);
         string hint = closest.Count == 0
             ? $"; the skeleton has {Joints.Count} nodes, the first '{Root.UniqueName}'"
             : $"; did you mean {string.Join(" or ", closest.Select(n => $"'{n}'"))}?";

@@ -86,7 +86,7 @@ internal static class ChannelTableHeader
 
         string hint = string.Equals(found, expected[index], StringComparison.OrdinalIgnoreCase)
             ? "; names compare exactly, case included"
-            : JointNameSuggestions.EditDistance(found, expected[index], 3) <= 3 ? "" : "; was the table written from this hierarchy?";
+            : NameSuggestions.EditDistance(found, expected[index], 3) <= 3 ? "" : "; was the table written from this hierarchy?";
         return $"column {column} of the header is {ChannelTableReader.Found(found)}; did you mean '{expected[index]}' (the hierarchy's channel there){hint}";
     }
 }
