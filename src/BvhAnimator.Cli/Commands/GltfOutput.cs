@@ -106,6 +106,15 @@ internal static class GltfOutput
         }
 
         string binPath = BufferPath(output);
+        if (writer.BufferLength == 0)
+        {
+            // Nothing to buffer (no frames or no channels, and no bone mesh): the .gltf names no buffer, so no .bin is written.
+            using var alone = OutputTarget.Open(output, job.Stdout, job.Input);
+            Refused(job.Input, () => writer.Complete(alone.Stream, Stream.Null, Path.GetFileName(binPath)));
+            alone.Commit();
+            return;
+        }
+
         using var bin = OutputTarget.Open(binPath, job.Stdout, job.Input);
         using var json = OutputTarget.Open(output, job.Stdout, job.Input);
         Refused(job.Input, () => writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath)));

@@ -166,6 +166,20 @@ public sealed class GltfCliTests : IDisposable
     }
 
     [Fact]
+    public void Convert_SeparateBufferWithNothingToBuffer_WritesTheGltfAndNoBin()
+    {
+        string input = Path.Combine(_dir, "empty.bvh");
+        File.WriteAllText(input, "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n");
+        string output = Path.Combine(_dir, "empty.gltf");
+
+        CliResult result = CliRunner.Run("convert", input, "-o", output, "--bin", "--no-mesh");
+
+        Assert.True(result.ExitCode == 0, result.Stderr);
+        Assert.Equal(["empty.bvh", "empty.gltf"], Directory.GetFiles(_dir).Select(Path.GetFileName).Order(StringComparer.Ordinal));
+        Assert.False(GltfTestReader.Load(output).Root.TryGetProperty("buffers", out _));
+    }
+
+    [Fact]
     public void Convert_StreamedWithEveryFrameEdit_IsTheWholeTakesExport()
     {
         string input = TestPaths.DataFile("threejs_pirouette.bvh");
