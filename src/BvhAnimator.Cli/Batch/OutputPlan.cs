@@ -29,6 +29,11 @@ internal static class OutputPlan
     /// <exception cref="UsageException">An output would replace an input or another output, or --bin has no file to go beside.</exception>
     public static void Check(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder, IReadOnlyList<string>? ownInputs = null)
     {
+        if (outputs.Contains(""))
+        {
+            throw new UsageException("-o needs a file name, not an empty string"); // as OutputTarget.Open says, but before any output is derived from it
+        }
+
         string? report = args.Text("--report");
         string? binary = BinaryFormat(args);
         bool toStdout = false;

@@ -47,6 +47,15 @@ public sealed class OutputSafetyTests : IDisposable
         Assert.StartsWith("bvhanimator: error: -o needs a file name, not an empty string\n", result.Stderr, StringComparison.Ordinal);
     }
 
+    [Fact]
+    public void Convert_EmptyOutputPathWithASideBuffer_IsAUsageErrorNotACrash()
+    {
+        // Found by the CLI fuzz (run 109,114 of a million): the .bin's name was derived from "" before -o was checked.
+        CliResult result = CliRunner.Run("convert", "-o", Path.Combine(_dir, "x.bvh"), s_kneel, "--output", "", "-f", "gltf", "--bin");
+        Assert.Equal(2, result.ExitCode);
+        Assert.StartsWith("bvhanimator: error: -o needs a file name, not an empty string\n", result.Stderr, StringComparison.Ordinal);
+    }
+
     [BashTheory]
     [InlineData("positions", "same")]
     [InlineData("positions", "hardlink")]
