@@ -116,28 +116,7 @@ public static class BvhEdit
     public static BvhData Scale(BvhData data, double factor)
     {
         ArgumentNullException.ThrowIfNull(data);
-        if (factor == 0.0 || !double.IsFinite(factor))
-        {
-            throw new ArgumentOutOfRangeException(nameof(factor), factor, "The scale factor must be finite and non-zero.");
-        }
-
-        BvhSkeleton skeleton = Clone(data.Skeleton, (j, _) => j.Offset * factor, j => [.. j.Channels]);
-        double[] motion = data.Motion.ToArray();
-        foreach (BvhJoint joint in data.Joints)
-        {
-            for (int k = 0; k < joint.Channels.Count; k++)
-            {
-                if (joint.Channels[k].IsPosition())
-                {
-                    for (int f = 0; f < data.FrameCount; f++)
-                    {
-                        motion[(f * data.ChannelCount) + joint.ChannelOffset + k] *= factor;
-                    }
-                }
-            }
-        }
-
-        return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
+        return new ScaleEdit(data.Skeleton, factor).ApplyToTake(data);
     }
 
     /// <summary>Rewrites position channels from one translation convention to the other, keeping world positions.</summary>
@@ -148,30 +127,7 @@ public static class BvhEdit
     public static BvhData ConvertTranslation(BvhData data, BvhTranslationMode from, BvhTranslationMode to)
     {
         ArgumentNullException.ThrowIfNull(data);
-        Guard.Defined(from);
-        Guard.Defined(to);
-        double[] motion = data.Motion.ToArray();
-        if (from != to)
-        {
-            double sign = to == BvhTranslationMode.Add ? -1.0 : 1.0;
-            foreach (BvhJoint joint in data.Joints)
-            {
-                for (int k = 0; k < joint.Channels.Count; k++)
-                {
-                    BvhChannel channel = joint.Channels[k];
-                    if (channel.IsPosition())
-                    {
-                        double offset = joint.Offset[channel.Axis()] * sign;
-                        for (int f = 0; f < data.FrameCount; f++)
-                        {
-                            motion[(f * data.ChannelCount) + joint.ChannelOffset + k] += offset;
-                        }
-                    }
-                }
-            }
-        }
-
-        return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), data.FrameCount, data.FrameTime, motion, data.SourceName);
+        return new TranslationEdit(data.Skeleton, from, to).ApplyToTake(data);
     }
 
     /// <summary>Gives every joint's rotation channels one Euler order, with angles that give the same rotations.</summary>
@@ -181,7 +137,7 @@ public static class BvhEdit
     public static BvhData ChangeRotationOrder(BvhData data, EulerOrder order)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return Rebuild(data, Matrix4d.Identity, order, BvhTranslationMode.Replace, changeBasis: false);
+        return RebuildEdit.ChangeRotationOrder(data.Skeleton, order).ApplyToTake(data);
     }
 
     /// <summary>
@@ -195,111 +151,11 @@ public static class BvhEdit
     public static BvhData ChangeBasis(BvhData data, in Matrix4d basis, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        Matrix4d product = basis * basis.Transpose();
-        if (!product.ApproximatelyEquals(Matrix4d.Identity, 1e-9) || !basis.IsAffine || basis.Translation != Vector3d.Zero)
-        {
-            throw new ArgumentException("The basis must be an orthonormal 3x3 matrix (a rotation or a mirror) without translation.", nameof(basis));
-        }
-
-        return Rebuild(data, basis, null, translationMode, changeBasis: true);
-    }
-
-    /// <summary>Rebuilds every joint's channels from its local transforms: the rotation order change and the change of basis.</summary>
-    private static BvhData Rebuild(BvhData data, Matrix4d basis, EulerOrder? newOrder, BvhTranslationMode mode, bool changeBasis)
-    {
-        Matrix4d inverse = basis.Transpose();
-        var orders = new Dictionary<BvhJoint, EulerOrder>();
-        BvhSkeleton skeleton = Clone(
-            data.Skeleton,
-            (j, _) => changeBasis ? basis.TransformDirection(j.Offset) : j.Offset,
-            j => RebuiltChannels(j, newOrder, changeBasis, orders));
-
-        var kinematics = new ForwardKinematics(data.Skeleton, mode);
-        int channelsOut = skeleton.ChannelCount;
-        double[] motion = new double[(long)data.FrameCount * channelsOut];
-        for (int f = 0; f < data.FrameCount; f++)
-        {
-            ReadOnlySpan<double> frame = data.GetFrame(f);
-            Span<double> target = motion.AsSpan(f * channelsOut, channelsOut);
-            for (int i = 0; i < data.Joints.Count; i++)
-            {
-                BvhJoint rebuilt = skeleton.Joints[i];
-                if (rebuilt.Channels.Count == 0)
-                {
-                    continue;
-                }
-
-                Matrix4d local = kinematics.ComputeLocalMatrix(frame, i);
-                if (changeBasis)
-                {
-                    local = basis * local * inverse;
-                }
-
-                WriteRebuiltValues(data.Joints[i], frame, local, changeBasis, orders, target[rebuilt.ChannelOffset..]);
-            }
-        }
-
-        return new BvhData(skeleton, data.FrameCount, data.FrameTime, motion, data.SourceName);
-    }
-
-    /// <summary>The channels a rebuilt joint gets: its position channels (all three after a change of basis), then three rotations in its order.</summary>
-    private static BvhChannel[] RebuiltChannels(BvhJoint j, EulerOrder? newOrder, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders)
-    {
-        var channels = new List<BvhChannel>();
-        if (j.HasPositionChannels)
-        {
-            if (changeBasis)
-            {
-                channels.AddRange([BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]);
-            }
-            else
-            {
-                channels.AddRange(j.Channels.Where(c => c.IsPosition()));
-            }
-        }
-
-        if (j.HasRotationChannels)
-        {
-            EulerOrder order = newOrder ?? j.RotationOrder ?? EulerOrder.XYZ;
-            orders[j] = order;
-            channels.AddRange(Enumerable.Range(0, 3).Select(p => (BvhChannel)(3 + order.Axis(p))));
-        }
-
-        return [.. channels];
-    }
-
-    /// <summary>Writes one rebuilt joint's values for one frame from its (changed) local transform.</summary>
-    private static void WriteRebuiltValues(BvhJoint source, ReadOnlySpan<double> frame, in Matrix4d local, bool changeBasis, Dictionary<BvhJoint, EulerOrder> orders, Span<double> target)
-    {
-        int column = 0;
-        if (changeBasis && source.HasPositionChannels)
-        {
-            target[column++] = local.M14;
-            target[column++] = local.M24;
-            target[column++] = local.M34;
-        }
-        else
-        {
-            for (int k = 0; k < source.Channels.Count; k++)
-            {
-                if (source.Channels[k].IsPosition())
-                {
-                    target[column++] = frame[source.ChannelOffset + k];
-                }
-            }
-        }
-
-        if (orders.TryGetValue(source, out EulerOrder order))
-        {
-            (double a, double b, double c) = EulerAngles.FromMatrix(local, order);
-            target[column++] = a;
-            target[column++] = b;
-            target[column] = c;
-        }
+        return RebuildEdit.ChangeBasis(data.Skeleton, basis, translationMode).ApplyToTake(data);
     }
 
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
-    private static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
+    internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
     {
         var copies = new BvhJoint[skeleton.Joints.Count];
         var roots = new List<BvhJoint>();

@@ -1,0 +1,187 @@
+using BvhAnimator.Internal;
+
+namespace BvhAnimator;
+
+/// <summary>
+/// Frames of a take, pulled one at a time: the start of every export (source → edits → forward kinematics → sink,
+/// driven by <see cref="FramePipeline.Run"/>).
+/// </summary>
+/// <remarks>
+/// <para>
+/// A source carries the <see cref="Skeleton"/> its frames are of, the <see cref="FrameTime"/>, the <see cref="SourceName"/>
+/// used in messages and, when it is known in advance, the <see cref="FrameCount"/>. Each <see cref="MoveNext"/> moves to the
+/// next frame; <see cref="Index"/>, <see cref="Time"/> and <see cref="Values"/> then describe it.
+/// </para>
+/// <para>
+/// Sources are made from a <see cref="BvhReader"/> (<see cref="FromReader"/>, streaming in constant memory), from a
+/// <see cref="BvhData"/> (<see cref="FromData"/>), and from another source: <see cref="Resample"/> and the per-frame edits
+/// (<see cref="ChangeBasis"/>, <see cref="ChangeRotationOrder"/>, <see cref="Scale"/>, <see cref="ConvertTranslation"/>), which
+/// give the very values <see cref="BvhEdit"/>'s functions of the same names give for a whole take. A source that wraps
+/// another owns it: disposing it disposes the inner one.
+/// </para>
+/// <para>
+/// Errors are raised as they happen; a <see cref="BvhOverflowException"/> raised while a frame is produced has no file or frame
+/// yet: <see cref="FramePipeline.Run"/> fills them in (from <see cref="SourceName"/> and <see cref="Index"/>, which a source
+/// sets before it computes the frame). An instance is not thread-safe.
+/// </para>
+/// </remarks>
+public abstract class FrameSource : IDisposable
+{
+    /// <summary>Sets up the source, positioned before its first frame (<see cref="Index"/> is -1).</summary>
+    /// <param name="skeleton">The hierarchy the frames are of.</param>
+    /// <param name="frameTime">Seconds per frame, finite and not negative.</param>
+    /// <param name="sourceName">The name used in messages, usually the file's.</param>
+    /// <param name="frameCount">The number of frames <see cref="MoveNext"/> will give, when it is known; null otherwise.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frameCount"/> is negative, or <paramref name="frameTime"/> is negative or not finite.</exception>
+    protected FrameSource(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+    {
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        if (!double.IsFinite(frameTime) || frameTime < 0.0)
+        {
+            throw new ArgumentOutOfRangeException(nameof(frameTime), frameTime, "The frame time must be finite and not negative.");
+        }
+
+        if (frameCount is int count)
+        {
+            ArgumentOutOfRangeException.ThrowIfNegative(count, nameof(frameCount));
+        }
+
+        Skeleton = skeleton;
+        FrameTime = frameTime;
+        SourceName = sourceName;
+        FrameCount = frameCount;
+    }
+
+    /// <summary>The hierarchy the frames are of: <see cref="Values"/> holds its <see cref="BvhSkeleton.ChannelCount"/> values, in CHANNELS order.</summary>
+    public BvhSkeleton Skeleton { get; }
+
+    /// <summary>Seconds per frame.</summary>
+    public double FrameTime { get; }
+
+    /// <summary>The name used in messages, usually the file's.</summary>
+    public string SourceName { get; }
+
+    /// <summary>
+    /// The number of frames <see cref="MoveNext"/> gives in all, or null when it is not known in advance (a lenient reader,
+    /// which keeps the frames a short file has).
+    /// </summary>
+    public int? FrameCount { get; }
+
+    /// <summary>
+    /// The current frame's 0-based number: the frame's number in the file for <see cref="FromReader"/> and <see cref="FromData"/>
+    /// (so a range starting at 10 begins at 10), the resampled frame's number after <see cref="Resample"/>. -1 before the first
+    /// <see cref="MoveNext"/>; set before the frame is computed, so that an error names it.
+    /// </summary>
+    public int Index { get; protected set; } = -1;
+
+    /// <summary>The current frame's time in seconds, <c>Index * FrameTime</c>: the time the writers write.</summary>
+    public double Time => Index * FrameTime;
+
+    /// <summary>The current frame's values, in CHANNELS order (<see cref="BvhJoint.ChannelOffset"/>): positions in the file's unit, angles in degrees.</summary>
+    /// <remarks>Valid until the next <see cref="MoveNext"/>; empty before the first frame.</remarks>
+    public abstract ReadOnlySpan<double> Values { get; }
+
+    /// <summary>Frames <c>[start, end)</c> (0-based) of a reader, read one at a time in constant memory.</summary>
+    /// <param name="reader">A reader positioned at its first frame; it is not disposed with the source.</param>
+    /// <param name="start">The first frame given; frames before it are read (and checked) but not given.</param>
+    /// <param name="end">One past the last frame given; frames past the file's end are not an error.</param>
+    /// <param name="progress">Told the number of frames read so far, every 1,024 frames and at the end.</param>
+    /// <returns>
+    /// The source. Once every declared frame is read, its last <see cref="MoveNext"/> checks what follows them in the file
+    /// (warnings in <see cref="BvhReader.Warnings"/>); a range that ends before the last frame leaves the rest unread.
+    /// <see cref="FrameCount"/> is null for a lenient reader.
+    /// </returns>
+    /// <exception cref="ArgumentNullException"><paramref name="reader"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="start"/> is negative.</exception>
+    public static FrameSource FromReader(BvhReader reader, int start = 0, int end = int.MaxValue, IProgress<int>? progress = null)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        return new ReaderFrameSource(reader, start, end, progress);
+    }
+
+    /// <summary>Frames <c>[start, end)</c> (0-based) of a take in memory.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="start">The first frame given.</param>
+    /// <param name="end">One past the last frame given; clamped to the take.</param>
+    /// <returns>The source; its <see cref="FrameCount"/> is <c>max(0, min(end, data.FrameCount) - start)</c>.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="start"/> is negative.</exception>
+    public static FrameSource FromData(BvhData data, int start = 0, int end = int.MaxValue)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        return new DataFrameSource(data, start, end);
+    }
+
+    /// <summary>Moves to the next frame.</summary>
+    /// <returns><see langword="false"/> after the last frame (and from then on).</returns>
+    /// <exception cref="BvhFormatException">A read frame is malformed.</exception>
+    /// <exception cref="BvhOverflowException">A computed value is not finite (without the file and frame: see the remarks).</exception>
+    public abstract bool MoveNext();
+
+    /// <summary>This source resampled to <paramref name="fps"/> frames per second, as <see cref="BvhResampler"/> does (holding two frames).</summary>
+    /// <param name="fps">The new frame rate, positive and finite.</param>
+    /// <param name="interpolation">SLERP (rotations) and linear (the rest) per joint, or the nearest frame.</param>
+    /// <returns>
+    /// A source of the resampled frames, numbered from 0 (this source's first frame is time 0) with <c>FrameTime = 1 / fps</c>;
+    /// it owns this one.
+    /// </returns>
+    /// <exception cref="InvalidOperationException"><see cref="FrameCount"/> is not known, or this source has started.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">The rate is not positive and finite, the interpolation is not defined, or resampling makes more than <see cref="int.MaxValue"/> frames.</exception>
+    public FrameSource Resample(double fps, InterpolationMode interpolation = InterpolationMode.Slerp) =>
+        new ResampledFrameSource(Unstarted(), fps, interpolation);
+
+    /// <summary>This source in another coordinate frame, frame by frame, as <see cref="BvhEdit.ChangeBasis"/>.</summary>
+    /// <param name="basis">The change of basis: orthonormal, without translation (for example <see cref="BvhEdit.YUpToZUp"/>).</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result's is <see cref="BvhTranslationMode.Replace"/>.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException">The basis is not orthonormal or has a translation.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource ChangeBasis(in Matrix4d basis, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RebuildEdit.ChangeBasis(Skeleton, basis, translationMode));
+
+    /// <summary>This source with one Euler order for every joint's rotation channels, frame by frame, as <see cref="BvhEdit.ChangeRotationOrder"/>.</summary>
+    /// <param name="order">The new order.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource ChangeRotationOrder(EulerOrder order) =>
+        new EditedFrameSource(Unstarted(), RebuildEdit.ChangeRotationOrder(Skeleton, order));
+
+    /// <summary>This source with every length multiplied by <paramref name="factor"/> (OFFSETs and position channels), as <see cref="BvhEdit.Scale"/>.</summary>
+    /// <param name="factor">The scale factor, finite and non-zero.</param>
+    /// <returns>A source of the edited frames, on the scaled skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentOutOfRangeException">The factor is zero or not finite.</exception>
+    /// <exception cref="BvhOverflowException">A scaled OFFSET is not finite.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource Scale(double factor) => new EditedFrameSource(Unstarted(), new ScaleEdit(Skeleton, factor));
+
+    /// <summary>This source with its position channels rewritten from one translation convention to the other, as <see cref="BvhEdit.ConvertTranslation"/>.</summary>
+    /// <param name="from">The convention this source follows.</param>
+    /// <param name="to">The convention of the result.</param>
+    /// <returns>A source of the edited frames; it owns this one.</returns>
+    /// <exception cref="ArgumentOutOfRangeException">A mode is not defined.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource ConvertTranslation(BvhTranslationMode from, BvhTranslationMode to) =>
+        new EditedFrameSource(Unstarted(), new TranslationEdit(Skeleton, from, to));
+
+    /// <summary>Releases the source and any source it wraps.</summary>
+    public void Dispose()
+    {
+        Dispose(disposing: true);
+        GC.SuppressFinalize(this);
+    }
+
+    /// <summary>Releases what the source owns.</summary>
+    /// <param name="disposing">Whether called from <see cref="Dispose()"/>.</param>
+    protected virtual void Dispose(bool disposing)
+    {
+    }
+
+    /// <summary>This source, checked not to have started: an edit or a resampler sees every frame.</summary>
+    private FrameSource Unstarted() =>
+        Index < 0 ? this : throw new InvalidOperationException("The source has started: wrap it before its first MoveNext.");
+}
