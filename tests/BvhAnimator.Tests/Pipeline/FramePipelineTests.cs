@@ -1,0 +1,199 @@
+using System.Globalization;
+using System.Text;
+using BvhAnimator.Output;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>The driver: begin, frames, complete; the file and frame added to an overflow once; a new format as one small sink.</summary>
+public sealed class FramePipelineTests
+{
+    private const string Small = """
+        HIERARCHY
+        ROOT Hips
+        {
+          OFFSET 0 0 0
+          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+          End Site
+          {
+            OFFSET 0 1 0
+          }
+        }
+        MOTION
+        Frames: 3
+        Frame Time: 0.1
+        1 2 3 0 0 0
+        4 5 6 0 90 0
+        7 8 9 0 0 0
+        """;
+
+    [Fact]
+    public void Run_SinkOverflowsWithoutPlace_AddsTheFileAndFrame()
+    {
+        using var source = FrameSource.FromData(BvhParser.ParseText(Small, "walk.bvh"), 1);
+        using var sink = new ThrowingSink(atIndex: 2, new BvhOverflowException(null, -1, "Hips", "world position"));
+
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
+
+        Assert.Equal("walk.bvh: error: frame 2, joint 'Hips': the world position is not finite (it overflows a double)", e.Message);
+        Assert.Equal([1], sink.Written);
+    }
+
+    [Fact]
+    public void Run_OverflowThatKnowsItsPlace_KeepsIt()
+    {
+        using var source = FrameSource.FromData(BvhParser.ParseText(Small, "walk.bvh"));
+        using var sink = new ThrowingSink(atIndex: 0, new BvhOverflowException("other.bvh", 7, null, "time"));
+
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
+
+        Assert.Equal(("other.bvh", 7), (e.SourceName, e.Frame));
+    }
+
+    [Fact]
+    public void Run_SourceOverflowsWhileMakingAFrame_NamesThatFrame()
+    {
+        using var source = new OverflowingSource(BvhParser.ParseText(Small, "walk.bvh"), failAt: 1);
+        using var sink = new ThrowingSink(atIndex: -1, null);
+
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
+
+        Assert.Equal(("walk.bvh", 1), (e.SourceName, e.Frame));
+        Assert.Equal([0], sink.Written);
+    }
+
+    [Fact]
+    public void Run_ScaledIntoOverflow_ForwardKinematicsErrorNamesTheFileAndFrame()
+    {
+        string text = Small.Replace("7 8 9 0 0 0", "1e300 8 9 0 0 0", StringComparison.Ordinal);
+        using FrameSource source = FrameSource.FromData(BvhParser.ParseText(text, "walk.bvh")).Scale(1e10);
+        var writer = BvhPositionWriter.Create(PositionFormat.Csv, new MemoryStream(), source.Skeleton, source.FrameTime, source.SourceName);
+
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, new PositionFrameSink(writer)));
+
+        Assert.Equal(("walk.bvh", 2), (e.SourceName, e.Frame));
+    }
+
+    [Fact]
+    public void Run_ReaderToTheEnd_BeginsWithTheCountAndCompletesAfterTheTrailerCheck()
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Small + "\nextra\n")), "walk.bvh");
+        using var source = FrameSource.FromReader(reader, 1);
+        using var sink = new ThrowingSink(atIndex: -1, null) { Reader = reader };
+
+        int written = FramePipeline.Run(source, sink);
+
+        Assert.Equal(2, written);
+        Assert.Equal((2, 0.1), (sink.BegunWith, sink.FrameTime));
+        Assert.Equal([1, 2], sink.Written);
+        Assert.Equal(1, sink.WarningsAtComplete);
+    }
+
+    [Fact]
+    public void TsvSink_WrittenAgainstThePublicApi_GivesTheCsvPositions()
+    {
+        string path = TestPaths.DataFile("opencollar_foot-top.bvh");
+        BvhData data = BvhParser.ParseFile(path);
+        var tsv = new StringWriter { NewLine = "\n" };
+        using (var source = FrameSource.FromData(data))
+        using (var sink = new TsvPositionSink(tsv))
+        {
+            FramePipeline.Run(source, sink);
+        }
+
+        string csv = PositionExport.WriteToString(data, new PositionWriteOptions { Format = PositionFormat.Csv });
+        string[] expected = csv.Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
+        string[] actual = tsv.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
+        Assert.Equal(expected.Length, actual.Length);
+        for (int i = 0; i < expected.Length; i++)
+        {
+            string[] e = expected[i].Split(',');
+            string[] a = actual[i].Split('\t');
+            Assert.Equal(e[..3], a[..3]);
+            for (int k = 3; k < 6; k++)
+            {
+                Assert.Equal(double.Parse(e[k], CultureInfo.InvariantCulture), double.Parse(a[k], CultureInfo.InvariantCulture), 1e-6);
+            }
+        }
+    }
+
+    /// <summary>A new output format in one class: world positions as tab-separated values.</summary>
+    private sealed class TsvPositionSink(TextWriter output) : IFrameSink
+    {
+        private ForwardKinematics? _kinematics;
+        private Vector3d[] _positions = [];
+        private string[] _names = [];
+
+        public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+        {
+            _kinematics = new ForwardKinematics(skeleton);
+            _positions = new Vector3d[_kinematics.NodeCount];
+            _names = [.. skeleton.Joints.Select(j => j.UniqueName)];
+            output.WriteLine("frame\ttime\tjoint\tx\ty\tz");
+        }
+
+        public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+        {
+            _kinematics!.ComputePositions(values, _positions);
+            for (int i = 0; i < _names.Length; i++)
+            {
+                Vector3d p = _positions[i];
+                output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{index}\t{time:F6}\t{_names[i]}\t{p.X:F6}\t{p.Y:F6}\t{p.Z:F6}"));
+            }
+        }
+
+        public void Complete() => output.Flush();
+
+        public void Dispose()
+        {
+        }
+    }
+
+    /// <summary>Records what it is given; throws <paramref name="error"/> at frame <paramref name="atIndex"/>.</summary>
+    private sealed class ThrowingSink(int atIndex, BvhOverflowException? error) : IFrameSink
+    {
+        public List<int> Written { get; } = [];
+
+        public int? BegunWith { get; private set; }
+
+        public double FrameTime { get; private set; }
+
+        public int WarningsAtComplete { get; private set; } = -1;
+
+        public BvhReader? Reader { get; init; }
+
+        public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount) => (BegunWith, FrameTime) = (frameCount, frameTime);
+
+        public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+        {
+            if (index == atIndex && error is not null)
+            {
+                throw error;
+            }
+
+            Written.Add(index);
+        }
+
+        public void Complete() => WarningsAtComplete = Reader?.Warnings.Count ?? -1;
+
+        public void Dispose()
+        {
+        }
+    }
+
+    /// <summary>A take's frames, failing while it makes frame <paramref name="failAt"/> as an edit that overflows would.</summary>
+    private sealed class OverflowingSource(BvhData data, int failAt) : FrameSource(data.Skeleton, data.FrameTime, data.SourceName, data.FrameCount)
+    {
+        public override ReadOnlySpan<double> Values => data.GetFrame(Index);
+
+        public override bool MoveNext()
+        {
+            if (Index + 1 >= data.FrameCount)
+            {
+                return false;
+            }
+
+            Index++;
+            return Index == failAt ? throw new BvhOverflowException(null, -1, "Hips", "edited value") : true;
+        }
+    }
+}
