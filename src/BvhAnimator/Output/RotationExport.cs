@@ -2,7 +2,7 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Output;
 
-/// <summary>Writes every joint's rotations for a whole take, or streams them from a <see cref="BvhReader"/>, through a <see cref="RotationWriter"/>.</summary>
+/// <summary>Writes every joint's rotations for a whole take, or streams them from a <see cref="BvhReader"/>, through a <see cref="RotationWriter"/> (a <see cref="FrameSource"/> into a <see cref="RotationFrameSink"/> through <see cref="FramePipeline.Run"/>).</summary>
 /// <remarks>
 /// What is written (space, representation, orders, format, decimals) is <see cref="RotationWriteOptions"/>'s; the layout is
 /// <see cref="RotationWriter"/>'s. Rotations do not depend on position channels, so there is no translation mode. Frames are
@@ -28,35 +28,8 @@ public static class RotationExport
             throw new ArgumentException("The writer writes another skeleton.", nameof(writer));
         }
 
-        var kinematics = new ForwardKinematics(reader.Skeleton);
-        double[] values = new double[reader.ChannelCount];
-        var rotations = new QuaternionD[kinematics.NodeCount];
-        int written = 0;
-        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
-        {
-            if (frame >= start)
-            {
-                try
-                {
-                    kinematics.ComputeLocalRotations(values, rotations);
-                    writer.WriteFrame(frame, frame * reader.FrameTime, rotations);
-                }
-                catch (BvhOverflowException e)
-                {
-                    throw e.At(reader.SourceName, frame);
-                }
-
-                written++;
-            }
-        }
-
-        if (reader.FramesRead >= reader.DeclaredFrameCount)
-        {
-            reader.Finish(); // every frame was read: check what follows them for warnings
-        }
-
-        writer.Complete();
-        return written;
+        using var source = FrameSource.FromReader(reader, start, end);
+        return FramePipeline.Run(source, new RotationFrameSink(writer), threads: 1);
     }
 
     /// <summary>Writes every frame's rotations to a stream (any format, <see cref="RotationFormat.Npz"/> included), then flushes it; it is not closed.</summary>
@@ -72,22 +45,8 @@ public static class RotationExport
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
         using var writer = new RotationWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options, nodes);
-        var kinematics = new ForwardKinematics(data.Skeleton);
-        var rotations = new QuaternionD[kinematics.NodeCount];
-        for (int frame = 0; frame < data.FrameCount; frame++)
-        {
-            try
-            {
-                kinematics.ComputeLocalRotations(data.GetFrame(frame), rotations);
-                writer.WriteFrame(frame, frame * data.FrameTime, rotations);
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, frame);
-            }
-        }
-
-        writer.Complete();
+        using var source = FrameSource.FromData(data);
+        FramePipeline.Run(source, new RotationFrameSink(writer), threads: 1);
     }
 
     /// <summary>Writes every frame's rotations to a text writer, then flushes it; it is not closed.</summary>
