@@ -12,35 +12,9 @@ internal static class MatricesCommand
         NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
         var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv, args.Int("--precision"), nodes);
-        var kinematics = new ForwardKinematics(bvh.Skeleton, OptionValues.Translation(args));
-        double[] values = new double[bvh.ChannelCount];
-        var world = new Matrix4d[kinematics.NodeCount];
-        int written = 0;
-        for (int frame = 0; frame < end && bvh.ReadFrame(values); frame++)
-        {
-            if (frame >= start)
-            {
-                try
-                {
-                    kinematics.ComputeWorldMatrices(values, world);
-                    writer.WriteFrame(frame, frame * bvh.FrameTime, world);
-                    written++;
-                }
-                catch (BvhOverflowException e)
-                {
-                    throw e.At(bvh.SourceName, frame);
-                }
-            }
-        }
-
-        if (bvh.FramesRead >= bvh.DeclaredFrameCount)
-        {
-            bvh.ReadFrame(values); // past the last frame: checks what follows it, for warnings
-        }
-
-        writer.Complete();
+        using var source = FrameSource.FromReader(bvh, start, end);
+        job.Frames = FramePipeline.Run(source, new WorldMatrixFrameSink(writer, OptionValues.Translation(args)), threads: 1);
         job.Warn(bvh.Warnings);
-        job.Frames = written;
         target.Commit();
     }
 }

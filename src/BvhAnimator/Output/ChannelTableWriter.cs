@@ -77,12 +77,8 @@ public sealed class ChannelTableWriter
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
         var writer = new ChannelTableWriter(destination, data.Skeleton, data.FrameTime);
-        for (int frame = 0; frame < data.FrameCount; frame++)
-        {
-            writer.WriteFrame(frame, data.GetFrame(frame));
-        }
-
-        writer.Complete();
+        using var source = FrameSource.FromData(data);
+        FramePipeline.Run(source, new ChannelTableFrameSink(writer), threads: 1);
     }
 
     /// <summary>Writes a whole take's channel table to a text writer, then flushes it; it is not closed.</summary>

@@ -82,22 +82,8 @@ public sealed class WorldMatrixWriter
         ArgumentNullException.ThrowIfNull(destination);
         options ??= s_defaultOptions;
         var writer = new WorldMatrixWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options.Format, options.Precision);
-        var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
-        var world = new Matrix4d[kinematics.NodeCount];
-        for (int frame = 0; frame < data.FrameCount; frame++)
-        {
-            try
-            {
-                kinematics.ComputeWorldMatrices(data.GetFrame(frame), world);
-                writer.WriteFrame(frame, frame * data.FrameTime, world);
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, frame);
-            }
-        }
-
-        writer.Complete();
+        using var source = FrameSource.FromData(data);
+        FramePipeline.Run(source, new WorldMatrixFrameSink(writer, options.TranslationMode), threads: 1);
     }
 
     /// <summary>Writes every frame's world matrices to a text writer, then flushes it; it is not closed.</summary>

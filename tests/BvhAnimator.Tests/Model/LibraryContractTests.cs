@@ -237,6 +237,10 @@ public sealed class LibraryContractTests
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new
             _ when type == typeof(BvhReader) => Instance(type),
             _ when type == typeof(FrameSource) => FrameSource.FromData(Data()),
+            _ when type == typeof(WorldMatrixWriter) => new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv),
+            _ when type == typeof(ChannelTableWriter) => new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1),
+            _ when type == typeof(WorldMatrixFrameSink) => new WorldMatrixFrameSink(new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv)),
+            _ when type == typeof(ChannelTableFrameSink) => new ChannelTableFrameSink(new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1)),
             _ when type == typeof(RotationFrameSink) => new RotationFrameSink(new RotationWriter(new MemoryStream(), Data().Skeleton, 0.1, "x")),
             _ when type == typeof(IFrameSink) || type == typeof(PositionFrameSink) => new PositionFrameSink(BvhPositionWriter.Create(PositionFormat.Text, new MemoryStream(), Data())),
             _ when typeof(BvhPositionWriter).IsAssignableFrom(type) => Instance(typeof(TextPositionWriter)),
