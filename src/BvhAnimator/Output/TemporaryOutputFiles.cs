@@ -15,11 +15,9 @@ namespace BvhAnimator.Output;
 /// final rename). Every failure (an exception) and every disposal still removes it.
 /// </para>
 /// <para>
-/// A host that ends the process on a signal and wants those files gone calls <see cref="Abandon"/> from its
-/// handler, as the <c>bvhanimator</c> command does:
-/// <code>
-/// using var term = PosixSignalRegistration.Create(PosixSignal.SIGTERM, _ => TemporaryOutputFiles.Abandon());
-/// </code>
+/// A host that ends the process on a signal and wants those files gone calls <see cref="Abandon"/> from the
+/// handler it registers for that signal (with <c>System.Runtime.InteropServices</c>' signal registration), as the
+/// <c>bvhanimator</c> command does, and lets the signal's default action end the process afterwards.
 /// A host that shuts down gracefully instead (it cancels the signal and finishes its work) does not call it,
 /// and its writes go on succeeding.
 /// </para>
