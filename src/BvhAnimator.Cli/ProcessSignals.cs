@@ -1,5 +1,5 @@
 using System.Runtime.InteropServices;
-using BvhAnimator.Output;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 

@@ -1,6 +1,6 @@
 using System.Runtime.InteropServices;
 using BvhAnimator;
-using BvhAnimator.Output;
+using BvhAnimator.Numpy;
 
 // A host with a graceful shutdown: its own SIGTERM handler cancels the signal's default action, and the host
 // then saves once more before it exits. Usage: BvhAnimator.LibraryHost IN.bvh FOLDER. It writes FOLDER/first.bvh,

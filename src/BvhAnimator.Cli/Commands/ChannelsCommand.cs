@@ -1,4 +1,4 @@
-using BvhAnimator.Output;
+using BvhAnimator.ChannelTables;
 
 namespace BvhAnimator.Cli;
 

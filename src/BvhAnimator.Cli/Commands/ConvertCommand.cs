@@ -1,5 +1,6 @@
 using System.Globalization;
-using BvhAnimator.Output;
+using BvhAnimator.ChannelTables;
+using BvhAnimator.Gltf;
 
 namespace BvhAnimator.Cli;
 

@@ -1,4 +1,4 @@
-using BvhAnimator.Output;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Cli;
 

@@ -1,6 +1,8 @@
 using System.Globalization;
 using BvhAnimator.Internal;
-using BvhAnimator.Output;
+using BvhAnimator.Numpy;
+using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Cli;
 

@@ -1,5 +1,5 @@
 using System.Globalization;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
 
 namespace BvhAnimator.Cli;
 

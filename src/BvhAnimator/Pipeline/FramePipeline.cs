@@ -13,7 +13,7 @@ namespace BvhAnimator;
 /// </para>
 /// <para>
 /// With more than one thread, a source straight from a strict <see cref="BvhReader"/> (<see cref="FrameSource.FromReader"/>, not
-/// started) and a sink whose frames format apart (the text and CSV positions of <c>BvhAnimator.Output.PositionFrameSink</c>),
+/// started) and a sink whose frames format apart (the text and CSV positions of <see cref="Positions.PositionFrameSink"/>),
 /// frames are parsed, evaluated and formatted in blocks on worker threads while the calling thread reads the next blocks and
 /// writes finished ones in frame order: the output is byte-identical to one thread's, and memory stays bounded (about 64 MiB of
 /// blocks in flight, whatever the thread count).

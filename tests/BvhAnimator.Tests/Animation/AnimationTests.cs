@@ -1,4 +1,3 @@
-using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
 

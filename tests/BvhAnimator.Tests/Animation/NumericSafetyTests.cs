@@ -3,7 +3,7 @@ using System.Text;
 using System.Text.Json;
 using BvhAnimator.Cli;
 using BvhAnimator.Internal;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;
 

@@ -1,5 +1,6 @@
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Numpy;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

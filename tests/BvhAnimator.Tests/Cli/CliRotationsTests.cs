@@ -1,6 +1,6 @@
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

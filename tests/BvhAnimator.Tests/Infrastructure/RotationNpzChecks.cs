@@ -1,5 +1,5 @@
 using System.Globalization;
-using BvhAnimator.Output;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

@@ -1,7 +1,11 @@
 using System.Reflection;
 using System.Text;
-using BvhAnimator.Output;
+using BvhAnimator.ChannelTables;
+using BvhAnimator.Gltf;
+using BvhAnimator.Numpy;
+using BvhAnimator.Positions;
 using BvhAnimator.Rendering;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

@@ -2,7 +2,6 @@ using System.Globalization;
 using System.Runtime.ExceptionServices;
 using System.Text;
 using System.Text.RegularExpressions;
-using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
 

@@ -1,5 +1,5 @@
 using System.Text;
-using BvhAnimator.Output;
+using BvhAnimator.ChannelTables;
 
 namespace BvhAnimator.Tests;
 

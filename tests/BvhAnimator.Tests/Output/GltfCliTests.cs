@@ -2,7 +2,7 @@ using System.Buffers.Binary;
 using System.Globalization;
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Gltf;
 
 namespace BvhAnimator.Tests;
 

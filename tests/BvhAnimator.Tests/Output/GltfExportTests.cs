@@ -1,7 +1,7 @@
 using System.Globalization;
 using System.Text.Json;
+using BvhAnimator.Gltf;
 using BvhAnimator.Internal;
-using BvhAnimator.Output;
 using Xunit.Sdk;
 
 namespace BvhAnimator.Tests;

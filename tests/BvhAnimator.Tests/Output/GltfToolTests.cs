@@ -1,6 +1,6 @@
 using System.Globalization;
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Gltf;
 using Xunit.Abstractions;
 
 namespace BvhAnimator.Tests;

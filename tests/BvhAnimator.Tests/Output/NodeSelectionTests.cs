@@ -1,6 +1,7 @@
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

@@ -1,5 +1,5 @@
 using System.Text;
-using BvhAnimator.Output;
+using BvhAnimator.Numpy;
 
 namespace BvhAnimator.Tests;
 

@@ -1,5 +1,6 @@
 using System.IO.Compression;
-using BvhAnimator.Output;
+using BvhAnimator.Numpy;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

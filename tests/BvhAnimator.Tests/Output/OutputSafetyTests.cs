@@ -1,7 +1,6 @@
 using System.Runtime.Versioning;
 using System.Text;
 using BvhAnimator.Internal;
-using BvhAnimator.Output;
 
 namespace BvhAnimator.Tests;
 

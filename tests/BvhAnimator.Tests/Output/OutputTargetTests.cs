@@ -1,6 +1,7 @@
 using System.Text;
 using BvhAnimator.Internal;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

@@ -1,6 +1,6 @@
 using System.Globalization;
 using System.Text;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;
 

@@ -1,7 +1,7 @@
 using System.Globalization;
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Output;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 

@@ -1,7 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
 using System.Text;
-using BvhAnimator.Output;
+using BvhAnimator.Positions;
 using Xunit.Abstractions;
 
 namespace BvhAnimator.Tests;

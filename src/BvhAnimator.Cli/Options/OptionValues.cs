@@ -1,0 +1,78 @@
+using BvhAnimator.Positions;
+using BvhAnimator.Rendering;
+
+namespace BvhAnimator.Cli;
+
+/// <summary>The library's values for the table's words (choices are already checked against the table).</summary>
+internal static class OptionValues
+{
+    public static PositionFormat Format(ParsedArgs args) => args.Choice("--format") switch
+    {
+        "csv" when args.Command == OptionTable.Positions && args.Choice("--layout") == "wide" => PositionFormat.WideCsv,
+        "csv" => PositionFormat.Csv,
+        "json" => PositionFormat.Json,
+        _ => PositionFormat.Text,
+    };
+
+    /// <summary>The nodes --joints selects of <paramref name="skeleton"/>, or null (every node) without it.</summary>
+    /// <exception cref="UsageException">A pattern matches no node (the message suggests close names) or is empty.</exception>
+    public static NodeSelection? Nodes(ParsedArgs args, BvhSkeleton skeleton)
+    {
+        if (args.Text("--joints") is not string list)
+        {
+            return null;
+        }
+
+        if (list.Split(',').Any(name => name.Trim().Length == 0))
+        {
+            throw new UsageException($"--joints {BvhText.Quote(list)} has an empty name");
+        }
+
+        try
+        {
+            return NodeSelection.Parse(skeleton, list);
+        }
+        catch (KeyNotFoundException e)
+        {
+            throw new UsageException($"--joints: {e.Message}");
+        }
+    }
+
+    public static BvhTranslationMode Translation(string? word) => word == "add" ? BvhTranslationMode.Add : BvhTranslationMode.Replace;
+
+    public static BvhTranslationMode Translation(ParsedArgs args) => Translation(args.Choice("--translation"));
+
+    public static InterpolationMode Interpolation(ParsedArgs args) => args.Choice("--interpolate") == "nearest" ? InterpolationMode.Nearest : InterpolationMode.Slerp;
+
+    public static PlaybackEnd End(ParsedArgs args) => args.Choice("--end") switch
+    {
+        "loop" => PlaybackEnd.Loop,
+        "error" => PlaybackEnd.Error,
+        _ => PlaybackEnd.Clamp,
+    };
+
+    /// <summary>The camera preset of --view (the table restricts the word to the presets).</summary>
+    public static SkeletonView View(ParsedArgs args) =>
+        SkeletonView.TryParse(args.Choice("--view") ?? "front", out SkeletonView view) ? view : throw new UsageException($"--view takes front, side, top or three-quarter, not {BvhText.Quote(args.Choice("--view"))}");
+
+    public static EulerOrder? Order(ParsedArgs args) =>
+        args.Text("--rotation-order") is string text && EulerOrders.TryParse(text, out EulerOrder order) ? order : null;
+
+    public static Matrix4d? Axes(ParsedArgs args) => args.Text("--axes") switch
+    {
+        "y-up-to-z-up" => BvhEdit.YUpToZUp,
+        "z-up-to-y-up" => BvhEdit.ZUpToYUp,
+        "unity" => BvhEdit.RightToLeftHanded,
+        _ => null,
+    };
+
+    /// <summary>The extension of a position-like output in a folder.</summary>
+    public static string Extension(string? format) => format switch
+    {
+        "json" => ".json",
+        "npy" => ".npy",
+        "npz" => ".npz",
+        "text" => ".txt",
+        _ => ".csv",
+    };
+}

@@ -1,0 +1,158 @@
+using BvhAnimator.Gltf;
+using BvhAnimator.Internal;
+
+namespace BvhAnimator.Cli;
+
+/// <summary><c>convert IN -o OUT.glb|OUT.gltf</c> (or <c>--format glb|gltf</c>): the edited take as glTF 2.0 through a <see cref="GltfStreamWriter"/>, with <c>--bin</c> a side buffer.</summary>
+internal static class GltfOutput
+{
+    /// <summary>The format an <c>-o</c> name implies by its extension (any case): bvh, glb or gltf; null when it implies none.</summary>
+    private static string? FormatByName(string? output) => Path.GetExtension(output ?? "").ToLowerInvariant() switch
+    {
+        ".bvh" => "bvh",
+        ".glb" => "glb",
+        ".gltf" => "gltf",
+        _ => null,
+    };
+
+    /// <summary>The glTF container convert writes to <paramref name="output"/>: <c>--format</c>, else the name's extension; null for BVH.</summary>
+    public static GltfFormat? FormatOf(ParsedArgs args, string? output) => (args.Choice("--format") ?? FormatByName(output)) switch
+    {
+        "glb" => GltfFormat.Binary,
+        "gltf" => args.Flag("--bin") ? GltfFormat.SeparateBuffer : GltfFormat.Embedded,
+        _ => null,
+    };
+
+    /// <summary>The extension of each output in a folder: the --format given, else bvh.</summary>
+    public static string Extension(ParsedArgs args) => "." + (args.Choice("--format") ?? "bvh");
+
+    /// <summary>Refuses the options that make no sense for the output chosen, before any work.</summary>
+    public static void Validate(ParsedArgs args)
+    {
+        string? named = FormatByName(args.Output);
+        if (args.Choice("--format") is string chosen && named is not null && named != chosen)
+        {
+            throw new UsageException($"--format {chosen} does not match -o '{args.Output}', a .{named} name: change one of them");
+        }
+
+        GltfFormat? format = FormatOf(args, args.Output);
+        if (format is null)
+        {
+            foreach (string option in (string[])["--bin", "--no-mesh"])
+            {
+                if (args.Has(option))
+                {
+                    throw new UsageException($"{option} is for glTF output: -o OUT.glb or -o OUT.gltf");
+                }
+            }
+
+            return;
+        }
+
+        if (args.Flag("--bin") && format != GltfFormat.SeparateBuffer)
+        {
+            throw new UsageException("--bin writes a .gltf's buffer beside it: use -o OUT.gltf (a .glb holds its buffer)");
+        }
+
+        if (format == GltfFormat.SeparateBuffer && args.Output == "-")
+        {
+            throw new UsageException("--bin writes a second file beside the .gltf: use -o OUT.gltf, not standard output");
+        }
+
+        if (format == GltfFormat.Binary && args.Output == "-")
+        {
+            OutputTarget.RefuseTerminal(args.Output, "glb");
+        }
+
+        if (args.Text("--axes") == "unity")
+        {
+            throw new UsageException("--axes unity makes a left-handed take, and glTF is right-handed (+Y up): export without it and let the engine's glTF importer convert");
+        }
+
+        if (args.Has("--decimals"))
+        {
+            throw new UsageException("--decimals is for BVH output; glTF stores float32 values");
+        }
+    }
+
+    /// <summary>A writer for takes shaped as <paramref name="shape"/> (its skeleton, frame time and name; its frames are not taken).</summary>
+    public static GltfStreamWriter Open(BvhData shape, BvhTranslationMode mode, ParsedArgs args, GltfFormat format)
+    {
+        var options = new GltfWriteOptions { Format = format, TranslationMode = mode, BoneMesh = !args.Flag("--no-mesh") };
+        GltfStreamWriter? writer = null;
+        Refused(shape.SourceName, () => writer = new GltfStreamWriter(shape.Skeleton, shape.FrameTime, shape.SourceName, options));
+        return writer!;
+    }
+
+    /// <summary>Gives the writer every frame of <paramref name="data"/>; what does not fit glTF is the input's error.</summary>
+    public static void Add(GltfStreamWriter writer, BvhData data) => Refused(data.SourceName, () =>
+    {
+        for (int f = 0; f < data.FrameCount; f++)
+        {
+            writer.WriteFrame(data.GetFrame(f));
+        }
+    });
+
+    /// <summary>Writes the glTF (and with <c>--bin</c> its <c>.bin</c>), each through a temporary file renamed only when all is written.</summary>
+    public static void Complete(GltfStreamWriter writer, FileJob job)
+    {
+        string output = job.Output!;
+        if (writer.Options.Format != GltfFormat.SeparateBuffer)
+        {
+            using var target = OutputTarget.Open(output, job.Stdout, job.Input, writer.Options.Format == GltfFormat.Binary ? "glb" : null);
+            Refused(job.Input, () => writer.Complete(target.Stream));
+            target.Commit();
+            return;
+        }
+
+        string binPath = BufferPath(output);
+        if (writer.BufferLength == 0)
+        {
+            // Nothing to buffer (no frames or no channels, and no bone mesh): the .gltf names no buffer, so no .bin is written.
+            using var alone = OutputTarget.Open(output, job.Stdout, job.Input);
+            Refused(job.Input, () => writer.Complete(alone.Stream, Stream.Null, Path.GetFileName(binPath)));
+            alone.Commit();
+            return;
+        }
+
+        using var bin = OutputTarget.Open(binPath, job.Stdout, job.Input);
+        using var json = OutputTarget.Open(output, job.Stdout, job.Input);
+        Refused(job.Input, () => writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath)));
+        bin.Commit();
+        json.Commit();
+    }
+
+    /// <summary>
+    /// Where <c>--bin</c> writes the buffer of <paramref name="gltf"/>: beside it, named after it with <c>.bin</c>;
+    /// for a symbolic link, beside the link's final target and named after the target, so that the glTF's
+    /// reference to it holds where the file really is.
+    /// </summary>
+    public static string BufferPath(string gltf)
+    {
+        string target = SafeFileOutput.ResolveTarget(Path.GetFullPath(gltf));
+        return Path.ChangeExtension(string.Equals(target, Path.GetFullPath(gltf), StringComparison.Ordinal) ? gltf : target, ".bin");
+    }
+
+    /// <summary>
+    /// Runs <paramref name="work"/>, turning the library's "does not fit glTF" (<see cref="ArgumentException"/>) into the
+    /// input's error, in the form <c>file: error: ...</c>, without .NET's "(Parameter ...)".
+    /// </summary>
+    private static void Refused(string source, Action work)
+    {
+        try
+        {
+            work();
+        }
+        catch (ArgumentException e)
+        {
+            string message = e.ParamName is string name && e.Message.EndsWith($" (Parameter '{name}')", StringComparison.Ordinal)
+                ? e.Message[..^$" (Parameter '{name}')".Length]
+                : e.Message;
+            string prefix = source + ": ";
+            message = message.StartsWith(prefix + "error: ", StringComparison.Ordinal) ? message[(prefix.Length + "error: ".Length)..]
+                : message.StartsWith(prefix, StringComparison.Ordinal) ? message[prefix.Length..]
+                : message;
+            throw new CliErrorException($"{prefix}error: {message}");
+        }
+    }
+}

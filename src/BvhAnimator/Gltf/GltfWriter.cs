@@ -1,0 +1,179 @@
+namespace BvhAnimator.Gltf;
+
+/// <summary>Writes a take as glTF 2.0: a node per joint and End Site, one animation, and a bone mesh skinned to the joints.</summary>
+/// <remarks>
+/// <para>
+/// <b>Nodes.</b> One per joint and End Site, node index = <see cref="BvhJoint.Index"/> (HIERARCHY order), named
+/// <see cref="BvhJoint.UniqueName"/> (End Sites <c>&lt;Parent&gt;_End</c>), as in the positions output; its
+/// <c>translation</c> is the OFFSET (the rest pose; every rest rotation is the identity) and its <c>children</c>
+/// are its children in order. The scene's nodes are the roots (several roots are several scene nodes), then the
+/// bone mesh nodes.
+/// </para>
+/// <para>
+/// <b>Animation.</b> One animation named after the source file. Key times are <c>frame * FrameTime</c> seconds
+/// (0-based frames) as float32, with <c>min</c> and <c>max</c>. Every joint with rotation channels has a LINEAR
+/// <c>rotation</c> sampler: the unit quaternion (x, y, z, w) of its rotation channels composed in CHANNELS order,
+/// exactly <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>, made
+/// sign-continuous from frame to frame. Every joint with position channels (the root or any other) has a LINEAR
+/// <c>translation</c> sampler: <see cref="ForwardKinematics.ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>
+/// under <see cref="GltfWriteOptions.TranslationMode"/>. So a viewer's world positions at a frame's time are
+/// <see cref="ForwardKinematics.ComputePositions(ReadOnlySpan{double}, Span{Vector3d})"/>'s to float32 precision, and
+/// between frames <see cref="PoseSampler"/>'s (glTF's LINEAR is slerp for rotations). A take without frames or
+/// channels has no animation, and without a bone mesh as well no buffer at all (glTF allows no empty accessor, buffer
+/// view, buffer or GLB BIN chunk: the file is then nodes only, and no <c>.bin</c> is written); a frame time of 0 with
+/// more than one frame is refused (glTF times must increase).
+/// </para>
+/// <para>
+/// <b>Bone mesh</b> (<see cref="GltfWriteOptions.BoneMesh"/>): per root, a mesh of octahedra along the bones in the
+/// rest pose with <c>POSITION</c>, <c>NORMAL</c>, <c>JOINTS_0</c> and <c>WEIGHTS_0</c>, a grey material, and a
+/// <c>skin</c> whose joints are every node of that root's tree and whose <c>inverseBindMatrices</c> invert the rest
+/// world transforms. The mesh node is a scene root without a transform, as glTF asks of skinned meshes.
+/// </para>
+/// <para>
+/// <b>Units and axes.</b> Lengths are the file's (glTF means metres: scale a centimetre file by 0.01 first, with
+/// <see cref="BvhEdit.Scale"/>); axes are the file's, and glTF is right-handed with +Y up, as most BVH files are.
+/// </para>
+/// <para>
+/// <b>Memory.</b> The file is written front to back, never held whole: the JSON (whose size does not grow with the
+/// frames) first, then the buffer, each sampler's keys over all frames; an embedded buffer is base64-encoded on the
+/// way. The keys are computed first, through a <see cref="GltfStreamWriter"/> (its first 8 MiB in memory, the rest
+/// in a temporary file), so a take that does not fit glTF is refused before anything is written, and a
+/// <see cref="BvhReader"/> is exported in bounded memory whatever its length.
+/// </para>
+/// </remarks>
+public static class GltfWriter
+{
+    /// <summary>Writes <paramref name="data"/> as a binary (<c>.glb</c>) or embedded-buffer (<c>.gltf</c>) glTF to a stream, then flushes it; it is not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="destination">A writable stream, written from its current position.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">
+    /// The stream is not writable; <see cref="GltfFormat.SeparateBuffer"/> (use the overload with a buffer stream);
+    /// a frame time that makes two key times equal; a translation beyond float32; a buffer beyond 4 GiB. Nothing has been written then.
+    /// </exception>
+    /// <exception cref="IOException">The stream fails.</exception>
+    public static void Write(BvhData data, Stream destination, GltfWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        if (!destination.CanWrite)
+        {
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
+        }
+
+        if (options?.Format == GltfFormat.SeparateBuffer)
+        {
+            throw new ArgumentException("A separate buffer needs a second stream: use Write(data, json, buffer, bufferUri, options), or WriteFile.", nameof(options));
+        }
+
+        using GltfStreamWriter writer = Take(data, options);
+        writer.Complete(destination);
+    }
+
+    /// <summary>Writes <paramref name="data"/> as a JSON glTF whose buffer goes to a second stream and is named by <paramref name="bufferUri"/>; both are flushed, not closed.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="json">Receives the <c>.gltf</c> JSON (UTF-8).</param>
+    /// <param name="buffer">Receives the buffer (the <c>.bin</c> file's bytes).</param>
+    /// <param name="bufferUri">The buffer's URI as the JSON names it, relative to the JSON file (for example <c>walk.bin</c>).</param>
+    /// <param name="options">The content; <see cref="GltfWriteOptions.Format"/> is ignored.</param>
+    /// <exception cref="ArgumentNullException">An argument other than <paramref name="options"/> is null.</exception>
+    /// <exception cref="ArgumentException">A stream is not writable, the URI is empty, or the take does not fit glTF (as for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>).</exception>
+    /// <exception cref="IOException">A stream fails.</exception>
+    public static void Write(BvhData data, Stream json, Stream buffer, string bufferUri, GltfWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(json);
+        ArgumentNullException.ThrowIfNull(buffer);
+        ArgumentException.ThrowIfNullOrEmpty(bufferUri);
+        if (!json.CanWrite || !buffer.CanWrite)
+        {
+            throw new ArgumentException("The stream is not writable.", json.CanWrite ? nameof(buffer) : nameof(json));
+        }
+
+        using GltfStreamWriter writer = Take(data, options);
+        writer.Complete(json, buffer, bufferUri);
+    }
+
+    /// <summary>
+    /// Writes <paramref name="data"/> to a file atomically, as <see cref="BvhWriter.WriteFile"/> does (a temporary file
+    /// renamed over <paramref name="path"/> when complete). With <see cref="GltfFormat.SeparateBuffer"/> the buffer goes
+    /// to <c>Path.ChangeExtension(path, ".bin")</c>, also atomically, renamed before the JSON.
+    /// </summary>
+    /// <param name="data">The take.</param>
+    /// <param name="path">The file; an existing one is replaced. Its folder must exist.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
+    /// <exception cref="ArgumentException">The path is empty, the buffer file would be the same path, or the take does not fit glTF.</exception>
+    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
+    /// <exception cref="UnauthorizedAccessException">The file or its folder may not be written.</exception>
+    public static void WriteFile(BvhData data, string path, GltfWriteOptions? options = null)
+    {
+        ArgumentException.ThrowIfNullOrEmpty(path);
+        using GltfStreamWriter writer = Take(data, options);
+        writer.CompleteFile(path);
+    }
+
+    /// <summary>Exports the frames <c>[start, end)</c> of a reader as a binary or embedded-buffer glTF, in bounded memory whatever the take's length (see <see cref="GltfStreamWriter"/>).</summary>
+    /// <param name="reader">A reader positioned at its first frame.</param>
+    /// <param name="destination">A writable stream, written forward only once the last frame is read, then flushed; it is not closed.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
+    /// <param name="start">The first frame exported, 0-based; it becomes key time 0.</param>
+    /// <param name="end">One past the last frame exported; frames past the file's end are not an error.</param>
+    /// <returns>The number of frames exported.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="reader"/> or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">As for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>; nothing has been written then.</exception>
+    /// <exception cref="BvhFormatException">The motion data is malformed; nothing has been written.</exception>
+    public static int Write(BvhReader reader, Stream destination, GltfWriteOptions? options = null, int start = 0, int end = int.MaxValue)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(destination);
+        ArgumentOutOfRangeException.ThrowIfNegative(start);
+        if (!destination.CanWrite)
+        {
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
+        }
+
+        if (options?.Format == GltfFormat.SeparateBuffer)
+        {
+            throw new ArgumentException("A separate buffer needs a second stream: feed a GltfStreamWriter and call Complete(json, buffer, bufferUri).", nameof(options));
+        }
+
+        using var writer = new GltfStreamWriter(reader.Skeleton, reader.FrameTime, reader.SourceName, options);
+        double[] values = new double[reader.ChannelCount];
+        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
+        {
+            if (frame >= start)
+            {
+                writer.WriteFrame(values);
+            }
+        }
+
+        if (reader.FramesRead >= reader.DeclaredFrameCount)
+        {
+            reader.Finish(); // every frame was read: check what follows them for warnings
+        }
+
+        writer.Complete(destination);
+        return writer.FrameCount;
+    }
+
+    /// <summary>A stream writer holding every frame of <paramref name="data"/>.</summary>
+    private static GltfStreamWriter Take(BvhData data, GltfWriteOptions? options)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName, options);
+        try
+        {
+            for (int f = 0; f < data.FrameCount; f++)
+            {
+                writer.WriteFrame(data.GetFrame(f));
+            }
+        }
+        catch
+        {
+            writer.Dispose();
+            throw;
+        }
+
+        return writer;
+    }
+}

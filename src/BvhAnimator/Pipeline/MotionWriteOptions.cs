@@ -1,0 +1,41 @@
+using BvhAnimator.Internal;
+using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
+
+namespace BvhAnimator;
+
+/// <summary>What the whole-take writers of evaluated motion (<see cref="PositionWriteOptions"/>, <see cref="WorldMatrixWriteOptions"/>) share: the decimals and how translations combine.</summary>
+/// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
+public abstract class MotionWriteOptions
+{
+    /// <summary>The largest number of decimals <see cref="Precision"/> accepts.</summary>
+    public const int MaxPrecision = 15;
+
+    private readonly int _precision = 6;
+    private readonly BvhTranslationMode _translationMode = BvhTranslationMode.Replace;
+
+    private protected MotionWriteOptions()
+    {
+    }
+
+    /// <summary>Decimals per number written (coordinates and matrix elements, in the file's length unit), 0 to <see cref="MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MaxPrecision"/>.</exception>
+    public int Precision
+    {
+        get => _precision;
+        init
+        {
+            ArgumentOutOfRangeException.ThrowIfNegative(value);
+            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MaxPrecision);
+            _precision = value;
+        }
+    }
+
+    /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined mode.</exception>
+    public BvhTranslationMode TranslationMode
+    {
+        get => _translationMode;
+        init => _translationMode = Guard.Defined(value);
+    }
+}

@@ -1,0 +1,132 @@
+using BvhAnimator.Rotations;
+
+namespace BvhAnimator.Internal;
+
+/// <summary>
+/// What a rotation output holds, apart from how it is formatted: the joints written (End Sites left out), the spaces,
+/// and each rotation's components as numbers. Every rotation format (text, CSV, JSON, and binary ones) writes these values.
+/// </summary>
+internal sealed class RotationLayout
+{
+    private static readonly string[] s_wxyz = ["qw", "qx", "qy", "qz"];
+    private static readonly string[] s_xyzw = ["qx", "qy", "qz", "qw"];
+    private static readonly string[] s_euler = ["rx", "ry", "rz"];
+    private static readonly string[] s_matrix = ["r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"];
+
+    public RotationLayout(NodeSelection nodes, RotationWriteOptions options)
+    {
+        Selection = nodes.Where(j => !j.IsEndSite);
+        if (Selection.IndexArray.Length == 0)
+        {
+            throw new ArgumentException("The selection holds only End Sites, which have no rotation channels; select joints.", nameof(nodes));
+        }
+
+        Representation = options.Representation;
+        QuaternionOrder = options.QuaternionOrder;
+        Spaces = options.Space switch
+        {
+            RotationSpace.Local => [RotationSpace.Local],
+            RotationSpace.World => [RotationSpace.World],
+            _ => [RotationSpace.Local, RotationSpace.World],
+        };
+        Orders = [.. Selection.IndexArray.Select(i => options.EulerOrder ?? OwnOrder(nodes.Skeleton.Joints[i]))];
+        ComponentNames = Representation switch
+        {
+            RotationRepresentation.Quaternion => QuaternionOrder == QuaternionOrder.Wxyz ? s_wxyz : s_xyzw,
+            RotationRepresentation.Euler => s_euler,
+            _ => s_matrix,
+        };
+    }
+
+    /// <summary>The joints written: the selection without End Sites, parents among them.</summary>
+    public NodeSelection Selection { get; }
+
+    public RotationRepresentation Representation { get; }
+
+    public QuaternionOrder QuaternionOrder { get; }
+
+    /// <summary>The spaces written for each joint, in order: local before world.</summary>
+    public RotationSpace[] Spaces { get; }
+
+    /// <summary>Each written joint's Euler order (used by <see cref="RotationRepresentation.Euler"/>).</summary>
+    public EulerOrder[] Orders { get; }
+
+    /// <summary>The column names of one rotation: <c>qw,qx,qy,qz</c>, <c>rx,ry,rz</c> or <c>r11..r33</c>.</summary>
+    public string[] ComponentNames { get; }
+
+    /// <summary>The numbers per rotation: 4, 3 or 9.</summary>
+    public int ComponentCount => ComponentNames.Length;
+
+    /// <summary>Whether world rotations are written, so must be composed.</summary>
+    public bool NeedsWorld => Spaces[^1] == RotationSpace.World;
+
+    /// <summary>A joint's own Euler order: its rotation channels' axes in CHANNELS order, then the missing axes in X, Y, Z order.</summary>
+    public static EulerOrder OwnOrder(BvhJoint joint)
+    {
+        if (joint.RotationOrder is EulerOrder order)
+        {
+            return order;
+        }
+
+        var axes = new List<int>(3);
+        foreach (BvhChannel channel in joint.Channels)
+        {
+            if (channel.IsRotation() && !axes.Contains(channel.Axis()))
+            {
+                axes.Add(channel.Axis());
+            }
+        }
+
+        for (int axis = 0; axis < 3; axis++)
+        {
+            if (!axes.Contains(axis))
+            {
+                axes.Add(axis);
+            }
+        }
+
+        return EulerOrders.Parse(string.Concat(axes.Select(a => "XYZ"[a])));
+    }
+
+    /// <summary>Writes the <see cref="ComponentCount"/> numbers of rotation <paramref name="q"/> of written joint <paramref name="k"/>.</summary>
+    /// <remarks>
+    /// Quaternions are written with <c>w &gt;= 0</c> (<c>q</c> and <c>-q</c> are the same rotation); Euler angles by axis
+    /// (X, Y, Z), in degrees, extracted in the joint's order; matrices row by row.
+    /// </remarks>
+    public void Fill(QuaternionD q, int k, Span<double> destination)
+    {
+        switch (Representation)
+        {
+            case RotationRepresentation.Quaternion:
+                QuaternionD c = q.W < 0.0 ? -q : q;
+                if (QuaternionOrder == QuaternionOrder.Wxyz)
+                {
+                    (destination[0], destination[1], destination[2], destination[3]) = (c.W, c.X, c.Y, c.Z);
+                }
+                else
+                {
+                    (destination[0], destination[1], destination[2], destination[3]) = (c.X, c.Y, c.Z, c.W);
+                }
+
+                break;
+            case RotationRepresentation.Euler:
+                EulerOrder order = Orders[k];
+                (double first, double second, double third) = EulerAngles.FromMatrix(q.ToMatrix(), order);
+                destination[order.Axis(0)] = first;
+                destination[order.Axis(1)] = second;
+                destination[order.Axis(2)] = third;
+                break;
+            default:
+                Matrix4d m = q.ToMatrix();
+                for (int e = 0; e < 9; e++)
+                {
+                    destination[e] = m[e / 3, e % 3];
+                }
+
+                break;
+        }
+    }
+
+    /// <summary>The word for a space in the outputs: <c>local</c> or <c>world</c>.</summary>
+    public static string SpaceName(RotationSpace space) => space == RotationSpace.World ? "world" : "local";
+}

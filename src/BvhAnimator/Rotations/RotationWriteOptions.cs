@@ -1,0 +1,77 @@
+using BvhAnimator.Internal;
+
+namespace BvhAnimator.Rotations;
+
+/// <summary>What <see cref="RotationWriter"/> writes: the format, the space, the representation and the decimals.</summary>
+/// <remarks>
+/// Every property is checked when it is set, so an options object is always valid. Rotations do not depend on how
+/// position channels combine with OFFSETs (<see cref="BvhTranslationMode"/>), so there is no translation mode here.
+/// </remarks>
+public sealed class RotationWriteOptions
+{
+    private readonly RotationFormat _format = RotationFormat.Text;
+    private readonly RotationSpace _space = RotationSpace.Local;
+    private readonly RotationRepresentation _representation = RotationRepresentation.Quaternion;
+    private readonly QuaternionOrder _quaternionOrder = QuaternionOrder.Wxyz;
+    private readonly EulerOrder? _eulerOrder;
+    private readonly int _precision = 6;
+
+    /// <summary>The layout: <see cref="RotationFormat.Text"/> by default, <see cref="RotationFormat.Csv"/>, <see cref="RotationFormat.Json"/> or <see cref="RotationFormat.Npz"/> (binary).</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
+    public RotationFormat Format
+    {
+        get => _format;
+        init => _format = Guard.Defined(value);
+    }
+
+    /// <summary>Local rotations (the default), world rotations, or both.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined space.</exception>
+    public RotationSpace Space
+    {
+        get => _space;
+        init => _space = Guard.Defined(value);
+    }
+
+    /// <summary>Quaternions (the default), Euler angles in degrees, or 3x3 matrices.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined representation.</exception>
+    public RotationRepresentation Representation
+    {
+        get => _representation;
+        init => _representation = Guard.Defined(value);
+    }
+
+    /// <summary>The order of a quaternion's written components: <see cref="QuaternionOrder.Wxyz"/> by default.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
+    public QuaternionOrder QuaternionOrder
+    {
+        get => _quaternionOrder;
+        init => _quaternionOrder = Guard.Defined(value);
+    }
+
+    /// <summary>The order of Euler angles for every joint; null (the default) for each joint's own order.</summary>
+    /// <remarks>
+    /// A joint's own order is its rotation channels' axes in CHANNELS order (<see cref="BvhJoint.RotationOrder"/>); a joint with
+    /// fewer than three rotation channels gets its listed axes followed by the missing ones in X, Y, Z order
+    /// (<c>Zrotation Xrotation</c> gives <see cref="EulerOrder.ZXY"/>, none gives <see cref="EulerOrder.XYZ"/>), so the
+    /// angles extracted are the channel values (within the ranges of <see cref="EulerAngles.FromMatrix(in Matrix4d, EulerOrder)"/>).
+    /// </remarks>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
+    public EulerOrder? EulerOrder
+    {
+        get => _eulerOrder;
+        init => _eulerOrder = value is BvhAnimator.EulerOrder order ? Guard.Defined(order) : null;
+    }
+
+    /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
+    public int Precision
+    {
+        get => _precision;
+        init
+        {
+            ArgumentOutOfRangeException.ThrowIfNegative(value);
+            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MotionWriteOptions.MaxPrecision);
+            _precision = value;
+        }
+    }
+}

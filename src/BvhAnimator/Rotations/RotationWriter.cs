@@ -1,0 +1,396 @@
+using System.Globalization;
+using System.Text;
+using System.Text.Json;
+using BvhAnimator.Internal;
+using BvhAnimator.Numpy;
+using BvhAnimator.Positions;
+
+namespace BvhAnimator.Rotations;
+
+/// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles or 3x3 matrices, in text, CSV, JSON or a NumPy <c>.npz</c>.</summary>
+/// <remarks>
+/// <para>
+/// Joints only: End Sites have no rotation channels (an End Site's world rotation is its parent's), so they are left out
+/// of any selection. Rows follow HIERARCHY order; with <see cref="RotationSpace.Both"/> each joint's local row comes
+/// before its world row. Frames are 0-based, times in seconds; the text formats' numbers use the invariant culture and
+/// <see cref="RotationWriteOptions.Precision"/> decimals, and a value that rounds to zero has no minus sign.
+/// </para>
+/// <para>
+/// Local is the <c>R</c> of <c>M = T * R</c>: the rotation channels composed in CHANNELS order, so
+/// <c>Zrotation Xrotation Yrotation</c> is <c>R = Rz * Rx * Ry</c> for column vectors <c>p' = R * p</c>. World is
+/// <c>parent world * local</c>, the rotation block of <c>M'</c>; neither depends on position channels or OFFSETs.
+/// Quaternions are written with <c>w &gt;= 0</c>. Euler angles are in degrees, written by axis (<c>rx, ry, rz</c>: the
+/// angles about X, Y and Z) with the order they compose in; the first and third are in (-180, 180], the middle one in
+/// [-90, 90], and in gimbal lock (middle angle ±90) the third is 0 and the first carries the rest. Matrices are row by row.
+/// </para>
+/// <para>
+/// CSV: header <c>frame,time,joint,space,</c> then <c>qw,qx,qy,qz</c> (or <c>qx,qy,qz,qw</c>), <c>order,rx,ry,rz</c> or
+/// <c>r11,...,r33</c>. JSON: <c>{"source", "frameTime", "joints", "parents", "representation", "components", "spaces",
+/// ["eulerOrders",] "frames": [{"frame", "time", "local": [[...], ...], "world": [[...], ...]}]}</c>.
+/// Text: a legend line, then per frame <c>Frame N (t = S s)</c> and one aligned line per joint and space.
+/// </para>
+/// <para>
+/// <see cref="RotationFormat.Npz"/>: a NumPy archive (<see cref="NpzWriter"/>, entries stored) holding, in this order,
+/// <c>names</c> (<c>&lt;U<i>n</i></c> [joints], <see cref="BvhJoint.UniqueName"/>); <c>parents</c> (int64 [joints], the index in
+/// <c>names</c> of the nearest written ancestor, -1 for none, as the JSON output); <c>frame_time</c> (float64 scalar, the
+/// constructor's seconds per frame); <c>representation</c> (string scalar: <c>quaternion</c>, <c>euler</c> or <c>matrix</c>);
+/// <c>components</c> (strings: the CSV's column names, such as <c>qw, qx, qy, qz</c>); <c>euler_orders</c> (<c>&lt;U3</c> [joints],
+/// with Euler angles only); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>wxyz</c> or <c>xyzw</c>, with quaternions only);
+/// <c>frames</c> (int64 [frames], each row's frame number as passed to <see cref="WriteFrame"/>: 0-based, so a range that
+/// starts later starts there); then <c>local_rotations</c> and/or <c>world_rotations</c> (float64, as <see cref="RotationWriteOptions.Space"/> says):
+/// quaternions <c>[frames, joints, 4]</c> in <see cref="RotationWriteOptions.QuaternionOrder"/> with <c>w &gt;= 0</c>, Euler angles
+/// <c>[frames, joints, 3]</c> in degrees by axis (<c>rx, ry, rz</c>) in the orders of <c>euler_orders</c>, matrices
+/// <c>[frames, joints, 3, 3]</c> with <c>[f, k, row, column]</c>. The numbers are those the CSV rounds, unrounded:
+/// <see cref="RotationWriteOptions.Precision"/> does not apply, and the times passed to <see cref="WriteFrame"/> are not
+/// written (a row's time is <c>frames * frame_time</c> when the caller follows that rule, as <see cref="RotationExport"/> does).
+/// Memory stays bounded whatever the take's length: the growing arrays wait in temporary files (see <see cref="NpzStreamedArray"/>)
+/// and are copied into the archive by <see cref="Complete"/>.
+/// </para>
+/// <para>
+/// Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>; or use <see cref="RotationExport"/>.
+/// <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
+/// </para>
+/// </remarks>
+public sealed class RotationWriter : IDisposable
+{
+    private static readonly RotationWriteOptions s_defaultOptions = new();
+
+    private readonly Stream _output;
+    private readonly ForwardKinematics _kinematics;
+    private readonly RotationLayout _layout;
+    private readonly RotationFormat _format;
+    private readonly int _precision;
+    private readonly int[] _joints;
+    private readonly byte[][] _names;
+    private readonly byte[][] _orders;
+    private readonly QuaternionD[] _world;
+    private readonly double[] _values;
+    private readonly Utf8Buffer? _buffer;
+    private readonly Utf8JsonWriter? _json;
+    private readonly NpzWriter? _npz;
+    private readonly NpzStreamedArray? _frameRows;
+    private readonly NpzStreamedArray[] _rotationRows = [];
+    private readonly double[] _row = [];
+
+    /// <summary>Creates the writer and writes what comes before the first frame.</summary>
+    /// <param name="output">The stream written to; flushed, not closed, by <see cref="Complete"/>.</param>
+    /// <param name="skeleton">The hierarchy.</param>
+    /// <param name="frameTime">Seconds per frame (written by JSON and Npz).</param>
+    /// <param name="sourceName">The source's name (written by JSON).</param>
+    /// <param name="options">Format, space, representation, orders and decimals; text, local quaternions <c>wxyz</c> and 6 decimals when null.</param>
+    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; every joint when null. End Sites in it are left out.</param>
+    /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton, or only End Sites.</exception>
+    /// <exception cref="IOException">Npz: a temporary file cannot be created.</exception>
+    public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null)
+    {
+        ArgumentNullException.ThrowIfNull(output);
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        options ??= s_defaultOptions;
+        _output = output;
+        _kinematics = new ForwardKinematics(skeleton);
+        _layout = new RotationLayout(BvhPositionWriter.Selection(skeleton, nodes), options);
+        _format = options.Format;
+        _precision = options.Precision;
+        Skeleton = skeleton;
+        Options = options;
+        _joints = _layout.Selection.IndexArray;
+        _world = new QuaternionD[skeleton.Joints.Count];
+        _values = new double[_layout.ComponentCount];
+        _orders = [.. _layout.Orders.Select(o => Encoding.UTF8.GetBytes(o.ToString()))];
+        if (_format == RotationFormat.Json)
+        {
+            _names = [];
+            _json = JsonNumbers.StartDocument(output, _layout.Selection, frameTime, sourceName, WriteJsonHead);
+            return;
+        }
+
+        if (_format == RotationFormat.Npz)
+        {
+            _names = [];
+            _row = new double[_joints.Length * _layout.ComponentCount];
+            _npz = new NpzWriter(output);
+            try
+            {
+                WriteNpzHead(_npz, frameTime);
+                _frameRows = _npz.AddStreamedArray("frames", NpyDataType.Int64, []);
+                long[] rowShape = _layout.Representation switch
+                {
+                    RotationRepresentation.Matrix => [_joints.Length, 3, 3],
+                    _ => [_joints.Length, _layout.ComponentCount],
+                };
+                _rotationRows = [.. _layout.Spaces.Select(space => _npz.AddStreamedArray(RotationLayout.SpaceName(space) + "_rotations", rowShape))];
+            }
+            catch
+            {
+                _npz.Dispose();
+                throw;
+            }
+
+            return;
+        }
+
+        _buffer = new Utf8Buffer(output);
+        _names = _format == RotationFormat.Csv ? CsvNames() : TextNames();
+    }
+
+    /// <summary>The hierarchy written.</summary>
+    public BvhSkeleton Skeleton { get; }
+
+    /// <summary>What is written.</summary>
+    public RotationWriteOptions Options { get; }
+
+    /// <summary>The joints written, in HIERARCHY order: the selection (every node by default) without End Sites.</summary>
+    public NodeSelection Joints => _layout.Selection;
+
+    /// <summary>Writes one frame's rotations.</summary>
+    /// <param name="frame">The 0-based frame number.</param>
+    /// <param name="time">The frame's time in seconds (not written by <see cref="RotationFormat.Npz"/>, but checked all the same).</param>
+    /// <param name="localRotations">Every node's local rotation, by <see cref="BvhJoint.Index"/>, as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/> gives them; world rotations are composed from them.</param>
+    /// <exception cref="ArgumentException"><paramref name="localRotations"/> holds fewer rotations than the skeleton has nodes.</exception>
+    /// <exception cref="BvhOverflowException">The time is not finite.</exception>
+    /// <exception cref="IOException">Npz: a temporary file cannot be written (a full disk).</exception>
+    public void WriteFrame(int frame, double time, ReadOnlySpan<QuaternionD> localRotations)
+    {
+        _kinematics.CheckBuffer(localRotations.Length, nameof(localRotations));
+        BvhOverflowException.CheckTime(time, frame);
+        if (_layout.NeedsWorld)
+        {
+            localRotations[.._world.Length].CopyTo(_world);
+            _kinematics.ComposeWorldRotations(_world);
+        }
+
+        if (_json is not null)
+        {
+            WriteJsonFrame(_json, frame, time, localRotations);
+        }
+        else if (_npz is not null)
+        {
+            WriteNpzFrame(frame, localRotations);
+        }
+        else if (_format == RotationFormat.Csv)
+        {
+            WriteCsvFrame(_buffer!, frame, time, localRotations);
+        }
+        else
+        {
+            WriteTextFrame(_buffer!, frame, time, localRotations);
+        }
+    }
+
+    /// <summary>Writes what follows the last frame and flushes.</summary>
+    /// <exception cref="IOException">Npz: the output or a temporary file cannot be written or read.</exception>
+    public void Complete()
+    {
+        if (_json is not null)
+        {
+            JsonNumbers.EndDocument(_json, _output);
+            return;
+        }
+
+        if (_npz is not null)
+        {
+            _npz.Complete(); // copies the growing arrays in, writes the zip's directory, flushes
+            return;
+        }
+
+        _buffer!.Flush();
+        _output.Flush();
+    }
+
+    /// <summary>Discards an unfinished <c>.npz</c>'s temporary files; nothing for the other formats. The output is not closed.</summary>
+    public void Dispose() => _npz?.Dispose();
+
+    private QuaternionD Rotation(RotationSpace space, ReadOnlySpan<QuaternionD> local, int node) =>
+        space == RotationSpace.World ? _world[node] : local[node];
+
+    private bool IsEuler => _layout.Representation == RotationRepresentation.Euler;
+
+    private byte[][] CsvNames()
+    {
+        string order = IsEuler ? ",order" : "";
+        _buffer!.Append(Encoding.UTF8.GetBytes($"frame,time,joint,space{order},{string.Join(',', _layout.ComponentNames)}\n"));
+        return [.. _joints.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(Skeleton.Joints[i].UniqueName)))];
+    }
+
+    private byte[][] TextNames()
+    {
+        string[] names = [.. _joints.Select(i => BvhText.EscapeControls(Skeleton.Joints[i].UniqueName))];
+        int width = Math.Max("joint".Length, Math.Min(TextPositionWriter.MaxPaddedWidth, names.Max(n => n.Length <= TextPositionWriter.MaxPaddedWidth ? n.Length : 0)));
+        var legend = new StringBuilder("  " + "joint".PadRight(width) + " space");
+        if (IsEuler)
+        {
+            legend.Append(" order");
+        }
+
+        foreach (string component in _layout.ComponentNames)
+        {
+            legend.Append(' ').Append(component.PadLeft(TextWidth));
+        }
+
+        _buffer!.Append(Encoding.UTF8.GetBytes(legend.Append('\n').ToString()));
+        return [.. names.Select(n => Encoding.UTF8.GetBytes("  " + n.PadRight(width)))];
+    }
+
+    private int TextWidth => _precision + 7;
+
+    private void WriteJsonHead(Utf8JsonWriter json)
+    {
+        json.WriteString("representation", _layout.Representation.ToString().ToLowerInvariant());
+        json.WriteStartArray("components");
+        foreach (string component in _layout.ComponentNames)
+        {
+            json.WriteStringValue(component);
+        }
+
+        json.WriteEndArray();
+        json.WriteStartArray("spaces");
+        foreach (RotationSpace space in _layout.Spaces)
+        {
+            json.WriteStringValue(RotationLayout.SpaceName(space));
+        }
+
+        json.WriteEndArray();
+        if (IsEuler)
+        {
+            json.WriteStartArray("eulerOrders");
+            foreach (EulerOrder order in _layout.Orders)
+            {
+                json.WriteStringValue(order.ToString());
+            }
+
+            json.WriteEndArray();
+        }
+    }
+
+    /// <summary>The arrays that do not grow with the frames.</summary>
+    private void WriteNpzHead(NpzWriter npz, double frameTime)
+    {
+        npz.WriteStrings("names", [.. _joints.Select(i => Skeleton.Joints[i].UniqueName)]);
+        npz.WriteInt64("parents", [.. _layout.Selection.ParentArray.Select(p => (long)p)], [_joints.Length]);
+        npz.WriteScalar("frame_time", frameTime);
+        WriteNpzString(npz, "representation", _layout.Representation.ToString().ToLowerInvariant());
+        npz.WriteStrings("components", _layout.ComponentNames);
+        if (IsEuler)
+        {
+            npz.WriteStrings("euler_orders", [.. _layout.Orders.Select(o => o.ToString())]);
+        }
+        else if (_layout.Representation == RotationRepresentation.Quaternion)
+        {
+            WriteNpzString(npz, "quaternion_order", _layout.QuaternionOrder == QuaternionOrder.Wxyz ? "wxyz" : "xyzw");
+        }
+    }
+
+    private static void WriteNpzString(NpzWriter npz, string name, string value) =>
+        npz.WriteArray(name, NpyDataType.Unicode(value.Length), [], writer => writer.Write(value));
+
+    /// <summary>One row of each growing array: the frame number, then per space every joint's components (the numbers the CSV rounds).</summary>
+    private void WriteNpzFrame(int frame, ReadOnlySpan<QuaternionD> local)
+    {
+        _frameRows!.WriteRow([(long)frame]);
+        int count = _layout.ComponentCount;
+        for (int s = 0; s < _rotationRows.Length; s++)
+        {
+            RotationSpace space = _layout.Spaces[s];
+            for (int k = 0; k < _joints.Length; k++)
+            {
+                _layout.Fill(Rotation(space, local, _joints[k]), k, _row.AsSpan(k * count, count));
+            }
+
+            _rotationRows[s].WriteRow(_row);
+        }
+    }
+
+    private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    {
+        json.WriteStartObject();
+        json.WriteNumber("frame", frame);
+        JsonNumbers.WriteTime(json, frame, time, _precision);
+        foreach (RotationSpace space in _layout.Spaces)
+        {
+            json.WriteStartArray(RotationLayout.SpaceName(space));
+            for (int k = 0; k < _joints.Length; k++)
+            {
+                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
+                json.WriteStartArray();
+                foreach (double value in _values)
+                {
+                    JsonNumbers.WriteFixed(json, value, _precision, Skeleton.Joints[_joints[k]].Name);
+                }
+
+                json.WriteEndArray();
+            }
+
+            json.WriteEndArray();
+        }
+
+        json.WriteEndObject();
+        JsonNumbers.FlushIfFull(json);
+    }
+
+    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    {
+        Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
+        prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
+        for (int k = 0; k < _joints.Length; k++)
+        {
+            foreach (RotationSpace space in _layout.Spaces)
+            {
+                csv.Append(prefix);
+                csv.Append(_names[k]);
+                csv.Append(space == RotationSpace.World ? ",world"u8 : ",local"u8);
+                if (IsEuler)
+                {
+                    csv.Append((byte)',');
+                    csv.Append(_orders[k]);
+                }
+
+                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
+                foreach (double value in _values)
+                {
+                    Span<byte> free = csv.Free;
+                    free[0] = (byte)',';
+                    csv.Advance(1 + FixedFormatter.Format(value, _precision, free[1..]));
+                }
+
+                csv.Append((byte)'\n');
+            }
+        }
+    }
+
+    private void WriteTextFrame(Utf8Buffer text, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    {
+        Span<byte> number = stackalloc byte[FixedFormatter.MaxLength];
+        text.Append(Encoding.UTF8.GetBytes(string.Create(CultureInfo.InvariantCulture, $"Frame {frame} (t = ")));
+        text.Append(number[..FixedFormatter.Format(time, Math.Max(_precision, 6), number)]);
+        text.Append(" s)\n"u8);
+        for (int k = 0; k < _joints.Length; k++)
+        {
+            foreach (RotationSpace space in _layout.Spaces)
+            {
+                text.Append(_names[k]);
+                text.Append(space == RotationSpace.World ? " world"u8 : " local"u8);
+                if (IsEuler)
+                {
+                    text.Append("   "u8);
+                    text.Append(_orders[k]);
+                }
+
+                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
+                foreach (double value in _values)
+                {
+                    int length = FixedFormatter.Format(value, _precision, number);
+                    Span<byte> free = text.Free;
+                    int pad = Math.Max(0, TextWidth - length) + 1;
+                    free[..pad].Fill((byte)' ');
+                    number[..length].CopyTo(free[pad..]);
+                    text.Advance(pad + length);
+                }
+
+                text.Append((byte)'\n');
+            }
+        }
+
+        text.Append((byte)'\n');
+    }
+}

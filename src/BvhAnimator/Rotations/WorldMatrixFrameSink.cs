@@ -1,0 +1,55 @@
+namespace BvhAnimator.Rotations;
+
+/// <summary>The world matrices sink: evaluates each frame's world matrices with <see cref="ForwardKinematics"/> and writes them through a <see cref="WorldMatrixWriter"/>.</summary>
+/// <remarks>Feed it with <see cref="FramePipeline.Run"/>; each frame is written with its index and time (<c>Index * FrameTime</c> seconds).</remarks>
+public sealed class WorldMatrixFrameSink : IFrameSink
+{
+    private ForwardKinematics? _kinematics;
+    private Matrix4d[] _world = [];
+
+    /// <summary>Creates the sink.</summary>
+    /// <param name="writer">The writer, made for the source's skeleton; <see cref="WorldMatrixWriter.Complete"/> is called by <see cref="Complete"/>.</param>
+    /// <param name="translationMode">How position channels combine with OFFSETs.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
+    public WorldMatrixFrameSink(WorldMatrixWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        Writer = writer;
+        TranslationMode = Internal.Guard.Defined(translationMode);
+    }
+
+    /// <summary>The writer the matrices go to.</summary>
+    public WorldMatrixWriter Writer { get; }
+
+    /// <summary>How position channels combine with OFFSETs.</summary>
+    public BvhTranslationMode TranslationMode { get; }
+
+    /// <inheritdoc/>
+    /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
+    public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+    {
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        _kinematics = new ForwardKinematics(skeleton, TranslationMode);
+        _world = new Matrix4d[_kinematics.NodeCount];
+    }
+
+    /// <inheritdoc/>
+    /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called.</exception>
+    /// <exception cref="BvhOverflowException">A matrix element or the time is not finite.</exception>
+    public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+    {
+        ForwardKinematics kinematics = _kinematics ?? throw new InvalidOperationException("Begin was not called.");
+        kinematics.ComputeWorldMatrices(values, _world);
+        Writer.WriteFrame(index, time, _world);
+    }
+
+    /// <inheritdoc/>
+    public void Complete() => Writer.Complete();
+
+    /// <summary>Does nothing: the writer's stream belongs to the caller.</summary>
+    public void Dispose()
+    {
+    }
+}

@@ -1,0 +1,18 @@
+using BvhAnimator.Internal;
+
+namespace BvhAnimator.Rotations;
+
+/// <summary>What <see cref="WorldMatrixWriter"/>'s whole-take methods write: the format, the decimals and how translations combine.</summary>
+/// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
+public sealed class WorldMatrixWriteOptions : MotionWriteOptions
+{
+    private readonly MatrixFormat _format = MatrixFormat.Csv;
+
+    /// <summary>The layout: <see cref="MatrixFormat.Csv"/> (a row per node per frame, the default) or <see cref="MatrixFormat.Json"/>.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
+    public MatrixFormat Format
+    {
+        get => _format;
+        init => _format = Guard.Defined(value);
+    }
+}
