@@ -1,4 +1,4 @@
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 
@@ -26,7 +26,7 @@ internal readonly record struct FolderId(ulong Inode, uint DeviceMajor, uint Dev
             return null;
         }
 
-        if (UnixNative.Statx(path, out _) is FileStatus status)
+        if (FileStatus.Get(path, out _) is FileStatus status)
         {
             return status.IsFolder ? FromStatus(status) : null;
         }

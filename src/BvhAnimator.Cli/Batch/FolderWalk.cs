@@ -1,4 +1,4 @@
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 
@@ -134,7 +134,7 @@ internal sealed class FolderWalk
         try
         {
             // Listing needs the right to read the folder (r), and looking at its entries the right to enter it (x).
-            if (UnixNative.Statx(Path.Combine(path, "."), out int errno) is { Exists: false } && errno == 13)
+            if (FileStatus.Get(Path.Combine(path, "."), out int errno) is { Exists: false } && errno == 13)
             {
                 throw new UnauthorizedAccessException();
             }
@@ -177,7 +177,7 @@ internal sealed class FolderWalk
         for (int level = 0; level < 1000; level++)
         {
             path = Path.Combine(path, "..");
-            if (UnixNative.Statx(path, out _) is not { Exists: true } status || FolderId.FromStatus(status).Equals(previous))
+            if (FileStatus.Get(path, out _) is not { Exists: true } status || FolderId.FromStatus(status).Equals(previous))
             {
                 return; // "/.." is "/"
             }
@@ -190,7 +190,7 @@ internal sealed class FolderWalk
     /// <summary>What an entry is, links followed, without opening it.</summary>
     private static (Kind Kind, FolderId Id, string What) Classify(string path, FolderId parent, string name)
     {
-        FileStatus? status = UnixNative.Statx(path, out int errno);
+        FileStatus? status = FileStatus.Get(path, out int errno);
         if (status is null)
         {
             return ClassifyWithoutStatx(path, parent, name);

@@ -1,5 +1,5 @@
 using BvhAnimator.Gltf;
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 
@@ -160,7 +160,7 @@ internal static class OutputPlan
     /// </summary>
     private static void RefuseTerminal(string output, string format)
     {
-        if (output.Length == 0 || UnixNative.Statx(FullPath(output), out _) is not { IsCharacterDevice: true })
+        if (output.Length == 0 || FileStatus.Get(FullPath(output), out _) is not { IsCharacterDevice: true })
         {
             return;
         }
@@ -169,7 +169,7 @@ internal static class OutputPlan
         try
         {
             using var device = new FileStream(output, FileMode.Open, FileAccess.Write, FileShare.ReadWrite, bufferSize: 0);
-            terminal = UnixNative.IsTerminal(device.SafeFileHandle);
+            terminal = SafeFileOutput.IsTerminalFile(device);
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
@@ -191,7 +191,7 @@ internal static class OutputPlan
             return false;
         }
 
-        return UnixNative.Statx(full, out _) is not { Exists: true } status || status.IsRegular || status.IsFolder;
+        return FileStatus.Get(full, out _) is not { Exists: true } status || status.IsRegular || status.IsFolder;
     }
 
     private static void Claim(Dictionary<string, string> taken, string path, string what)
@@ -218,7 +218,7 @@ internal static class OutputPlan
         }
 
         string full = FullPath(path);
-        if (UnixNative.Statx(full, out _) is not FileStatus status)
+        if (FileStatus.Get(full, out _) is not FileStatus status)
         {
             string resolved = SafeFileOutput.ResolveTarget(full);
             return OperatingSystem.IsLinux() ? resolved : resolved.ToUpperInvariant();
@@ -234,7 +234,7 @@ internal static class OutputPlan
         string rest = Path.GetFileName(target);
         for (string? folder = Path.GetDirectoryName(target); folder is not null; folder = Path.GetDirectoryName(folder))
         {
-            if (UnixNative.Statx(folder, out _) is { Exists: true } found)
+            if (FileStatus.Get(folder, out _) is { Exists: true } found)
             {
                 return $"{found.DeviceMajor}:{found.DeviceMinor}:{found.Inode}/{rest}";
             }

@@ -24,5 +24,5 @@ internal static class Suggest
     }
 
     /// <summary>The candidate within a small edit distance (a third of the word, at least 2), case counting, or null: the library's one search (<see cref="NameSuggestions"/>).</summary>
-    public static string? Closest(string word, IEnumerable<string> candidates) => NameSuggestions.ClosestWord(word, candidates);
+    public static string? Closest(string word, IEnumerable<string> candidates) => BvhText.ClosestWord(word, candidates);
 }

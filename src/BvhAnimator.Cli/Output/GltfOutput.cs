@@ -1,5 +1,5 @@
 using BvhAnimator.Gltf;
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 

@@ -1,4 +1,4 @@
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Cli;
 
@@ -44,7 +44,7 @@ internal sealed class OutputTarget : IDisposable
     {
         if (path is null || path == "-")
         {
-            if (binary is not null && stdout is FileStream direct && UnixNative.IsTerminal(direct.SafeFileHandle))
+            if (binary is not null && stdout is FileStream direct && SafeFileOutput.IsTerminalFile(direct))
             {
                 throw TerminalRefused("standard output", binary);
             }

@@ -1,5 +1,6 @@
 using System.Buffers.Binary;
 using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Gltf;
 

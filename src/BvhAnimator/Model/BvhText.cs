@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
@@ -37,8 +38,8 @@ public static class BvhText
         return escaped.ToString();
     }
 
-    /// <summary>The most characters of a value that a message quotes; a longer value is cut there, followed by "...".</summary>
-    internal const int MaxQuoted = 40;
+    /// <summary>The most characters of a value that a message quotes (40); a longer value is cut there, followed by "...".</summary>
+    public static int MaxQuoted => 40;
 
     /// <summary>
     /// Quotes a value for a message: in single quotes, control characters escaped (as <see cref="EscapeControls"/>
@@ -47,7 +48,8 @@ public static class BvhText
     /// </summary>
     /// <param name="text">The value.</param>
     /// <param name="showReplacement">Show U+FFFD (what undecodable bytes became) as <c>\uFFFD</c>.</param>
-    internal static string Quote(ReadOnlySpan<char> text, bool showReplacement = false)
+    /// <returns>The quoted value, for instance <c>'LeftArm'</c>.</returns>
+    public static string Quote(ReadOnlySpan<char> text, bool showReplacement = false)
     {
         int keep = Math.Min(text.Length, MaxQuoted);
         if (keep < text.Length && char.IsHighSurrogate(text[keep - 1]) && char.IsLowSurrogate(text[keep]))
@@ -69,6 +71,21 @@ public static class BvhText
         }
 
         return quoted.Append(keep < text.Length ? "...'" : "'").ToString();
+    }
+
+    /// <summary>
+    /// The candidate closest to a mistyped word, for a "did you mean" hint: the first of those at the smallest edit
+    /// distance (Levenshtein, case counting), if that is at most a third of the word's length (at least 2); else null.
+    /// The library's one edit distance, which also suggests joint names.
+    /// </summary>
+    /// <param name="word">The mistyped word.</param>
+    /// <param name="candidates">The valid words, in the order that breaks ties.</param>
+    /// <returns>The closest candidate, or null when none is close.</returns>
+    public static string? ClosestWord(string word, IEnumerable<string> candidates)
+    {
+        ArgumentNullException.ThrowIfNull(word);
+        ArgumentNullException.ThrowIfNull(candidates);
+        return NameSuggestions.ClosestWord(word, candidates);
     }
 
     /// <summary>Appends <paramref name="c"/>, escaped as <see cref="EscapeControls"/> says when it is a control character.</summary>

@@ -6,6 +6,7 @@ using System.Text;
 using System.Text.Encodings.Web;
 using System.Text.Json;
 using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Rendering;
 

@@ -1,6 +1,7 @@
 using System.Globalization;
 using System.Text;
 using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Rendering;
 

@@ -1,6 +1,6 @@
 using System.Runtime.Versioning;
 using System.Text;
-using BvhAnimator.Internal;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Tests;
 

@@ -1,4 +1,5 @@
 using System.Text;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Internal;
 

@@ -1,5 +1,6 @@
 using System.Buffers.Binary;
 using System.Runtime.InteropServices;
+using BvhAnimator.IO;
 
 namespace BvhAnimator.Internal;
 

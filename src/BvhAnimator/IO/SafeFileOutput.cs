@@ -1,7 +1,7 @@
 using System.Text;
-using BvhAnimator.IO;
+using BvhAnimator.Internal;
 
-namespace BvhAnimator.Internal;
+namespace BvhAnimator.IO;
 
 /// <summary>
 /// The one way this library and its command-line program write a file by path, so that output never
@@ -16,7 +16,7 @@ namespace BvhAnimator.Internal;
 /// (which a host calls from its own signal handler).</item>
 /// </list>
 /// </summary>
-internal sealed class SafeFileOutput : IDisposable
+public sealed class SafeFileOutput : IDisposable
 {
     /// <summary>The longest file name (in UTF-8 bytes) most file systems take (NAME_MAX).</summary>
     internal const int MaxNameBytes = 255;
@@ -37,6 +37,15 @@ internal sealed class SafeFileOutput : IDisposable
 
     /// <summary>Where the bytes go until <see cref="Commit"/>.</summary>
     public Stream Stream => _stream;
+
+    /// <summary>Whether an open file is a terminal (a tty), such as standard output when nothing redirects it; false off Unix.</summary>
+    /// <param name="file">An open file.</param>
+    /// <returns>True when <c>isatty</c> says so.</returns>
+    public static bool IsTerminalFile(FileStream file)
+    {
+        ArgumentNullException.ThrowIfNull(file);
+        return UnixNative.IsTerminal(file.SafeFileHandle);
+    }
 
     /// <summary>Whether the file opened is a terminal (a device written in place, such as <c>/dev/tty</c>, or <c>/dev/stdout</c> on one).</summary>
     public bool IsTerminal => _file is FileStream file && UnixNative.IsTerminal(file.SafeFileHandle);
@@ -180,8 +189,10 @@ internal sealed class SafeFileOutput : IDisposable
         return "." + visible + suffix;
     }
 
-    /// <summary>The full path with every symbolic link followed to its final target (which need not exist).</summary>
-    internal static string ResolveTarget(string full)
+    /// <summary>The full path with every symbolic link followed to its final target (which need not exist): the file <see cref="Open"/> replaces.</summary>
+    /// <param name="full">A full path (<see cref="Path.GetFullPath(string)"/>).</param>
+    /// <returns>The final target's full path; <paramref name="full"/> itself when it is not a link, or when the links loop.</returns>
+    public static string ResolveTarget(string full)
     {
         try
         {
