@@ -7,24 +7,12 @@ public sealed class AnimationTests
 {
     // One joint chain: Root with Zrotation, Arm 10 up. Frame 0 at rest, frame 1 rotated 90 degrees
     // about Z and moved 2 along X.
-    private const string TwoFrames = """
-        HIERARCHY
-        ROOT Root
-        {
-          OFFSET 0 0 0
-          CHANNELS 4 Xposition Yposition Zposition Zrotation
-          JOINT Arm
-          {
-            OFFSET 0 10 0
-            CHANNELS 0
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        0 0 0 0
-        2 0 0 90
-        """;
+    private static string TwoFrames => TwoFramesTake().ToString();
+
+    private static TestBvh TwoFramesSkeleton() =>
+        TestBvh.Root("Root", (0, 0, 0), TestBvh.Positions + " Zrotation", TestBvh.Joint("Arm", (0, 10, 0), "")).FrameTime(0.5);
+
+    private static TestBvh TwoFramesTake() => TwoFramesSkeleton().Frames([0, 0, 0, 0], [2, 0, 0, 90]);
 
     public static TheoryData<string> RepositoryFiles => [.. Directory.EnumerateFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Order(StringComparer.Ordinal)];
 
@@ -136,8 +124,7 @@ public sealed class AnimationTests
     [Fact]
     public void Resample_TakeWithoutFrames_GivesAnEmptyTakeAtTheNewRate()
     {
-        string header = TwoFrames[..TwoFrames.IndexOf("Frames: 2", StringComparison.Ordinal)];
-        BvhData data = BvhParser.ParseText(header + "Frames: 0\nFrame Time: 0.5\n", "empty.bvh");
+        BvhData data = BvhParser.ParseText(TwoFramesSkeleton().ToString(), "empty.bvh");
         BvhData resampled = BvhEdit.Resample(data, 60.0);
         Assert.Equal(0, resampled.FrameCount);
         Assert.Equal(1.0 / 60.0, resampled.FrameTime);
@@ -268,7 +255,7 @@ public sealed class AnimationTests
         string path = Path.Combine(Path.GetTempPath(), $"bvhanimator-extra-{Guid.NewGuid():N}.bvh");
         try
         {
-            File.WriteAllText(path, TwoFrames + "\n3 0 0 0\n");
+            File.WriteAllText(path, TwoFramesTake().Frame(3, 0, 0, 0).Declaring(2).ToString());
             CliResult result = CliRunner.Run("matrices", path);
             Assert.Equal(0, result.ExitCode);
             Assert.Equal($"{path}(17,1): warning: 1 more line after the 2 frames that Frames: declares; ignored", result.Stderr.Trim());
@@ -293,32 +280,11 @@ public sealed class AnimationTests
     [Fact]
     public void ComputePositions_TwoRoots_EachIsItsOwnSkeletonWithChannelsInFileOrder()
     {
-        const string Text = """
-            HIERARCHY
-            ROOT A
-            {
-              OFFSET 0 0 0
-              CHANNELS 3 Xposition Yposition Zposition
-              End Site
-              {
-                OFFSET 0 1 0
-              }
-            }
-            ROOT B
-            {
-              OFFSET 5 0 0
-              CHANNELS 1 Zrotation
-              End Site
-              {
-                OFFSET 0 2 0
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            1 2 3 90
-            """;
-        BvhData data = BvhParser.ParseText(Text);
+        string text = TestBvh.Root("A", (0, 0, 0), TestBvh.Positions, TestBvh.EndSite(0, 1, 0))
+            .AndRoot("B", (5, 0, 0), "Zrotation", TestBvh.EndSite(0, 2, 0))
+            .Frame(1, 2, 3, 90)
+            .ToString();
+        BvhData data = BvhParser.ParseText(text);
         var fk = new ForwardKinematics(data.Skeleton);
         var p = new Vector3d[fk.NodeCount];
         fk.ComputePositions(data.GetFrame(0), p);

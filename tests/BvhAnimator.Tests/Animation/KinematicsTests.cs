@@ -7,32 +7,10 @@ public sealed class KinematicsTests
 
     // Root at OFFSET (1,2,3) with 6 channels (positions first, then Z X Y rotations);
     // Arm 10 up with XYZ rotations; Hand 5 up with no channels; End Site 2 along +Z.
-    private const string Chain = """
-        HIERARCHY
-        ROOT Root
-        {
-          OFFSET 1 2 3
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Arm
-          {
-            OFFSET 0 10 0
-            CHANNELS 3 Xrotation Yrotation Zrotation
-            JOINT Hand
-            {
-              OFFSET 0 5 0
-              CHANNELS 0
-              End Site
-              {
-                OFFSET 0 0 2
-              }
-            }
-          }
-        }
-        MOTION
-        Frames: 1
-        Frame Time: 0.1
-        0 0 0 0 0 0 0 0 0
-        """;
+    private static string Chain =>
+        TestBvh.Root("Root", (1, 2, 3), TestBvh.PositionsZxy, TestBvh.Joint("Arm", (0, 10, 0), TestBvh.Xyz, TestBvh.Joint("Hand", (0, 5, 0), "", TestBvh.EndSite(0, 0, 2))))
+            .Frame(0, 0, 0, 0, 0, 0, 0, 0, 0)
+            .ToString();
 
     [Fact]
     public void ComputePositions_RestFrameReplace_ChannelsReplaceRootOffset()
@@ -116,24 +94,10 @@ public sealed class KinematicsTests
     {
         // Rotations listed first, then positions: T is still applied after R, so the root sits at
         // the channel values (4,5,6) unrotated, and Arm = (4,5,6) + Rz(90)(0,10,0) = (4,5,6) + (-10,0,0).
-        const string Text = """
-            HIERARCHY
-            ROOT Root
-            {
-              OFFSET 0 0 0
-              CHANNELS 6 Zrotation Xrotation Yrotation Xposition Yposition Zposition
-              JOINT Arm
-              {
-                OFFSET 0 10 0
-                CHANNELS 0
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            90 0 0 4 5 6
-            """;
-        Vector3d[] p = Positions(Text, [90, 0, 0, 4, 5, 6], BvhTranslationMode.Replace);
+        string text = TestBvh.Root("Root", (0, 0, 0), TestBvh.Zxy + " " + TestBvh.Positions, TestBvh.Joint("Arm", (0, 10, 0), ""))
+            .Frame(90, 0, 0, 4, 5, 6)
+            .ToString();
+        Vector3d[] p = Positions(text, [90, 0, 0, 4, 5, 6], BvhTranslationMode.Replace);
         Approx.Equal(new Vector3d(4, 5, 6), p[0], Tolerance, "Root");
         Approx.Equal(new Vector3d(-6, 5, 6), p[1], Tolerance, "Arm");
     }
@@ -144,56 +108,25 @@ public sealed class KinematicsTests
         // Arm has only "Zrotation Xrotation": R = Rz(a) * Rx(b). With a = 0, b = 90:
         // Hand offset (0,5,0) -> Rx(90) -> (0,0,5); Hand = (0,10,0) + (0,0,5) = (0,10,5).
         // With a = 90, b = 90: Rz(90)(0,0,5) = (0,0,5): the same; with a = 90, b = 0: Rz(90)(0,5,0) = (-5,0,0).
-        const string Text = """
-            HIERARCHY
-            ROOT Root
-            {
-              OFFSET 0 0 0
-              CHANNELS 3 Xposition Yposition Zposition
-              JOINT Arm
-              {
-                OFFSET 0 10 0
-                CHANNELS 2 Zrotation Xrotation
-                JOINT Hand
-                {
-                  OFFSET 0 5 0
-                  CHANNELS 0
-                }
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            0 0 0 0 90
-            """;
-        Approx.Equal(new Vector3d(0, 10, 5), Positions(Text, [0, 0, 0, 0, 90], BvhTranslationMode.Replace)[2], Tolerance, "Hand (0, 90)");
-        Approx.Equal(new Vector3d(0, 10, 5), Positions(Text, [0, 0, 0, 90, 90], BvhTranslationMode.Replace)[2], Tolerance, "Hand (90, 90)");
-        Approx.Equal(new Vector3d(-5, 10, 0), Positions(Text, [0, 0, 0, 90, 0], BvhTranslationMode.Replace)[2], Tolerance, "Hand (90, 0)");
+        string text = TestBvh.Root(
+                "Root",
+                (0, 0, 0),
+                TestBvh.Positions,
+                TestBvh.Joint("Arm", (0, 10, 0), "Zrotation Xrotation", TestBvh.Joint("Hand", (0, 5, 0), "")))
+            .Frame(0, 0, 0, 0, 90)
+            .ToString();
+        Approx.Equal(new Vector3d(0, 10, 5), Positions(text, [0, 0, 0, 0, 90], BvhTranslationMode.Replace)[2], Tolerance, "Hand (0, 90)");
+        Approx.Equal(new Vector3d(0, 10, 5), Positions(text, [0, 0, 0, 90, 90], BvhTranslationMode.Replace)[2], Tolerance, "Hand (90, 90)");
+        Approx.Equal(new Vector3d(-5, 10, 0), Positions(text, [0, 0, 0, 90, 0], BvhTranslationMode.Replace)[2], Tolerance, "Hand (90, 0)");
     }
 
     [Fact]
     public void ComputePositions_NonRootPositionChannel_ReplacesOnlyItsAxis()
     {
         // Arm OFFSET (1,10,2) with a Yposition channel of 7. Replace: (1,7,2). Add: (1,17,2).
-        const string Text = """
-            HIERARCHY
-            ROOT Root
-            {
-              OFFSET 0 0 0
-              CHANNELS 0
-              JOINT Arm
-              {
-                OFFSET 1 10 2
-                CHANNELS 2 Yposition Zrotation
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            7 0
-            """;
-        Approx.Equal(new Vector3d(1, 7, 2), Positions(Text, [7, 0], BvhTranslationMode.Replace)[1], Tolerance, "Arm (replace)");
-        Approx.Equal(new Vector3d(1, 17, 2), Positions(Text, [7, 0], BvhTranslationMode.Add)[1], Tolerance, "Arm (add)");
+        string text = TestBvh.Root("Root", (0, 0, 0), "", TestBvh.Joint("Arm", (1, 10, 2), "Yposition Zrotation")).Frame(7, 0).ToString();
+        Approx.Equal(new Vector3d(1, 7, 2), Positions(text, [7, 0], BvhTranslationMode.Replace)[1], Tolerance, "Arm (replace)");
+        Approx.Equal(new Vector3d(1, 17, 2), Positions(text, [7, 0], BvhTranslationMode.Add)[1], Tolerance, "Arm (add)");
     }
 
     [Fact]

@@ -11,70 +11,25 @@ namespace BvhAnimator.Tests;
 public sealed class NumericSafetyTests
 {
     // Finite OFFSETs whose sum overflows: the End Site sits at 2e308.
-    private const string Overflowing = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          JOINT Chest
-          {
-            OFFSET 0 1e308 0
-            CHANNELS 1 Zrotation
-            End Site
-            {
-              OFFSET 0 1e308 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.1
-        1 2 3 0
-        4 5 6 0
-        """;
+    private static string Overflowing => OverflowingTake().ToString();
 
     // Every position finite, but near the top of the double range on every axis.
-    private const string Huge = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          End Site
-          {
-            OFFSET 0 1e307 0
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.1
-        1.5e308 1.6e308 1.5e308
-        1.6e308 1.5e308 1.6e308
-        """;
+    private static string Huge =>
+        TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.EndSite(0, 1e307, 0))
+            .Frames([1.5e308, 1.6e308, 1.5e308], [1.6e308, 1.5e308, 1.6e308])
+            .ToString();
 
-    private const string Small = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 3
-        Frame Time: 0.1
-        1 2 3
-        4 5 6
-        7 8 9
-        """;
+    private static string Small => SmallTake().ToString();
 
     private const string OverflowMessage = "<stdin>: error: frame 0, joint 'Chest_End': the world position is not finite (it overflows a double)";
 
     private static CliResult Run(string bvh, params string[] args) => CliRunner.RunWithInput(Encoding.UTF8.GetBytes(bvh), args);
+
+    private static TestBvh OverflowingTake() =>
+        TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.Joint("Chest", (0, 1e308, 0), "Zrotation", TestBvh.EndSite(0, 1e308, 0)))
+            .Frames([1, 2, 3, 0], [4, 5, 6, 0]);
+
+    private static TestBvh SmallTake() => TestBvh.OneBone().Frames([1, 2, 3], [4, 5, 6], [7, 8, 9]);
 
     [Theory]
     [InlineData("positions", "text")]
@@ -94,7 +49,13 @@ public sealed class NumericSafetyTests
     [Fact]
     public void Positions_OverflowInParallel_FailsNamingTheFrame()
     {
-        string many = Overflowing.Replace("Frames: 2", "Frames: 600", StringComparison.Ordinal).Replace("4 5 6 0", string.Join("\n", Enumerable.Repeat("4 5 6 0", 599)), StringComparison.Ordinal);
+        TestBvh take = OverflowingTake();
+        for (int i = 0; i < 598; i++)
+        {
+            take.Frame(4, 5, 6, 0);
+        }
+
+        string many = take.ToString();
         CliResult result = Run(many, "-", "-f", "csv", "-j", "2");
         Assert.Equal(1, result.ExitCode);
         Assert.Equal(OverflowMessage + "\n", result.Stderr);
@@ -115,7 +76,7 @@ public sealed class NumericSafetyTests
     [InlineData("csv")]
     public void Positions_FrameTimeNear1e308_FailsAtTheFrameWhoseTimeOverflows(string format)
     {
-        CliResult result = Run(Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal), "-", "-f", format);
+        CliResult result = Run(SmallTake().FrameTime(1e308).ToString(), "-", "-f", format);
         Assert.Equal(1, result.ExitCode);
         Assert.Equal("<stdin>: error: frame 2: the time is not finite (it overflows a double)\n", result.Stderr);
     }
@@ -123,7 +84,7 @@ public sealed class NumericSafetyTests
     [Fact]
     public void InfoAndConvert_LastFrameTimeOverflows_FailNamingTheFrameAsPositionsDoes()
     {
-        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal);
+        string bvh = SmallTake().FrameTime(1e308).ToString();
         string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.bvh");
         foreach (CliResult result in new[] { Run(bvh, "info", "-"), Run(bvh, "convert", "-", "-o", output), Run(bvh, "-") })
         {
@@ -137,8 +98,7 @@ public sealed class NumericSafetyTests
     [Fact]
     public void Info_DurationOverflowsButEveryFrameTimeIsFinite_SaysSo()
     {
-        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal).Replace("Frames: 3", "Frames: 2", StringComparison.Ordinal);
-        bvh = bvh[..bvh.TrimEnd().LastIndexOf('\n')] + "\n";
+        string bvh = TestBvh.OneBone().FrameTime(1e308).Frames([1, 2, 3], [4, 5, 6]).ToString();
         CliResult result = Run(bvh, "info", "-");
         Assert.True(result.ExitCode == 0, result.Stderr);
         Assert.Contains("Duration:    more than a double holds\n", result.Stdout, StringComparison.Ordinal);
@@ -147,7 +107,7 @@ public sealed class NumericSafetyTests
     [Fact]
     public void Info_TinyFrameTime_OmitsTheRateRatherThanPrintingInfinity()
     {
-        CliResult result = Run(Small.Replace("Frame Time: 0.1", "Frame Time: 1e-310", StringComparison.Ordinal), "info", "-");
+        CliResult result = Run(SmallTake().FrameTime(1e-310).ToString(), "info", "-");
         Assert.Equal(0, result.ExitCode);
         Assert.DoesNotContain("Infinity", result.Stdout, StringComparison.Ordinal);
         Assert.Contains("Frame time:  0 s\n", result.Stdout, StringComparison.Ordinal);
@@ -158,7 +118,7 @@ public sealed class NumericSafetyTests
     [InlineData("convert")]
     public void Resample_LastFrameTimeOverflows_FailsNamingTheFrame(string command)
     {
-        string bvh = Small.Replace("Frame Time: 0.1", "Frame Time: 1e308", StringComparison.Ordinal);
+        string bvh = SmallTake().FrameTime(1e308).ToString();
         string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.bvh");
         CliResult result = command == "convert" ? Run(bvh, "convert", "-", "-o", output, "--fps", "1") : Run(bvh, "-", "--fps", "1");
         Assert.Equal(1, result.ExitCode);
@@ -245,7 +205,7 @@ public sealed class NumericSafetyTests
     public void Convert_ScaleThatOverflowsAnOffset_FailsNamingTheJoint()
     {
         string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.bvh");
-        CliResult result = Run(Small.Replace("OFFSET 0 1 0", "OFFSET 0 1e303 0", StringComparison.Ordinal), "convert", "-", "-o", output, "--scale", "1e6");
+        CliResult result = Run(TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.EndSite(0, 1e303, 0)).Frames([1, 2, 3], [4, 5, 6], [7, 8, 9]).ToString(), "convert", "-", "-o", output, "--scale", "1e6");
         Assert.Equal(1, result.ExitCode);
         Assert.Equal("<stdin>: error: joint 'Hips_End': the edited OFFSET is not finite (it overflows a double)\n", result.Stderr);
         Assert.False(File.Exists(output));

@@ -7,29 +7,11 @@ public sealed class PoseApiTests
 
     // Hips at OFFSET (1, 2, 3), position channels then Z X Y rotations; Arm 10 up with Z X Y rotations; End Site 5 up.
     // Frame 0: Hips Rz(90).  Frame 1: Hips at (4, 5, 6) with Rx(90), Arm Ry(90).  Frame 2: Arm Rz(90) Rx(90).
-    private const string Tiny = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 1 2 3
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Arm
-          {
-            OFFSET 0 10 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 5 0
-            }
-          }
-        }
-        MOTION
-        Frames: 3
-        Frame Time: 0.5
-        0 0 0 90 0 0 0 0 0
-        4 5 6 0 90 0 0 0 90
-        0 0 0 0 0 0 90 90 0
-        """;
+    private static string Tiny =>
+        TestBvh.Root("Hips", (1, 2, 3), TestBvh.PositionsZxy, TestBvh.Joint("Arm", (0, 10, 0), TestBvh.Zxy, TestBvh.EndSite(0, 5, 0)))
+            .FrameTime(0.5)
+            .Frames([0, 0, 0, 90, 0, 0, 0, 0, 0], [4, 5, 6, 0, 90, 0, 0, 0, 90], [0, 0, 0, 0, 0, 0, 90, 90, 0])
+            .ToString();
 
     private static readonly double s_half = Math.Sqrt(0.5);
 

@@ -3,38 +3,17 @@ namespace BvhAnimator.Tests;
 /// <summary>Finding joints by name on <see cref="BvhSkeleton"/> and <see cref="BvhData"/>, and the course's joint data.</summary>
 public sealed class JointLookupTests
 {
-    private const string Twins = """
-        HIERARCHY
-        ROOT Hips
-        {
-            OFFSET 0 0 0
-            CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-            JOINT head
-            {
-                OFFSET 0 1 0
-                CHANNELS 2 Zrotation Xrotation
-                End Site
-                {
-                    OFFSET 0 1 0
-                }
-            }
-            JOINT Head
-            {
-                OFFSET 0 2 0
-                CHANNELS 3 Yrotation Xrotation Zrotation
-            }
-            JOINT Head
-            {
-                OFFSET 0 3 0
-                CHANNELS 1 Yposition
-            }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        1 2 3 4 5 6 7 8 9 10 11 12
-        13 14 15 16 17 18 19 20 21 22 23 24
-        """;
+    private static string Twins =>
+        TestBvh.Root(
+                "Hips",
+                (0, 0, 0),
+                TestBvh.PositionsZxy,
+                TestBvh.Joint("head", (0, 1, 0), "Zrotation Xrotation", TestBvh.EndSite(0, 1, 0)),
+                TestBvh.Joint("Head", (0, 2, 0), "Yrotation Xrotation Zrotation"),
+                TestBvh.Joint("Head", (0, 3, 0), "Yposition"))
+            .FrameTime(0.5)
+            .Frames([1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12], [13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24])
+            .ToString();
 
     private static BvhData Data() => BvhParser.ParseText(Twins, "twins.bvh");
 

@@ -8,23 +8,7 @@ namespace BvhAnimator.Tests;
 /// <summary>The library's public surface throws only documented exceptions: null and undefined arguments, disposed readers, shared joints.</summary>
 public sealed class LibraryContractTests
 {
-    private const string Small = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.1
-        1 2 3 0 0 0
-        4 5 6 0 0 0
-        """;
+    private static string Small => TestBvh.OneBone(TestBvh.PositionsZxy).Frames([1, 2, 3, 0, 0, 0], [4, 5, 6, 0, 0, 0]).ToString();
 
     private static readonly NullabilityInfoContext s_nullability = new();
 

@@ -7,24 +7,7 @@ namespace BvhAnimator.Tests;
 /// <summary>The driver: begin, frames, complete; the file and frame added to an overflow once; a new format as one small sink.</summary>
 public sealed class FramePipelineTests
 {
-    private const string Small = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 3
-        Frame Time: 0.1
-        1 2 3 0 0 0
-        4 5 6 0 90 0
-        7 8 9 0 0 0
-        """;
+    private static string Small => TestBvh.OneBone(TestBvh.PositionsZxy).Frames([1, 2, 3, 0, 0, 0], [4, 5, 6, 0, 90, 0], [7, 8, 9, 0, 0, 0]).ToString();
 
     [Fact]
     public void Run_SinkOverflowsWithoutPlace_AddsTheFileAndFrame()

@@ -5,41 +5,17 @@ namespace BvhAnimator.Tests;
 /// <summary>The frame source from each origin: a reader (range, trailer check), a take, a resampler and the per-frame edits.</summary>
 public sealed class FrameSourceTests
 {
-    private const string Header = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 1 2 3
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Spine
-          {
-            OFFSET 0 10 0
-            CHANNELS 3 Xrotation Yrotation Zrotation
-            End Site
-            {
-              OFFSET 0 5 0
-            }
-          }
-        }
-        MOTION
-        Frames: 4
-        Frame Time: 0.25
-
-        """;
-
-    private const string Frames = """
-        0 0 0 0 0 0 0 0 0
-        1 2 3 10 20 30 5 6 7
-        2 4 6 20 40 60 10 12 14
-        3 6 9 30 60 90 15 18 21
-
-        """;
+    private static string Take =>
+        TestBvh.Root("Hips", (1, 2, 3), TestBvh.PositionsZxy, TestBvh.Joint("Spine", (0, 10, 0), TestBvh.Xyz, TestBvh.EndSite(0, 5, 0)))
+            .FrameTime(0.25)
+            .Frames([0, 0, 0, 0, 0, 0, 0, 0, 0], [1, 2, 3, 10, 20, 30, 5, 6, 7], [2, 4, 6, 20, 40, 60, 10, 12, 14], [3, 6, 9, 30, 60, 90, 15, 18, 21])
+            .ToString();
 
     [Fact]
     public void FromReader_Range_GivesTheFileIndicesTimesAndValues()
     {
-        using BvhReader reader = Reader(Header + Frames);
-        BvhData whole = BvhParser.ParseText(Header + Frames, "x.bvh");
+        using BvhReader reader = Reader(Take);
+        BvhData whole = BvhParser.ParseText(Take, "x.bvh");
         using var source = FrameSource.FromReader(reader, 1, 3);
 
         Assert.Equal(2, source.FrameCount);
@@ -62,7 +38,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void FromReader_RangeEndsAtTheLastFrame_WarnsAboutLinesAfterTheFrames()
     {
-        using BvhReader reader = Reader(Header + Frames + "junk\nmore junk\n");
+        using BvhReader reader = Reader(Take + "junk\nmore junk\n");
         using var source = FrameSource.FromReader(reader, 2, 4); // stops at its end: the reader itself never looks past frame 3
 
         while (source.MoveNext())
@@ -76,7 +52,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void FromReader_RangeEndsBeforeTheLastFrame_LeavesTheRestUnread()
     {
-        using BvhReader reader = Reader(Header + Frames + "junk\n");
+        using BvhReader reader = Reader(Take + "junk\n");
         using var source = FrameSource.FromReader(reader, 0, 2);
 
         while (source.MoveNext())
@@ -90,7 +66,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void FromReader_LenientReader_HasNoFrameCountAndCannotBeResampled()
     {
-        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Header + Frames)), "x.bvh", new BvhParseOptions { Lenient = true });
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take)), "x.bvh", new BvhParseOptions { Lenient = true });
         using var source = FrameSource.FromReader(reader);
 
         Assert.Null(source.FrameCount);
@@ -100,7 +76,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void FromData_Range_ClampsToTheTake()
     {
-        BvhData data = BvhParser.ParseText(Header + Frames, "x.bvh");
+        BvhData data = BvhParser.ParseText(Take, "x.bvh");
         using var source = FrameSource.FromData(data, 2, 99);
 
         Assert.Equal(2, source.FrameCount);
@@ -117,9 +93,9 @@ public sealed class FrameSourceTests
     [InlineData(InterpolationMode.Nearest)]
     public void Resample_Reader_GivesBvhEditResampleValues(InterpolationMode interpolation)
     {
-        BvhData data = BvhParser.ParseText(Header + Frames, "x.bvh");
+        BvhData data = BvhParser.ParseText(Take, "x.bvh");
         BvhData expected = BvhEdit.Resample(data, 7.0, interpolation);
-        using BvhReader reader = Reader(Header + Frames + "junk\n");
+        using BvhReader reader = Reader(Take + "junk\n");
         using FrameSource source = FrameSource.FromReader(reader).Resample(7.0, interpolation);
 
         Assert.Equal(expected.FrameCount, source.FrameCount);
@@ -131,7 +107,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void Edits_Chained_GiveBvhEditValuesAndSkeleton()
     {
-        BvhData data = BvhParser.ParseText(Header + Frames, "x.bvh");
+        BvhData data = BvhParser.ParseText(Take, "x.bvh");
         BvhData expected = BvhEdit.ConvertTranslation(
             BvhEdit.Scale(BvhEdit.ChangeRotationOrder(BvhEdit.ChangeBasis(data, BvhEdit.YUpToZUp, BvhTranslationMode.Add), EulerOrder.YXZ), 0.01),
             BvhTranslationMode.Replace,
@@ -149,7 +125,7 @@ public sealed class FrameSourceTests
     [Fact]
     public void Edit_StartedSource_ThrowsInvalidOperationException()
     {
-        using var source = FrameSource.FromData(BvhParser.ParseText(Header + Frames, "x.bvh"));
+        using var source = FrameSource.FromData(BvhParser.ParseText(Take, "x.bvh"));
         source.MoveNext();
 
         Assert.Throws<InvalidOperationException>(() => source.Scale(2.0));
