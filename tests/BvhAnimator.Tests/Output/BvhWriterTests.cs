@@ -58,37 +58,12 @@ public sealed class BvhWriterTests
 
         """;
 
-    private const string TwoRoots = """
-        HIERARCHY
-        ROOT A
-        {
-            OFFSET 0 0 0
-            CHANNELS 3 Xposition Yposition Zposition
-            End Site
-            {
-                OFFSET 0 1 0
-            }
-        }
-        ROOT B
-        {
-            OFFSET 5 0 0
-            CHANNELS 3 Zrotation Yrotation Xrotation
-            JOINT B1
-            {
-                OFFSET 0 2 0
-                CHANNELS 1 Zrotation
-                End Site
-                {
-                    OFFSET 0 1 0
-                }
-            }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.04
-        1 2 3 10 20 30 45
-        -1 -2 -3 -10 -20 -30 -45
-        """;
+    private static string TwoRoots =>
+        TestBvh.Root("A", (0, 0, 0), TestBvh.Positions, TestBvh.EndSite(0, 1, 0))
+            .AndRoot("B", (5, 0, 0), "Zrotation Yrotation Xrotation", TestBvh.Joint("B1", (0, 2, 0), "Zrotation", TestBvh.EndSite(0, 1, 0)))
+            .FrameTime(0.04)
+            .Frames([1, 2, 3, 10, 20, 30, 45], [-1, -2, -3, -10, -20, -30, -45])
+            .ToString();
 
     public static TheoryData<string> RepositoryFiles => [.. BvhFiles(Path.Combine(TestPaths.DataDir, "bvh"))];
 
@@ -196,28 +171,9 @@ public sealed class BvhWriterTests
     [Fact]
     public void WriteToString_JointWithoutChannels_WritesChannelsZero()
     {
-        const string input = """
-            HIERARCHY
-            ROOT Hips
-            {
-                OFFSET 0 0 0
-                CHANNELS 3 Xposition Yposition Zposition
-                JOINT Fixed
-                {
-                    OFFSET 0 1 0
-                    CHANNELS 0
-                    JOINT Tip
-                    {
-                        OFFSET 0 1 0
-                        CHANNELS 1 Yrotation
-                    }
-                }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            1 2 3 4
-            """;
+        string input = TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.Joint("Fixed", (0, 1, 0), "", TestBvh.Joint("Tip", (0, 1, 0), "Yrotation")))
+            .Frame(1, 2, 3, 4)
+            .ToString();
         BvhData data = BvhParser.ParseText(input);
 
         string text = BvhWriter.WriteToString(data);

@@ -7,37 +7,16 @@ namespace BvhAnimator.Tests;
 public sealed class ChannelTableTests
 {
     /// <summary>Names that need quoting, a repeated name, End Sites (no columns) and values whose shortest forms use exponents and "-0".</summary>
-    private const string SmallInput = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Arm, "left"
-          {
-            OFFSET 1 0 0
-            CHANNELS 2 Zrotation Xrotation
-            End Site
-            {
-              OFFSET 0 1 0
-            }
-          }
-          JOINT Arm, "left"
-          {
-            OFFSET -1 0 0
-            CHANNELS 1 Yrotation
-            End Site
-            {
-              OFFSET 0 1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.0333333
-        1 2 3 -0.0000001 1.23456789 -0 90 -180 359.9999999
-        0.5 -0.5 1e-7 12345.6789 -98.7654321 0 0 0 2.18715e-15
-        """;
+    private static string SmallInput =>
+        TestBvh.Root(
+                "Hips",
+                (0, 0, 0),
+                TestBvh.PositionsZxy,
+                TestBvh.Joint("Arm, \"left\"", (1, 0, 0), "Zrotation Xrotation", TestBvh.EndSite(0, 1, 0)),
+                TestBvh.Joint("Arm, \"left\"", (-1, 0, 0), "Yrotation", TestBvh.EndSite(0, 1, 0)))
+            .FrameTime(0.0333333)
+            .Frames([1, 2, 3, -0.0000001, 1.23456789, -0.0, 90, -180, 359.9999999], [0.5, -0.5, 1e-7, 12345.6789, -98.7654321, 0, 0, 0, 2.18715e-15])
+            .ToString();
 
     private const string SmallHeader =
         "frame,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips.Zrotation,Hips.Xrotation,Hips.Yrotation,"

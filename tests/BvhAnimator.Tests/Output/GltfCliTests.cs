@@ -121,7 +121,7 @@ public sealed class GltfCliTests : IDisposable
     public void Convert_ZeroFrameTime_FailsWithOneLineAndLeavesNoFile()
     {
         string input = Path.Combine(_dir, "zero.bvh");
-        File.WriteAllText(input, GltfExportTests.EveryOrder.Replace("Frame Time: 0.1", "Frame Time: 0", StringComparison.Ordinal));
+        File.WriteAllText(input, GltfExportTests.EveryOrderTake().FrameTime(0).ToString());
 
         CliResult result = CliRunner.Run("convert", input, "-o", Path.Combine(_dir, "zero.glb"));
 
@@ -169,7 +169,7 @@ public sealed class GltfCliTests : IDisposable
     public void Convert_SeparateBufferWithNothingToBuffer_WritesTheGltfAndNoBin()
     {
         string input = Path.Combine(_dir, "empty.bvh");
-        File.WriteAllText(input, "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n");
+        TestBvh.OneBone(TestBvh.Zxy).WriteTo(input);
         string output = Path.Combine(_dir, "empty.gltf");
 
         CliResult result = CliRunner.Run("convert", input, "-o", output, "--bin", "--no-mesh");
@@ -230,7 +230,7 @@ public sealed class GltfCliTests : IDisposable
     public void Convert_LenientWithFps_ResamplesTheFramesTheFileHas()
     {
         string input = Path.Combine(_dir, "short.bvh");
-        File.WriteAllText(input, GltfExportTests.EveryOrder.Replace("Frames: 4", "Frames: 9", StringComparison.Ordinal));
+        File.WriteAllText(input, GltfExportTests.EveryOrderTake().Declaring(9).ToString());
         string output = Path.Combine(_dir, "short.glb");
 
         CliResult result = CliRunner.Run("convert", input, "-o", output, "--lenient", "--fps", "25");
@@ -299,13 +299,15 @@ public sealed class GltfCliTests : IDisposable
     [Fact]
     public void Convert_OverflowInALaterPiece_NamesItsFrameAndWritesNothing()
     {
-        string[] lines = GltfExportTests.EveryOrder.ReplaceLineEndings("\n").Split('\n');
-        int motion = Array.FindIndex(lines, l => l.StartsWith("Frame Time:", StringComparison.Ordinal)) + 1;
-        string frame = lines[motion];
-        string bad = "1e305" + frame[frame.IndexOf(' ', StringComparison.Ordinal)..];
-        IEnumerable<string> frames = Enumerable.Range(0, 3000).Select(f => f == 2500 ? bad : frame);
-        string input = Path.Combine(_dir, "long.bvh");
-        File.WriteAllText(input, string.Join('\n', lines[..motion]).Replace("Frames: 4", "Frames: 3000", StringComparison.Ordinal) + "\n" + string.Join('\n', frames) + "\n");
+        double[] frame = GltfExportTests.EveryOrderFrames[0];
+        double[] bad = [1e305, .. frame[1..]];
+        TestBvh take = GltfExportTests.EveryOrderSkeleton();
+        for (int f = 0; f < 3000; f++)
+        {
+            take.Frame(f == 2500 ? bad : frame);
+        }
+
+        string input = take.WriteTo(Path.Combine(_dir, "long.bvh"));
 
         CliResult result = CliRunner.Run("convert", input, "-o", Path.Combine(_dir, "long.glb"), "--frames", "100:", "--scale", "1e6");
 

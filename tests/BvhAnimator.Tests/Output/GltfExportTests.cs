@@ -13,64 +13,38 @@ namespace BvhAnimator.Tests;
 /// </summary>
 public sealed class GltfExportTests
 {
-    /// <summary>Every rotation order, position channels on a non-root joint, and two roots.</summary>
-    internal const string EveryOrder = """
-        HIERARCHY
-        ROOT Hips
-        {
-            OFFSET 1 2 3
-            CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation
-            JOINT A
-            {
-                OFFSET 0 10 0
-                CHANNELS 3 Xrotation Zrotation Yrotation
-                JOINT B
-                {
-                    OFFSET 0 0 10
-                    CHANNELS 6 Yrotation Xposition Xrotation Yposition Zrotation Zposition
-                    JOINT C
-                    {
-                        OFFSET 10 0 0
-                        CHANNELS 3 Yrotation Zrotation Xrotation
-                        End Site
-                        {
-                            OFFSET 0 5 0
-                        }
-                    }
-                }
-            }
-            JOINT D
-            {
-                OFFSET -5 0 0
-                CHANNELS 3 Zrotation Xrotation Yrotation
-                JOINT E
-                {
-                    OFFSET 0 -8 0
-                    CHANNELS 1 Zrotation
-                    End Site
-                    {
-                        OFFSET 0 -4 0
-                    }
-                }
-            }
-        }
-        ROOT Prop
-        {
-            OFFSET 50 0 0
-            CHANNELS 4 Zposition Zrotation Yrotation Xrotation
-            End Site
-            {
-                OFFSET 0 0 3
-            }
-        }
-        MOTION
-        Frames: 4
-        Frame Time: 0.1
-        0 90 0 10 20 30 15 -40 170 5 80 4 1 -2 6 -150 35 100 -60 30 10 20 30 45 7 170
-        1 91 2 -170 25 35 20 -45 175 4 -175 5 2 -3 7 170 40 110 -50 40 20 30 -30 50 8 -170
-        2 92 4 100 30 40 25 -50 -175 3 60 6 3 -4 8 120 45 120 -40 50 30 40 60 55 9 -120
-        3 93 6 20 35 45 30 -55 -170 2 -60 7 4 -5 9 60 50 130 -30 60 40 50 90 60 10 -60
-        """;
+    /// <summary>The frames of <see cref="EveryOrder"/>.</summary>
+    internal static readonly double[][] EveryOrderFrames =
+    [
+        [0, 90, 0, 10, 20, 30, 15, -40, 170, 5, 80, 4, 1, -2, 6, -150, 35, 100, -60, 30, 10, 20, 30, 45, 7, 170],
+        [1, 91, 2, -170, 25, 35, 20, -45, 175, 4, -175, 5, 2, -3, 7, 170, 40, 110, -50, 40, 20, 30, -30, 50, 8, -170],
+        [2, 92, 4, 100, 30, 40, 25, -50, -175, 3, 60, 6, 3, -4, 8, 120, 45, 120, -40, 50, 30, 40, 60, 55, 9, -120],
+        [3, 93, 6, 20, 35, 45, 30, -55, -170, 2, -60, 7, 4, -5, 9, 60, 50, 130, -30, 60, 40, 50, 90, 60, 10, -60],
+    ];
+
+    /// <summary>Every rotation order, position channels on a non-root joint, and two roots; 4 frames.</summary>
+    internal static string EveryOrder => EveryOrderTake().ToString();
+
+    /// <summary><see cref="EveryOrder"/> as a builder.</summary>
+    internal static TestBvh EveryOrderTake() => EveryOrderSkeleton().Frames(EveryOrderFrames);
+
+    /// <summary>The hierarchy of <see cref="EveryOrder"/>, without frames.</summary>
+    internal static TestBvh EveryOrderSkeleton() =>
+        TestBvh.Root(
+                "Hips",
+                (1, 2, 3),
+                "Xposition Yposition Zposition Xrotation Yrotation Zrotation",
+                TestBvh.Joint(
+                    "A",
+                    (0, 10, 0),
+                    "Xrotation Zrotation Yrotation",
+                    TestBvh.Joint(
+                        "B",
+                        (0, 0, 10),
+                        "Yrotation Xposition Xrotation Yposition Zrotation Zposition",
+                        TestBvh.Joint("C", (10, 0, 0), "Yrotation Zrotation Xrotation", TestBvh.EndSite(0, 5, 0)))),
+                TestBvh.Joint("D", (-5, 0, 0), TestBvh.Zxy, TestBvh.Joint("E", (0, -8, 0), "Zrotation", TestBvh.EndSite(0, -4, 0))))
+            .AndRoot("Prop", (50, 0, 0), "Zposition Zrotation Yrotation Xrotation", TestBvh.EndSite(0, 0, 3));
 
     public static TheoryData<string> RepositoryFiles => [.. Files(Path.Combine(TestPaths.DataDir, "bvh"))];
 
@@ -240,7 +214,7 @@ public sealed class GltfExportTests
     [Fact]
     public void Write_ZeroFrameTime_ThrowsBeforeWriting()
     {
-        BvhData data = BvhParser.ParseText(EveryOrder.Replace("Frame Time: 0.1", "Frame Time: 0", StringComparison.Ordinal), "zero.bvh");
+        BvhData data = BvhParser.ParseText(EveryOrderTake().FrameTime(0).ToString(), "zero.bvh");
         using var stream = new MemoryStream();
 
         ArgumentException e = Assert.Throws<ArgumentException>(() => GltfWriter.Write(data, stream));
@@ -252,7 +226,7 @@ public sealed class GltfExportTests
     [Fact]
     public void Write_NoFrames_WritesNoAnimation()
     {
-        BvhData data = BvhParser.ParseText(EveryOrder[..EveryOrder.IndexOf("Frames: 4", StringComparison.Ordinal)] + "Frames: 0\nFrame Time: 0.1\n", "empty.bvh");
+        BvhData data = BvhParser.ParseText(EveryOrderSkeleton().ToString(), "empty.bvh");
 
         GltfTestReader gltf = Read(data, new GltfWriteOptions());
 
@@ -263,8 +237,8 @@ public sealed class GltfExportTests
     /// <summary>Takes with nothing to animate: a skeleton without channels (3 frames), and a take of 0 frames.</summary>
     internal static readonly string[] DegenerateTakes =
     [
-        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 0\n JOINT Spine\n {\n  OFFSET 0 1 0\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n\n\n\n",
-        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Zrotation Xrotation Yrotation\n End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n",
+        TestBvh.Root("Hips", (0, 0, 0), "", TestBvh.Joint("Spine", (0, 1, 0), "", TestBvh.EndSite(0, 1, 0))).Frames([], [], []).ToString(),
+        TestBvh.OneBone(TestBvh.Zxy).ToString(),
     ];
 
     /// <summary>Every degenerate take, with and without the bone mesh, in each container.</summary>

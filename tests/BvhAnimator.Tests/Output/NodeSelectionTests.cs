@@ -8,42 +8,16 @@ namespace BvhAnimator.Tests;
 public sealed class NodeSelectionTests
 {
     // Nodes: 0 Hips, 1 Spine, 2 LeftHand, 3 LeftHand_End, 4 Spine~2, 5 Spine_End.
-    private const string Branchy = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Spine
-          {
-            OFFSET 0 1 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            JOINT LeftHand
-            {
-              OFFSET 1 0 0
-              CHANNELS 3 Zrotation Xrotation Yrotation
-              End Site
-              {
-                OFFSET 0.5 0 0
-              }
-            }
-          }
-          JOINT Spine
-          {
-            OFFSET 0 -1 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 -1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        0 0 0 0 0 0 0 0 0 0 0 0 0 0 0
-        1 2 3 0 0 0 0 0 0 0 0 0 0 0 0
-        """;
+    private static string Branchy =>
+        TestBvh.Root(
+                "Hips",
+                (0, 0, 0),
+                TestBvh.PositionsZxy,
+                TestBvh.Joint("Spine", (0, 1, 0), TestBvh.Zxy, TestBvh.Joint("LeftHand", (1, 0, 0), TestBvh.Zxy, TestBvh.EndSite(0.5, 0, 0))),
+                TestBvh.Joint("Spine", (0, -1, 0), TestBvh.Zxy, TestBvh.EndSite(0, -1, 0)))
+            .FrameTime(0.5)
+            .Frames([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], [1, 2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
+            .ToString();
 
     private static BvhData Data() => BvhParser.ParseText(Branchy, "branchy.bvh");
 

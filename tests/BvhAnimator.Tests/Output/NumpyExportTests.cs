@@ -6,29 +6,7 @@ namespace BvhAnimator.Tests;
 /// <summary><see cref="NumpyExport"/>: every element of the .npy and .npz outputs against forward kinematics, on every file.</summary>
 public sealed class NumpyExportTests
 {
-    private const string ShortFile = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Chest
-          {
-            OFFSET 0 5 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 3 0
-            }
-          }
-        }
-        MOTION
-        Frames: 5
-        Frame Time: 0.04
-        0 10 0 0 0 0 0 0 0
-        1 10 0 90 0 0 0 45 0
-        2 10 0 0 30 0 10 20 30
-        """;
+    private static string ShortFile => Short(TestBvh.Arm());
 
     public static TheoryData<string> RepositoryFiles => [.. Directory.EnumerateFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Order(StringComparer.Ordinal)];
 
@@ -143,7 +121,7 @@ public sealed class NumpyExportTests
         string[] before = SpillFiles();
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         NumpyExport.WriteArchive(data, new MemoryStream());
-        Assert.Throws<BvhOverflowException>(() => NumpyExport.WriteArchive(BvhParser.ParseText(ShortFile.Replace("OFFSET 0 3 0", "OFFSET 0 1e308 0", StringComparison.Ordinal).Replace("OFFSET 0 5 0", "OFFSET 0 1e308 0", StringComparison.Ordinal), "huge.bvh", new BvhParseOptions { Lenient = true }), new MemoryStream()));
+        Assert.Throws<BvhOverflowException>(() => NumpyExport.WriteArchive(BvhParser.ParseText(Short(TestBvh.Arm("Chest", (0, 1e308, 0), (0, 1e308, 0))), "huge.bvh", new BvhParseOptions { Lenient = true }), new MemoryStream()));
         Assert.Equal(before, SpillFiles());
     }
 
@@ -168,4 +146,8 @@ public sealed class NumpyExportTests
             NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), all, 0, data.FrameCount, order, $"{path} ({order})");
         }
     }
+
+    /// <summary>Declares 5 frames and holds 3.</summary>
+    private static string Short(TestBvh arm) =>
+        arm.FrameTime(0.04).Frames([0, 10, 0, 0, 0, 0, 0, 0, 0], [1, 10, 0, 90, 0, 0, 0, 45, 0], [2, 10, 0, 0, 30, 0, 10, 20, 30]).Declaring(5).ToString();
 }

@@ -8,23 +8,11 @@ namespace BvhAnimator.Tests;
 public sealed class OutputTargetTests
 {
     /// <summary>A root with its translation and a Z rotation, and an End Site one unit up; the root's OFFSET tells Replace from Add.</summary>
-    private const string Small = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 10 0 0
-          CHANNELS 4 Xposition Yposition Zposition Zrotation
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        1 2 3 0
-        0 0 0 90
-        """;
+    private static string Small =>
+        TestBvh.Root("Hips", (10, 0, 0), TestBvh.Positions + " Zrotation", TestBvh.EndSite(0, 1, 0))
+            .FrameTime(0.5)
+            .Frames([1, 2, 3, 0], [0, 0, 0, 90])
+            .ToString();
 
     public static TheoryData<string> Writers =>
         ["bvh", "positions-text", "positions-csv", "positions-widecsv", "positions-json", "matrices-csv", "matrices-json"];

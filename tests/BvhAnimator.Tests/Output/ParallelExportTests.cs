@@ -16,24 +16,8 @@ public sealed class ParallelExportTests
     /// <summary>The 1-based line of frame 0: after the hierarchy's lines, Frames: and Frame Time:.</summary>
     private static readonly int s_firstFrameLine = Hierarchy.Split('\n').Length + 3;
 
-    private const string Hierarchy = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Chest
-          {
-            OFFSET 0 10 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 5 0
-            }
-          }
-        }
-        MOTION
-        """;
+    /// <summary>The stock two-joint arm's lines up to MOTION, without the last line's ending (<see cref="Take"/> adds it).</summary>
+    private static string Hierarchy => TestBvh.Arm().HierarchyText().TrimEnd('\n');
 
     public static TheoryData<string, int, string> DamagedLines => new()
     {

@@ -12,27 +12,11 @@ namespace BvhAnimator.Tests;
 /// </summary>
 public sealed class PositionWriterLayoutTests
 {
-    private const string Skeleton = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Left,Arm
-          {
-            OFFSET 0 1 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0.5 0 0
-            }
-          }
-        }
-        MOTION
-        Frames: 1
-        Frame Time: 0.5
-        0 0 0 0 0 0 0 0 0
-        """;
+    private static string Skeleton =>
+        TestBvh.Root("Hips", (0, 0, 0), TestBvh.PositionsZxy, TestBvh.Joint("Left,Arm", (0, 1, 0), TestBvh.Zxy, TestBvh.EndSite(0.5, 0, 0)))
+            .FrameTime(0.5)
+            .Frame(0, 0, 0, 0, 0, 0, 0, 0, 0)
+            .ToString();
 
     private const int Frames = 1500;
 

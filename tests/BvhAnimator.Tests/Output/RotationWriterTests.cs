@@ -9,27 +9,7 @@ namespace BvhAnimator.Tests;
 public sealed class RotationWriterTests
 {
     // Hips Zrotation 90; Arm Xrotation 90 (channels Zrotation Xrotation Yrotation); an End Site under Arm.
-    private const string TwoJoints = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Arm
-          {
-            OFFSET 1 0 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 1
-        Frame Time: 0.5
-        5 6 7 90 0 0 0 90 0
-        """;
+    private static string TwoJoints => TestBvh.Arm("Arm", (1, 0, 0), (0, 1, 0)).FrameTime(0.5).Frame(5, 6, 7, 90, 0, 0, 0, 90, 0).ToString();
 
     public static TheoryData<string> DataFiles => new(Directory.GetFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Select(Path.GetFileName)!);
 
@@ -85,8 +65,7 @@ public sealed class RotationWriterTests
         string axes = order.ToString();
         double[] angles = [31.5, -42.25, 117.75]; // first, second, third: away from gimbal lock
         string channels = string.Join(' ', axes.Select(a => $"{a}rotation"));
-        string bvh = $"HIERARCHY\nROOT J\n{{\n  OFFSET 0 0 0\n  CHANNELS 3 {channels}\n  End Site\n  {{\n    OFFSET 0 1 0\n  }}\n}}\nMOTION\nFrames: 1\nFrame Time: 0.1\n"
-            + string.Join(' ', angles.Select(a => a.ToString(CultureInfo.InvariantCulture))) + "\n";
+        string bvh = TestBvh.Root("J", (0, 0, 0), channels, TestBvh.EndSite(0, 1, 0)).Frame(angles).ToString();
 
         string[] row = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 12 }))[0];
 

@@ -52,26 +52,9 @@ public sealed class StreamingTests
     [Fact]
     public void ReadFrames_LastDeclaredFrame_ChecksWhatFollowsAndLenientEndsEarly()
     {
-        const string Take = """
-            HIERARCHY
-            ROOT Hips
-            {
-                OFFSET 0 0 0
-                CHANNELS 1 Zrotation
-                End Site
-                {
-                    OFFSET 0 1 0
-                }
-            }
-            MOTION
-            Frames: 2
-            Frame Time: 0.1
-            1
-            2
-            3
-            """;
-        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take)), "extra.bvh");
-        using var lenient = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take.Replace("Frames: 2", "Frames: 5", StringComparison.Ordinal))), "short.bvh", new BvhParseOptions { Lenient = true });
+        TestBvh take = TestBvh.Root("Hips", (0, 0, 0), "Zrotation", TestBvh.EndSite(0, 1, 0)).Frames([1], [2], [3]);
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(take.Declaring(2).ToString())), "extra.bvh");
+        using var lenient = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(take.Declaring(5).ToString())), "short.bvh", new BvhParseOptions { Lenient = true });
 
         BvhData piece = reader.ReadFrames(2);
         BvhData salvaged = lenient.ReadFrames(10);

@@ -11,23 +11,7 @@ public sealed class PlayerAssetsTests
     private static readonly Regex s_playerScript = new(
         "<script>\n(.*?)</script>\n</body>", RegexOptions.Singleline | RegexOptions.CultureInvariant);
 
-    private const string OneBone = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        0 0 0
-        1 0 0
-        """;
+    private static string OneBone => TestBvh.OneBone().FrameTime(0.5).Frames([0, 0, 0], [1, 0, 0]).ToString();
 
     [Fact]
     public void Resources_AreEmbeddedUnderTheirLogicalNames()

@@ -6,29 +6,11 @@ namespace BvhAnimator.Tests;
 /// <summary>The renderers' one argument order: Write(data, [frame,] destination, options) to a stream, a text writer or a file, and WriteToString.</summary>
 public sealed class RenderOverloadTests
 {
-    private const string Walk = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          JOINT Head
-          {
-            OFFSET 0 10 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 0 2 0
-            }
-          }
-        }
-        MOTION
-        Frames: 3
-        Frame Time: 0.25
-        0 0 0
-        1 0 0
-        2 0 0
-        """;
+    private static string Walk =>
+        TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.Joint("Head", (0, 10, 0), "", TestBvh.EndSite(0, 2, 0)))
+            .FrameTime(0.25)
+            .Frames([0, 0, 0], [1, 0, 0], [2, 0, 0])
+            .ToString();
 
     private static readonly SvgRenderOptions s_svgOptions = new() { Width = 300, Height = 200, Margin = 10, Labels = true };
 

@@ -16,78 +16,27 @@ public sealed partial class SvgRendererTests
     // Hips at the root translation, Head 10 up (End Site 2 further up), Hand at (4, 5) with an
     // End Site 2 along +X, Foot at (-2, -3) with an End Site 1 down. Frame 0 at the origin,
     // frame 1 moved 2 along X. Over the take: x in [-2, 8], y in [-4, 12], z = 0.
-    private const string Tiny = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          JOINT Head
-          {
-            OFFSET 0 10 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 0 2 0
-            }
-          }
-          JOINT Hand
-          {
-            OFFSET 4 5 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 2 0 0
-            }
-          }
-          JOINT Foot
-          {
-            OFFSET -2 -3 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 0 -1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.1
-        0 0 0
-        2 0 0
-        """;
+    private static string Tiny =>
+        TestBvh.Root(
+                "Hips",
+                (0, 0, 0),
+                TestBvh.Positions,
+                TestBvh.Joint("Head", (0, 10, 0), "", TestBvh.EndSite(0, 2, 0)),
+                TestBvh.Joint("Hand", (4, 5, 0), "", TestBvh.EndSite(2, 0, 0)),
+                TestBvh.Joint("Foot", (-2, -3, 0), "", TestBvh.EndSite(0, -1, 0)))
+            .Frames([0, 0, 0], [2, 0, 0])
+            .ToString();
 
     // No joint named like "head": the head is the highest End Site (Top_End at y = 9). The HTML tests share it.
-    internal const string Headless = """
-        HIERARCHY
-        ROOT Base
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          JOINT Top
-          {
-            OFFSET 0 6 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 0 3 0
-            }
-          }
-          JOINT Side
-          {
-            OFFSET 3 1 0
-            CHANNELS 0
-            End Site
-            {
-              OFFSET 1 0 0
-            }
-          }
-        }
-        MOTION
-        Frames: 1
-        Frame Time: 0.1
-        0 0 0
-        """;
+    internal static string Headless =>
+        TestBvh.Root(
+                "Base",
+                (0, 0, 0),
+                TestBvh.Positions,
+                TestBvh.Joint("Top", (0, 6, 0), "", TestBvh.EndSite(0, 3, 0)),
+                TestBvh.Joint("Side", (3, 1, 0), "", TestBvh.EndSite(1, 0, 0)))
+            .Frame(0, 0, 0)
+            .ToString();
 
     // Named views, and "yaw/pitch" in degrees.
     public static TheoryData<string> Views => ["front", "side", "top", "three-quarter", "30/-15", "215/50"];
