@@ -65,7 +65,7 @@ public sealed class CliBoundsTests : IDisposable
     public void ConvertTable_LineOfSixteenMillionFields_RefusedWithinA256MiBHeap()
     {
         const int commas = (16 * 1024 * 1024) - 100;
-        File.WriteAllText(Path.Combine(_dir, "h.bvh"), "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\nMOTION\nFrames: 0\nFrame Time: 0.1\n");
+        TestBvh.OneBone(TestBvh.Zxy).WriteTo(Path.Combine(_dir, "h.bvh"));
         File.WriteAllText(Path.Combine(_dir, "t.csv"), "frame,time,Hips.Zrotation,Hips.Xrotation,Hips.Yrotation\n0,0," + new string(',', commas) + "\n");
 
         (int exitCode, string stdout, string stderr) = CliProcess.Bash(

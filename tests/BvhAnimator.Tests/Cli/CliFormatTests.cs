@@ -5,28 +5,8 @@ namespace BvhAnimator.Tests;
 /// <summary>info --format json, convert -o -, and the completion scripts.</summary>
 public sealed class CliFormatTests
 {
-    private const string TwoJoints = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Chest
-          {
-            OFFSET 0 5.5 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 3 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.04
-        0 0 0 0 0 0 0 0 0
-        1 0 0 0 0 90 0 0 0
-        """;
+    private static string TwoJoints =>
+        TestBvh.Arm("Chest", (0, 5.5, 0), (0, 3, 0)).FrameTime(0.04).Frames([0, 0, 0, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0, 0, 90, 0, 0, 0]).ToString();
 
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 

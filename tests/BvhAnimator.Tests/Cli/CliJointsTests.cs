@@ -6,33 +6,8 @@ namespace BvhAnimator.Tests;
 /// <summary>--joints LIST: the nodes positions, sample and matrices write.</summary>
 public sealed class CliJointsTests
 {
-    private const string Arm = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Spine
-          {
-            OFFSET 0 1 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            JOINT LeftHand
-            {
-              OFFSET 1 0 0
-              CHANNELS 3 Zrotation Xrotation Yrotation
-              End Site
-              {
-                OFFSET 0.5 0 0
-              }
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        0 0 0 0 0 0 0 0 0 0 0 0
-        1 2 3 0 0 0 0 0 0 0 0 0
-        """;
+    private static string Arm =>
+        TestBvh.ThreeJointArm().FrameTime(0.5).Frames([0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0], [1, 2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0]).ToString();
 
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 

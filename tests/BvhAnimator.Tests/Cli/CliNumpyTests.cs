@@ -7,23 +7,12 @@ namespace BvhAnimator.Tests;
 public sealed class CliNumpyTests
 {
     /// <summary>Declares 4 frames and holds 2: a lenient run keeps them.</summary>
-    internal const string ShortFile = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          End Site
-          {
-            OFFSET 0 3 0
-          }
-        }
-        MOTION
-        Frames: 4
-        Frame Time: 0.5
-        0 10 0 0 0 0
-        1 10 0 90 0 0
-        """;
+    internal static string ShortFile =>
+        TestBvh.Root("Hips", (0, 0, 0), TestBvh.PositionsZxy, TestBvh.EndSite(0, 3, 0))
+            .FrameTime(0.5)
+            .Frames([0, 10, 0, 0, 0, 0], [1, 10, 0, 90, 0, 0])
+            .Declaring(4)
+            .ToString();
 
     [Fact]
     public void Positions_NpyWithJointsAndFrames_WritesThoseNodesAndFrames()

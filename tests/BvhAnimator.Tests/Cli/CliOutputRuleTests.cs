@@ -9,25 +9,9 @@ namespace BvhAnimator.Tests;
 public sealed class CliOutputRuleTests : IDisposable
 {
     /// <summary>Three frames 2e38 s apart: the last time, 4e38 s, overflows glTF's float32.</summary>
-    private const string TimesOverflowFloat = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zposition
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 3
-        Frame Time: 2e38
-        0 0 0
-        1 1 1
-        2 2 2
+    private static string TimesOverflowFloat => TimesOverflowFloatTake(TestBvh.OneBone());
 
-        """;
+    private static string TimesOverflowFloatTake(TestBvh bone) => bone.FrameTime(2e38).Frames([0, 0, 0], [1, 1, 1], [2, 2, 2]).ToString();
 
     private readonly string _root = Directory.CreateTempSubdirectory("bvhanimator-outrule-").FullName;
 
@@ -228,7 +212,7 @@ public sealed class CliOutputRuleTests : IDisposable
     [InlineData("x.gltf", "--bin")]
     public void Convert_GltfWriterRefusesAnOffset_HasTheErrorForm(string output, params string[] options)
     {
-        File.WriteAllText(At("offset.bvh"), TimesOverflowFloat.Replace("OFFSET 0 1 0", "OFFSET 0 1e39 0", StringComparison.Ordinal));
+        File.WriteAllText(At("offset.bvh"), TimesOverflowFloatTake(TestBvh.Root("Hips", (0, 0, 0), TestBvh.Positions, TestBvh.EndSite(0, 1e39, 0))));
         CliResult result = CliRunner.Run(["convert", At("offset.bvh"), "-o", At(output), .. options]);
         Assert.Equal(1, result.ExitCode);
         Assert.Equal($"{At("offset.bvh")}: error: joint 'Hips_End': an OFFSET does not fit glTF's float32 (its magnitude exceeds 3.4e38)", result.Stderr.TrimEnd());

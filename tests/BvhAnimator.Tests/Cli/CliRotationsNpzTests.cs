@@ -9,7 +9,7 @@ namespace BvhAnimator.Tests;
 public sealed class CliRotationsNpzTests
 {
     // Declares 4 frames and holds 2: a lenient run keeps them.
-    private const string ShortFile = CliNumpyTests.ShortFile;
+    private static string ShortFile => CliNumpyTests.ShortFile;
 
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 

@@ -7,28 +7,8 @@ namespace BvhAnimator.Tests;
 /// <summary>The rotations command: its options, its output (the library's), its usage errors and bad input.</summary>
 public sealed class CliRotationsTests
 {
-    private const string Arm = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT LeftHand
-          {
-            OFFSET 1 0 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0.5 0 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        0 0 0 90 0 0 0 0 0
-        1 2 3 0 0 0 0 90 0
-        """;
+    private static string Arm =>
+        TestBvh.Arm("LeftHand", (1, 0, 0), (0.5, 0, 0)).FrameTime(0.5).Frames([0, 0, 0, 90, 0, 0, 0, 0, 0], [1, 2, 3, 0, 0, 0, 0, 90, 0]).ToString();
 
     private static readonly byte[] s_arm = Encoding.UTF8.GetBytes(Arm);
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");

@@ -10,28 +10,12 @@ public sealed class CliTests
     private static readonly string s_footTop = TestPaths.DataFile("opencollar_foot-top.bvh");
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
 
-    private const string SixChannelJoint = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 1 2 3
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Spine
-          {
-            OFFSET 0 5 0
-            CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 2
-        Frame Time: 0.5
-        10 20 30 0 0 0 0 5 0 0 0 0
-        11 20 30 0 0 0 0 5 0 0 0 0
-        """;
+    private static string SixChannelJoint => SixChannelJointTake().ToString();
+
+    private static TestBvh SixChannelJointTake() =>
+        TestBvh.Root("Hips", (1, 2, 3), TestBvh.PositionsZxy, TestBvh.Joint("Spine", (0, 5, 0), TestBvh.PositionsZxy, TestBvh.EndSite(0, 1, 0)))
+            .FrameTime(0.5)
+            .Frames([10, 20, 30, 0, 0, 0, 0, 5, 0, 0, 0, 0], [11, 20, 30, 0, 0, 0, 0, 5, 0, 0, 0, 0]);
 
     [Fact]
     public void Run_CsvFormat_WritesHeaderAndOneRowPerNodePerFrame()
@@ -325,7 +309,7 @@ public sealed class CliTests
     [Fact]
     public void Run_ExtraDataLines_WarnsOnStderrAndSucceeds()
     {
-        string path = WriteTemp(SixChannelJoint + "\n12 20 30 0 0 0 0 5 0 0 0 0\n");
+        string path = WriteTemp(SixChannelJointTake().Frame(12, 20, 30, 0, 0, 0, 0, 5, 0, 0, 0, 0).Declaring(2).ToString());
         try
         {
             CliResult result = CliRunner.Run(path, "-f", "csv");

@@ -5,26 +5,7 @@ namespace BvhAnimator.Tests;
 /// <summary>Every way <see cref="ChannelTableReader"/> refuses a table: one <see cref="BvhFormatException"/> with the line and column.</summary>
 public sealed class ChannelTableErrorTests
 {
-    private const string Hierarchy = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 3 Xposition Yposition Zrotation
-          JOINT Arm, left
-          {
-            OFFSET 1 0 0
-            CHANNELS 2 Zrotation Xrotation
-            End Site
-            {
-              OFFSET 0 1 0
-            }
-          }
-        }
-        MOTION
-        Frames: 0
-        Frame Time: 0.1
-        """;
+    private static string Hierarchy => HierarchyWithArm("Arm, left");
 
     private const string Header = "frame,time,Hips.Xposition,Hips.Yposition,Hips.Zrotation,\"Arm, left.Zrotation\",\"Arm, left.Xrotation\"";
 
@@ -108,7 +89,7 @@ public sealed class ChannelTableErrorTests
 
         byte[] head = Encoding.UTF8.GetBytes(table.ToString() + "20000,0,1,2,");
         byte[] bytes = [.. head, .. bad, .. "3,4,5"u8, .. Encoding.UTF8.GetBytes(lineEnd)];
-        BvhSkeleton skeleton = BvhParser.ParseText(Hierarchy.Replace("Arm, left", name, StringComparison.Ordinal)).Skeleton;
+        BvhSkeleton skeleton = BvhParser.ParseText(HierarchyWithArm(name)).Skeleton;
         string path = Path.Combine(Path.GetTempPath(), $"bad-utf8-{Guid.NewGuid():N}.csv");
         File.WriteAllBytes(path, bytes);
         try
@@ -153,4 +134,7 @@ public sealed class ChannelTableErrorTests
     [InlineData(double.PositiveInfinity)]
     public void ReadText_BadFrameTime_ArgumentException(double frameTime) =>
         Assert.Throws<ArgumentException>(() => ChannelTableReader.ReadText(Header, s_skeleton, frameTime));
+
+    private static string HierarchyWithArm(string arm) =>
+        TestBvh.Root("Hips", (0, 0, 0), "Xposition Yposition Zrotation", TestBvh.Joint(arm, (1, 0, 0), "Zrotation Xrotation", TestBvh.EndSite(0, 1, 0))).ToString();
 }

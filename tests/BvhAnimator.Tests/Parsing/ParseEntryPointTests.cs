@@ -3,18 +3,7 @@ namespace BvhAnimator.Tests;
 /// <summary>Text and files reach the parser through different doors: a path is never read as BVH text.</summary>
 public sealed class ParseEntryPointTests
 {
-    private const string Small = """
-        HIERARCHY
-        ROOT Hips
-        {
-            OFFSET 0 0 0
-            CHANNELS 1 Xposition
-        }
-        MOTION
-        Frames: 1
-        Frame Time: 0.25
-        7.5
-        """;
+    private static string Small => TestBvh.Root("Hips", (0, 0, 0), "Xposition").FrameTime(0.25).Frame(7.5).ToString();
 
     [Fact]
     public void ParseText_Bvh_ReadsIt()
