@@ -112,32 +112,9 @@ public sealed class RotationWriterTests
     [Fact]
     public void Constructor_PartialRotationChannels_OwnOrderIsListedAxesThenMissingOnes()
     {
-        const string bvh = """
-            HIERARCHY
-            ROOT A
-            {
-              OFFSET 0 0 0
-              CHANNELS 2 Yrotation Xrotation
-              JOINT B
-              {
-                OFFSET 0 1 0
-                CHANNELS 1 Zrotation
-                JOINT C
-                {
-                  OFFSET 0 1 0
-                  CHANNELS 0
-                  End Site
-                  {
-                    OFFSET 0 1 0
-                  }
-                }
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            25 -35 45
-            """;
+        string bvh = TestBvh.Root("A", (0, 0, 0), "Yrotation Xrotation", TestBvh.Joint("B", (0, 1, 0), "Zrotation", TestBvh.Joint("C", (0, 1, 0), "", TestBvh.EndSite(0, 1, 0))))
+            .Frame(25, -35, 45)
+            .ToString();
         string[][] rows = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler }));
         Assert.Equal(["A,YXZ,-35.000000,25.000000,0.000000", "B,ZXY,0.000000,0.000000,45.000000", "C,XYZ,0.000000,0.000000,0.000000"], rows.Select(r => string.Join(',', r[2], r[4], r[5], r[6], r[7])));
     }

@@ -404,24 +404,8 @@ public sealed partial class SvgRendererTests
     [Fact]
     public void Write_NamesNeedingEscapes_StayIntactInAttributesAndText()
     {
-        const string Text = """
-            HIERARCHY
-            ROOT a&b <"c'd">
-            {
-              OFFSET 0 0 0
-              CHANNELS 3 Xposition Yposition Zposition
-              JOINT x>y
-              {
-                OFFSET 0 5 0
-                CHANNELS 0
-              }
-            }
-            MOTION
-            Frames: 1
-            Frame Time: 0.1
-            0 0 0
-            """;
-        BvhData data = BvhParser.ParseText(Text);
+        string text = TestBvh.Root("a&b <\"c'd\">", (0, 0, 0), TestBvh.Positions, TestBvh.Joint("x>y", (0, 5, 0), "")).Frame(0, 0, 0).ToString();
+        BvhData data = BvhParser.ParseText(text);
         Assert.Equal("a&b <\"c'd\">", data.Root.Name);
 
         var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Labels = true }));
