@@ -114,8 +114,14 @@ public sealed class SafeFileOutput : IDisposable
     /// Whether <paramref name="a"/> and <paramref name="b"/> are the same existing file: the same device and
     /// inode (so hard links and symbolic links count), or where that cannot be read, the same resolved full path.
     /// </summary>
+    /// <param name="a">A path.</param>
+    /// <param name="b">Another path.</param>
+    /// <returns>True when both name one existing file; false when either is empty.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="a"/> or <paramref name="b"/> is null.</exception>
     public static bool IsSameFile(string a, string b)
     {
+        ArgumentNullException.ThrowIfNull(a);
+        ArgumentNullException.ThrowIfNull(b);
         if (a.Length == 0 || b.Length == 0)
         {
             return false;
@@ -192,8 +198,10 @@ public sealed class SafeFileOutput : IDisposable
     /// <summary>The full path with every symbolic link followed to its final target (which need not exist): the file <see cref="Open"/> replaces.</summary>
     /// <param name="full">A full path (<see cref="Path.GetFullPath(string)"/>).</param>
     /// <returns>The final target's full path; <paramref name="full"/> itself when it is not a link, or when the links loop.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="full"/> is null.</exception>
     public static string ResolveTarget(string full)
     {
+        ArgumentNullException.ThrowIfNull(full);
         try
         {
             FileSystemInfo? final = new FileInfo(full).ResolveLinkTarget(returnFinalTarget: true);

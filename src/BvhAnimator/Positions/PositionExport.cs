@@ -1,5 +1,3 @@
-using BvhAnimator.Internal;
-
 namespace BvhAnimator.Positions;
 
 /// <summary>Streams a BVH file's world positions to a writer: read, evaluate, format and write, frame by frame (a <see cref="FrameSource"/> into a <see cref="PositionFrameSink"/> through <see cref="FramePipeline.Run"/>).</summary>
@@ -58,11 +56,7 @@ public static class PositionExport
     public static void Write(BvhData data, Stream destination, PositionWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        options ??= s_defaultOptions;
-        var writer = BvhPositionWriter.Create(options.Format, destination, data, options.Precision);
-        using var source = FrameSource.FromData(data);
-        FramePipeline.Run(source, new PositionFrameSink(writer, options.TranslationMode), threads: 1);
+        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world positions to a text writer, then flushes it; it is not closed.</summary>
@@ -74,8 +68,7 @@ public static class PositionExport
     public static void Write(BvhData data, TextWriter destination, PositionWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options));
+        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world positions to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
@@ -89,8 +82,7 @@ public static class PositionExport
     public static void WriteFile(BvhData data, string path, PositionWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentException.ThrowIfNullOrEmpty(path);
-        OutputTargets.ToFile(path, stream => Write(data, stream, options));
+        FrameWriter.WriteFile(FrameSource.FromData(data), path, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world positions into a string.</summary>
@@ -102,6 +94,6 @@ public static class PositionExport
     public static string WriteToString(BvhData data, PositionWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return OutputTargets.ToText(stream => Write(data, stream, options));
+        return FrameWriter.WriteToString(FrameSource.FromData(data), options ?? s_defaultOptions, threads: 1);
     }
 }

@@ -10,6 +10,8 @@ namespace BvhAnimator.Positions;
 /// </remarks>
 public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
 {
+    private readonly Func<BvhSkeleton, double, string, BvhPositionWriter>? _open;
+    private BvhPositionWriter? _writer;
     private ForwardKinematics? _kinematics;
     private Vector3d[] _positions = [];
 
@@ -21,12 +23,27 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     public PositionFrameSink(BvhPositionWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(writer);
-        Writer = writer;
+        _writer = writer;
         TranslationMode = Guard.Defined(translationMode);
     }
 
-    /// <summary>The writer the positions go to.</summary>
-    public BvhPositionWriter Writer { get; }
+    /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
+    /// <param name="options">Format, decimals and translation mode.</param>
+    /// <param name="nodes">The nodes written, of the skeleton the sink will begin with; every node when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="destination"/> or <paramref name="options"/> is null.</exception>
+    public PositionFrameSink(Stream destination, PositionWriteOptions options, NodeSelection? nodes = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        ArgumentNullException.ThrowIfNull(options);
+        TranslationMode = options.TranslationMode;
+        _open = (skeleton, frameTime, sourceName) =>
+            BvhPositionWriter.Create(options.Format, destination, skeleton, frameTime, sourceName, options.Precision, nodes);
+    }
+
+    /// <summary>The writer the positions go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
+    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
+    public BvhPositionWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
 
     /// <summary>How position channels combine with OFFSETs.</summary>
     public BvhTranslationMode TranslationMode { get; }
@@ -49,6 +66,7 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
+        _writer ??= _open!(skeleton, frameTime, sourceName);
         _kinematics = new ForwardKinematics(skeleton, TranslationMode);
         _positions = new Vector3d[_kinematics.NodeCount];
     }

@@ -4,7 +4,7 @@ namespace BvhAnimator.Positions;
 
 /// <summary>What <see cref="PositionExport"/>'s whole-take methods write: the format, the decimals and how translations combine.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
-public sealed class PositionWriteOptions : MotionWriteOptions
+public sealed class PositionWriteOptions : MotionWriteOptions, IFrameOutput
 {
     private readonly PositionFormat _format = PositionFormat.Text;
 
@@ -15,4 +15,12 @@ public sealed class PositionWriteOptions : MotionWriteOptions
         get => _format;
         init => _format = Guard.Defined(value);
     }
+
+    /// <summary>True: every position format is UTF-8 text.</summary>
+    public bool IsText => true;
+
+    /// <summary>Creates a <see cref="PositionFrameSink"/> writing every node to <paramref name="destination"/> with these options.</summary>
+    /// <param name="destination">The stream written to; flushed on completion, never closed.</param>
+    /// <returns>A new sink.</returns>
+    public IFrameSink CreateSink(Stream destination) => new PositionFrameSink(destination, this);
 }

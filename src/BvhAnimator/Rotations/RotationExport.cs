@@ -1,5 +1,3 @@
-using BvhAnimator.Internal;
-
 namespace BvhAnimator.Rotations;
 
 /// <summary>Writes every joint's rotations for a whole take, or streams them from a <see cref="BvhReader"/>, through a <see cref="RotationWriter"/> (a <see cref="FrameSource"/> into a <see cref="RotationFrameSink"/> through <see cref="FramePipeline.Run"/>).</summary>
@@ -43,10 +41,7 @@ public static class RotationExport
     public static void Write(BvhData data, Stream destination, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        using var writer = new RotationWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options, nodes);
-        using var source = FrameSource.FromData(data);
-        FramePipeline.Run(source, new RotationFrameSink(writer), threads: 1);
+        FrameWriter.Write(FrameSource.FromData(data), destination, stream => new RotationFrameSink(stream, options, nodes), threads: 1);
     }
 
     /// <summary>Writes every frame's rotations to a text writer, then flushes it; it is not closed.</summary>
@@ -60,9 +55,7 @@ public static class RotationExport
     public static void Write(BvhData data, TextWriter destination, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        RefuseBinary(options);
-        OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options, nodes));
+        FrameWriter.Write(FrameSource.FromData(data), destination, IsText(options), stream => new RotationFrameSink(stream, options, nodes), threads: 1);
     }
 
     /// <summary>Writes every frame's rotations to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
@@ -77,8 +70,7 @@ public static class RotationExport
     public static void WriteFile(BvhData data, string path, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentException.ThrowIfNullOrEmpty(path);
-        OutputTargets.ToFile(path, stream => Write(data, stream, options, nodes));
+        FrameWriter.WriteFile(FrameSource.FromData(data), path, stream => new RotationFrameSink(stream, options, nodes), threads: 1);
     }
 
     /// <summary>Writes every frame's rotations into a string.</summary>
@@ -92,15 +84,8 @@ public static class RotationExport
     public static string WriteToString(BvhData data, RotationWriteOptions? options = null, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        RefuseBinary(options);
-        return OutputTargets.ToText(stream => Write(data, stream, options, nodes));
+        return FrameWriter.WriteToString(FrameSource.FromData(data), IsText(options), stream => new RotationFrameSink(stream, options, nodes), threads: 1);
     }
 
-    private static void RefuseBinary(RotationWriteOptions? options)
-    {
-        if (options?.Format == RotationFormat.Npz)
-        {
-            throw new ArgumentException("RotationFormat.Npz is binary, not text: write it to a Stream or with WriteFile.", nameof(options));
-        }
-    }
+    private static bool IsText(RotationWriteOptions? options) => options?.IsText ?? true;
 }

@@ -7,6 +7,8 @@ namespace BvhAnimator.Rotations;
 /// </remarks>
 public sealed class RotationFrameSink : IFrameSink
 {
+    private readonly Func<BvhSkeleton, double, string, RotationWriter>? _open;
+    private RotationWriter? _writer;
     private ForwardKinematics? _kinematics;
     private QuaternionD[] _rotations = [];
 
@@ -16,11 +18,23 @@ public sealed class RotationFrameSink : IFrameSink
     public RotationFrameSink(RotationWriter writer)
     {
         ArgumentNullException.ThrowIfNull(writer);
-        Writer = writer;
+        _writer = writer;
     }
 
-    /// <summary>The writer the rotations go to.</summary>
-    public RotationWriter Writer { get; }
+    /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name, and disposes it with itself.</summary>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
+    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null.</param>
+    /// <param name="nodes">The joints written, of the skeleton the sink will begin with; every joint when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
+    public RotationFrameSink(Stream destination, RotationWriteOptions? options, NodeSelection? nodes = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        _open = (skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options, nodes);
+    }
+
+    /// <summary>The writer the rotations go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
+    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
+    public RotationWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
 
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
@@ -28,6 +42,7 @@ public sealed class RotationFrameSink : IFrameSink
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
+        _writer ??= _open!(skeleton, frameTime, sourceName);
         _kinematics = new ForwardKinematics(skeleton);
         _rotations = new QuaternionD[_kinematics.NodeCount];
     }
@@ -45,8 +60,12 @@ public sealed class RotationFrameSink : IFrameSink
     /// <inheritdoc/>
     public void Complete() => Writer.Complete();
 
-    /// <summary>Does nothing: the writer belongs to the caller.</summary>
+    /// <summary>Disposes the writer the sink made for a stream; a writer given to the constructor belongs to the caller.</summary>
     public void Dispose()
     {
+        if (_open is not null)
+        {
+            _writer?.Dispose();
+        }
     }
 }

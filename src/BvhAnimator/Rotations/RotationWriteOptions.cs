@@ -7,7 +7,7 @@ namespace BvhAnimator.Rotations;
 /// Every property is checked when it is set, so an options object is always valid. Rotations do not depend on how
 /// position channels combine with OFFSETs (<see cref="BvhTranslationMode"/>), so there is no translation mode here.
 /// </remarks>
-public sealed class RotationWriteOptions
+public sealed class RotationWriteOptions : IFrameOutput
 {
     private readonly RotationFormat _format = RotationFormat.Text;
     private readonly RotationSpace _space = RotationSpace.Local;
@@ -74,4 +74,12 @@ public sealed class RotationWriteOptions
             _precision = value;
         }
     }
+
+    /// <summary>Whether the format is text: every format but <see cref="RotationFormat.Npz"/>.</summary>
+    public bool IsText => Format != RotationFormat.Npz;
+
+    /// <summary>Creates a <see cref="RotationFrameSink"/> writing every joint to <paramref name="destination"/> with these options.</summary>
+    /// <param name="destination">The stream written to; flushed on completion, never closed.</param>
+    /// <returns>A new sink.</returns>
+    public IFrameSink CreateSink(Stream destination) => new RotationFrameSink(destination, this);
 }

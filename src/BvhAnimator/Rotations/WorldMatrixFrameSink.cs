@@ -4,6 +4,8 @@ namespace BvhAnimator.Rotations;
 /// <remarks>Feed it with <see cref="FramePipeline.Run"/>; each frame is written with its index and time (<c>Index * FrameTime</c> seconds).</remarks>
 public sealed class WorldMatrixFrameSink : IFrameSink
 {
+    private readonly Func<BvhSkeleton, double, string, WorldMatrixWriter>? _open;
+    private WorldMatrixWriter? _writer;
     private ForwardKinematics? _kinematics;
     private Matrix4d[] _world = [];
 
@@ -15,12 +17,26 @@ public sealed class WorldMatrixFrameSink : IFrameSink
     public WorldMatrixFrameSink(WorldMatrixWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(writer);
-        Writer = writer;
+        _writer = writer;
         TranslationMode = Internal.Guard.Defined(translationMode);
     }
 
-    /// <summary>The writer the matrices go to.</summary>
-    public WorldMatrixWriter Writer { get; }
+    /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
+    /// <param name="options">Format, decimals and translation mode.</param>
+    /// <param name="nodes">The nodes written, of the skeleton the sink will begin with; every node when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="destination"/> or <paramref name="options"/> is null.</exception>
+    public WorldMatrixFrameSink(Stream destination, WorldMatrixWriteOptions options, NodeSelection? nodes = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        ArgumentNullException.ThrowIfNull(options);
+        TranslationMode = options.TranslationMode;
+        _open = (skeleton, frameTime, sourceName) => new WorldMatrixWriter(destination, skeleton, frameTime, sourceName, options.Format, options.Precision, nodes);
+    }
+
+    /// <summary>The writer the matrices go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
+    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
+    public WorldMatrixWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
 
     /// <summary>How position channels combine with OFFSETs.</summary>
     public BvhTranslationMode TranslationMode { get; }
@@ -31,6 +47,7 @@ public sealed class WorldMatrixFrameSink : IFrameSink
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
+        _writer ??= _open!(skeleton, frameTime, sourceName);
         _kinematics = new ForwardKinematics(skeleton, TranslationMode);
         _world = new Matrix4d[_kinematics.NodeCount];
     }

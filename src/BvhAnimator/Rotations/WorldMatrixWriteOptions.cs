@@ -4,7 +4,7 @@ namespace BvhAnimator.Rotations;
 
 /// <summary>What <see cref="WorldMatrixWriter"/>'s whole-take methods write: the format, the decimals and how translations combine.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
-public sealed class WorldMatrixWriteOptions : MotionWriteOptions
+public sealed class WorldMatrixWriteOptions : MotionWriteOptions, IFrameOutput
 {
     private readonly MatrixFormat _format = MatrixFormat.Csv;
 
@@ -15,4 +15,12 @@ public sealed class WorldMatrixWriteOptions : MotionWriteOptions
         get => _format;
         init => _format = Guard.Defined(value);
     }
+
+    /// <summary>True: CSV and JSON are UTF-8 text.</summary>
+    public bool IsText => true;
+
+    /// <summary>Creates a <see cref="WorldMatrixFrameSink"/> writing every node to <paramref name="destination"/> with these options.</summary>
+    /// <param name="destination">The stream written to; flushed on completion, never closed.</param>
+    /// <returns>A new sink.</returns>
+    public IFrameSink CreateSink(Stream destination) => new WorldMatrixFrameSink(destination, this);
 }

@@ -80,11 +80,7 @@ public sealed class WorldMatrixWriter
     public static void Write(BvhData data, Stream destination, WorldMatrixWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        options ??= s_defaultOptions;
-        var writer = new WorldMatrixWriter(destination, data.Skeleton, data.FrameTime, data.SourceName, options.Format, options.Precision);
-        using var source = FrameSource.FromData(data);
-        FramePipeline.Run(source, new WorldMatrixFrameSink(writer, options.TranslationMode), threads: 1);
+        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world matrices to a text writer, then flushes it; it is not closed.</summary>
@@ -96,8 +92,7 @@ public sealed class WorldMatrixWriter
     public static void Write(BvhData data, TextWriter destination, WorldMatrixWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentNullException.ThrowIfNull(destination);
-        OutputTargets.ToTextWriter(destination, stream => Write(data, stream, options));
+        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world matrices to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
@@ -111,8 +106,7 @@ public sealed class WorldMatrixWriter
     public static void WriteFile(BvhData data, string path, WorldMatrixWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        ArgumentException.ThrowIfNullOrEmpty(path);
-        OutputTargets.ToFile(path, stream => Write(data, stream, options));
+        FrameWriter.WriteFile(FrameSource.FromData(data), path, options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes every frame's world matrices into a string.</summary>
@@ -124,7 +118,7 @@ public sealed class WorldMatrixWriter
     public static string WriteToString(BvhData data, WorldMatrixWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return OutputTargets.ToText(stream => Write(data, stream, options));
+        return FrameWriter.WriteToString(FrameSource.FromData(data), options ?? s_defaultOptions, threads: 1);
     }
 
     /// <summary>Writes one frame's world matrices.</summary>

@@ -76,16 +76,11 @@ public sealed class FramePipelineTests
     {
         string path = TestPaths.DataFile("opencollar_foot-top.bvh");
         BvhData data = BvhParser.ParseFile(path);
-        var tsv = new StringWriter { NewLine = "\n" };
-        using (var source = FrameSource.FromData(data))
-        using (var sink = new TsvPositionSink(tsv))
-        {
-            FramePipeline.Run(source, sink);
-        }
+        string tsv = FrameWriter.WriteToString(FrameSource.FromData(data), new TsvOutput());
 
         string csv = PositionExport.WriteToString(data, new PositionWriteOptions { Format = PositionFormat.Csv });
         string[] expected = csv.Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
-        string[] actual = tsv.ToString().Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
+        string[] actual = tsv.Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
         Assert.Equal(expected.Length, actual.Length);
         for (int i = 0; i < expected.Length; i++)
         {
@@ -97,11 +92,32 @@ public sealed class FramePipelineTests
                 Assert.Equal(double.Parse(e[k], CultureInfo.InvariantCulture), double.Parse(a[k], CultureInfo.InvariantCulture), 1e-6);
             }
         }
+
+        // The one class gets every destination of FrameWriter: a file too, byte for byte the string.
+        string file = Path.Combine(Path.GetTempPath(), $"bvhanimator-tsv-{Guid.NewGuid():N}.tsv");
+        try
+        {
+            FrameWriter.WriteFile(FrameSource.FromData(data), file, new TsvOutput());
+            Assert.Equal(tsv, File.ReadAllText(file));
+        }
+        finally
+        {
+            File.Delete(file);
+        }
+    }
+
+    /// <summary>A new output format: its settings (none) as an <see cref="IFrameOutput"/>, and its sink.</summary>
+    private sealed class TsvOutput : IFrameOutput
+    {
+        public bool IsText => true;
+
+        public IFrameSink CreateSink(Stream destination) => new TsvPositionSink(destination);
     }
 
     /// <summary>A new output format in one class: world positions as tab-separated values.</summary>
-    private sealed class TsvPositionSink(TextWriter output) : IFrameSink
+    private sealed class TsvPositionSink(Stream destination) : IFrameSink
     {
+        private readonly StreamWriter _output = new(destination, new UTF8Encoding(false), leaveOpen: true) { NewLine = "\n" };
         private ForwardKinematics? _kinematics;
         private Vector3d[] _positions = [];
         private string[] _names = [];
@@ -111,7 +127,7 @@ public sealed class FramePipelineTests
             _kinematics = new ForwardKinematics(skeleton);
             _positions = new Vector3d[_kinematics.NodeCount];
             _names = [.. skeleton.Joints.Select(j => j.UniqueName)];
-            output.WriteLine("frame\ttime\tjoint\tx\ty\tz");
+            _output.WriteLine("frame\ttime\tjoint\tx\ty\tz");
         }
 
         public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
@@ -120,15 +136,13 @@ public sealed class FramePipelineTests
             for (int i = 0; i < _names.Length; i++)
             {
                 Vector3d p = _positions[i];
-                output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{index}\t{time:F6}\t{_names[i]}\t{p.X:F6}\t{p.Y:F6}\t{p.Z:F6}"));
+                _output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{index}\t{time:F6}\t{_names[i]}\t{p.X:F6}\t{p.Y:F6}\t{p.Z:F6}"));
             }
         }
 
-        public void Complete() => output.Flush();
+        public void Complete() => _output.Flush();
 
-        public void Dispose()
-        {
-        }
+        public void Dispose() => _output.Dispose();
     }
 
     /// <summary>Records what it is given; throws <paramref name="error"/> at frame <paramref name="atIndex"/>.</summary>
