@@ -1,5 +1,4 @@
 using System.Globalization;
-using BvhAnimator.Internal;
 using BvhAnimator.Numpy;
 using BvhAnimator.Positions;
 using BvhAnimator.Rotations;
@@ -99,34 +98,19 @@ internal static class PositionsCommand
         }
 
         NodeSelection? nodes = OptionValues.Nodes(args, data.Skeleton);
-        int count = (int)frames;
-        (int start, int end) = args.Frames.Resolve(count);
+        (int start, int end) = args.Frames.Resolve((int)frames);
+        var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
+        using var source = SampledFrameSource.AtRate(sampler, fps, start, end);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
         {
-            job.Frames = args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(data, target.Stream, numpy) : NumpyExport.WritePositions(data, target.Stream, numpy);
+            job.Frames = args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(source, target.Stream, numpy) : NumpyExport.WritePositions(source, target.Stream, numpy);
             target.Commit();
             return;
         }
 
-        var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, 1.0 / fps, data.SourceName, args.Int("--precision"), nodes);
-        var positions = new Vector3d[sampler.NodeCount];
-        for (int k = start; k < Math.Min(end, count); k++)
-        {
-            try
-            {
-                sampler.SamplePositions(FrameTiming.SampleTime(k, fps), positions);
-                writer.WriteFrame(k, positions);
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, k);
-            }
-        }
-
-        writer.Complete();
-        job.Frames = Math.Max(0, Math.Min(end, count) - start);
+        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, source.FrameTime, data.SourceName, args.Int("--precision"), nodes);
+        job.Frames = FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
         target.Commit();
     }
 

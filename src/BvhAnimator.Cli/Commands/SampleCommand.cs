@@ -29,25 +29,16 @@ internal static class SampleCommand
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args), End = OptionValues.End(args), Speed = speed };
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
         var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, data.FrameTime, data.SourceName, args.Int("--precision"), nodes);
-        var positions = new Vector3d[sampler.NodeCount];
-        for (int i = 0; i < times.Count; i++)
+        using var source = SampledFrameSource.AtTimes(sampler, times);
+        try
         {
-            try
-            {
-                sampler.SamplePositions(times[i], positions);
-                writer.WriteFrame(i, times[i], positions);
-            }
-            catch (ArgumentOutOfRangeException)
-            {
-                throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--time {times[i]:R} is outside the take (0 to {sampler.LastFrameTime:R} s at speed {speed:R}); use --end clamp or loop"));
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, i);
-            }
+            FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
+        }
+        catch (ArgumentOutOfRangeException) when (source.Index >= 0 && source.Index < times.Count)
+        {
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--time {times[source.Index]:R} is outside the take (0 to {sampler.LastFrameTime:R} s at speed {speed:R}); use --end clamp or loop"));
         }
 
-        writer.Complete();
         job.Frames = times.Count;
         target.Commit();
     }

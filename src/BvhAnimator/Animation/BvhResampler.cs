@@ -125,7 +125,7 @@ public sealed class BvhResampler
         }
         else
         {
-            Interpolate(Frame(bracket.First), Frame(bracket.Second), bracket.Weight, target);
+            Interpolate(_skeleton, Frame(bracket.First), Frame(bracket.Second), bracket.Weight, target);
         }
 
         FramesRead++;
@@ -147,11 +147,11 @@ public sealed class BvhResampler
     /// <summary>Input frame <paramref name="index"/>: the latest or the one before (read in order, nothing older is needed).</summary>
     private double[] Frame(int index) => index == FramesAdded - 1 ? _latest : _previous;
 
-    /// <summary>Interpolates one frame's channel values between two frames.</summary>
-    private void Interpolate(ReadOnlySpan<double> a, ReadOnlySpan<double> b, double w, Span<double> target)
+    /// <summary>Interpolates one frame's channel values between two frames of <paramref name="skeleton"/>: the rule of the class remarks, shared with <see cref="SampledFrameSource"/>.</summary>
+    internal static void Interpolate(BvhSkeleton skeleton, ReadOnlySpan<double> a, ReadOnlySpan<double> b, double w, Span<double> target)
     {
         Span<int> columns = stackalloc int[3];
-        foreach (BvhJoint joint in _skeleton.Joints)
+        foreach (BvhJoint joint in skeleton.Joints)
         {
             int start = joint.ChannelOffset;
             bool slerp = joint.RotationOrder.HasValue;

@@ -64,6 +64,9 @@ public sealed partial class PoseSampler
     /// <summary>The number of nodes, End Sites included: the length of every output buffer.</summary>
     public int NodeCount => _kinematics.NodeCount;
 
+    /// <summary>The take sampled.</summary>
+    internal BvhData Data => _data;
+
     /// <summary>The playback time of the last frame: <c>(FrameCount - 1) * FrameTime / Speed</c>.</summary>
     public double LastFrameTime => (_data.FrameCount - 1) * _data.FrameTime / Speed;
 
@@ -158,6 +161,23 @@ public sealed partial class PoseSampler
         _kinematics.CheckBuffer(translations.Length, nameof(translations));
         SampleLocal(time);
         _translations.CopyTo(translations);
+    }
+
+    /// <summary>
+    /// The channel values at playback time <paramref name="time"/>: those of the frame the time falls on (or of the nearest frame),
+    /// else interpolated between the same two frames as the pose, as <see cref="BvhResampler"/> interpolates them.
+    /// </summary>
+    internal void SampleChannels(double time, Span<double> values)
+    {
+        (int First, int Second, double Weight) bracket = FrameTiming.Bracket(FrameAt(time), _data.FrameCount, End == PlaybackEnd.Loop);
+        if (Interpolation == InterpolationMode.Nearest || bracket.Weight == 0.0 || bracket.First == bracket.Second)
+        {
+            int frame = Interpolation == InterpolationMode.Nearest ? FrameTiming.Nearest(bracket) : bracket.First;
+            _data.GetFrame(frame).CopyTo(values);
+            return;
+        }
+
+        BvhResampler.Interpolate(_data.Skeleton, _data.GetFrame(bracket.First), _data.GetFrame(bracket.Second), bracket.Weight, values);
     }
 
     /// <summary>

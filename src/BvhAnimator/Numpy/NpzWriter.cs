@@ -56,10 +56,30 @@ public sealed class NpzWriter : IDisposable
     public void WriteArray(string name, NpyDataType dataType, ReadOnlySpan<long> shape, Action<NpyWriter> writeElements)
     {
         ArgumentNullException.ThrowIfNull(writeElements);
-        using Stream entry = OpenEntry(name);
-        var writer = NpyWriter.Create(entry, dataType, shape);
-        writeElements(writer);
-        writer.Complete();
+        (Stream entry, NpyWriter writer) = OpenArray(name, dataType, shape);
+        using (entry)
+        {
+            writeElements(writer);
+            writer.Complete();
+        }
+    }
+
+    /// <summary>
+    /// Starts the entry <c>name.npy</c> and its header, for elements written over time (by a frame sink): the caller writes them,
+    /// calls <see cref="NpyWriter.Complete"/> and disposes the entry before any other entry is written.
+    /// </summary>
+    internal (Stream Entry, NpyWriter Writer) OpenArray(string name, NpyDataType dataType, ReadOnlySpan<long> shape)
+    {
+        Stream entry = OpenEntry(name);
+        try
+        {
+            return (entry, NpyWriter.Create(entry, dataType, shape));
+        }
+        catch
+        {
+            entry.Dispose();
+            throw;
+        }
     }
 
     /// <summary>Writes a float64 array.</summary>

@@ -1,6 +1,4 @@
 using BvhAnimator.Internal;
-using BvhAnimator.Positions;
-using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Numpy;
 
@@ -52,7 +50,8 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(reader);
         ArgumentNullException.ThrowIfNull(destination);
         options = ForReader(options);
-        return WritePositions(NumpyPoses.FromReader(reader, options.TranslationMode, options.Start, options.End, progress), destination, options);
+        using var source = FrameSource.FromReader(reader, options.Start, options.End, progress);
+        return Write(source, destination, archive: false, options);
     }
 
     /// <summary>Writes the world positions of a loaded take (resampled with <see cref="NumpyExportOptions.Fps"/>) as a <c>.npy</c> array.</summary>
@@ -68,7 +67,8 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
         options ??= s_defaultOptions;
-        return WritePositions(ForData(data, options), destination, options);
+        using FrameSource source = ForData(data, options);
+        return Write(source, destination, archive: false, options);
     }
 
     /// <summary>Streams a reader's frames and skeleton as a <c>.npz</c> archive (the arrays in the remarks above).</summary>
@@ -86,7 +86,8 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(reader);
         ArgumentNullException.ThrowIfNull(destination);
         options = ForReader(options);
-        return WriteArchive(NumpyPoses.FromReader(reader, options.TranslationMode, options.Start, options.End, progress), destination, options);
+        using var source = FrameSource.FromReader(reader, options.Start, options.End, progress);
+        return Write(source, destination, archive: true, options);
     }
 
     /// <summary>Writes a loaded take (resampled with <see cref="NumpyExportOptions.Fps"/>) and its skeleton as a <c>.npz</c> archive.</summary>
@@ -103,7 +104,39 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(data);
         ArgumentNullException.ThrowIfNull(destination);
         options ??= s_defaultOptions;
-        return WriteArchive(ForData(data, options), destination, options);
+        using FrameSource source = ForData(data, options);
+        return Write(source, destination, archive: true, options);
+    }
+
+    /// <summary>Writes the world positions of a source's frames as a <c>.npy</c> array, float64 <c>[frames, nodes, 3]</c>: the function the others wrap.</summary>
+    /// <param name="source">The frames, not started (for example <see cref="FrameSource.FromReader"/> with edits); a <see cref="SampledFrameSource"/> gives its sampler's poses.</param>
+    /// <param name="destination">The stream written to.</param>
+    /// <param name="options">Nodes and translation mode (see <see cref="NumpyFrameSink"/>: the frames are the source's, <see cref="NumpyExportOptions.Start"/>, <see cref="NumpyExportOptions.End"/> and <see cref="NumpyExportOptions.Fps"/> are not used); the defaults when null.</param>
+    /// <returns>The number of frames written.</returns>
+    /// <exception cref="ArgumentException">The options select nodes of another skeleton.</exception>
+    /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
+    /// <exception cref="BvhOverflowException">A position is not finite; the message names the file and frame.</exception>
+    public static int WritePositions(FrameSource source, Stream destination, NumpyExportOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(source);
+        ArgumentNullException.ThrowIfNull(destination);
+        return Write(source, destination, archive: false, options);
+    }
+
+    /// <summary>Writes a source's frames and skeleton as a <c>.npz</c> archive (the arrays in the remarks above): the function the others wrap.</summary>
+    /// <param name="source">The frames, not started; a <see cref="SampledFrameSource"/> gives its sampler's poses.</param>
+    /// <param name="destination">The stream written to.</param>
+    /// <param name="options">Nodes, translation mode, quaternion order, compression (the frames are the source's, as for <see cref="WritePositions(FrameSource, Stream, NumpyExportOptions?)"/>); the defaults when null.</param>
+    /// <returns>The number of frames written.</returns>
+    /// <exception cref="ArgumentException">The options select nodes of another skeleton.</exception>
+    /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
+    /// <exception cref="BvhOverflowException">A position is not finite; the message names the file and frame.</exception>
+    /// <exception cref="IOException">The output or the temporary files cannot be written.</exception>
+    public static int WriteArchive(FrameSource source, Stream destination, NumpyExportOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(source);
+        ArgumentNullException.ThrowIfNull(destination);
+        return Write(source, destination, archive: true, options);
     }
 
     /// <summary>Writes a <c>.npy</c> (<paramref name="archive"/> false) or <c>.npz</c> file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
@@ -123,146 +156,20 @@ public static class NumpyExport
         return frames;
     }
 
-    private static int WritePositions(NumpyPoses poses, Stream destination, NumpyExportOptions options)
-    {
-        int[] nodes = BvhPositionWriter.Selection(poses.Skeleton, options.Nodes).IndexArray;
-        var positions = new Vector3d[poses.Skeleton.Joints.Count];
-        double[] row = new double[nodes.Length * 3];
-        if (poses.CountIsCertain)
-        {
-            var writer = NpyWriter.Create(destination, NpyDataType.Float64, [poses.ExpectedCount, nodes.Length, 3]);
-            int written = 0;
-            while (written < poses.ExpectedCount && poses.Next(positions, default))
-            {
-                writer.Write(PositionRow(positions, nodes, row));
-                written++;
-            }
-
-            poses.Finish();
-            writer.Complete();
-            return written;
-        }
-
-        using var rows = new NpzStreamedArray("positions", NpyDataType.Float64, [nodes.Length, 3]);
-        while (poses.Next(positions, default))
-        {
-            rows.WriteRow(PositionRow(positions, nodes, row));
-        }
-
-        poses.Finish();
-        rows.WriteTo(destination);
-        return checked((int)rows.Rows);
-    }
-
-    private static int WriteArchive(NumpyPoses poses, Stream destination, NumpyExportOptions options)
-    {
-        NodeSelection selection = BvhPositionWriter.Selection(poses.Skeleton, options.Nodes);
-        int[] nodes = selection.IndexArray;
-        int[] joints = [.. nodes.Where(i => !poses.Skeleton.Joints[i].IsEndSite)];
-        using var npz = new NpzWriter(destination, options.Compression);
-        WriteSkeleton(npz, poses, selection, joints, options.QuaternionOrder);
-        var frame = new ArchiveRows(poses, nodes, joints, options.QuaternionOrder == QuaternionOrder.Wxyz);
-        int written = 0;
-        if (poses.CountIsCertain)
-        {
-            // Positions stream straight into their entry; only the rotations wait in a temporary file.
-            NpzStreamedArray rotationRows = npz.AddStreamedArray("local_rotations", [joints.Length, 4]);
-            npz.WriteArray("positions", NpyDataType.Float64, [poses.ExpectedCount, nodes.Length, 3], writer =>
-            {
-                while (written < poses.ExpectedCount && frame.Next())
-                {
-                    writer.Write(frame.Positions);
-                    rotationRows.WriteRow(frame.Rotations);
-                    written++;
-                }
-            });
-        }
-        else
-        {
-            NpzStreamedArray positionRows = npz.AddStreamedArray("positions", [nodes.Length, 3]);
-            NpzStreamedArray rotationRows = npz.AddStreamedArray("local_rotations", [joints.Length, 4]);
-            for (; frame.Next(); written++)
-            {
-                positionRows.WriteRow(frame.Positions);
-                rotationRows.WriteRow(frame.Rotations);
-            }
-        }
-
-        poses.Finish();
-        npz.Complete();
-        return written;
-    }
-
-    /// <summary>The arrays that do not grow with the frames.</summary>
-    private static void WriteSkeleton(NpzWriter npz, NumpyPoses poses, NodeSelection selection, int[] joints, QuaternionOrder order)
-    {
-        IReadOnlyList<BvhJoint> all = poses.Skeleton.Joints;
-        int[] nodes = selection.IndexArray;
-        npz.WriteStrings("names", [.. nodes.Select(i => all[i].UniqueName)]);
-        npz.WriteInt64("parents", [.. selection.ParentArray.Select(p => (long)p)], [nodes.Length]);
-        double[] offsets = [.. nodes.SelectMany(i => new[] { all[i].Offset.X, all[i].Offset.Y, all[i].Offset.Z })];
-        npz.WriteFloat64("offsets", offsets, [nodes.Length, 3]);
-        long[] rotationNodes = [.. joints.Select(j => (long)Array.IndexOf(nodes, j))];
-        npz.WriteInt64("rotation_nodes", rotationNodes, [joints.Length]);
-        npz.WriteScalar("frame_time", poses.FrameTime);
-        npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(order == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
-    }
-
-    /// <summary>One frame's rows of the archive's growing arrays, evaluated by <see cref="Next"/>.</summary>
-    private sealed class ArchiveRows(NumpyPoses poses, int[] nodes, int[] joints, bool wxyz)
-    {
-        private readonly Vector3d[] _positions = new Vector3d[poses.Skeleton.Joints.Count];
-        private readonly QuaternionD[] _rotations = new QuaternionD[poses.Skeleton.Joints.Count];
-
-        public double[] Positions { get; } = new double[nodes.Length * 3];
-
-        public double[] Rotations { get; } = new double[joints.Length * 4];
-
-        public bool Next()
-        {
-            if (!poses.Next(_positions, _rotations))
-            {
-                return false;
-            }
-
-            PositionRow(_positions, nodes, Positions);
-            RotationRow(_rotations, joints, wxyz, Rotations);
-            return true;
-        }
-    }
-
-    private static double[] PositionRow(Vector3d[] positions, int[] nodes, double[] row)
-    {
-        for (int k = 0; k < nodes.Length; k++)
-        {
-            Vector3d p = positions[nodes[k]];
-            row[3 * k] = p.X;
-            row[(3 * k) + 1] = p.Y;
-            row[(3 * k) + 2] = p.Z;
-        }
-
-        return row;
-    }
-
-    private static double[] RotationRow(QuaternionD[] rotations, int[] joints, bool wxyz, double[] row)
-    {
-        for (int k = 0; k < joints.Length; k++)
-        {
-            QuaternionD q = rotations[joints[k]];
-            Span<double> target = row.AsSpan(4 * k, 4);
-            (target[0], target[1], target[2], target[3]) = wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
-        }
-
-        return row;
-    }
-
     private static NumpyExportOptions ForReader(NumpyExportOptions? options)
     {
         options ??= s_defaultOptions;
         return options.Fps is null ? options : throw new ArgumentException("Resampling (Fps) needs the whole take: pass a BvhData.", nameof(options));
     }
 
-    private static NumpyPoses ForData(BvhData data, NumpyExportOptions options) => options.Fps is double fps
-        ? NumpyPoses.Resampled(data, options.TranslationMode, fps, options.Interpolation, options.Start, options.End)
-        : NumpyPoses.FromData(data, options.TranslationMode, options.Start, options.End);
+    /// <summary>The frames of the options: the take's, or with <see cref="NumpyExportOptions.Fps"/> sampled by a <see cref="PoseSampler"/>.</summary>
+    private static FrameSource ForData(BvhData data, NumpyExportOptions options) => options.Fps is double fps
+        ? SampledFrameSource.AtRate(new PoseSampler(data, options.TranslationMode) { Interpolation = options.Interpolation }, fps, options.Start, options.End)
+        : FrameSource.FromData(data, options.Start, options.End);
+
+    private static int Write(FrameSource source, Stream destination, bool archive, NumpyExportOptions? options)
+    {
+        using var sink = new NumpyFrameSink(destination, archive, options, source as SampledFrameSource);
+        return FramePipeline.Run(source, sink, threads: 1);
+    }
 }

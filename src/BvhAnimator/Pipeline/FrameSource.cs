@@ -76,8 +76,8 @@ public abstract class FrameSource : IDisposable
     /// </summary>
     public int Index { get; protected set; } = -1;
 
-    /// <summary>The current frame's time in seconds, <c>Index * FrameTime</c>: the time the writers write.</summary>
-    public double Time => Index * FrameTime;
+    /// <summary>The current frame's time in seconds: the time the writers write. <c>Index * FrameTime</c>, except for a source that samples chosen times (<see cref="SampledFrameSource.AtTimes"/>).</summary>
+    public virtual double Time => Index * FrameTime;
 
     /// <summary>The current frame's values, in CHANNELS order (<see cref="BvhJoint.ChannelOffset"/>): positions in the file's unit, angles in degrees.</summary>
     /// <remarks>Valid until the next <see cref="MoveNext"/>; empty before the first frame.</remarks>

@@ -241,6 +241,10 @@ public sealed class LibraryContractTests
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new
             _ when type == typeof(BvhReader) => Instance(type),
             _ when type == typeof(FrameSource) => FrameSource.FromData(Data()),
+            _ when type == typeof(PoseSampler) => new PoseSampler(Data()),
+            _ when type == typeof(SampledFrameSource) => SampledFrameSource.AtRate(new PoseSampler(Data()), 30.0),
+            _ when type == typeof(SampledPositionSink) => SampledPositionSink(),
+            _ when type == typeof(NumpyFrameSink) => new NumpyFrameSink(new MemoryStream(), archive: false),
             _ when type == typeof(WorldMatrixWriter) => new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv),
             _ when type == typeof(ChannelTableWriter) => new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1),
             _ when type == typeof(WorldMatrixFrameSink) => new WorldMatrixFrameSink(new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv)),
@@ -252,6 +256,12 @@ public sealed class LibraryContractTests
                 OneElementArray(type.GetGenericArguments()[0]),
             _ => throw new InvalidOperationException($"no sample argument of type {type}"),
         };
+    }
+
+    private static SampledPositionSink SampledPositionSink()
+    {
+        var source = SampledFrameSource.AtRate(new PoseSampler(Data()), 30.0);
+        return new SampledPositionSink(BvhPositionWriter.Create(PositionFormat.Text, new MemoryStream(), source.Skeleton, source.FrameTime, source.SourceName), source);
     }
 
     private static Array OneElementArray(Type element)

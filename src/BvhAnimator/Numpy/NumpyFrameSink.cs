@@ -1,0 +1,241 @@
+using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
+
+namespace BvhAnimator.Numpy;
+
+/// <summary>The NumPy sink: writes the frames it is given as the world positions' <c>.npy</c> array or as the <c>.npz</c> archive of poses and skeleton, the arrays <see cref="NumpyExport"/> describes.</summary>
+/// <remarks>
+/// <para>
+/// Feed it with <see cref="FramePipeline.Run"/> (<see cref="NumpyExport"/>'s functions do). Each frame is evaluated with
+/// <see cref="ForwardKinematics"/> in <see cref="NumpyExportOptions.TranslationMode"/>, or, when the sink is made with a
+/// <see cref="SampledFrameSource"/>, is that source's pose (exactly the <see cref="PoseSampler"/>'s).
+/// </para>
+/// <para>
+/// Of the options, the sink uses <see cref="NumpyExportOptions.Nodes"/>, <see cref="NumpyExportOptions.TranslationMode"/>,
+/// <see cref="NumpyExportOptions.QuaternionOrder"/> and <see cref="NumpyExportOptions.Compression"/>: which frames arrive is the
+/// source's business (<see cref="NumpyExportOptions.Start"/>, <see cref="NumpyExportOptions.End"/> and
+/// <see cref="NumpyExportOptions.Fps"/> are not used). When <see cref="IFrameSink.Begin"/> is told the frame count, the
+/// <c>.npy</c> (and the archive's <c>positions</c>) stream straight out; otherwise their rows wait in temporary files
+/// (<see cref="NpzStreamedArray"/>). The output is written forward only, then flushed, not closed.
+/// </para>
+/// </remarks>
+public sealed class NumpyFrameSink : IFrameSink
+{
+    private readonly Stream _destination;
+    private readonly NumpyExportOptions _options;
+    private readonly SampledFrameSource? _poses;
+    private ForwardKinematics? _kinematics;
+    private int[] _nodes = [];
+    private int[] _joints = [];
+    private Vector3d[] _positions = [];
+    private QuaternionD[] _rotations = [];
+    private double[] _positionRow = [];
+    private double[] _rotationRow = [];
+    private NpzWriter? _npz;
+    private Stream? _entry;
+    private NpyWriter? _positionArray;
+    private NpzStreamedArray? _positionRows;
+    private NpzStreamedArray? _rotationRows;
+    private bool _begun;
+
+    /// <summary>Creates the sink.</summary>
+    /// <param name="destination">The stream written to; it is left open.</param>
+    /// <param name="archive">Whether to write the <c>.npz</c> archive rather than the positions' <c>.npy</c>.</param>
+    /// <param name="options">Nodes, translation mode, quaternion order, compression (see the remarks); the defaults when null.</param>
+    /// <param name="poses">The <see cref="SampledFrameSource"/> that feeds the sink, whose poses are written; null to evaluate each frame's values.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
+    public NumpyFrameSink(Stream destination, bool archive, NumpyExportOptions? options = null, SampledFrameSource? poses = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        _destination = destination;
+        Archive = archive;
+        _options = options ?? new NumpyExportOptions();
+        _poses = poses;
+    }
+
+    /// <summary>Whether the sink writes the <c>.npz</c> archive (else the positions' <c>.npy</c>).</summary>
+    public bool Archive { get; }
+
+    /// <summary>The frames written so far.</summary>
+    public int FramesWritten { get; private set; }
+
+    /// <inheritdoc/>
+    /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
+    /// <exception cref="ArgumentException">The options select nodes of another skeleton, or the sink's <see cref="SampledFrameSource"/> is of another skeleton.</exception>
+    /// <exception cref="InvalidOperationException">The sink has begun already.</exception>
+    /// <exception cref="IOException">The output or a temporary file cannot be written.</exception>
+    public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+    {
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        if (_begun)
+        {
+            throw new InvalidOperationException("The sink has begun already.");
+        }
+
+        if (_poses is not null && !ReferenceEquals(_poses.Skeleton, skeleton))
+        {
+            throw new ArgumentException("The sink is fed by another source than the sampled one it was made with.", nameof(skeleton));
+        }
+
+        _begun = true;
+        NodeSelection selection = BvhPositionWriter.Selection(skeleton, _options.Nodes);
+        _nodes = selection.IndexArray;
+        _joints = [.. _nodes.Where(i => !skeleton.Joints[i].IsEndSite)];
+        _kinematics = _poses is null ? new ForwardKinematics(skeleton, _options.TranslationMode) : null;
+        _positions = new Vector3d[skeleton.Joints.Count];
+        _positionRow = new double[_nodes.Length * 3];
+        long[] positionsShape = [frameCount ?? 0, _nodes.Length, 3];
+        if (!Archive)
+        {
+            if (frameCount is null)
+            {
+                _positionRows = new NpzStreamedArray("positions", NpyDataType.Float64, positionsShape.AsSpan(1));
+            }
+            else
+            {
+                _positionArray = NpyWriter.Create(_destination, NpyDataType.Float64, positionsShape);
+            }
+
+            return;
+        }
+
+        _rotations = new QuaternionD[skeleton.Joints.Count];
+        _rotationRow = new double[_joints.Length * 4];
+        _npz = new NpzWriter(_destination, _options.Compression);
+        WriteSkeleton(_npz, skeleton, selection, _joints, frameTime, _options.QuaternionOrder);
+        if (frameCount is null)
+        {
+            _positionRows = _npz.AddStreamedArray("positions", [_nodes.Length, 3]);
+            _rotationRows = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
+        }
+        else
+        {
+            // Positions stream straight into their entry; only the rotations wait in a temporary file.
+            _rotationRows = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
+            (_entry, _positionArray) = _npz.OpenArray("positions", NpyDataType.Float64, positionsShape);
+        }
+    }
+
+    /// <inheritdoc/>
+    /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called, or more frames came than it was told.</exception>
+    /// <exception cref="BvhOverflowException">A position or the time is not finite.</exception>
+    /// <exception cref="IOException">The output or a temporary file cannot be written.</exception>
+    public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+    {
+        if (!_begun)
+        {
+            throw new InvalidOperationException("Begin was not called.");
+        }
+
+        BvhOverflowException.CheckTime(time, index);
+        if (_poses is not null)
+        {
+            _poses.ComputePositions(_positions);
+            if (Archive)
+            {
+                _poses.ComputeLocalRotations(_rotations);
+            }
+        }
+        else
+        {
+            _kinematics!.ComputePositions(values, _positions);
+            if (Archive)
+            {
+                _kinematics.ComputeLocalRotations(values, _rotations);
+            }
+        }
+
+        PositionRow();
+        if (_positionArray is not null)
+        {
+            _positionArray.Write(_positionRow);
+        }
+        else
+        {
+            _positionRows!.WriteRow(_positionRow);
+        }
+
+        if (Archive)
+        {
+            RotationRow(_options.QuaternionOrder == QuaternionOrder.Wxyz);
+            _rotationRows!.WriteRow(_rotationRow);
+        }
+
+        FramesWritten++;
+    }
+
+    /// <inheritdoc/>
+    /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called, or fewer frames came than it was told.</exception>
+    /// <exception cref="IOException">The output or a temporary file cannot be written.</exception>
+    public void Complete()
+    {
+        if (!_begun)
+        {
+            throw new InvalidOperationException("Begin was not called.");
+        }
+
+        _positionArray?.Complete();
+        _entry?.Dispose();
+        _entry = null;
+        if (_npz is not null)
+        {
+            _npz.Complete();
+        }
+        else if (_positionRows is not null)
+        {
+            _positionRows.WriteTo(_destination);
+        }
+    }
+
+    /// <summary>Removes the temporary files; an archive not completed is left unfinished.</summary>
+    public void Dispose()
+    {
+        _entry?.Dispose();
+        _entry = null;
+        if (_npz is not null)
+        {
+            _npz.Dispose();
+        }
+        else
+        {
+            _positionRows?.Dispose();
+        }
+    }
+
+    /// <summary>The arrays that do not grow with the frames.</summary>
+    private static void WriteSkeleton(NpzWriter npz, BvhSkeleton skeleton, NodeSelection selection, int[] joints, double frameTime, QuaternionOrder order)
+    {
+        IReadOnlyList<BvhJoint> all = skeleton.Joints;
+        int[] nodes = selection.IndexArray;
+        npz.WriteStrings("names", [.. nodes.Select(i => all[i].UniqueName)]);
+        npz.WriteInt64("parents", [.. selection.ParentArray.Select(p => (long)p)], [nodes.Length]);
+        double[] offsets = [.. nodes.SelectMany(i => new[] { all[i].Offset.X, all[i].Offset.Y, all[i].Offset.Z })];
+        npz.WriteFloat64("offsets", offsets, [nodes.Length, 3]);
+        long[] rotationNodes = [.. joints.Select(j => (long)Array.IndexOf(nodes, j))];
+        npz.WriteInt64("rotation_nodes", rotationNodes, [joints.Length]);
+        npz.WriteScalar("frame_time", frameTime);
+        npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(order == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
+    }
+
+    private void PositionRow()
+    {
+        for (int k = 0; k < _nodes.Length; k++)
+        {
+            Vector3d p = _positions[_nodes[k]];
+            _positionRow[3 * k] = p.X;
+            _positionRow[(3 * k) + 1] = p.Y;
+            _positionRow[(3 * k) + 2] = p.Z;
+        }
+    }
+
+    private void RotationRow(bool wxyz)
+    {
+        for (int k = 0; k < _joints.Length; k++)
+        {
+            QuaternionD q = _rotations[_joints[k]];
+            Span<double> target = _rotationRow.AsSpan(4 * k, 4);
+            (target[0], target[1], target[2], target[3]) = wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
+        }
+    }
+}
