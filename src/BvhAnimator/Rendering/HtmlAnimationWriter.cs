@@ -164,13 +164,9 @@ public static class HtmlAnimationWriter
     private static Page Prepare(BvhData data, HtmlRenderOptions options)
     {
         options.Validate();
-        try
+        if (!double.IsFinite(Math.Max(0, data.FrameCount - 1) * data.FrameTime))
         {
-            BvhOverflowException.CheckTime(Math.Max(0, data.FrameCount - 1) * data.FrameTime, data.FrameCount - 1); // the page shows times
-        }
-        catch (BvhOverflowException e)
-        {
-            throw e.At(data.SourceName, data.FrameCount - 1);
+            throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time"); // the page shows times
         }
 
         var kinematics = new ForwardKinematics(data.Skeleton, options.TranslationMode);
@@ -237,7 +233,6 @@ public static class HtmlAnimationWriter
     {
         BvhData data = page.Data;
         (Vector3d min, Vector3d max) = (page.Min, page.Max);
-        var positions = new Vector3d[page.Kinematics.NodeCount];
         byte[] chunk = new byte[ChunkBytes];
         char[] encoded = new char[ChunkBytes / 3 * 4];
         int filled = 0;
@@ -253,9 +248,8 @@ public static class HtmlAnimationWriter
             filled = 0;
         }
 
-        for (int frame = 0; frame < data.FrameCount; frame++)
+        PositionFrames.Visit(data, page.Kinematics, 0, data.FrameCount, stride: 1, (_, positions) =>
         {
-            TakeBounds.ComputePositions(data, page.Kinematics, frame, positions);
             foreach (Vector3d p in positions)
             {
                 // ChunkBytes is a multiple of 6, so a node's three values never straddle two chunks.
@@ -269,7 +263,7 @@ public static class HtmlAnimationWriter
                     Flush();
                 }
             }
-        }
+        });
 
         Flush();
     }

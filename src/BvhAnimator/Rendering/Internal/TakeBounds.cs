@@ -11,19 +11,17 @@ internal static class TakeBounds
 
     /// <summary>The box over frames <c>0, stride, 2 * stride, ...</c>, per axis over finite coordinates (see <see cref="Of"/>).</summary>
     /// <returns>Min and max; <c>Any</c> is false (and the box empty, min above max) when some axis had no finite coordinate.</returns>
-    /// <exception cref="BvhOverflowException">The box's size overflows.</exception>
+    /// <exception cref="BvhOverflowException">A position or the box's size overflows.</exception>
     public static (Vector3d Min, Vector3d Max, bool Any) Measure(BvhData data, ForwardKinematics kinematics, int stride)
     {
-        var positions = new Vector3d[kinematics.NodeCount];
         var box = new Accumulator();
-        for (long frame = 0; frame < data.FrameCount; frame += stride)
+        PositionFrames.Visit(data, kinematics, 0, data.FrameCount, stride, (_, positions) =>
         {
-            ComputePositions(data, kinematics, (int)frame, positions);
             foreach (Vector3d p in positions)
             {
                 box.Add(p);
             }
-        }
+        });
 
         (Vector3d min, Vector3d max, bool any) = box.Result();
         if (any && !(double.IsFinite(max.X - min.X) && double.IsFinite(max.Y - min.Y) && double.IsFinite(max.Z - min.Z)))
@@ -50,17 +48,12 @@ internal static class TakeBounds
         return box.Result();
     }
 
-    /// <summary>A frame's positions, an overflow reported with the file and frame.</summary>
+    /// <summary>A frame's positions, through the pipeline: an overflow is reported with the file and frame.</summary>
     public static void ComputePositions(BvhData data, ForwardKinematics kinematics, int frame, Span<Vector3d> positions)
     {
-        try
-        {
-            kinematics.ComputePositions(data.GetFrame(frame), positions);
-        }
-        catch (BvhOverflowException e)
-        {
-            throw e.At(data.SourceName, frame);
-        }
+        Vector3d[] result = [];
+        PositionFrames.Visit(data, kinematics, frame, frame + 1, stride: 1, (_, p) => result = p);
+        result.CopyTo(positions);
     }
 
     /// <summary>The centre of <c>[min, max]</c>, per axis <c>min / 2 + max / 2</c>: finite wherever both ends are.</summary>
