@@ -91,6 +91,21 @@ public sealed class NumericSafetyTests
         Assert.Equal(OverflowMessage + "\n", result.Stderr);
     }
 
+    [Theory]
+    [InlineData("npy")]
+    [InlineData("npz")]
+    [InlineData("csv", "--fps", "10")]
+    [InlineData("npy", "--fps", "10")]
+    [InlineData("npz", "--fps", "15")]
+    public void Positions_NumpyOrResampledOverflow_FailsNamingFileFrameAndJointOnce(string format, params string[] options)
+    {
+        string output = Path.Combine(Path.GetTempPath(), $"bvhanimator-never-{Guid.NewGuid():N}.{format}");
+        CliResult result = Run(Overflowing, ["-", "-f", format, "-o", output, .. options]);
+        Assert.Equal(1, result.ExitCode);
+        Assert.Equal(OverflowMessage + "\n", result.Stderr);
+        Assert.False(File.Exists(output));
+    }
+
     [Fact]
     public void Positions_OverflowInParallel_FailsNamingTheFrame()
     {
