@@ -52,9 +52,8 @@ internal static class PositionsCommand
         {
             try
             {
-                job.Frames = args.Choice("--format") == "npz"
-                    ? NumpyExport.WriteArchive(reader, target.Stream, numpy, job.Progress)
-                    : NumpyExport.WritePositions(reader, target.Stream, numpy, job.Progress);
+                using var source = FrameSource.FromReader(reader, start, end, job.Progress);
+                job.Frames = WriteNumpy(args, source, target.Stream, numpy);
             }
             finally
             {
@@ -104,7 +103,7 @@ internal static class PositionsCommand
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
         {
-            job.Frames = args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(source, target.Stream, numpy) : NumpyExport.WritePositions(source, target.Stream, numpy);
+            job.Frames = WriteNumpy(args, source, target.Stream, numpy);
             target.Commit();
             return;
         }
@@ -113,6 +112,10 @@ internal static class PositionsCommand
         job.Frames = FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
         target.Commit();
     }
+
+    /// <summary>The source's frames as --format npz (poses and skeleton) or npy (positions).</summary>
+    private static int WriteNumpy(ParsedArgs args, FrameSource source, Stream destination, NumpyExportOptions numpy) =>
+        args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(source, destination, numpy) : NumpyExport.WritePositions(source, destination, numpy);
 
     /// <summary>The --format word when it is binary (npy, npz), else null.</summary>
     private static string? BinaryFormat(ParsedArgs args) => NumpyOutput.IsNumpy(args.Choice("--format")) ? args.Choice("--format") : null;
