@@ -13,7 +13,7 @@ internal static class MatricesCommand
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
         var writer = new WorldMatrixWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv, args.Int("--precision"), nodes);
         using var source = FrameSource.FromReader(bvh, start, end);
-        job.Frames = FramePipeline.Run(source, new WorldMatrixFrameSink(writer, OptionValues.Translation(args)), threads: 1);
+        job.Frames = FramePipeline.Run(source, new WorldMatrixFrameSink(writer, OptionValues.Translation(args)), job.Threads);
         job.Warn(bvh.Warnings);
         target.Commit();
     }

@@ -1,8 +1,10 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Rotations;
 
 /// <summary>The world matrices sink: evaluates each frame's world matrices with <see cref="ForwardKinematics"/> and writes them through a <see cref="WorldMatrixWriter"/>.</summary>
 /// <remarks>Feed it with <see cref="FramePipeline.Run"/>; each frame is written with its index and time (<c>Index * FrameTime</c> seconds).</remarks>
-public sealed class WorldMatrixFrameSink : IFrameSink
+public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly Func<BvhSkeleton, double, string, WorldMatrixWriter>? _open;
     private WorldMatrixWriter? _writer;
@@ -18,7 +20,7 @@ public sealed class WorldMatrixFrameSink : IFrameSink
     {
         ArgumentNullException.ThrowIfNull(writer);
         _writer = writer;
-        TranslationMode = Internal.Guard.Defined(translationMode);
+        TranslationMode = Guard.Defined(translationMode);
     }
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
@@ -40,6 +42,10 @@ public sealed class WorldMatrixFrameSink : IFrameSink
 
     /// <summary>How position channels combine with OFFSETs.</summary>
     public BvhTranslationMode TranslationMode { get; }
+
+    bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
+
+    long IParallelFrameSink.FormattedFrameBytes => Writer.FormattedFrameBytes;
 
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
@@ -68,5 +74,22 @@ public sealed class WorldMatrixFrameSink : IFrameSink
     /// <summary>Does nothing: the writer's stream belongs to the caller.</summary>
     public void Dispose()
     {
+    }
+
+    IFrameFormatter IParallelFrameSink.CreateFormatter() =>
+        new Formatter(Writer, new ForwardKinematics(_kinematics?.Skeleton ?? Writer.Skeleton, TranslationMode));
+
+    void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
+
+    /// <summary>One worker's forward kinematics and matrices.</summary>
+    private sealed class Formatter(WorldMatrixWriter writer, ForwardKinematics kinematics) : IFrameFormatter
+    {
+        private readonly Matrix4d[] _world = new Matrix4d[kinematics.NodeCount];
+
+        public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
+        {
+            kinematics.ComputeWorldMatrices(values, _world);
+            writer.FormatFrame(index, time, _world, output);
+        }
     }
 }

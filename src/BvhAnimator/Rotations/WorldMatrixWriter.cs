@@ -155,6 +155,19 @@ public sealed class WorldMatrixWriter
         _output.Flush();
     }
 
+    /// <summary>Whether frames format apart, in any order and on several threads (<see cref="FormatFrame"/>): CSV rows do; a JSON document does not.</summary>
+    internal bool CanFormatFramesApart => _csv is not null;
+
+    /// <summary>An estimate of one CSV frame's bytes, to size the parallel pipeline's blocks.</summary>
+    internal long FormattedFrameBytes =>
+        _nodes.Length * ((_names.Length == 0 ? 0 : _names.Max(n => (long)n.Length)) + (16L * (_precision + 24)) + CsvText.RowStartLength + 1);
+
+    /// <summary>Formats one CSV frame into <paramref name="sink"/>; thread-safe (it reads only what the constructor set).</summary>
+    internal void FormatFrame(int frame, double time, ReadOnlySpan<Matrix4d> world, Utf8Buffer sink) => WriteCsvFrame(sink, frame, time, world);
+
+    /// <summary>Writes bytes <see cref="FormatFrame"/> made, in frame order.</summary>
+    internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _csv!.Append(bytes);
+
     private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<Matrix4d> world)
     {
         json.WriteStartObject();

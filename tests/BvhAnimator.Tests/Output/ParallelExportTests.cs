@@ -1,6 +1,8 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 
@@ -96,6 +98,30 @@ public sealed class ParallelExportTests
     {
         string text = Take(-1, "", "\n").Replace("\n0.5 ", "\n\n \n0.5 ", StringComparison.Ordinal);
         Assert.Equal(Export(text, threads: 1), Export(text, threads: 2));
+    }
+
+    [Theory]
+    [InlineData(MatrixFormat.Csv, true)]
+    [InlineData(MatrixFormat.Json, false)]
+    public void Run_WorldMatricesOnTwoThreads_EqualsOneThread(MatrixFormat format, bool formatsApart)
+    {
+        string text = Take(-1, "", "\n");
+        byte[] Matrices(int threads)
+        {
+            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+            using var output = new MemoryStream();
+            var writer = new WorldMatrixWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, format, 5);
+            using var source = FrameSource.FromReader(reader);
+            using var sink = new WorldMatrixFrameSink(writer);
+            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
+            Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
+            return output.ToArray();
+        }
+
+        byte[] sequential = Matrices(1);
+        Assert.True(sequential.Length > Frames * 100);
+        Assert.Equal(sequential, Matrices(2));
+        Assert.Equal(sequential, Matrices(3));
     }
 
     /// <summary>A take of <see cref="Frames"/> frames; frame <paramref name="damaged"/> (0-based) is <paramref name="line"/> instead.</summary>
