@@ -1,11 +1,11 @@
-using System.Globalization;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator.ChannelTables;
 
 /// <summary>
 /// Reads a channel table (CSV of raw MOTION values, as <see cref="ChannelTableWriter"/> writes
-/// it) against a hierarchy, giving the <see cref="BvhData"/> it holds.
+/// it) against a hierarchy, giving the <see cref="BvhData"/> it holds (<c>Read</c>), or its frames one at a time as a
+/// <see cref="FrameSource"/> (<c>Open</c>), to feed <see cref="FramePipeline.Run"/> in constant memory.
 /// </summary>
 /// <remarks>
 /// <para>
@@ -31,8 +31,6 @@ namespace BvhAnimator.ChannelTables;
 /// </remarks>
 public static class ChannelTableReader
 {
-    private const NumberStyles NumberStyle = NumberStyles.AllowLeadingSign | NumberStyles.AllowDecimalPoint | NumberStyles.AllowExponent;
-
     /// <summary>Reads a channel table from a file (UTF-8).</summary>
     /// <param name="path">The file's path; messages name it as given.</param>
     /// <param name="skeleton">The hierarchy the table's columns must match.</param>
@@ -85,11 +83,77 @@ public static class ChannelTableReader
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
         CheckFrameTime(frameTime);
-        string[] names = ChannelColumns.Names(skeleton);
-        var csv = new CsvRecordReader(reader, sourceName, maxFields: names.Length + 3); // frame, time, the channels, and one too many for the message
-        ChannelTableHeader.Check(csv, names, sourceName);
-        double[] motion = ReadRows(csv, names, sourceName, out int frames);
+        var rows = ChannelTableRows.Open(reader, skeleton, sourceName);
+        double[] motion = ReadRows(rows, skeleton.ChannelCount, sourceName, out int frames);
         return new BvhData(skeleton, frames, frameTime, motion, sourceName);
+    }
+
+    /// <summary>Opens a channel table file (UTF-8) as a <see cref="FrameSource"/> that reads its rows one at a time, in constant memory.</summary>
+    /// <param name="path">The file's path; messages name it as given.</param>
+    /// <param name="skeleton">The hierarchy the table's columns must match.</param>
+    /// <param name="frameTime">Seconds per frame of the rebuilt take.</param>
+    /// <returns>
+    /// The source, which owns the file: its frames are <see cref="ReadFile"/>'s, numbered from 0, and its
+    /// <see cref="FrameSource.FrameCount"/> is null (rows are counted as they are read). The header is checked here; a bad row
+    /// throws <see cref="BvhFormatException"/> from <see cref="FrameSource.MoveNext"/>, once the rows before it are given.
+    /// </returns>
+    /// <exception cref="ArgumentNullException"><paramref name="path"/> or <paramref name="skeleton"/> is null.</exception>
+    /// <exception cref="ArgumentException">The frame time is negative or not finite.</exception>
+    /// <exception cref="BvhFormatException">The header is malformed or does not match the hierarchy.</exception>
+    /// <exception cref="IOException">The file cannot be read.</exception>
+    /// <exception cref="UnauthorizedAccessException">The file may not be read.</exception>
+    public static FrameSource OpenFile(string path, BvhSkeleton skeleton, double frameTime)
+    {
+        ArgumentNullException.ThrowIfNull(path);
+        ArgumentNullException.ThrowIfNull(skeleton);
+        CheckFrameTime(frameTime);
+        var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, bufferSize: 1, FileOptions.SequentialScan);
+        try
+        {
+            return Open(new StrictUtf8Reader(stream), skeleton, frameTime, path, stream);
+        }
+        catch
+        {
+            stream.Dispose();
+            throw;
+        }
+    }
+
+    /// <summary>Opens a channel table held in a stream of UTF-8 text as a <see cref="FrameSource"/> that reads its rows one at a time.</summary>
+    /// <param name="stream">The stream, read as frames are asked for; it is left open.</param>
+    /// <param name="skeleton">The hierarchy the table's columns must match.</param>
+    /// <param name="frameTime">Seconds per frame of the rebuilt take.</param>
+    /// <param name="sourceName">The name used in messages.</param>
+    /// <returns>The source, as <see cref="OpenFile"/> gives it.</returns>
+    /// <exception cref="ArgumentNullException">An argument is null.</exception>
+    /// <exception cref="ArgumentException">The frame time is negative or not finite.</exception>
+    /// <exception cref="BvhFormatException">The header is malformed or does not match the hierarchy.</exception>
+    public static FrameSource Open(Stream stream, BvhSkeleton skeleton, double frameTime, string sourceName = "<stream>")
+    {
+        ArgumentNullException.ThrowIfNull(stream);
+        return Open(new StrictUtf8Reader(stream), skeleton, frameTime, sourceName);
+    }
+
+    /// <summary>Opens a channel table read from a text reader as a <see cref="FrameSource"/> that reads its rows one at a time.</summary>
+    /// <param name="reader">The reader, read as frames are asked for; it is left open.</param>
+    /// <param name="skeleton">The hierarchy the table's columns must match.</param>
+    /// <param name="frameTime">Seconds per frame of the rebuilt take.</param>
+    /// <param name="sourceName">The name used in messages.</param>
+    /// <returns>The source, as <see cref="OpenFile"/> gives it.</returns>
+    /// <exception cref="ArgumentNullException">An argument is null.</exception>
+    /// <exception cref="ArgumentException">The frame time is negative or not finite.</exception>
+    /// <exception cref="BvhFormatException">The header is malformed or does not match the hierarchy.</exception>
+    public static FrameSource Open(TextReader reader, BvhSkeleton skeleton, double frameTime, string sourceName = "<reader>") =>
+        Open(reader, skeleton, frameTime, sourceName, owned: null);
+
+    private static FrameSource Open(TextReader reader, BvhSkeleton skeleton, double frameTime, string sourceName, IDisposable? owned)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(skeleton);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        CheckFrameTime(frameTime);
+        var rows = ChannelTableRows.Open(reader, skeleton, sourceName);
+        return new ChannelTableFrameSource(rows, skeleton, frameTime, sourceName, owned);
     }
 
     /// <summary>Reads a channel table held in a string.</summary>
@@ -117,48 +181,26 @@ public static class ChannelTableReader
     }
 
     /// <summary>Reads every data row into one array of exactly <c>frames * channels</c> values.</summary>
-    private static double[] ReadRows(CsvRecordReader csv, string[] names, string source, out int frames)
+    private static double[] ReadRows(ChannelTableRows rows, int channels, string source, out int frames)
     {
-        int channels = names.Length;
         double[] motion = new double[Math.Min(channels * 64L, 1 << 20)];
-        int first = -1;
-        frames = 0;
-        while (csv.ReadRecord())
+        while (rows.Next(out int frame))
         {
-            if (csv.IsBlank)
-            {
-                continue;
-            }
-
-            ChannelTableHeader.CheckFieldCount(csv, channels, source);
-            if (frames == int.MaxValue)
-            {
-                BvhFormatException.Throw(source, csv.Line, 1, $"the table holds more than {int.MaxValue} frames");
-            }
-
-            int frame = ReadFrameNumber(csv, first < 0 ? null : first + (long)frames, source);
-            first = first < 0 ? frame : first;
-            ReadTime(csv, frame, source);
-            long needed = (long)(frames + 1) * channels;
+            long needed = (long)(rows.Count + 1) * channels;
             if (needed > motion.Length)
             {
                 if (needed > Array.MaxLength)
                 {
-                    BvhFormatException.Throw(source, csv.Line, 1, $"the table holds more values than one array can ({Array.MaxLength})");
+                    BvhFormatException.Throw(source, rows.Line, 1, $"the table holds more values than one array can ({Array.MaxLength})");
                 }
 
                 Array.Resize(ref motion, (int)Math.Min(Math.Max(motion.Length * 2L, needed), Array.MaxLength));
             }
 
-            Span<double> values = motion.AsSpan(frames * channels, channels);
-            for (int c = 0; c < channels; c++)
-            {
-                values[c] = ReadValue(csv, c + 2, names[c], frame, source);
-            }
-
-            frames++;
+            rows.ReadValues(frame, motion.AsSpan(rows.Count * channels, channels));
         }
 
+        frames = rows.Count;
         if (motion.Length != frames * channels)
         {
             Array.Resize(ref motion, frames * channels);
@@ -166,56 +208,6 @@ public static class ChannelTableReader
 
         return motion;
     }
-
-    private static int ReadFrameNumber(CsvRecordReader csv, long? expected, string source)
-    {
-        CsvField field = csv.Field(0);
-        ReadOnlySpan<char> text = csv.Text(0).Trim(" \t");
-        if (!int.TryParse(text, NumberStyles.None, CultureInfo.InvariantCulture, out int frame))
-        {
-            BvhFormatException.Throw(source, field.Line, field.Column, $"expected a frame number (a whole number from 0) in column 1, found {Found(csv.Text(0))}");
-        }
-
-        if (expected is long next && frame != next)
-        {
-            BvhFormatException.Throw(source, field.Line, field.Column, string.Create(
-                CultureInfo.InvariantCulture,
-                $"expected frame {next} after frame {next - 1} (one row per frame, in order, without gaps), found {frame}"));
-        }
-
-        return frame;
-    }
-
-    private static void ReadTime(CsvRecordReader csv, int frame, string source)
-    {
-        CsvField field = csv.Field(1);
-        if (!TryParseNumber(csv.Text(1), out double time) || !double.IsFinite(time))
-        {
-            BvhFormatException.Throw(source, field.Line, field.Column, string.Create(
-                CultureInfo.InvariantCulture,
-                $"expected the time of frame {frame} in seconds (a finite number) in column 2, found {Found(csv.Text(1))}"));
-        }
-    }
-
-    private static double ReadValue(CsvRecordReader csv, int index, string name, int frame, string source)
-    {
-        ReadOnlySpan<char> text = csv.Text(index);
-        if (TryParseNumber(text, out double value) && double.IsFinite(value))
-        {
-            return value;
-        }
-
-        CsvField field = csv.Field(index);
-        string what = TryParseNumber(text, out _) ? "a finite number" : "a number";
-        BvhFormatException.Throw(source, field.Line, field.Column, string.Create(
-            CultureInfo.InvariantCulture,
-            $"expected {what} for '{name}' (column {index + 1}) of frame {frame}, found {Found(text)} (numbers use '.' for decimals and no thousands separators)"));
-        return 0.0;
-    }
-
-    /// <summary>Parses a number as the invariant culture writes it, blanks around it allowed; the nearest double, as BVH numbers are read.</summary>
-    private static bool TryParseNumber(ReadOnlySpan<char> text, out double value) =>
-        double.TryParse(text.Trim(" \t"), NumberStyle, CultureInfo.InvariantCulture, out value);
 
     /// <summary>A field's text for a message, quoted as <see cref="BvhText.Quote"/> says; "nothing" for an empty field.</summary>
     internal static string Found(ReadOnlySpan<char> text) =>

@@ -131,8 +131,9 @@ public abstract class FrameSource : IDisposable
     /// </returns>
     /// <exception cref="InvalidOperationException"><see cref="FrameCount"/> is not known, or this source has started.</exception>
     /// <exception cref="ArgumentOutOfRangeException">The rate is not positive and finite, the interpolation is not defined, or resampling makes more than <see cref="int.MaxValue"/> frames.</exception>
+    /// <exception cref="BvhOverflowException">The last frame's time is not finite; the message names this source and that frame (counted from this source's first).</exception>
     public FrameSource Resample(double fps, InterpolationMode interpolation = InterpolationMode.Slerp) =>
-        new ResampledFrameSource(Unstarted(), fps, interpolation);
+        Named(() => new ResampledFrameSource(Unstarted(), fps, interpolation));
 
     /// <summary>This source in another coordinate frame, frame by frame, as <see cref="BvhEdit.ChangeBasis"/>.</summary>
     /// <param name="basis">The change of basis: orthonormal, without translation (for example <see cref="BvhEdit.YUpToZUp"/>).</param>
@@ -155,9 +156,9 @@ public abstract class FrameSource : IDisposable
     /// <param name="factor">The scale factor, finite and non-zero.</param>
     /// <returns>A source of the edited frames, on the scaled skeleton; it owns this one.</returns>
     /// <exception cref="ArgumentOutOfRangeException">The factor is zero or not finite.</exception>
-    /// <exception cref="BvhOverflowException">A scaled OFFSET is not finite.</exception>
+    /// <exception cref="BvhOverflowException">A scaled OFFSET is not finite; the message names this source and the joint.</exception>
     /// <exception cref="InvalidOperationException">This source has started.</exception>
-    public FrameSource Scale(double factor) => new EditedFrameSource(Unstarted(), new ScaleEdit(Skeleton, factor));
+    public FrameSource Scale(double factor) => Named(() => new EditedFrameSource(Unstarted(), new ScaleEdit(Skeleton, factor)));
 
     /// <summary>This source with its position channels rewritten from one translation convention to the other, as <see cref="BvhEdit.ConvertTranslation"/>.</summary>
     /// <param name="from">The convention this source follows.</param>
@@ -179,6 +180,19 @@ public abstract class FrameSource : IDisposable
     /// <param name="disposing">Whether called from <see cref="Dispose()"/>.</param>
     protected virtual void Dispose(bool disposing)
     {
+    }
+
+    /// <summary>Makes a wrapping source; an overflow while it is set up (a scaled OFFSET, the last frame's time) is named after this source.</summary>
+    private FrameSource Named(Func<FrameSource> make)
+    {
+        try
+        {
+            return make();
+        }
+        catch (BvhOverflowException e)
+        {
+            throw e.At(SourceName, -1);
+        }
     }
 
     /// <summary>This source, checked not to have started: an edit or a resampler sees every frame.</summary>
