@@ -18,8 +18,9 @@ namespace BvhAnimator.Gltf;
 /// </para>
 /// <para>
 /// Call <see cref="WriteFrame"/> for frames 0, 1, 2... (key time <c>frame * frameTime</c> seconds), then one
-/// <c>Complete</c> overload, then <see cref="Dispose"/>. <see cref="GltfWriter.Write(BvhReader, Stream, GltfWriteOptions?, int, int)"/>
-/// does this for a <see cref="BvhReader"/>.
+/// <c>Complete</c> overload, then <see cref="Dispose"/>. <see cref="GltfFrameSink"/> does this for a <see cref="FrameSource"/>
+/// driven by <see cref="FramePipeline.Run"/>, and <see cref="GltfWriter.Write(BvhReader, Stream, GltfWriteOptions?, int, int)"/>
+/// for a <see cref="BvhReader"/>.
 /// </para>
 /// </remarks>
 public sealed class GltfStreamWriter : IDisposable
@@ -73,6 +74,9 @@ public sealed class GltfStreamWriter : IDisposable
 
     /// <summary>The container and content.</summary>
     public GltfWriteOptions Options { get; }
+
+    /// <summary>Seconds per frame: frame <c>f</c> taken (0-based, in the order taken) has key time <c>f * FrameTime</c>.</summary>
+    public double FrameTime => _frameTime;
 
     /// <summary>The frames taken so far.</summary>
     public int FrameCount => _keys.FrameCount;

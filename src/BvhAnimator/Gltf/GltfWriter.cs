@@ -53,6 +53,7 @@ public static class GltfWriter
     /// a frame time that makes two key times equal; a translation beyond float32; a buffer beyond 4 GiB. Nothing has been written then.
     /// </exception>
     /// <exception cref="IOException">The stream fails.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite (it overflows a double); the message names the file, frame and joint. Nothing has been written then.</exception>
     public static void Write(BvhData data, Stream destination, GltfWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
@@ -66,8 +67,7 @@ public static class GltfWriter
             throw new ArgumentException("A separate buffer needs a second stream: use Write(data, json, buffer, bufferUri, options), or WriteFile.", nameof(options));
         }
 
-        using GltfStreamWriter writer = Take(data, options);
-        writer.Complete(destination);
+        Write(data, options, writer => writer.Complete(destination));
     }
 
     /// <summary>Writes <paramref name="data"/> as a JSON glTF whose buffer goes to a second stream and is named by <paramref name="bufferUri"/>; both are flushed, not closed.</summary>
@@ -79,6 +79,7 @@ public static class GltfWriter
     /// <exception cref="ArgumentNullException">An argument other than <paramref name="options"/> is null.</exception>
     /// <exception cref="ArgumentException">A stream is not writable, the URI is empty, or the take does not fit glTF (as for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>).</exception>
     /// <exception cref="IOException">A stream fails.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite (it overflows a double); the message names the file, frame and joint. Nothing has been written then.</exception>
     public static void Write(BvhData data, Stream json, Stream buffer, string bufferUri, GltfWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(json);
@@ -89,8 +90,7 @@ public static class GltfWriter
             throw new ArgumentException("The stream is not writable.", json.CanWrite ? nameof(buffer) : nameof(json));
         }
 
-        using GltfStreamWriter writer = Take(data, options);
-        writer.Complete(json, buffer, bufferUri);
+        Write(data, options, writer => writer.Complete(json, buffer, bufferUri));
     }
 
     /// <summary>
@@ -105,11 +105,11 @@ public static class GltfWriter
     /// <exception cref="ArgumentException">The path is empty, the buffer file would be the same path, or the take does not fit glTF.</exception>
     /// <exception cref="IOException">The file cannot be written or replaced.</exception>
     /// <exception cref="UnauthorizedAccessException">The file or its folder may not be written.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite (it overflows a double); the message names the file, frame and joint. Nothing has been written then.</exception>
     public static void WriteFile(BvhData data, string path, GltfWriteOptions? options = null)
     {
         ArgumentException.ThrowIfNullOrEmpty(path);
-        using GltfStreamWriter writer = Take(data, options);
-        writer.CompleteFile(path);
+        Write(data, options, writer => writer.CompleteFile(path));
     }
 
     /// <summary>Exports the frames <c>[start, end)</c> of a reader as a binary or embedded-buffer glTF, in bounded memory whatever the take's length (see <see cref="GltfStreamWriter"/>).</summary>
@@ -122,6 +122,7 @@ public static class GltfWriter
     /// <exception cref="ArgumentNullException"><paramref name="reader"/> or <paramref name="destination"/> is null.</exception>
     /// <exception cref="ArgumentException">As for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>; nothing has been written then.</exception>
     /// <exception cref="BvhFormatException">The motion data is malformed; nothing has been written.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite (it overflows a double); the message names the file, frame and joint. Nothing has been written then.</exception>
     public static int Write(BvhReader reader, Stream destination, GltfWriteOptions? options = null, int start = 0, int end = int.MaxValue)
     {
         ArgumentNullException.ThrowIfNull(reader);
@@ -138,42 +139,17 @@ public static class GltfWriter
         }
 
         using var writer = new GltfStreamWriter(reader.Skeleton, reader.FrameTime, reader.SourceName, options);
-        double[] values = new double[reader.ChannelCount];
-        for (int frame = 0; frame < end && reader.ReadFrame(values); frame++)
-        {
-            if (frame >= start)
-            {
-                writer.WriteFrame(values);
-            }
-        }
-
-        if (reader.FramesRead >= reader.DeclaredFrameCount)
-        {
-            reader.Finish(); // every frame was read: check what follows them for warnings
-        }
-
-        writer.Complete(destination);
+        using var source = FrameSource.FromReader(reader, start, end);
+        FramePipeline.Run(source, new GltfFrameSink(writer, destination), threads: 1);
         return writer.FrameCount;
     }
 
-    /// <summary>A stream writer holding every frame of <paramref name="data"/>.</summary>
-    private static GltfStreamWriter Take(BvhData data, GltfWriteOptions? options)
+    /// <summary>Writes every frame of <paramref name="data"/> through a <see cref="GltfFrameSink"/>, then the file through <paramref name="complete"/>.</summary>
+    private static void Write(BvhData data, GltfWriteOptions? options, Action<GltfStreamWriter> complete)
     {
         ArgumentNullException.ThrowIfNull(data);
-        var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName, options);
-        try
-        {
-            for (int f = 0; f < data.FrameCount; f++)
-            {
-                writer.WriteFrame(data.GetFrame(f));
-            }
-        }
-        catch
-        {
-            writer.Dispose();
-            throw;
-        }
-
-        return writer;
+        using var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName, options);
+        using var source = FrameSource.FromData(data);
+        FramePipeline.Run(source, new GltfFrameSink(writer, complete), threads: 1);
     }
 }
