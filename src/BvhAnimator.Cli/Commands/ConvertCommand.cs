@@ -1,6 +1,7 @@
 using System.Globalization;
 using BvhAnimator.ChannelTables;
 using BvhAnimator.Gltf;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator.Cli;
 
@@ -19,107 +20,90 @@ internal static class ConvertCommand
         GltfOutput.Validate(args);
     }
 
-    /// <summary>Values read, edited and exported at a time when a glTF streams: 64 KiB of doubles, below the large-object heap's threshold, so each piece is cheap garbage.</summary>
-    private const int ChunkValues = 8192;
-
     public static void Run(ParsedArgs args, FileJob job)
     {
         GltfFormat? gltf = GltfOutput.FormatOf(args, job.Output);
-        // A lenient reader may end early, and resampling needs the frame count first: that one loads the take.
-        if (gltf is GltfFormat streamed && args.Text("--hierarchy") is null && !(args.Lenient && args.Has("--fps")))
-        {
-            RunStreamed(args, job, streamed);
-            return;
-        }
-
-        BvhData data = args.Text("--hierarchy") is string hierarchy ? LoadTable(job, hierarchy) : CliApp.Load(job.Input, job.Stdin, args.Lenient);
-        job.Warn(data.Warnings);
-        (data, BvhTranslationMode mode) = Edit(data, args);
         if (gltf is GltfFormat format)
         {
-            using GltfStreamWriter writer = GltfOutput.Open(data, mode, args, format);
-            GltfOutput.Add(writer, data);
-            GltfOutput.Complete(writer, job);
-            job.Frames = data.FrameCount;
+            using BvhReader? reader = StreamsBvh(args) ? CliApp.Open(job.Input, job.Stdin, args.Lenient) : null;
+            using Edited frames = Edit(Source(args, job, reader), args, bvhOutput: false);
+            job.Frames = GltfOutput.Write(frames.Source, frames.Frames, frames.FrameTime, frames.Mode, args, format, job, beforeWriting: () => Warn(job, reader));
             return;
         }
 
-        // The whole input is in memory by now: convert may write over it (input: null).
-        using var target = OutputTarget.Open(job.Output, job.Stdout, input: null);
-        BvhWriter.Write(data, target.Stream, new BvhWriteOptions { Decimals = args.Int("--decimals") });
-        job.Frames = data.FrameCount;
-        target.Commit();
+        // The output may be the input. Through a temporary file renamed at the end, the input is read as it was: it streams.
+        // Written in place (standard output or /dev/fd/N on the input itself), the whole take is read first.
+        bool overInput = job.Input != "-" && SafeFileOutput.IsSameFile(job.Input, job.Output is null or "-" ? "/dev/stdout" : job.Output);
+        OutputTarget? target = overInput ? OutputTarget.Open(job.Output, job.Stdout, input: null) : null;
+        try
+        {
+            bool load = target?.IsInPlace ?? false;
+            using (BvhReader? reader = StreamsBvh(args) && !load ? CliApp.Open(job.Input, job.Stdin, args.Lenient) : null)
+            using (Edited frames = Edit(Source(args, job, reader), args, bvhOutput: true))
+            {
+                target ??= OutputTarget.Open(job.Output, job.Stdout, input: null);
+                using var sink = new BvhFrameSink(target.Stream, new BvhWriteOptions { Decimals = args.Int("--decimals") });
+                job.Frames = FramePipeline.Run(frames.Source, new FinitePosesSink(sink, frames.Mode, frames.First), threads: 1);
+                Warn(job, reader);
+            }
+
+            target.Commit();
+        }
+        finally
+        {
+            target?.Dispose();
+        }
+    }
+
+    /// <summary>Whether the input is a BVH file read as a stream: not a channel table, and not a lenient one resampled (a lenient reader may end early, and resampling needs the frame count first: that one loads the take).</summary>
+    private static bool StreamsBvh(ParsedArgs args) => args.Text("--hierarchy") is null && !(args.Lenient && args.Has("--fps"));
+
+    private static void Warn(FileJob job, BvhReader? reader)
+    {
+        if (reader is not null)
+        {
+            job.Warn(reader.Warnings);
+        }
     }
 
     /// <summary>
-    /// glTF from a BVH file: read, resampled (--fps), edited and exported <see cref="ChunkValues"/> values at a time,
-    /// so memory stays bounded whatever the take's length.
+    /// The input's frames in the range asked for: the reader's, streamed; else a channel table's, streamed unless a range or
+    /// rate needs its frame count; else the loaded take.
     /// </summary>
-    private static void RunStreamed(ParsedArgs args, FileJob job, GltfFormat format)
+    private static Edited Source(ParsedArgs args, FileJob job, BvhReader? reader)
     {
-        using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
-        (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
-        end = Math.Min(end, reader.DeclaredFrameCount);
-        int channels = reader.ChannelCount;
-        int chunkFrames = Math.Max(1, ChunkValues / Math.Max(1, channels));
-        while (reader.FramesRead < start && reader.ReadFrames(Math.Min(chunkFrames, start - reader.FramesRead)).FrameCount > 0)
+        if (reader is not null)
         {
-            job.Progress?.Report(reader.FramesRead);
+            (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
+            var source = FrameSource.FromReader(reader, start, end, job.Progress);
+            return new(source, start, source.FrameCount ?? Math.Max(0, end - start));
         }
 
-        BvhResampler? resampler = args.Number("--fps") is double rate
-            ? new BvhResampler(reader.Skeleton, Math.Max(0, end - start), reader.FrameTime, rate, OptionValues.Interpolation(args))
-            : null;
-        double frameTime = resampler?.FrameTime ?? reader.FrameTime;
-        (BvhData shape, BvhTranslationMode mode) = EditFrames(new BvhData(reader.Skeleton, 0, frameTime, [], reader.SourceName), args);
-        using GltfStreamWriter writer = GltfOutput.Open(shape, mode, args, format);
-        long frames = resampler?.FrameCount ?? end - start;
-        if (frames > writer.MaxFrames)
+        if (args.Text("--hierarchy") is string hierarchy)
         {
-            string atRate = resampler is null ? "" : string.Create(CultureInfo.InvariantCulture, $" at {args.Number("--fps"):R} fps");
-            throw new CliErrorException($"{reader.SourceName}: error: {frames} frames{atRate} do not fit one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
-        }
-
-        void Export(BvhData piece, int first)
-        {
-            BvhData edited = EditFrames(piece, args).Data;
-            ThrowIfTranslationsOverflow(edited, mode, first);
-            GltfOutput.Add(writer, edited);
-        }
-
-        double[] resampled = new double[chunkFrames * channels];
-        int held = 0;
-        while (reader.ReadFrames(Math.Min(chunkFrames, Math.Max(0, end - reader.FramesRead))) is { FrameCount: > 0 } chunk)
-        {
-            if (resampler is null)
+            (BvhSkeleton skeleton, double frameTime) = ReadHierarchy(job, hierarchy);
+            if (!args.Has("--frames") && !args.Has("--fps"))
             {
-                Export(chunk, reader.FramesRead - chunk.FrameCount);
+                return new(CliApp.WithFileErrors(job.Input, () => job.Input == "-"
+                    ? ChannelTableReader.Open(job.Stdin, skeleton, frameTime, "<stdin>")
+                    : ChannelTableReader.OpenFile(job.Input, skeleton, frameTime)), 0, null);
             }
 
-            for (int f = 0; resampler is not null && f < chunk.FrameCount; f++)
-            {
-                resampler.Add(chunk.GetFrame(f));
-                while (resampler.TryRead(resampled.AsSpan(held * channels, channels)))
-                {
-                    if (++held == chunkFrames)
-                    {
-                        Export(new BvhData(reader.Skeleton, held, frameTime, resampled, reader.SourceName), (int)resampler.FramesRead - held);
-                        held = 0;
-                    }
-                }
-            }
-
-            job.Progress?.Report(reader.FramesRead);
+            return Slice(args, CliApp.WithFileErrors(job.Input, () => job.Input == "-"
+                ? ChannelTableReader.Read(job.Stdin, skeleton, frameTime, "<stdin>")
+                : ChannelTableReader.ReadFile(job.Input, skeleton, frameTime)));
         }
 
-        if (held > 0)
-        {
-            Export(new BvhData(reader.Skeleton, held, frameTime, resampled[..(held * channels)], reader.SourceName), (int)resampler!.FramesRead - held);
-        }
+        BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
+        job.Warn(data.Warnings);
+        return Slice(args, data);
+    }
 
-        job.Warn(reader.Warnings);
-        GltfOutput.Complete(writer, job);
-        job.Frames = writer.FrameCount;
+    private static Edited Slice(ParsedArgs args, BvhData data)
+    {
+        (int start, int end) = args.Frames.Resolve(data.FrameCount);
+        var source = FrameSource.FromData(data, start, end);
+        return new(source, start, source.FrameCount);
     }
 
     /// <summary>Whether an input is a channel table: a .csv file (standard input is one when --hierarchy is given).</summary>
@@ -160,144 +144,79 @@ internal static class ConvertCommand
         }
     }
 
-    /// <summary>Rebuilds a take from a channel table on the hierarchy and frame time of <paramref name="hierarchy"/> (only its header is read).</summary>
-    private static BvhData LoadTable(FileJob job, string hierarchy)
+    /// <summary>The hierarchy and frame time of <paramref name="hierarchy"/>, the BVH file a channel table was written from (only its header is read).</summary>
+    private static (BvhSkeleton Skeleton, double FrameTime) ReadHierarchy(FileJob job, string hierarchy)
     {
-        BvhSkeleton skeleton;
-        double frameTime;
-        using (BvhReader bvh = CliApp.Open(hierarchy, job.Stdin))
-        {
-            skeleton = bvh.Skeleton;
-            frameTime = bvh.FrameTime;
-            job.Warn(bvh.Warnings);
-        }
-
-        return CliApp.WithFileErrors(job.Input, () => job.Input == "-"
-            ? ChannelTableReader.Read(job.Stdin, skeleton, frameTime, "<stdin>")
-            : ChannelTableReader.ReadFile(job.Input, skeleton, frameTime));
+        using BvhReader bvh = CliApp.Open(hierarchy, job.Stdin);
+        job.Warn(bvh.Warnings);
+        return (bvh.Skeleton, bvh.FrameTime);
     }
 
-    /// <summary>Applies convert's edits in their fixed order (range, rate, axes, rotation order, scale, translation) and checks the result's positions; returns the result's translation convention too.</summary>
-    private static (BvhData Data, BvhTranslationMode Mode) Edit(BvhData data, ParsedArgs args)
+    /// <summary>
+    /// Applies convert's edits to the input's frames in their fixed order (rate, axes, rotation order, scale, translation), each a
+    /// <see cref="FrameSource"/> wrapping the one before; the result carries its translation convention.
+    /// </summary>
+    private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput)
     {
-        (int start, int end) = args.Frames.Resolve(data.FrameCount);
-        int first = start; // the input's number of the edited take's frame 0, for messages (none once resampled)
+        Edited edited = input;
         try
         {
-            if (start != 0 || end != data.FrameCount)
-            {
-                data = BvhEdit.Slice(data, start, end);
-            }
-
             if (args.Number("--fps") is double rate)
             {
-                long frames = BvhEdit.ResampledFrameCount(data, rate);
-                if (frames > BvhEdit.MaxResampledFrames || frames * data.ChannelCount > BvhEdit.MaxResampledValues)
+                long frames = FrameTiming.ResampledFrameCount(input.Source.FrameCount ?? 0, input.Source.FrameTime, rate);
+                int channels = input.Source.Skeleton.ChannelCount;
+                if (bvhOutput && (frames > BvhEdit.MaxResampledFrames || frames * channels > BvhEdit.MaxResampledValues))
                 {
-                    throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {rate:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of {data.ChannelCount} channels; convert makes at most {BvhEdit.MaxResampledFrames} frames and {BvhEdit.MaxResampledValues} values"));
+                    throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {rate:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of {channels} channels; convert makes at most {BvhEdit.MaxResampledFrames} frames and {BvhEdit.MaxResampledValues} values"));
                 }
 
-                data = BvhEdit.Resample(data, rate, OptionValues.Interpolation(args));
-                first = 0;
+                // More frames than a source counts cannot fit one glTF either: the glTF check says so (the edits' skeleton is the same).
+                edited = frames > int.MaxValue
+                    ? edited with { Frames = frames, FrameTime = 1.0 / rate }
+                    : new(input.Source.Resample(rate, OptionValues.Interpolation(args)), 0, frames);
             }
-        }
-        catch (BvhOverflowException e)
-        {
-            throw e.At(data.SourceName, -1);
-        }
 
-        (data, BvhTranslationMode mode) = EditFrames(data, args);
-        ThrowIfPositionsOverflow(data, mode, first);
-        return (data, mode);
-    }
-
-    /// <summary>The edits that change each frame on its own (axes, rotation order, scale, translation), so that they apply to a whole take or to a piece of one alike.</summary>
-    private static (BvhData Data, BvhTranslationMode Mode) EditFrames(BvhData data, ParsedArgs args)
-    {
-        BvhTranslationMode mode = OptionValues.Translation(args);
-        try
-        {
+            BvhTranslationMode mode = OptionValues.Translation(args);
             if (OptionValues.Axes(args) is Matrix4d b)
             {
-                data = BvhEdit.ChangeBasis(data, b, mode);
+                edited = edited.With(edited.Source.ChangeBasis(b, mode));
                 mode = BvhTranslationMode.Replace;
             }
 
             if (OptionValues.Order(args) is EulerOrder o)
             {
-                data = BvhEdit.ChangeRotationOrder(data, o);
+                edited = edited.With(edited.Source.ChangeRotationOrder(o));
             }
 
             if (args.Number("--scale") is double s)
             {
-                data = BvhEdit.Scale(data, s);
+                edited = edited.With(edited.Source.Scale(s));
             }
 
             if (args.Text("--to-translation") is string word && OptionValues.Translation(word) is var to && to != mode)
             {
-                data = BvhEdit.ConvertTranslation(data, mode, to);
+                edited = edited.With(edited.Source.ConvertTranslation(mode, to));
                 mode = to;
             }
-        }
-        catch (BvhOverflowException e)
-        {
-            throw e.At(data.SourceName, -1);
-        }
 
-        return (data, mode);
-    }
-
-    /// <summary>Evaluates every frame of an edited take (frame 0 being frame <paramref name="first"/>), so that what convert writes has finite times and world positions (a scale can overflow).</summary>
-    private static void ThrowIfPositionsOverflow(BvhData data, BvhTranslationMode mode, int first)
-    {
-        if (data.FrameCount > 0)
-        {
-            // Frame times grow with the frame: the last one is the largest (the positions output fails there too).
-            int last = first + data.FrameCount - 1;
-            try
-            {
-                BvhOverflowException.CheckTime(last * data.FrameTime, last);
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, last);
-            }
+            return edited with { Mode = mode };
         }
-
-        var kinematics = new ForwardKinematics(data.Skeleton, mode);
-        var positions = new Vector3d[kinematics.NodeCount];
-        for (int frame = 0; frame < data.FrameCount; frame++)
+        catch
         {
-            try
-            {
-                kinematics.ComputePositions(data.GetFrame(frame), positions);
-            }
-            catch (BvhOverflowException e)
-            {
-                throw e.At(data.SourceName, first + frame);
-            }
+            edited.Dispose(); // each edit owns the source it wraps; one that failed leaves the last that was made
+            throw;
         }
     }
 
-    /// <summary>
-    /// The streamed glTF's check, cheaper than <see cref="ThrowIfPositionsOverflow"/>: glTF stores local translations, not
-    /// world positions, and a take whose local translations fit float32 (which the writer checks) has finite world
-    /// positions. This names a translation an edit made infinite with the input's frame (frame 0 being <paramref name="first"/>).
-    /// </summary>
-    private static void ThrowIfTranslationsOverflow(BvhData data, BvhTranslationMode mode, int first)
+    /// <summary>The frames convert writes: the source (which owns the ones it wraps), the input's number of its first frame, how many it will give when that is known, its frame time for the glTF check, and the translation convention.</summary>
+    private sealed record Edited(FrameSource Source, int First, long? Frames) : IDisposable
     {
-        var kinematics = new ForwardKinematics(data.Skeleton, mode);
-        var translations = new Vector3d[kinematics.NodeCount];
-        for (int frame = 0; frame < data.FrameCount; frame++)
-        {
-            kinematics.ComputeLocalTranslations(data.GetFrame(frame), translations);
-            for (int i = 0; i < translations.Length; i++)
-            {
-                if (!double.IsFinite(translations[i].X) || !double.IsFinite(translations[i].Y) || !double.IsFinite(translations[i].Z))
-                {
-                    throw new BvhOverflowException(data.SourceName, first + frame, data.Joints[i].Name, "local translation");
-                }
-            }
-        }
+        public double FrameTime { get; init; } = Source.FrameTime;
+
+        public BvhTranslationMode Mode { get; init; }
+
+        public Edited With(FrameSource edited) => this with { Source = edited };
+
+        public void Dispose() => Source.Dispose();
     }
 }

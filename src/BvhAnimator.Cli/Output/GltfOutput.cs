@@ -1,3 +1,4 @@
+using System.Globalization;
 using BvhAnimator.Gltf;
 using BvhAnimator.Internal;
 
@@ -75,26 +76,36 @@ internal static class GltfOutput
         }
     }
 
-    /// <summary>A writer for takes shaped as <paramref name="shape"/> (its skeleton, frame time and name; its frames are not taken).</summary>
-    public static GltfStreamWriter Open(BvhData shape, BvhTranslationMode mode, ParsedArgs args, GltfFormat format)
+    /// <summary>
+    /// Writes the frames of <paramref name="source"/> as glTF through a <see cref="GltfFrameSink"/>: refused at once when
+    /// <paramref name="frames"/> (the count the source will give, when known) do not fit one glTF; the file (and with
+    /// <c>--bin</c> its <c>.bin</c>) opened and written once the last frame is in, after <paramref name="beforeWriting"/>.
+    /// </summary>
+    /// <returns>The frames written.</returns>
+    public static int Write(FrameSource source, long? frames, double frameTime, BvhTranslationMode mode, ParsedArgs args, GltfFormat format, FileJob job, Action beforeWriting)
     {
         var options = new GltfWriteOptions { Format = format, TranslationMode = mode, BoneMesh = !args.Flag("--no-mesh") };
-        GltfStreamWriter? writer = null;
-        Refused(shape.SourceName, () => writer = new GltfStreamWriter(shape.Skeleton, shape.FrameTime, shape.SourceName, options));
-        return writer!;
+        GltfStreamWriter? made = null;
+        Refused(source.SourceName, () => made = new GltfStreamWriter(source.Skeleton, frameTime, source.SourceName, options));
+        using GltfStreamWriter writer = made!;
+        if (frames > writer.MaxFrames)
+        {
+            string atRate = args.Number("--fps") is double rate ? string.Create(CultureInfo.InvariantCulture, $" at {rate:R} fps") : "";
+            throw new CliErrorException($"{source.SourceName}: error: {frames} frames{atRate} do not fit one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
+        }
+
+        var sink = new GltfFrameSink(writer, written =>
+        {
+            beforeWriting();
+            Complete(written, job);
+        });
+        int count = 0;
+        Refused(source.SourceName, () => count = FramePipeline.Run(source, sink, threads: 1));
+        return count;
     }
 
-    /// <summary>Gives the writer every frame of <paramref name="data"/>; what does not fit glTF is the input's error.</summary>
-    public static void Add(GltfStreamWriter writer, BvhData data) => Refused(data.SourceName, () =>
-    {
-        for (int f = 0; f < data.FrameCount; f++)
-        {
-            writer.WriteFrame(data.GetFrame(f));
-        }
-    });
-
     /// <summary>Writes the glTF (and with <c>--bin</c> its <c>.bin</c>), each through a temporary file renamed only when all is written.</summary>
-    public static void Complete(GltfStreamWriter writer, FileJob job)
+    private static void Complete(GltfStreamWriter writer, FileJob job)
     {
         string output = job.Output!;
         if (writer.Options.Format != GltfFormat.SeparateBuffer)

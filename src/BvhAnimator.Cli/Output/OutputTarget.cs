@@ -19,6 +19,9 @@ internal sealed class OutputTarget : IDisposable
 
     public Stream Stream { get; }
 
+    /// <summary>Whether what is written goes into the output at once (standard output, a FIFO, a device), not to a temporary file renamed on <see cref="Commit"/>.</summary>
+    public bool IsInPlace => _file?.IsInPlace ?? true;
+
     /// <summary>Refuses binary output (--format <paramref name="format"/>) to standard output when it is a terminal.</summary>
     /// <exception cref="UsageException">The output is standard output (<paramref name="path"/> null or "-") and a terminal.</exception>
     public static void RefuseTerminal(string? path, string format)

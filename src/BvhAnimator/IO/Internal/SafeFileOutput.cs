@@ -38,6 +38,9 @@ internal sealed class SafeFileOutput : IDisposable
     /// <summary>Where the bytes go until <see cref="Commit"/>.</summary>
     public Stream Stream => _stream;
 
+    /// <summary>Whether the output is written into the file itself (a FIFO, a device, <c>/dev/fd/N</c>) rather than a temporary file renamed over it.</summary>
+    public bool IsInPlace => _temporary is null;
+
     /// <summary>Whether the file opened is a terminal (a device written in place, such as <c>/dev/tty</c>, or <c>/dev/stdout</c> on one).</summary>
     public bool IsTerminal => _file is FileStream file && UnixNative.IsTerminal(file.SafeFileHandle);
 
