@@ -57,7 +57,7 @@ internal static class OptionTable
             },
         },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
-        new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions and BVH output load the whole file; glTF streams)", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
+        new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table)", [Positions, Convert]) { Min = OptionRanges.MinFps, Max = OptionRanges.MaxFps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
         new("--time", "-T", OptionKind.Times, "T[,T2...]", "playback times in seconds; repeatable", [Sample]),
         new("--speed", null, OptionKind.Number, "S", "playback speed: 2 is twice as fast", [Sample]) { Min = OptionRanges.MinSpeed, Max = OptionRanges.MaxSpeed, Default = "1" },
