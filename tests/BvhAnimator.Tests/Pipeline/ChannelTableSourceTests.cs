@@ -1,3 +1,4 @@
+using System.Text;
 using BvhAnimator.ChannelTables;
 
 namespace BvhAnimator.Tests;
@@ -8,8 +9,16 @@ public sealed class ChannelTableSourceTests
     [Fact]
     public void Open_TableOfASlice_GivesReadsFramesNumberedFromZero()
     {
-        BvhData take = BvhEdit.Slice(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"), BvhParseOptions.Default), 10, 30);
-        string table = ChannelTableWriter.WriteToString(take);
+        // Rows numbered 10 to 29, as `channels --frames 10:30` writes them.
+        BvhData take = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"), BvhParseOptions.Default);
+        using var text = new MemoryStream();
+        using (var slice = FrameSource.FromData(take, 10, 30))
+        {
+            FramePipeline.Run(slice, new ChannelTableFrameSink(new ChannelTableWriter(text, take.Skeleton, take.FrameTime)));
+        }
+
+        string table = Encoding.UTF8.GetString(text.ToArray());
+        Assert.StartsWith("10,", table.Split('\n')[1], StringComparison.Ordinal);
         BvhData expected = ChannelTableReader.ReadText(table, take.Skeleton, take.FrameTime, "kneel.csv");
         using FrameSource source = ChannelTableReader.Open(new StringReader(table), take.Skeleton, take.FrameTime, "kneel.csv");
 
