@@ -2,7 +2,6 @@ using System.Globalization;
 using BvhAnimator.ChannelTables;
 using BvhAnimator.Gltf;
 using BvhAnimator.IO;
-using BvhAnimator.Internal;
 
 namespace BvhAnimator.Cli;
 
@@ -164,7 +163,7 @@ internal static class ConvertCommand
         {
             if (args.Number("--fps") is double rate)
             {
-                long frames = FrameTiming.ResampledFrameCount(input.Source.FrameCount ?? 0, input.Source.FrameTime, rate);
+                long frames = BvhEdit.ResampledFrameCount(input.Source.FrameCount ?? 0, input.Source.FrameTime, rate);
                 int channels = input.Source.Skeleton.ChannelCount;
                 if (bvhOutput && (frames > BvhEdit.MaxResampledFrames || frames * channels > BvhEdit.MaxResampledValues))
                 {

@@ -18,7 +18,7 @@ internal sealed class FinitePosesSink(IFrameSink inner, BvhTranslationMode mode,
         if (frameCount is int count and > 0)
         {
             int last = first + count - 1;
-            BvhOverflowException.CheckTime(last * frameTime, last);
+            CheckTime(last * frameTime, last);
         }
 
         _kinematics = new ForwardKinematics(skeleton, mode);
@@ -28,12 +28,21 @@ internal sealed class FinitePosesSink(IFrameSink inner, BvhTranslationMode mode,
 
     public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
     {
-        BvhOverflowException.CheckTime(time, index);
+        CheckTime(time, index);
         _kinematics!.ComputePositions(values, _positions);
         inner.WriteFrame(index, time, values);
     }
 
     public void Complete() => inner.Complete();
+
+    /// <summary>A time that is not finite is an overflow of this frame; the driver adds the file.</summary>
+    private static void CheckTime(double time, int frame)
+    {
+        if (!double.IsFinite(time))
+        {
+            throw new BvhOverflowException(null, frame, null, "time");
+        }
+    }
 
     public void Dispose()
     {

@@ -44,6 +44,23 @@ public static class BvhEdit
         return count >= 0 ? count : throw new BvhOverflowException(data.SourceName, data.FrameCount - 1, null, "time");
     }
 
+    /// <summary>The number of frames resampling a take of <paramref name="frameCount"/> frames to <paramref name="fps"/> gives, <c>floor(lastFrameTime * fps + 1e-9) + 1</c>, without overflow: what a streamed source's <see cref="FrameSource.Resample"/> will count, known before it is made.</summary>
+    /// <param name="frameCount">The take's frames.</param>
+    /// <param name="frameTime">Its seconds per frame.</param>
+    /// <param name="fps">The new frame rate, positive and finite.</param>
+    /// <returns>The count: 0 for a take without frames, <see cref="long.MaxValue"/> when it would not fit, -1 when the last frame's time (<c>(frameCount - 1) * frameTime</c>) is not finite.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frameCount"/> is negative, or <paramref name="fps"/> is not positive and finite.</exception>
+    public static long ResampledFrameCount(int frameCount, double frameTime, double fps)
+    {
+        ArgumentOutOfRangeException.ThrowIfNegative(frameCount);
+        if (!(fps > 0.0) || !double.IsFinite(fps))
+        {
+            throw new ArgumentOutOfRangeException(nameof(fps), fps, "The frame rate must be positive and finite.");
+        }
+
+        return FrameTiming.ResampledFrameCount(frameCount, frameTime, fps);
+    }
+
     /// <summary>Frames <c>[start, end)</c> (0-based, end clamped to the take).</summary>
     /// <param name="data">The take.</param>
     /// <param name="start">The first frame kept.</param>

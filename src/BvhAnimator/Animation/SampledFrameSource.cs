@@ -81,7 +81,7 @@ public sealed class SampledFrameSource : FrameSource
     /// <param name="end">One past the last frame given; clamped to the frames up to the last frame's playback time.</param>
     /// <returns>
     /// The source, with <c>FrameTime = 1 / fps</c>. The frames in all are <c>floor(lastFrameTime * fps + 1e-9) + 1</c> (as
-    /// <see cref="BvhEdit.ResampledFrameCount"/> counts them at speed 1), where <c>lastFrameTime</c> is
+    /// <see cref="BvhEdit.ResampledFrameCount(BvhData, double)"/> counts them at speed 1), where <c>lastFrameTime</c> is
     /// <c>(FrameCount - 1) * (FrameTime / Speed)</c> of the take.
     /// </returns>
     /// <exception cref="ArgumentNullException"><paramref name="sampler"/> is null.</exception>

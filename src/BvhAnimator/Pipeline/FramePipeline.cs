@@ -1,3 +1,4 @@
+using System.Runtime.ExceptionServices;
 using BvhAnimator.Internal;
 
 namespace BvhAnimator;
@@ -19,7 +20,7 @@ namespace BvhAnimator;
 /// blocks in flight, whatever the thread count).
 /// </para>
 /// </remarks>
-public static partial class FramePipeline
+public static class FramePipeline
 {
     private const long MinParallelWork = 200_000; // node-frames, about 3,000 frames of a 66-node skeleton
 
@@ -96,5 +97,194 @@ public static partial class FramePipeline
         long work = (long)reader.ExpectedCount * reader.Skeleton.Joints.Count;
         int workers = threads != 0 ? threads : work < MinParallelWork ? 1 : Environment.ProcessorCount;
         return workers > 1 ? (reader, parallel, workers) : null;
+    }
+
+    // The block pipeline: frames parsed, evaluated and formatted on worker threads, written in frame order.
+    private const int MaxFramesPerBlock = 256;
+    private const long BlockBytes = 1 << 20; // a block's values and formatted text, estimated
+    private const long InFlightBytes = 64 << 20; // every block in flight together
+
+    private static int RunParallel(ReaderFrameSource source, IParallelFrameSink sink, int workers)
+    {
+        BvhReader reader = source.Reader;
+        int start = source.Start;
+        int end = source.End;
+        int channels = reader.ChannelCount;
+        (int framesPerBlock, int window) = BlockShape(channels, sink.FormattedFrameBytes, workers);
+        var pending = new Queue<Task<Block>>();
+        var free = new Stack<Block>();
+        double[] skipped = new double[channels];
+        ExceptionDispatchInfo? readFailure = null;
+        int written = 0;
+        int frame = reader.FramesRead;
+        bool more = true;
+        try
+        {
+            while (more || pending.Count > 0)
+            {
+                // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
+                if (more && pending.Count < window)
+                {
+                    Block block = free.Count > 0 ? free.Pop() : new Block(source, sink.CreateFormatter(), framesPerBlock);
+                    try
+                    {
+                        more = Fill(block, reader, skipped, framesPerBlock, start, end, ref frame) && frame < end;
+                    }
+                    catch (BvhFormatException e)
+                    {
+                        // Frames before the bad place are still written, as the sequential path writes them.
+                        readFailure = ExceptionDispatchInfo.Capture(e);
+                        more = false;
+                    }
+
+                    if (block.Count > 0)
+                    {
+                        pending.Enqueue(Task.Run(block.Format));
+                    }
+                    else
+                    {
+                        free.Push(block);
+                    }
+
+                    source.Progress?.Report(reader.FramesRead);
+                    continue;
+                }
+
+                Block done = pending.Dequeue().GetAwaiter().GetResult();
+                sink.WriteFormatted(done.Output.Written);
+                written += done.Formatted;
+                done.Failure?.Throw();
+                free.Push(done);
+            }
+        }
+        finally
+        {
+            // On failure let the workers finish before their buffers are dropped.
+            foreach (Task<Block> task in pending)
+            {
+                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
+            }
+        }
+
+        readFailure?.Throw();
+        source.Ended();
+        return written;
+    }
+
+    /// <summary>Reads frames into <paramref name="block"/> until it holds <paramref name="capacity"/> frames of <c>[start, end)</c>, or about <see cref="BlockBytes"/> of text.</summary>
+    /// <returns>Whether the input may have more frames.</returns>
+    /// <remarks>
+    /// In strict mode the frames' lines are only copied here and parsed by the worker; frames before
+    /// <paramref name="start"/> are parsed here, into <paramref name="skipped"/>, to be checked.
+    /// </remarks>
+    private static bool Fill(Block block, BvhReader reader, double[] skipped, int capacity, int start, int end, ref int frame)
+    {
+        int channels = reader.ChannelCount;
+        bool apart = reader.CanReadFrameLines;
+        block.Clear();
+        while (block.Count < capacity && frame < end && block.Lines.ByteCount < BlockBytes)
+        {
+            bool read = frame < start ? reader.ReadFrame(skipped)
+                : apart ? reader.ReadFrameLine(block.Lines)
+                : reader.ReadFrame(block.Values.AsSpan(block.Count * channels, channels));
+            if (!read)
+            {
+                return false;
+            }
+
+            if (frame >= start)
+            {
+                block.FirstFrame = block.Count == 0 ? frame : block.FirstFrame;
+                block.Count++;
+            }
+
+            frame++;
+        }
+
+        return true;
+    }
+
+    /// <summary>
+    /// Frames per block and blocks in flight: a block holds about <see cref="BlockBytes"/> (its values and
+    /// an estimate of its text), and all in flight about <see cref="InFlightBytes"/>, whatever the thread
+    /// count, so memory is bounded for any skeleton and any thread count.
+    /// </summary>
+    private static (int FramesPerBlock, int Window) BlockShape(int channels, long formattedFrameBytes, int workers)
+    {
+        long frameBytes = (channels * 8L) + formattedFrameBytes;
+        int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, frameBytes), 1L, MaxFramesPerBlock);
+        long blockBytes = framesPerBlock * frameBytes;
+        int window = (int)Math.Clamp(InFlightBytes / Math.Max(1L, blockBytes), 2L, 2L * workers);
+        return (framesPerBlock, window);
+    }
+
+    /// <summary>A run of consecutive frames with everything needed to parse, evaluate and format them on another thread.</summary>
+    private sealed class Block(ReaderFrameSource source, IFrameFormatter formatter, int capacity)
+    {
+        private readonly BvhSkeleton _skeleton = source.Skeleton;
+        private readonly string _sourceName = source.SourceName;
+        private readonly double _frameTime = source.FrameTime;
+        private readonly bool _apart = source.Reader.CanReadFrameLines;
+        private readonly int _channels = source.Reader.ChannelCount;
+
+        /// <summary>The frames' values, unless their lines are parsed here (<see cref="Lines"/>).</summary>
+        public double[] Values { get; } = new double[(source.Reader.CanReadFrameLines ? 1 : capacity) * source.Reader.ChannelCount];
+
+        /// <summary>The frames' lines, when they are parsed here.</summary>
+        public FrameLines Lines { get; } = new();
+
+        public Utf8Buffer Output { get; } = new(output: null);
+
+        public int FirstFrame { get; set; }
+
+        public int Count { get; set; }
+
+        /// <summary>The frames formatted into <see cref="Output"/>: all of them, unless <see cref="Failure"/> says why not.</summary>
+        public int Formatted { get; private set; }
+
+        /// <summary>The error at frame <c>FirstFrame + Formatted</c>, if any.</summary>
+        public ExceptionDispatchInfo? Failure { get; private set; }
+
+        public void Clear()
+        {
+            Lines.Clear();
+            Count = 0;
+            FirstFrame = -1;
+        }
+
+        public Block Format()
+        {
+            Output.Clear();
+            Formatted = 0;
+            Failure = null;
+            for (int i = 0; i < Count; i++)
+            {
+                int frame = FirstFrame + i;
+                try
+                {
+                    Span<double> values = _apart ? Values : Values.AsSpan(i * _channels, _channels);
+                    if (_apart)
+                    {
+                        BvhReader.ParseFrameLine(_skeleton, _sourceName, Lines, i, frame, values);
+                    }
+
+                    formatter.Format(frame, frame * _frameTime, values, Output);
+                }
+                catch (BvhOverflowException e)
+                {
+                    Failure = ExceptionDispatchInfo.Capture(e.At(_sourceName, frame));
+                    break;
+                }
+                catch (BvhFormatException e)
+                {
+                    Failure = ExceptionDispatchInfo.Capture(e);
+                    break;
+                }
+
+                Formatted++;
+            }
+
+            return this;
+        }
     }
 }
