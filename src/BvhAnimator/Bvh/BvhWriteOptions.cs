@@ -1,3 +1,5 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator;
 
 /// <summary>How <see cref="BvhWriter"/> lays out its text.</summary>
@@ -5,7 +7,7 @@ namespace BvhAnimator;
 public sealed class BvhWriteOptions
 {
     /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
-    public const int MaxDecimals = 15;
+    public const int MaxDecimals = Guard.MaxPrecision;
 
     private readonly int _decimals = 6;
     private readonly string _indent = "\t";
@@ -22,12 +24,7 @@ public sealed class BvhWriteOptions
     public int Decimals
     {
         get => _decimals;
-        init
-        {
-            ArgumentOutOfRangeException.ThrowIfNegative(value);
-            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MaxDecimals);
-            _decimals = value;
-        }
+        init => _decimals = Guard.Precision(value);
     }
 
     /// <summary>The text written once per level of depth before each HIERARCHY line; one tab by default.</summary>

@@ -9,7 +9,7 @@ namespace BvhAnimator;
 public abstract class MotionWriteOptions
 {
     /// <summary>The largest number of decimals <see cref="Precision"/> accepts.</summary>
-    public const int MaxPrecision = 15;
+    public const int MaxPrecision = Guard.MaxPrecision;
 
     private readonly int _precision = 6;
     private readonly BvhTranslationMode _translationMode = BvhTranslationMode.Replace;
@@ -23,12 +23,7 @@ public abstract class MotionWriteOptions
     public int Precision
     {
         get => _precision;
-        init
-        {
-            ArgumentOutOfRangeException.ThrowIfNegative(value);
-            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MaxPrecision);
-            _precision = value;
-        }
+        init => _precision = Guard.Precision(value);
     }
 
     /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>

@@ -24,12 +24,10 @@ public abstract class BvhPositionWriter
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
-        ArgumentOutOfRangeException.ThrowIfNegative(precision);
-        ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
         Output = output;
         Skeleton = skeleton;
         FrameTime = frameTime;
-        Precision = precision;
+        Precision = Guard.Precision(precision);
         Nodes = Selection(skeleton, nodes);
     }
 

@@ -11,14 +11,13 @@ namespace BvhAnimator.Positions;
 /// </para>
 /// <para>Frames <c>[start, end)</c> are written (0-based); frames before <c>start</c> are read and checked but not evaluated.</para>
 /// <para>
-/// For a take already in memory, <see cref="Write(BvhData, Stream, PositionWriteOptions?)"/> and its siblings
-/// (a <see cref="TextWriter"/>, a file, a string) write every frame in one call.
+/// For a take already in memory, or any other <see cref="FrameSource"/>, <see cref="FrameWriter"/> writes every frame with a
+/// <see cref="PositionWriteOptions"/> to a stream, a <see cref="TextWriter"/>, a file or a string:
+/// <c>FrameWriter.WriteToString(FrameSource.FromData(take), new PositionWriteOptions { Format = PositionFormat.Csv })</c>.
 /// </para>
 /// </remarks>
 public static class PositionExport
 {
-    private static readonly PositionWriteOptions s_defaultOptions = new();
-
     /// <summary>Writes the positions of frames <c>[start, end)</c> read from <paramref name="reader"/>.</summary>
     /// <param name="reader">A reader positioned at its first frame.</param>
     /// <param name="writer">The writer; <see cref="BvhPositionWriter.Complete"/> is called at the end.</param>
@@ -46,54 +45,4 @@ public static class PositionExport
         return FramePipeline.Run(source, new PositionFrameSink(writer, translationMode), threads);
     }
 
-    /// <summary>Writes every frame's world positions to a stream, then flushes it; it is not closed.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="destination">A writable stream, written from its current position.</param>
-    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <remarks>The bytes are those of <see cref="BvhPositionWriter.Create(PositionFormat, Stream, BvhData, int)"/> fed every frame, 0-based, at <c>frame * FrameTime</c> seconds.</remarks>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
-    public static void Write(BvhData data, Stream destination, PositionWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world positions to a text writer, then flushes it; it is not closed.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
-    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
-    public static void Write(BvhData data, TextWriter destination, PositionWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world positions to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="path">The file's path; an existing file is replaced only once the whole output is written. Its folder must exist.</param>
-    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
-    /// <exception cref="ArgumentException">The path is empty.</exception>
-    /// <exception cref="BvhOverflowException">A position or a time is not finite; an existing file is left as it was.</exception>
-    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
-    public static void WriteFile(BvhData data, string path, PositionWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.WriteFile(FrameSource.FromData(data), path, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world positions into a string.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="options">Format, decimals and translation mode; text, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <returns>The whole output.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A position or a time is not finite.</exception>
-    public static string WriteToString(BvhData data, PositionWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        return FrameWriter.WriteToString(FrameSource.FromData(data), options ?? s_defaultOptions, threads: 1);
-    }
 }

@@ -67,12 +67,7 @@ public sealed class RotationWriteOptions : IFrameOutput
     public int Precision
     {
         get => _precision;
-        init
-        {
-            ArgumentOutOfRangeException.ThrowIfNegative(value);
-            ArgumentOutOfRangeException.ThrowIfGreaterThan(value, MotionWriteOptions.MaxPrecision);
-            _precision = value;
-        }
+        init => _precision = Guard.Precision(value);
     }
 
     /// <summary>Whether the format is text: every format but <see cref="RotationFormat.Npz"/>.</summary>

@@ -16,13 +16,12 @@ namespace BvhAnimator.Rotations;
 /// </para>
 /// <para>
 /// Construct it over a stream to write frames one by one (<see cref="WriteFrame"/>, then <see cref="Complete"/>),
-/// or write a whole take with <see cref="Write(BvhData, Stream, WorldMatrixWriteOptions?)"/> and its siblings.
+/// or write any <see cref="FrameSource"/> (a whole take: <see cref="FrameSource.FromData"/>) with a <see cref="WorldMatrixWriteOptions"/>
+/// through <see cref="FrameWriter"/>, to a stream, a text writer, a file or a string.
 /// </para>
 /// </remarks>
 public sealed class WorldMatrixWriter
 {
-    private static readonly WorldMatrixWriteOptions s_defaultOptions = new();
-
     private readonly Stream _output;
     private readonly BvhSkeleton _skeleton;
     private readonly int _precision;
@@ -46,11 +45,9 @@ public sealed class WorldMatrixWriter
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
         Guard.Defined(format);
-        ArgumentOutOfRangeException.ThrowIfNegative(precision);
-        ArgumentOutOfRangeException.ThrowIfGreaterThan(precision, 15);
         _output = output;
         _skeleton = skeleton;
-        _precision = precision;
+        _precision = Guard.Precision(precision);
         Nodes = BvhPositionWriter.Selection(skeleton, nodes);
         _nodes = Nodes.IndexArray;
         _names = [.. _nodes.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(skeleton.Joints[i].UniqueName)))];
@@ -70,56 +67,6 @@ public sealed class WorldMatrixWriter
 
     /// <summary>The nodes written, in HIERARCHY order: every node unless a selection was given.</summary>
     public NodeSelection Nodes { get; }
-
-    /// <summary>Writes every frame's world matrices to a stream, then flushes it; it is not closed.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="destination">A writable stream, written from its current position.</param>
-    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
-    public static void Write(BvhData data, Stream destination, WorldMatrixWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world matrices to a text writer, then flushes it; it is not closed.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="destination">The writer; it receives the very text <see cref="WriteToString"/> returns.</param>
-    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
-    public static void Write(BvhData data, TextWriter destination, WorldMatrixWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.Write(FrameSource.FromData(data), destination, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world matrices to a file, atomically, as <see cref="BvhWriter.WriteFile"/> does.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="path">The file's path; an existing file is replaced only once the whole output is written. Its folder must exist.</param>
-    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> or <paramref name="path"/> is null.</exception>
-    /// <exception cref="ArgumentException">The path is empty.</exception>
-    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite; an existing file is left as it was.</exception>
-    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
-    public static void WriteFile(BvhData data, string path, WorldMatrixWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        FrameWriter.WriteFile(FrameSource.FromData(data), path, options ?? s_defaultOptions, threads: 1);
-    }
-
-    /// <summary>Writes every frame's world matrices into a string.</summary>
-    /// <param name="data">The take.</param>
-    /// <param name="options">Format, decimals and translation mode; CSV, 6 decimals and <see cref="BvhTranslationMode.Replace"/> when null.</param>
-    /// <returns>The whole output.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="data"/> is null.</exception>
-    /// <exception cref="BvhOverflowException">A matrix element or a time is not finite.</exception>
-    public static string WriteToString(BvhData data, WorldMatrixWriteOptions? options = null)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        return FrameWriter.WriteToString(FrameSource.FromData(data), options ?? s_defaultOptions, threads: 1);
-    }
 
     /// <summary>Writes one frame's world matrices.</summary>
     /// <param name="frame">The 0-based frame number.</param>

@@ -68,7 +68,7 @@ public sealed class OutputTargetTests
     {
         BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
-        string text = PositionExport.WriteToString(data, new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 2 });
+        string text = FrameWriter.WriteToString(FrameSource.FromData(data), new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 2 });
 
         // Replace: the root sits at its channels; frame 1 turns (0, 1, 0) by 90 degrees about Z to (-1, 0, 0).
         Assert.Equal(
@@ -89,7 +89,7 @@ public sealed class OutputTargetTests
         BvhData data = BvhParser.ParseText(Small, "small.bvh");
         var options = new PositionWriteOptions { Format = PositionFormat.WideCsv, Precision = 1, TranslationMode = BvhTranslationMode.Add };
 
-        string text = PositionExport.WriteToString(data, options);
+        string text = FrameWriter.WriteToString(FrameSource.FromData(data), options);
 
         Assert.Equal(
             """
@@ -117,8 +117,8 @@ public sealed class OutputTargetTests
 
         writer.Complete();
 
-        Assert.Equal(Encoding.UTF8.GetString(expected.ToArray()), PositionExport.WriteToString(data));
-        Assert.StartsWith("Frame 0 (t = 0.000000 s)\n  Hips          1.000000      2.000000      3.000000\n", PositionExport.WriteToString(data), StringComparison.Ordinal);
+        Assert.Equal(Encoding.UTF8.GetString(expected.ToArray()), FrameWriter.WriteToString(FrameSource.FromData(data), new PositionWriteOptions()));
+        Assert.StartsWith("Frame 0 (t = 0.000000 s)\n  Hips          1.000000      2.000000      3.000000\n", FrameWriter.WriteToString(FrameSource.FromData(data), new PositionWriteOptions()), StringComparison.Ordinal);
     }
 
     [Fact]
@@ -126,7 +126,7 @@ public sealed class OutputTargetTests
     {
         BvhData data = BvhParser.ParseText(Small, "small.bvh");
 
-        string[] rows = WorldMatrixWriter.WriteToString(data, new WorldMatrixWriteOptions { Precision = 1 }).Split('\n');
+        string[] rows = FrameWriter.WriteToString(FrameSource.FromData(data), new WorldMatrixWriteOptions { Precision = 1 }).Split('\n');
 
         // Frame 0: no rotation, so M' of Hips is the translation (1, 2, 3) in the last column.
         Assert.Equal("0,0.000000,Hips,1.0,0.0,0.0,1.0,0.0,1.0,0.0,2.0,0.0,0.0,1.0,3.0,0.0,0.0,0.0,1.0", rows[1]);
@@ -141,7 +141,7 @@ public sealed class OutputTargetTests
         BvhData data = BvhParser.ParseText(Small, "small.bvh");
         var options = new WorldMatrixWriteOptions { Format = MatrixFormat.Json, Precision = 3, TranslationMode = BvhTranslationMode.Add };
 
-        string json = WorldMatrixWriter.WriteToString(data, options);
+        string json = FrameWriter.WriteToString(FrameSource.FromData(data), options);
 
         Assert.StartsWith("""{"source":"small.bvh","frameTime":0.5,"joints":["Hips","Hips_End"],"parents":[-1,0],"frames":[{"frame":0,"time":0,"matrices":[[1,0,0,11,""", json, StringComparison.Ordinal);
         Assert.EndsWith("]]}]}\n", json, StringComparison.Ordinal);
@@ -177,7 +177,7 @@ public sealed class OutputTargetTests
             string path = Path.Combine(folder, "out.txt");
             File.WriteAllText(path, "old");
 
-            BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => PositionExport.WriteFile(data, path, options));
+            BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FrameWriter.WriteFile(FrameSource.FromData(data), path, options));
 
             Assert.Contains("frame 1", e.Message, StringComparison.Ordinal);
 
@@ -223,8 +223,8 @@ public sealed class OutputTargetTests
         switch (writer)
         {
             case "bvh": BvhWriter.Write(data, stream); break;
-            case "matrices-csv" or "matrices-json": WorldMatrixWriter.Write(data, stream, MatrixOptions(writer)); break;
-            default: PositionExport.Write(data, stream, PositionOptions(writer)); break;
+            case "matrices-csv" or "matrices-json": FrameWriter.Write(FrameSource.FromData(data), stream, MatrixOptions(writer)); break;
+            default: FrameWriter.Write(FrameSource.FromData(data), stream, PositionOptions(writer)); break;
         }
 
         return stream.ToArray();
@@ -235,8 +235,8 @@ public sealed class OutputTargetTests
         switch (writer)
         {
             case "bvh": BvhWriter.Write(data, destination); break;
-            case "matrices-csv" or "matrices-json": WorldMatrixWriter.Write(data, destination, MatrixOptions(writer)); break;
-            default: PositionExport.Write(data, destination, PositionOptions(writer)); break;
+            case "matrices-csv" or "matrices-json": FrameWriter.Write(FrameSource.FromData(data), destination, MatrixOptions(writer)); break;
+            default: FrameWriter.Write(FrameSource.FromData(data), destination, PositionOptions(writer)); break;
         }
     }
 
@@ -245,16 +245,16 @@ public sealed class OutputTargetTests
         switch (writer)
         {
             case "bvh": BvhWriter.WriteFile(data, path); break;
-            case "matrices-csv" or "matrices-json": WorldMatrixWriter.WriteFile(data, path, MatrixOptions(writer)); break;
-            default: PositionExport.WriteFile(data, path, PositionOptions(writer)); break;
+            case "matrices-csv" or "matrices-json": FrameWriter.WriteFile(FrameSource.FromData(data), path, MatrixOptions(writer)); break;
+            default: FrameWriter.WriteFile(FrameSource.FromData(data), path, PositionOptions(writer)); break;
         }
     }
 
     private static string ToText(string writer, BvhData data) => writer switch
     {
         "bvh" => BvhWriter.WriteToString(data),
-        "matrices-csv" or "matrices-json" => WorldMatrixWriter.WriteToString(data, MatrixOptions(writer)),
-        _ => PositionExport.WriteToString(data, PositionOptions(writer)),
+        "matrices-csv" or "matrices-json" => FrameWriter.WriteToString(FrameSource.FromData(data), MatrixOptions(writer)),
+        _ => FrameWriter.WriteToString(FrameSource.FromData(data), PositionOptions(writer)),
     };
 
     private static PositionWriteOptions PositionOptions(string writer) => new()

@@ -78,7 +78,7 @@ public sealed class FramePipelineTests
         BvhData data = BvhParser.ParseFile(path);
         string tsv = FrameWriter.WriteToString(FrameSource.FromData(data), new TsvOutput());
 
-        string csv = PositionExport.WriteToString(data, new PositionWriteOptions { Format = PositionFormat.Csv });
+        string csv = FrameWriter.WriteToString(FrameSource.FromData(data), new PositionWriteOptions { Format = PositionFormat.Csv });
         string[] expected = csv.Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
         string[] actual = tsv.Split('\n', StringSplitOptions.RemoveEmptyEntries)[1..];
         Assert.Equal(expected.Length, actual.Length);

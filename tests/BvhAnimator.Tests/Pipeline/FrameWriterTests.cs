@@ -50,14 +50,6 @@ public sealed class FrameWriterTests
     }
 
     [Fact]
-    public void Write_PositionOptions_GivesPositionExportBytes()
-    {
-        BvhData data = Take();
-        var options = new PositionWriteOptions { Format = PositionFormat.WideCsv, Precision = 3, TranslationMode = BvhTranslationMode.Add };
-        Assert.Equal(PositionExport.WriteToString(data, options), FrameWriter.WriteToString(FrameSource.FromData(data), options));
-    }
-
-    [Fact]
     public void WriteToString_BinaryOutput_ThrowsArgumentException()
     {
         var npz = new RotationWriteOptions { Format = RotationFormat.Npz };
