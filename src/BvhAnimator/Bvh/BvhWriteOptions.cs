@@ -9,7 +9,6 @@ public sealed class BvhWriteOptions
     /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
     public const int MaxDecimals = Guard.MaxPrecision;
 
-    private readonly int _decimals = 6;
     private readonly string _indent = "\t";
     private readonly string _newLine = "\n";
 
@@ -21,11 +20,7 @@ public sealed class BvhWriteOptions
     /// </summary>
     /// <remarks>OFFSETs use at least this many decimals, and more when fewer would not read back exactly.</remarks>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MaxDecimals"/>.</exception>
-    public int Decimals
-    {
-        get => _decimals;
-        init => _decimals = Guard.Precision(value);
-    }
+    public int Decimals { get; init => field = Guard.Precision(value); } = 6;
 
     /// <summary>The text written once per level of depth before each HIERARCHY line; one tab by default.</summary>
     /// <remarks>

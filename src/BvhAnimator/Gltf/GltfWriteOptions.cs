@@ -4,25 +4,15 @@ namespace BvhAnimator.Gltf;
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
 public sealed class GltfWriteOptions
 {
-    private readonly GltfFormat _format = GltfFormat.Binary;
-    private readonly BvhTranslationMode _translationMode = BvhTranslationMode.Replace;
     private readonly double? _boneRadius;
 
     /// <summary>The container; <see cref="GltfFormat.Binary"/> (<c>.glb</c>) by default.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined <see cref="GltfFormat"/>.</exception>
-    public GltfFormat Format
-    {
-        get => _format;
-        init => _format = Enum.IsDefined(value) ? value : throw new ArgumentOutOfRangeException(nameof(value), value, "Unknown glTF format.");
-    }
+    public GltfFormat Format { get; init => field = Enum.IsDefined(value) ? value : throw new ArgumentOutOfRangeException(nameof(value), value, "Unknown glTF format."); } = GltfFormat.Binary;
 
     /// <summary>How the take's position channels combine with OFFSETs (<see cref="BvhTranslationMode.Replace"/> by default), as in <see cref="ForwardKinematics"/>.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined <see cref="BvhTranslationMode"/>.</exception>
-    public BvhTranslationMode TranslationMode
-    {
-        get => _translationMode;
-        init => _translationMode = Enum.IsDefined(value) ? value : throw new ArgumentOutOfRangeException(nameof(value), value, "Unknown translation mode.");
-    }
+    public BvhTranslationMode TranslationMode { get; init => field = Enum.IsDefined(value) ? value : throw new ArgumentOutOfRangeException(nameof(value), value, "Unknown translation mode."); } = BvhTranslationMode.Replace;
 
     /// <summary>Whether to add a mesh of bones skinned to the joints, so that viewers show a moving figure; true by default.</summary>
     /// <remarks>

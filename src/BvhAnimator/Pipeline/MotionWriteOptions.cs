@@ -11,26 +11,15 @@ public abstract class MotionWriteOptions
     /// <summary>The largest number of decimals <see cref="Precision"/> accepts.</summary>
     public const int MaxPrecision = Guard.MaxPrecision;
 
-    private readonly int _precision = 6;
-    private readonly BvhTranslationMode _translationMode = BvhTranslationMode.Replace;
-
     private protected MotionWriteOptions()
     {
     }
 
     /// <summary>Decimals per number written (coordinates and matrix elements, in the file's length unit), 0 to <see cref="MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MaxPrecision"/>.</exception>
-    public int Precision
-    {
-        get => _precision;
-        init => _precision = Guard.Precision(value);
-    }
+    public int Precision { get; init => field = Guard.Precision(value); } = 6;
 
     /// <summary>How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined mode.</exception>
-    public BvhTranslationMode TranslationMode
-    {
-        get => _translationMode;
-        init => _translationMode = Guard.Defined(value);
-    }
+    public BvhTranslationMode TranslationMode { get; init => field = Guard.Defined(value); } = BvhTranslationMode.Replace;
 }

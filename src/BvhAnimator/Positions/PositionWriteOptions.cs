@@ -2,19 +2,13 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Positions;
 
-/// <summary>What <see cref="PositionExport"/>'s whole-take methods write: the format, the decimals and how translations combine.</summary>
+/// <summary>What a positions export writes (<see cref="FrameWriter"/> or a <see cref="PositionFrameSink"/>): the format, the decimals and how translations combine.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
 public sealed class PositionWriteOptions : MotionWriteOptions, IFrameOutput
 {
-    private readonly PositionFormat _format = PositionFormat.Text;
-
     /// <summary>The layout: <see cref="PositionFormat.Text"/> by default; <see cref="PositionFormat.Csv"/> (a row per node per frame), <see cref="PositionFormat.WideCsv"/> (a row per frame) or <see cref="PositionFormat.Json"/>.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
-    public PositionFormat Format
-    {
-        get => _format;
-        init => _format = Guard.Defined(value);
-    }
+    public PositionFormat Format { get; init => field = Guard.Defined(value); } = PositionFormat.Text;
 
     /// <summary>True: every position format is UTF-8 text.</summary>
     public bool IsText => true;

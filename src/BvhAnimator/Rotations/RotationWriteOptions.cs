@@ -9,44 +9,21 @@ namespace BvhAnimator.Rotations;
 /// </remarks>
 public sealed class RotationWriteOptions : IFrameOutput
 {
-    private readonly RotationFormat _format = RotationFormat.Text;
-    private readonly RotationSpace _space = RotationSpace.Local;
-    private readonly RotationRepresentation _representation = RotationRepresentation.Quaternion;
-    private readonly QuaternionOrder _quaternionOrder = QuaternionOrder.Wxyz;
-    private readonly EulerOrder? _eulerOrder;
-    private readonly int _precision = 6;
-
     /// <summary>The layout: <see cref="RotationFormat.Text"/> by default, <see cref="RotationFormat.Csv"/>, <see cref="RotationFormat.Json"/> or <see cref="RotationFormat.Npz"/> (binary).</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
-    public RotationFormat Format
-    {
-        get => _format;
-        init => _format = Guard.Defined(value);
-    }
+    public RotationFormat Format { get; init => field = Guard.Defined(value); } = RotationFormat.Text;
 
     /// <summary>Local rotations (the default), world rotations, or both.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined space.</exception>
-    public RotationSpace Space
-    {
-        get => _space;
-        init => _space = Guard.Defined(value);
-    }
+    public RotationSpace Space { get; init => field = Guard.Defined(value); } = RotationSpace.Local;
 
     /// <summary>Quaternions (the default), Euler angles in degrees, or 3x3 matrices.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined representation.</exception>
-    public RotationRepresentation Representation
-    {
-        get => _representation;
-        init => _representation = Guard.Defined(value);
-    }
+    public RotationRepresentation Representation { get; init => field = Guard.Defined(value); } = RotationRepresentation.Quaternion;
 
     /// <summary>The order of a quaternion's written components: <see cref="QuaternionOrder.Wxyz"/> by default.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
-    public QuaternionOrder QuaternionOrder
-    {
-        get => _quaternionOrder;
-        init => _quaternionOrder = Guard.Defined(value);
-    }
+    public QuaternionOrder QuaternionOrder { get; init => field = Guard.Defined(value); } = QuaternionOrder.Wxyz;
 
     /// <summary>The order of Euler angles for every joint; null (the default) for each joint's own order.</summary>
     /// <remarks>
@@ -56,19 +33,11 @@ public sealed class RotationWriteOptions : IFrameOutput
     /// angles extracted are the channel values (within the ranges of <see cref="EulerAngles.FromMatrix(in Matrix4d, EulerOrder)"/>).
     /// </remarks>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
-    public EulerOrder? EulerOrder
-    {
-        get => _eulerOrder;
-        init => _eulerOrder = value is BvhAnimator.EulerOrder order ? Guard.Defined(order) : null;
-    }
+    public EulerOrder? EulerOrder { get; init => field = value is BvhAnimator.EulerOrder order ? Guard.Defined(order) : null; }
 
     /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
-    public int Precision
-    {
-        get => _precision;
-        init => _precision = Guard.Precision(value);
-    }
+    public int Precision { get; init => field = Guard.Precision(value); } = 6;
 
     /// <summary>Whether the format is text: every format but <see cref="RotationFormat.Npz"/>.</summary>
     public bool IsText => Format != RotationFormat.Npz;

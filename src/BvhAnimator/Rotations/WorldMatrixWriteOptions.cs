@@ -2,19 +2,13 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Rotations;
 
-/// <summary>What <see cref="WorldMatrixWriter"/>'s whole-take methods write: the format, the decimals and how translations combine.</summary>
+/// <summary>What a world-matrices export writes (<see cref="FrameWriter"/> or a <see cref="WorldMatrixFrameSink"/>): the format, the decimals and how translations combine.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
 public sealed class WorldMatrixWriteOptions : MotionWriteOptions, IFrameOutput
 {
-    private readonly MatrixFormat _format = MatrixFormat.Csv;
-
     /// <summary>The layout: <see cref="MatrixFormat.Csv"/> (a row per node per frame, the default) or <see cref="MatrixFormat.Json"/>.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined format.</exception>
-    public MatrixFormat Format
-    {
-        get => _format;
-        init => _format = Guard.Defined(value);
-    }
+    public MatrixFormat Format { get; init => field = Guard.Defined(value); } = MatrixFormat.Csv;
 
     /// <summary>True: CSV and JSON are UTF-8 text.</summary>
     public bool IsText => true;
