@@ -17,35 +17,26 @@ namespace BvhAnimator;
 /// Angles in the public API are in degrees; Euler angles follow <see cref="EulerOrder"/>.
 /// </para>
 /// </remarks>
-public readonly struct QuaternionD : IEquatable<QuaternionD>, IFormattable
+/// <param name="x">The <c>i</c> component.</param>
+/// <param name="y">The <c>j</c> component.</param>
+/// <param name="z">The <c>k</c> component.</param>
+/// <param name="w">The scalar part.</param>
+public readonly struct QuaternionD(double x, double y, double z, double w) : IEquatable<QuaternionD>, IFormattable
 {
     /// <summary>Below this angle (in radians, between the two quaternions in 4D) <see cref="Slerp"/> interpolates linearly.</summary>
     private const double SlerpLinearThreshold = 1e-6;
 
-    /// <summary>Creates a quaternion from its components, vector part first and scalar part last, as <see cref="System.Numerics.Quaternion"/> does.</summary>
-    /// <param name="x">The <c>i</c> component.</param>
-    /// <param name="y">The <c>j</c> component.</param>
-    /// <param name="z">The <c>k</c> component.</param>
-    /// <param name="w">The scalar part.</param>
-    public QuaternionD(double x, double y, double z, double w)
-    {
-        X = x;
-        Y = y;
-        Z = z;
-        W = w;
-    }
-
     /// <summary>The scalar part.</summary>
-    public double W { get; }
+    public double W { get; } = w;
 
     /// <summary>The <c>i</c> component (X of the vector part).</summary>
-    public double X { get; }
+    public double X { get; } = x;
 
     /// <summary>The <c>j</c> component (Y of the vector part).</summary>
-    public double Y { get; }
+    public double Y { get; } = y;
 
     /// <summary>The <c>k</c> component (Z of the vector part).</summary>
-    public double Z { get; }
+    public double Z { get; } = z;
 
     /// <summary>The identity rotation <c>(0, 0, 0, 1)</c>: X, Y and Z zero, W one.</summary>
     public static QuaternionD Identity { get; } = new(0.0, 0.0, 0.0, 1.0);

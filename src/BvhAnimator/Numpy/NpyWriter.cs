@@ -1,4 +1,4 @@
-using System.Buffers.Binary;
+using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Text;
 using BvhAnimator.Internal;
@@ -72,42 +72,12 @@ public sealed class NpyWriter
     /// <summary>Writes float64 elements, in C order.</summary>
     /// <param name="values">The next elements.</param>
     /// <exception cref="InvalidOperationException">The type is not <see cref="NpyDataType.Float64"/>, or the shape holds fewer elements.</exception>
-    public void Write(ReadOnlySpan<double> values)
-    {
-        Reserve(NpyElementKind.Float64, values.Length);
-        if (BitConverter.IsLittleEndian)
-        {
-            WriteBytes(MemoryMarshal.AsBytes(values));
-            return;
-        }
-
-        Span<byte> bytes = stackalloc byte[8];
-        foreach (double value in values)
-        {
-            BinaryPrimitives.WriteDoubleLittleEndian(bytes, value);
-            WriteBytes(bytes);
-        }
-    }
+    public void Write(ReadOnlySpan<double> values) => WriteLittleEndian(NpyElementKind.Float64, values);
 
     /// <summary>Writes int64 elements, in C order.</summary>
     /// <param name="values">The next elements.</param>
     /// <exception cref="InvalidOperationException">The type is not <see cref="NpyDataType.Int64"/>, or the shape holds fewer elements.</exception>
-    public void Write(ReadOnlySpan<long> values)
-    {
-        Reserve(NpyElementKind.Int64, values.Length);
-        if (BitConverter.IsLittleEndian)
-        {
-            WriteBytes(MemoryMarshal.AsBytes(values));
-            return;
-        }
-
-        Span<byte> bytes = stackalloc byte[8];
-        foreach (long value in values)
-        {
-            BinaryPrimitives.WriteInt64LittleEndian(bytes, value);
-            WriteBytes(bytes);
-        }
-    }
+    public void Write(ReadOnlySpan<long> values) => WriteLittleEndian(NpyElementKind.Int64, values);
 
     /// <summary>Writes one string element, padded with zeros to the type's length.</summary>
     /// <param name="value">The string; as UTF-32, at most the type's length in characters (a pair of UTF-16 surrogates is one).</param>
@@ -130,6 +100,26 @@ public sealed class NpyWriter
         for (int left = DataType.ItemSize - bytes.Length; left > 0; left -= zero.Length)
         {
             WriteBytes(zero[..Math.Min(left, zero.Length)]);
+        }
+    }
+
+    /// <summary>Numbers as .npy stores them, little-endian whatever the machine: the bytes as they are, or each value's reversed.</summary>
+    private void WriteLittleEndian<T>(NpyElementKind kind, ReadOnlySpan<T> values)
+        where T : unmanaged
+    {
+        Reserve(kind, values.Length);
+        if (BitConverter.IsLittleEndian)
+        {
+            WriteBytes(MemoryMarshal.AsBytes(values));
+            return;
+        }
+
+        Span<byte> bytes = stackalloc byte[Unsafe.SizeOf<T>()];
+        foreach (T value in values)
+        {
+            MemoryMarshal.Write(bytes, in value);
+            bytes.Reverse();
+            WriteBytes(bytes);
         }
     }
 
