@@ -124,7 +124,17 @@ internal static class FixedFormatter
         // The block's first 8 - decimals digits are the whole part's: its leading zeros are skipped, its last digit kept.
         ulong digits = Digits8(n);
         int skip = BitOperations.TrailingZeroCount(digits | (1UL << (56 - (8 * decimals)))) & ~7;
-        ulong ascii = digits | AsciiZeros;
+        return WriteBlockWithPoint(digits | AsciiZeros, skip, decimals, ref destination, position);
+    }
+
+    /// <summary>
+    /// Writes a block of 8 ASCII digits (the first in the lowest byte) whose last <paramref name="decimals"/> are the decimals:
+    /// its whole digits but the <paramref name="skip"/> bits of leading zeros, the point, then the decimals.
+    /// </summary>
+    /// <returns>The position after the last digit.</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static int WriteBlockWithPoint(ulong ascii, int skip, int decimals, ref byte destination, int position)
+    {
         Store(ref destination, position, ascii >> skip);
         position += 8 - decimals - (skip >> 3);
         Unsafe.Add(ref destination, position) = (byte)'.';
@@ -155,13 +165,7 @@ internal static class FixedFormatter
         }
 
         Store(ref destination, position, (high | AsciiZeros) >> (8 * highSkip));
-        position += 8 - highSkip;
-        ulong ascii = low | AsciiZeros;
-        Store(ref destination, position, ascii >> lowSkip);
-        position += 8 - decimals - (lowSkip >> 3);
-        Unsafe.Add(ref destination, position) = (byte)'.';
-        Store(ref destination, position + 1, ascii >> (64 - (8 * decimals)));
-        return position + 1 + decimals;
+        return WriteBlockWithPoint(low | AsciiZeros, lowSkip, decimals, ref destination, position + 8 - highSkip);
     }
 
     /// <summary>Writes <paramref name="n"/> / 10^<paramref name="decimals"/> at <paramref name="position"/> (any decimals; <see cref="Format"/> leaves it 0 and 9 to 15).</summary>
