@@ -3,13 +3,9 @@ using System.Reflection;
 namespace BvhAnimator.Cli;
 
 /// <summary>The command-line program: parses the arguments, runs a command, maps failures to exit codes.</summary>
-/// <remarks>Exit codes: 0 success, 1 bad input (one line on stderr), 2 bad usage.</remarks>
+/// <remarks>Exit codes: <see cref="ExitCode"/>.</remarks>
 internal static class CliApp
 {
-    public const int Success = 0;
-    public const int BadInput = 1;
-    public const int BadUsage = 2;
-
     public static string Version
     {
         get
@@ -21,7 +17,7 @@ internal static class CliApp
         }
     }
 
-    public static int Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    public static ExitCode Run(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
     {
         try
         {
@@ -31,40 +27,40 @@ internal static class CliApp
         {
             WriteError(stderr, $"bvhanimator: error: {e.Message}");
             stderr.WriteLine(HelpText.TryHelp);
-            return BadUsage;
+            return ExitCode.BadUsage;
         }
         catch (Exception e) when (e is BvhFormatException or CliErrorException or BvhOverflowException)
         {
             // Bad input: the messages already name the file (and line and column, or frame and joint).
             WriteError(stderr, e.Message);
-            return BadInput;
+            return ExitCode.BadInput;
         }
         catch (IOException e) when (IsBrokenPipe(e))
         {
             // The reader went away (for example "| head -1"): stop quietly.
-            return Success;
+            return ExitCode.Success;
         }
         catch (IOException e)
         {
             // Writing failed (a full disk, a quota): the output file, if any, was left untouched.
             WriteError(stderr, $"bvhanimator: error: {e.Message}");
-            return BadInput;
+            return ExitCode.BadInput;
         }
         catch (UnauthorizedAccessException e)
         {
             WriteError(stderr, $"bvhanimator: error: {e.Message}");
-            return BadInput;
+            return ExitCode.BadInput;
         }
     }
 
     /// <summary>Picks the command (or help, version, completion) for the arguments and runs it.</summary>
-    private static int Dispatch(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    private static ExitCode Dispatch(string[] args, Stream stdin, Stream stdout, TextWriter stderr)
     {
         if (args.Length == 0)
         {
             stderr.WriteLine("bvhanimator: error: no input file");
             stderr.WriteLine(HelpText.TryHelp);
-            return BadUsage;
+            return ExitCode.BadUsage;
         }
 
         string first = args[0];
@@ -73,10 +69,10 @@ internal static class CliApp
         {
             case "-h" or "--help" or "help":
                 WriteText(stdout, rest.Length == 0 ? HelpText.Main : rest[0] == OptionsTableArgument ? HelpText.MarkdownTable() : HelpText.ForCommand(rest[0]));
-                return Success;
+                return ExitCode.Success;
             case "--version":
                 WriteText(stdout, $"bvhanimator {Version}\n");
-                return Success;
+                return ExitCode.Success;
             case OptionTable.Completion:
                 return RunCompletion(rest, stdout);
             default:
@@ -99,25 +95,25 @@ internal static class CliApp
     /// <summary>The hidden argument of <c>help</c> that prints the README's option table.</summary>
     public const string OptionsTableArgument = "--options-table";
 
-    private static int RunCommand(CommandSpec command, string[] args, Stream stdin, Stream stdout, TextWriter stderr)
+    private static ExitCode RunCommand(CommandSpec command, string[] args, Stream stdin, Stream stdout, TextWriter stderr)
     {
         ParsedArgs parsed = OptionParser.Parse(command.Name, args);
         if (parsed.Help)
         {
             WriteText(stdout, HelpText.ForCommand(command.Name));
-            return Success;
+            return ExitCode.Success;
         }
 
         return BatchRunner.Run(command, parsed, stdin, stdout, stderr);
     }
 
-    private static int RunCompletion(string[] args, Stream stdout)
+    private static ExitCode RunCompletion(string[] args, Stream stdout)
     {
         ParsedArgs parsed = OptionParser.Parse(OptionTable.Completion, args);
         if (parsed.Help)
         {
             WriteText(stdout, HelpText.ForCommand(OptionTable.Completion));
-            return Success;
+            return ExitCode.Success;
         }
 
         if (parsed.Inputs.Count != 1)
@@ -126,7 +122,7 @@ internal static class CliApp
         }
 
         WriteText(stdout, Completion.Script(parsed.Inputs[0]));
-        return Success;
+        return ExitCode.Success;
     }
 
     /// <summary>Parses a whole input: a path, or standard input for "-".</summary>

@@ -4,9 +4,9 @@ using Microsoft.Win32.SafeHandles;
 IReadOnlyList<IDisposable> signals = ProcessSignals.Install();
 using Stream stdin = Console.OpenStandardInput();
 using Stream stdout = OpenStandardOutput();
-int status = CliApp.Run(args, stdin, stdout, Console.Error);
+ExitCode status = CliApp.Run(args, stdin, stdout, Console.Error);
 GC.KeepAlive(signals);
-return status;
+return (int)status;
 
 // When standard output is a pipe on Unix, write to file descriptor 1 directly: Console's stream
 // ignores EPIPE, so a closed pipe ("| head -1") would go unnoticed and the whole file would still be

@@ -7,7 +7,7 @@ namespace BvhAnimator.Cli;
 /// </summary>
 internal static class BatchRunner
 {
-    public static int Run(CommandSpec command, ParsedArgs args, Stream stdin, Stream stdout, TextWriter stderr)
+    public static ExitCode Run(CommandSpec command, ParsedArgs args, Stream stdin, Stream stdout, TextWriter stderr)
     {
         if (args.Inputs.Count == 0)
         {
@@ -21,7 +21,7 @@ internal static class BatchRunner
         return many ? RunMany(command, args, threads, stderr, stdout) : RunOne(command, args, threads, stdin, stdout, stderr);
     }
 
-    private static int RunOne(CommandSpec command, ParsedArgs args, int threads, Stream stdin, Stream stdout, TextWriter stderr)
+    private static ExitCode RunOne(CommandSpec command, ParsedArgs args, int threads, Stream stdin, Stream stdout, TextWriter stderr)
     {
         string input = args.Inputs[0];
         OutputPlan.Check(args, [input], [args.Output], folder: null);
@@ -43,10 +43,10 @@ internal static class BatchRunner
             BatchReport.Write(report, command.Name, [Result(job, null)], stdout);
         }
 
-        return CliApp.Success;
+        return ExitCode.Success;
     }
 
-    private static int RunMany(CommandSpec command, ParsedArgs args, int threads, TextWriter stderr, Stream stdout)
+    private static ExitCode RunMany(CommandSpec command, ParsedArgs args, int threads, TextWriter stderr, Stream stdout)
     {
         if (args.Inputs.Contains("-"))
         {
@@ -93,7 +93,7 @@ internal static class BatchRunner
             BatchReport.Write(report, command.Name, results, stdout, walkWarnings);
         }
 
-        return results.All(r => r.Ok) ? CliApp.Success : CliApp.BadInput;
+        return results.All(r => r.Ok) ? ExitCode.Success : ExitCode.BadInput;
     }
 
     private static BatchResult RunInFolder(CommandSpec command, ParsedArgs args, string input, string output, TextWriter warnings)

@@ -142,7 +142,7 @@ public sealed class CliChannelsTests : IDisposable
         File.WriteAllText(csv, "frame,time\n");
         string[] args = [.. command.Split(' ').Select(a => a.Replace("{csv}", csv, StringComparison.Ordinal).Replace("{bvh}", s_kneel, StringComparison.Ordinal))];
         CliResult result = CliRunner.Run(args);
-        Assert.Equal(CliApp.BadUsage, result.ExitCode);
+        Assert.Equal((int)ExitCode.BadUsage, result.ExitCode);
         Assert.Contains(message.Replace("{csv}", csv, StringComparison.Ordinal).Replace("{bvh}", s_kneel, StringComparison.Ordinal), result.Stderr, StringComparison.Ordinal);
     }
 

@@ -55,9 +55,9 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
             string? converted = ConvertTarget(args);
             var run = Stopwatch.StartNew();
             (int code, string? failure, string stderr) = RunOnce(args, stdin);
-            tally.Add(code, run.Elapsed.TotalSeconds, Show(args), code == CliApp.BadUsage ? Normalize(FirstLine(stderr)) : null);
+            tally.Add(code, run.Elapsed.TotalSeconds, Show(args), code == (int)ExitCode.BadUsage ? Normalize(FirstLine(stderr)) : null);
             tally.AddOutputs(args, code);
-            failure ??= LeftBehind() ?? (code == CliApp.Success ? Unreadable(converted, args) : null) ?? Unformatted(code, stderr) ?? InputChanged(inputs, args);
+            failure ??= LeftBehind() ?? (code == (int)ExitCode.Success ? Unreadable(converted, args) : null) ?? Unformatted(code, stderr) ?? InputChanged(inputs, args);
             if (failure is not null)
             {
                 Record(failures, failure, args, stderr, runs);
@@ -130,7 +130,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         using var stdin = new MemoryStream(stdinBytes);
         using var stdout = new CappedStream(StdoutCap);
         using var stderr = new CappedWriter(StderrCap);
-        Task<int> task = Task.Run(() => CliApp.Run(args, stdin, stdout, stderr));
+        Task<int> task = Task.Run(() => (int)CliApp.Run(args, stdin, stdout, stderr));
         try
         {
             if (!task.Wait(s_runaway))
@@ -150,7 +150,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         int code = task.Result;
         string text = stderr.ToString();
         string? failure = stdout.Tripped || stderr.Tripped ? $"runaway output: more than the cap on {(stdout.Tripped ? "stdout (4 MiB)" : "stderr (1 Mi chars)")}, exit {code}"
-            : code is not (CliApp.Success or CliApp.BadInput or CliApp.BadUsage) ? $"exit code {code}"
+            : code is not ((int)ExitCode.Success or (int)ExitCode.BadInput or (int)ExitCode.BadUsage) ? $"exit code {code}"
             : StackTraceIn(text) is string trace ? trace
             : null;
         return (code, failure, text);
@@ -174,7 +174,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         string? failure = code == 137 ? $"still running after {RunawayProcessSeconds} s (killed)"
             : code == 153 ? "runaway output: an output file past 16 MiB (killed by SIGXFSZ)"
             : bytes > StdoutCap ? "runaway output: more than 4 MiB on stdout"
-            : code is not (CliApp.Success or CliApp.BadInput or CliApp.BadUsage) ? $"exit code {code}"
+            : code is not ((int)ExitCode.Success or (int)ExitCode.BadInput or (int)ExitCode.BadUsage) ? $"exit code {code}"
             : StackTraceIn(stderr);
         return failure is null ? null : $"{failure}\n  argv: {Show(args)}\n  stderr: {Excerpt(stderr)}";
     }
@@ -238,7 +238,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
         }
 
         CliResult info = CliRunner.Run("info", converted);
-        return info.ExitCode == CliApp.Success ? null : $"convert wrote a file that does not read back (info: exit {info.ExitCode})";
+        return info.ExitCode == (int)ExitCode.Success ? null : $"convert wrote a file that does not read back (info: exit {info.ExitCode})";
     }
 
     /// <summary>Whether convert wrote glTF: --format glb or gltf (the last one given), else the output's extension.</summary>
@@ -257,7 +257,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
 
     /// <summary>A refusal (exit 1 or 2) says why in the documented form: a line with <c>file: error: ...</c> or <c>file(line,col): error: ...</c>.</summary>
     private static string? Unformatted(int code, string stderr) =>
-        code is CliApp.BadInput or CliApp.BadUsage
+        code is (int)ExitCode.BadInput or (int)ExitCode.BadUsage
         && !stderr.Split('\n').Any(l => System.Text.RegularExpressions.Regex.IsMatch(l, @"^.+?(\([0-9]+,[0-9]+\))?: error: \S"))
             ? $"exit {code} without a 'file: error: ...' line"
             : null;

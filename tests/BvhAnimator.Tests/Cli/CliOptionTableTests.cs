@@ -28,7 +28,7 @@ public sealed class CliOptionTableTests
                     else
                     {
                         CliResult result = CliRunner.Run([command, .. args, s_kneel]);
-                        Assert.Equal(CliApp.BadUsage, result.ExitCode);
+                        Assert.Equal((int)ExitCode.BadUsage, result.ExitCode);
                         string takers = Suggest.JoinAnd(option.Commands);
                         Assert.Contains($"bvhanimator: error: '{name}' is an option of {takers}; {command} does not take it", result.Stderr, StringComparison.Ordinal);
                         Assert.All(option.Commands, c => Assert.Contains(c, takers, StringComparison.Ordinal));

@@ -14,7 +14,7 @@ internal static class CliRunner
         using var input = new MemoryStream(stdin);
         using var output = new MemoryStream();
         using var error = new StringWriter(CultureInfo.InvariantCulture);
-        int code = CliApp.Run(args, input, output, error);
+        int code = (int)CliApp.Run(args, input, output, error);
         return new CliResult(code, output.ToArray(), error.ToString());
     }
 
