@@ -18,7 +18,7 @@ internal enum OptionKind
     /// <summary>A finite number in <c>[Min, Max]</c>.</summary>
     Number,
 
-    /// <summary>A non-zero factor whose size is in the scale range (<see cref="OptionRanges.Scale"/>).</summary>
+    /// <summary>A non-zero factor whose size is in the scale range (<see cref="OptionRanges.ScaleSize"/>).</summary>
     Scale,
 
     /// <summary>Finite numbers, comma-separated, the option repeatable.</summary>

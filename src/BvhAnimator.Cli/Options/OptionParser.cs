@@ -62,7 +62,7 @@ internal static class OptionParser
         OptionKind.Text => text,
         OptionKind.Choice => Choice(spec, command, option, text),
         OptionKind.Int => Int(spec, option, text),
-        OptionKind.Number => OptionRanges.Number(option, text, spec.Min, spec.Max),
+        OptionKind.Number => OptionRanges.Number(option, text, spec.Range),
         OptionKind.Scale => OptionRanges.Scale(option, text),
         OptionKind.Frames => FrameRange.ParseNonEmpty(text),
         OptionKind.Shard => Shard.Parse(option, text),
@@ -79,9 +79,9 @@ internal static class OptionParser
 
     private static int Int(OptionSpec spec, string option, string text)
     {
-        if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) || value < spec.Min || value > spec.Max)
+        if (!int.TryParse(text, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int value) || !spec.Range.Contains(value))
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a whole number from {spec.Min} to {spec.Max}, not {BvhText.Quote(text)}"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a whole number from {spec.Range.Min} to {spec.Range.Max}, not {BvhText.Quote(text)}"));
         }
 
         return value;

@@ -9,41 +9,32 @@ namespace BvhAnimator.Cli;
 internal static class OptionRanges
 {
     /// <summary>Decimals per number: <c>-p</c>, <c>--precision</c> and <c>--decimals</c>.</summary>
-    public const int MaxPrecision = 15;
+    public static readonly NumberRange Precision = new(0, 15);
 
-    /// <summary>The largest <c>-j</c> accepted; more than <see cref="MaxThreadsPerCore"/> per core acts as that many.</summary>
-    public const int MaxThreadsOption = 1024;
-
-    /// <summary>Threads per core beyond which <c>-j</c> gains nothing: the effective count is at most this times the cores.</summary>
-    public const int MaxThreadsPerCore = 4;
+    /// <summary>The <c>-j</c> values accepted; more than <see cref="MaxThreadsPerCore"/> per core acts as that many.</summary>
+    public static readonly NumberRange Threads = new(0, 1024);
 
     /// <summary>Resampling rates, frames per second.</summary>
-    public const double MinFps = 0.001;
-
-    /// <inheritdoc cref="MinFps"/>
-    public const double MaxFps = 100_000;
+    public static readonly NumberRange Fps = new(0.001, 100_000);
 
     /// <summary>Playback speeds.</summary>
-    public const double MinSpeed = 1e-6;
-
-    /// <inheritdoc cref="MinSpeed"/>
-    public const double MaxSpeed = 1e6;
+    public static readonly NumberRange Speed = new(1e-6, 1e6);
 
     /// <summary>The size of a <c>--scale</c> factor (either sign).</summary>
-    public const double MinScale = 1e-6;
+    public static readonly NumberRange ScaleSize = new(1e-6, 1e6);
 
-    /// <inheritdoc cref="MinScale"/>
-    public const double MaxScale = 1e6;
+    /// <summary>Threads per core beyond which <c>-j</c> gains nothing: the effective count is at most this times the cores.</summary>
+    private const int MaxThreadsPerCore = 4;
 
     /// <summary>The number of threads <c>-j N</c> uses: 0 (automatic) stays 0; at most <see cref="MaxThreadsPerCore"/> per core.</summary>
     public static int EffectiveThreads(int requested) => Math.Min(requested, MaxThreadsPerCore * Environment.ProcessorCount);
 
     /// <summary>A finite number in <c>[min, max]</c>, else a usage error naming the option, the value and the range.</summary>
-    public static double Number(string option, string text, double min, double max)
+    public static double Number(string option, string text, NumberRange range)
     {
-        if (!TryParse(text, out double value) || value < min || value > max)
+        if (!TryParse(text, out double value) || !range.Contains(value))
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a number from {min:0.##########} to {max:0.##########}, not {BvhText.Quote(text)}"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a number from {range.Min:0.##########} to {range.Max:0.##########}, not {BvhText.Quote(text)}"));
         }
 
         return value;
@@ -53,12 +44,12 @@ internal static class OptionRanges
     public static double Finite(string option, string text) =>
         TryParse(text, out double value) ? value : throw new UsageException($"{option} takes a finite number, not {BvhText.Quote(text)}");
 
-    /// <summary>A scale factor: non-zero, its size in <c>[MinScale, MaxScale]</c>.</summary>
+    /// <summary>A scale factor: non-zero, its size in <see cref="ScaleSize"/>.</summary>
     public static double Scale(string option, string text)
     {
-        if (!TryParse(text, out double value) || !(Math.Abs(value) >= MinScale && Math.Abs(value) <= MaxScale))
+        if (!TryParse(text, out double value) || !ScaleSize.Contains(Math.Abs(value)))
         {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a factor from {MinScale:0.##########} to {MaxScale:0.##########} (or -{MaxScale:0.##########} to -{MinScale:0.##########}), not {BvhText.Quote(text)}"));
+            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"{option} takes a factor from {ScaleSize.Min:0.##########} to {ScaleSize.Max:0.##########} (or -{ScaleSize.Max:0.##########} to -{ScaleSize.Min:0.##########}), not {BvhText.Quote(text)}"));
         }
 
         return value;

@@ -17,11 +17,8 @@ internal sealed record OptionSpec(string Name, string? Short, OptionKind Kind, s
     /// <summary>The default, as shown in help; null when there is none (or it depends on other options).</summary>
     public string? Default { get; init; }
 
-    /// <summary>The lower bound of an <see cref="OptionKind.Int"/> or <see cref="OptionKind.Number"/>.</summary>
-    public double Min { get; init; }
-
-    /// <summary>The upper bound of an <see cref="OptionKind.Int"/> or <see cref="OptionKind.Number"/>.</summary>
-    public double Max { get; init; }
+    /// <summary>The values of an <see cref="OptionKind.Int"/> or <see cref="OptionKind.Number"/>.</summary>
+    public NumberRange Range { get; init; }
 
     /// <summary>Per-command choices, default and help, where they differ.</summary>
     public IReadOnlyDictionary<string, OptionVariant> Variants { get; init; } = new Dictionary<string, OptionVariant>(StringComparer.Ordinal);
@@ -51,10 +48,10 @@ internal sealed record OptionSpec(string Name, string? Short, OptionKind Kind, s
     /// <summary>The range of a numeric option in words, or null.</summary>
     public string? RangeText => Kind switch
     {
-        OptionKind.Int when Min <= int.MinValue => "any whole number",
-        OptionKind.Int => string.Create(CultureInfo.InvariantCulture, $"whole number, {Bound(Min)} to {Bound(Max)}"),
-        OptionKind.Number => string.Create(CultureInfo.InvariantCulture, $"{Bound(Min)} to {Bound(Max)}"),
-        OptionKind.Scale => string.Create(CultureInfo.InvariantCulture, $"size {OptionRanges.MinScale:0.##########} to {OptionRanges.MaxScale:0.##########}, either sign"),
+        OptionKind.Int when Range.Min <= int.MinValue => "any whole number",
+        OptionKind.Int => string.Create(CultureInfo.InvariantCulture, $"whole number, {Bound(Range.Min)} to {Bound(Range.Max)}"),
+        OptionKind.Number => string.Create(CultureInfo.InvariantCulture, $"{Bound(Range.Min)} to {Bound(Range.Max)}"),
+        OptionKind.Scale => string.Create(CultureInfo.InvariantCulture, $"size {OptionRanges.ScaleSize.Min:0.##########} to {OptionRanges.ScaleSize.Max:0.##########}, either sign"),
         OptionKind.Times => "finite numbers",
         _ => null,
     };

@@ -154,7 +154,7 @@ public sealed class CliOptionTableTests
     private static string ValidValue(OptionSpec option, string command) => option.Kind switch
     {
         OptionKind.Choice => option.ChoicesFor(command)[0],
-        OptionKind.Int or OptionKind.Number => Math.Max(option.Min, Math.Min(option.Max, 1)).ToString(CultureInfo.InvariantCulture),
+        OptionKind.Int or OptionKind.Number => Math.Max(option.Range.Min, Math.Min(option.Range.Max, 1)).ToString(CultureInfo.InvariantCulture),
         OptionKind.Scale => "2",
         OptionKind.Times => "0.5",
         OptionKind.Frames => "0:1",
