@@ -20,10 +20,8 @@ internal static class RotationsCommand
         NumpyOutput.Validate(args);
     }
 
-    public static void Run(ParsedArgs args, FileJob job)
+    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, bvh =>
     {
-        using BvhReader bvh = CliApp.Open(job.Input, job.Stdin, args.Lenient);
-        (int start, int end) = args.Frames.Resolve(bvh.DeclaredFrameCount);
         NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         if (nodes is not null && nodes.Indices.All(i => bvh.Skeleton.Joints[i].IsEndSite))
         {
@@ -31,12 +29,8 @@ internal static class RotationsCommand
         }
 
         RotationWriteOptions options = Options(args);
-        using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, args.Choice("--format") == "npz" ? "npz" : null);
-        using var writer = new RotationWriter(target.Stream, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, options, nodes);
-        job.Frames = RotationExport.Write(bvh, writer, start, end);
-        job.Warn(bvh.Warnings);
-        target.Commit();
-    }
+        return output => new RotationFrameSink(output, options, nodes);
+    }, binary: args.Choice("--format") == "npz" ? "npz" : null);
 
     private static RotationWriteOptions Options(ParsedArgs args) => new()
     {
