@@ -15,6 +15,11 @@ internal static class BatchRunner
         }
 
         OutputPlan.CheckReportName(args);
+        if (command.NeedsOutput is string needs && args.Output is null)
+        {
+            throw new UsageException(needs);
+        }
+
         command.Validate?.Invoke(args);
         int threads = OptionRanges.EffectiveThreads(args.Int("--threads"));
         bool many = args.Inputs.Count > 1 || args.Shard is not null || args.Inputs.Any(i => i != "-" && Directory.Exists(i));

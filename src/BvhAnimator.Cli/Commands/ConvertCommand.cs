@@ -10,11 +10,6 @@ internal static class ConvertCommand
 {
     public static void Validate(ParsedArgs args)
     {
-        if (args.Output is null)
-        {
-            throw new UsageException("convert needs -o OUT.bvh (or -o - for standard output)");
-        }
-
         PositionsCommand.Validate(args);
         ValidateTables(args);
         GltfOutput.Validate(args);

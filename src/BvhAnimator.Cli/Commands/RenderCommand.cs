@@ -5,14 +5,6 @@ namespace BvhAnimator.Cli;
 /// <summary><c>bvhanimator render FILE -o pose.svg|walk.html [options]</c>: a picture of a pose, or a page that plays the take.</summary>
 internal static class RenderCommand
 {
-    public static void Validate(ParsedArgs args)
-    {
-        if (args.Output is null)
-        {
-            throw new UsageException("render needs -o pose.svg or -o take.html");
-        }
-    }
-
     /// <summary>The extension of each output in a folder: the --format given, else svg.</summary>
     public static string Extension(ParsedArgs args) => "." + (args.Choice("--format") ?? "svg");
 

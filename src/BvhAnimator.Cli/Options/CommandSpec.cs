@@ -9,6 +9,10 @@ internal sealed record CommandSpec(string Name, string Summary, string[] Synopsi
     /// <summary>Checks what the table cannot (options that go together) before any work.</summary>
     public Action<ParsedArgs>? Validate { get; init; }
 
-    /// <summary>The extension of each output in a folder (<c>-o DIR</c>), from the options.</summary>
-    public Func<ParsedArgs, string> Extension { get; init; } = _ => ".txt";
+    /// <summary>The usage error when the command is run without <c>-o</c>; null when it writes to standard output by default.</summary>
+    /// <remarks>Checked before <see cref="Validate"/>.</remarks>
+    public string? NeedsOutput { get; init; }
+
+    /// <summary>The extension of each output in a folder (<c>-o DIR</c>), from the options: by default the --format word's.</summary>
+    public Func<ParsedArgs, string> Extension { get; init; } = a => OptionValues.Extension(a.Choice("--format"));
 }

@@ -12,7 +12,6 @@ internal static class CommandTable
         {
             RunFile = PositionsCommand.Run,
             Validate = PositionsCommand.Validate,
-            Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
         new(OptionTable.Info, "the hierarchy, frame count, frame time, duration",
             ["bvhanimator info FILE.bvh [options]", "bvhanimator info FILE... FOLDER... -o DIR [options]"],
@@ -29,7 +28,6 @@ internal static class CommandTable
         {
             RunFile = SampleCommand.Run,
             Validate = SampleCommand.Validate,
-            Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
         new(OptionTable.Matrices, "every joint's world 4x4 matrix, every frame",
             ["bvhanimator matrices FILE.bvh [options]"],
@@ -37,7 +35,6 @@ internal static class CommandTable
             ["bvhanimator matrices walk.bvh --frames 0 -f json", "bvhanimator matrices walk.bvh -p 3 -o walk-matrices.csv"])
         {
             RunFile = MatricesCommand.Run,
-            Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
         new(OptionTable.Rotations, "every joint's local or world rotation, every frame",
             ["bvhanimator rotations FILE.bvh [options]"],
@@ -46,7 +43,6 @@ internal static class CommandTable
         {
             RunFile = RotationsCommand.Run,
             Validate = RotationsCommand.Validate,
-            Extension = a => OptionValues.Extension(a.Choice("--format")),
         },
         new(OptionTable.Channels, "the raw channel values, one row per frame (CSV that convert reads back)",
             ["bvhanimator channels FILE.bvh [-o OUT.csv] [options]", "bvhanimator channels FILE... FOLDER... -o DIR [options]"],
@@ -62,6 +58,7 @@ internal static class CommandTable
             ["bvhanimator convert walk.bvh -o walk_zup.bvh --axes y-up-to-z-up --fps 30", "bvhanimator convert walk.bvh -o walk.glb --scale 0.01"])
         {
             RunFile = ConvertCommand.Run,
+            NeedsOutput = "convert needs -o OUT.bvh (or -o - for standard output)",
             Validate = ConvertCommand.Validate,
             Extension = GltfOutput.Extension,
         },
@@ -71,7 +68,7 @@ internal static class CommandTable
             ["bvhanimator render walk.bvh --frame 40 --view three-quarter -o pose.svg", "bvhanimator render walk.bvh -o walk.html"])
         {
             RunFile = RenderCommand.Run,
-            Validate = RenderCommand.Validate,
+            NeedsOutput = "render needs -o pose.svg or -o take.html",
             Extension = RenderCommand.Extension,
         },
         new(OptionTable.Completion, "a shell completion script: bash, zsh or pwsh",
