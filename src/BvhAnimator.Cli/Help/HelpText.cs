@@ -38,9 +38,10 @@ internal static class HelpText
     {
         CommandSpec command = CommandTable.Find(name)
             ?? throw new UsageException($"no help for {BvhText.Quote(name)}; the commands are {Suggest.JoinAnd([.. CommandTable.All.Select(c => c.Name)])}");
+        CommandHelp help = command.Help;
         var text = new StringBuilder();
-        text.Append("Usage: ").AppendJoin("\n       ", command.Synopsis).Append("\n\n");
-        text.Append(command.Description).Append("\n\nOptions:\n");
+        text.Append("Usage: ").AppendJoin("\n       ", help.Synopsis).Append("\n\n");
+        text.Append(help.Description).Append("\n\nOptions:\n");
         foreach (OptionSpec option in OptionTable.For(name))
         {
             string synopsis = "  " + option.Synopsis(name);
@@ -49,7 +50,7 @@ internal static class HelpText
         }
 
         text.Append("\nExamples:\n");
-        foreach (string example in command.Examples)
+        foreach (string example in help.Examples)
         {
             text.Append("  ").Append(example).Append('\n');
         }

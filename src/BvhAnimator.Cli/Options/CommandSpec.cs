@@ -1,8 +1,11 @@
 namespace BvhAnimator.Cli;
 
-/// <summary>One command: its name, one line for the command list, its synopsis, what it does, two examples, and its run step.</summary>
-internal sealed record CommandSpec(string Name, string Summary, string[] Synopsis, string Description, string[] Examples)
+/// <summary>One command: its name, one line for the command list, and its run step.</summary>
+internal sealed record CommandSpec(string Name, string Summary)
 {
+    /// <summary>Its synopsis, what it does and its examples.</summary>
+    public CommandHelp Help => CommandHelp.For(Name);
+
     /// <summary>Runs the command on one input (null for completion, which reads no files).</summary>
     public Action<ParsedArgs, FileJob>? RunFile { get; init; }
 

@@ -89,7 +89,7 @@ public sealed class CliOptionTableTests
         {
             string help = CliRunner.Run(command.Name, "--help").Stdout;
             Assert.Equal(help, CliRunner.Run("help", command.Name).Stdout);
-            Assert.StartsWith("Usage: " + command.Synopsis[0], help, StringComparison.Ordinal);
+            Assert.StartsWith("Usage: " + command.Help.Synopsis[0], help, StringComparison.Ordinal);
             foreach (OptionSpec option in OptionTable.For(command.Name))
             {
                 Assert.Contains(option.Synopsis(command.Name), help, StringComparison.Ordinal);
