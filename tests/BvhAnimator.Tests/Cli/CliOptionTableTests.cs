@@ -28,7 +28,7 @@ public sealed class CliOptionTableTests
                     else
                     {
                         CliResult result = CliRunner.Run([command, .. args, s_kneel]);
-                        Assert.Equal(CliApp.BadUsage, result.ExitCode);
+                        Assert.Equal((int)ExitCode.BadUsage, result.ExitCode);
                         string takers = Suggest.JoinAnd(option.Commands);
                         Assert.Contains($"bvhanimator: error: '{name}' is an option of {takers}; {command} does not take it", result.Stderr, StringComparison.Ordinal);
                         Assert.All(option.Commands, c => Assert.Contains(c, takers, StringComparison.Ordinal));
@@ -89,7 +89,7 @@ public sealed class CliOptionTableTests
         {
             string help = CliRunner.Run(command.Name, "--help").Stdout;
             Assert.Equal(help, CliRunner.Run("help", command.Name).Stdout);
-            Assert.StartsWith("Usage: " + command.Synopsis[0], help, StringComparison.Ordinal);
+            Assert.StartsWith("Usage: " + command.Help.Synopsis[0], help, StringComparison.Ordinal);
             foreach (OptionSpec option in OptionTable.For(command.Name))
             {
                 Assert.Contains(option.Synopsis(command.Name), help, StringComparison.Ordinal);
@@ -154,7 +154,7 @@ public sealed class CliOptionTableTests
     private static string ValidValue(OptionSpec option, string command) => option.Kind switch
     {
         OptionKind.Choice => option.ChoicesFor(command)[0],
-        OptionKind.Int or OptionKind.Number => Math.Max(option.Min, Math.Min(option.Max, 1)).ToString(CultureInfo.InvariantCulture),
+        OptionKind.Int or OptionKind.Number => Math.Max(option.Range.Min, Math.Min(option.Range.Max, 1)).ToString(CultureInfo.InvariantCulture),
         OptionKind.Scale => "2",
         OptionKind.Times => "0.5",
         OptionKind.Frames => "0:1",
