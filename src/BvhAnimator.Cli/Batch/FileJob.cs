@@ -14,7 +14,7 @@ internal sealed class FileJob(string input, string? output, Stream stdin, Stream
 
     public TextWriter Stderr { get; } = stderr;
 
-    /// <summary>Threads within the file (the positions and matrices exports); 1 when files run in parallel.</summary>
+    /// <summary>Threads within the file (the positions, matrices and rotations exports); 1 when files run in parallel.</summary>
     public int Threads { get; init; }
 
     public ProgressLine? Progress { get; init; }

@@ -30,7 +30,7 @@ internal static class RotationsCommand
 
         RotationWriteOptions options = Options(args);
         return output => new RotationFrameSink(output, options, nodes);
-    }, binary: args.Choice("--format") == "npz" ? "npz" : null);
+    }, job.Threads, binary: args.Choice("--format") == "npz" ? "npz" : null);
 
     private static RotationWriteOptions Options(ParsedArgs args) => new()
     {

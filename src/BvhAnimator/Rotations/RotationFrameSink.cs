@@ -1,3 +1,5 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Rotations;
 
 /// <summary>The rotations sink: evaluates each frame's local rotations with <see cref="ForwardKinematics"/> and writes them through a <see cref="RotationWriter"/>.</summary>
@@ -5,7 +7,7 @@ namespace BvhAnimator.Rotations;
 /// Feed it with <see cref="FramePipeline.Run"/>. Rotations do not depend on position channels, so there is no translation mode; each frame
 /// is written with its index and time (<c>Index * FrameTime</c> seconds), as <see cref="RotationExport"/> writes it.
 /// </remarks>
-public sealed class RotationFrameSink : IFrameSink
+public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly Func<BvhSkeleton, double, string, RotationWriter>? _open;
     private RotationWriter? _writer;
@@ -35,6 +37,10 @@ public sealed class RotationFrameSink : IFrameSink
     /// <summary>The writer the rotations go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
     /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
     public RotationWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
+
+    bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
+
+    long IParallelFrameSink.FormattedFrameBytes => Writer.FormattedFrameBytes;
 
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
@@ -66,6 +72,23 @@ public sealed class RotationFrameSink : IFrameSink
         if (_open is not null)
         {
             _writer?.Dispose();
+        }
+    }
+
+    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(Writer, new ForwardKinematics(_kinematics?.Skeleton ?? Writer.Skeleton));
+
+    void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
+
+    /// <summary>One worker's forward kinematics and rotation buffers.</summary>
+    private sealed class Formatter(RotationWriter writer, ForwardKinematics kinematics) : IFrameFormatter
+    {
+        private readonly QuaternionD[] _local = new QuaternionD[kinematics.NodeCount];
+        private readonly (QuaternionD[] World, double[] Values) _buffers = writer.CreateFormatBuffers();
+
+        public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
+        {
+            kinematics.ComputeLocalRotations(values, _local);
+            writer.FormatFrame(index, time, _local, _buffers.World, _buffers.Values, output);
         }
     }
 }

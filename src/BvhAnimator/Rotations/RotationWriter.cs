@@ -154,11 +154,7 @@ public sealed class RotationWriter : IDisposable
     {
         _kinematics.CheckBuffer(localRotations.Length, nameof(localRotations));
         BvhOverflowException.CheckTime(time, frame);
-        if (_layout.NeedsWorld)
-        {
-            localRotations[.._world.Length].CopyTo(_world);
-            _kinematics.ComposeWorldRotations(_world);
-        }
+        ComposeWorld(localRotations, _world);
 
         if (_json is not null)
         {
@@ -170,11 +166,11 @@ public sealed class RotationWriter : IDisposable
         }
         else if (_format == RotationFormat.Csv)
         {
-            WriteCsvFrame(_buffer!, frame, time, localRotations);
+            WriteCsvFrame(_buffer!, frame, time, localRotations, _world, _values);
         }
         else
         {
-            WriteTextFrame(_buffer!, frame, time, localRotations);
+            WriteTextFrame(_buffer!, frame, time, localRotations, _world, _values);
         }
     }
 
@@ -201,8 +197,52 @@ public sealed class RotationWriter : IDisposable
     /// <summary>Discards an unfinished <c>.npz</c>'s temporary files; nothing for the other formats. The output is not closed.</summary>
     public void Dispose() => _npz?.Dispose();
 
-    private QuaternionD Rotation(RotationSpace space, ReadOnlySpan<QuaternionD> local, int node) =>
-        space == RotationSpace.World ? _world[node] : local[node];
+    private static QuaternionD Rotation(RotationSpace space, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, int node) =>
+        space == RotationSpace.World ? world[node] : local[node];
+
+    /// <summary>Composes the world rotations into <paramref name="world"/> when a space written needs them.</summary>
+    private void ComposeWorld(ReadOnlySpan<QuaternionD> local, Span<QuaternionD> world)
+    {
+        if (_layout.NeedsWorld)
+        {
+            local[..world.Length].CopyTo(world);
+            _kinematics.ComposeWorldRotations(world);
+        }
+    }
+
+    /// <summary>Whether frames format apart, in any order and on several threads (<see cref="FormatFrame"/>): text and CSV do; JSON and npz do not.</summary>
+    internal bool CanFormatFramesApart => _json is null && _npz is null;
+
+    /// <summary>An estimate of one text or CSV frame's bytes, to size the parallel pipeline's blocks.</summary>
+    internal long FormattedFrameBytes =>
+        (long)_joints.Length * _layout.Spaces.Length * ((_names.Length == 0 ? 0 : _names.Max(n => (long)n.Length)) + (_layout.ComponentCount * (_precision + 24L)) + 64);
+
+    /// <summary>Formats one text or CSV frame into <paramref name="sink"/> with the caller's own buffers: thread-safe, as the writer's own state is only read.</summary>
+    /// <param name="frame">The 0-based frame number.</param>
+    /// <param name="time">The frame's time in seconds.</param>
+    /// <param name="localRotations">Every node's local rotation.</param>
+    /// <param name="world">Room for every node's world rotation.</param>
+    /// <param name="values">Room for one rotation's components.</param>
+    /// <param name="sink">Where the bytes go.</param>
+    internal void FormatFrame(int frame, double time, ReadOnlySpan<QuaternionD> localRotations, QuaternionD[] world, double[] values, Utf8Buffer sink)
+    {
+        BvhOverflowException.CheckTime(time, frame);
+        ComposeWorld(localRotations, world);
+        if (_format == RotationFormat.Csv)
+        {
+            WriteCsvFrame(sink, frame, time, localRotations, world, values);
+        }
+        else
+        {
+            WriteTextFrame(sink, frame, time, localRotations, world, values);
+        }
+    }
+
+    /// <summary>Writes bytes <see cref="FormatFrame"/> made, in frame order.</summary>
+    internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer!.Append(bytes);
+
+    /// <summary>Buffers of the right size for <see cref="FormatFrame"/>: every node's world rotation, one rotation's components.</summary>
+    internal (QuaternionD[] World, double[] Values) CreateFormatBuffers() => (new QuaternionD[_world.Length], new double[_values.Length]);
 
     private bool IsEuler => _layout.Representation == RotationRepresentation.Euler;
 
@@ -294,7 +334,7 @@ public sealed class RotationWriter : IDisposable
             RotationSpace space = _layout.Spaces[s];
             for (int k = 0; k < _joints.Length; k++)
             {
-                _layout.Fill(Rotation(space, local, _joints[k]), k, _row.AsSpan(k * count, count));
+                _layout.Fill(Rotation(space, local, _world, _joints[k]), k, _row.AsSpan(k * count, count));
             }
 
             _rotationRows[s].WriteRow(_row);
@@ -311,7 +351,7 @@ public sealed class RotationWriter : IDisposable
             json.WriteStartArray(RotationLayout.SpaceName(space));
             for (int k = 0; k < _joints.Length; k++)
             {
-                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
+                _layout.Fill(Rotation(space, local, _world, _joints[k]), k, _values);
                 json.WriteStartArray();
                 foreach (double value in _values)
                 {
@@ -328,7 +368,7 @@ public sealed class RotationWriter : IDisposable
         JsonNumbers.FlushIfFull(json);
     }
 
-    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, double[] values)
     {
         Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
         prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
@@ -345,8 +385,8 @@ public sealed class RotationWriter : IDisposable
                     csv.Append(_orders[k]);
                 }
 
-                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
-                foreach (double value in _values)
+                _layout.Fill(Rotation(space, local, world, _joints[k]), k, values);
+                foreach (double value in values)
                 {
                     Span<byte> free = csv.Free;
                     free[0] = (byte)',';
@@ -358,7 +398,7 @@ public sealed class RotationWriter : IDisposable
         }
     }
 
-    private void WriteTextFrame(Utf8Buffer text, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    private void WriteTextFrame(Utf8Buffer text, int frame, double time, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, double[] values)
     {
         Span<byte> number = stackalloc byte[FixedFormatter.MaxLength];
         text.Append(Encoding.UTF8.GetBytes(string.Create(CultureInfo.InvariantCulture, $"Frame {frame} (t = ")));
@@ -376,8 +416,8 @@ public sealed class RotationWriter : IDisposable
                     text.Append(_orders[k]);
                 }
 
-                _layout.Fill(Rotation(space, local, _joints[k]), k, _values);
-                foreach (double value in _values)
+                _layout.Fill(Rotation(space, local, world, _joints[k]), k, values);
+                foreach (double value in values)
                 {
                     int length = FixedFormatter.Format(value, _precision, number);
                     Span<byte> free = text.Free;

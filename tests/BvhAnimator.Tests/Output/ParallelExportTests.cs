@@ -124,6 +124,32 @@ public sealed class ParallelExportTests
         Assert.Equal(sequential, Matrices(3));
     }
 
+    [Theory]
+    [InlineData(RotationFormat.Text, RotationSpace.Both, true)]
+    [InlineData(RotationFormat.Csv, RotationSpace.World, true)]
+    [InlineData(RotationFormat.Csv, RotationSpace.Local, true)]
+    [InlineData(RotationFormat.Json, RotationSpace.Both, false)]
+    public void Run_RotationsOnTwoThreads_EqualsOneThread(RotationFormat format, RotationSpace space, bool formatsApart)
+    {
+        string text = Take(-1, "", "\n");
+        var options = new RotationWriteOptions { Format = format, Space = space, Representation = RotationRepresentation.Euler, Precision = 5 };
+        byte[] Rotations(int threads)
+        {
+            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+            using var output = new MemoryStream();
+            using var source = FrameSource.FromReader(reader);
+            using var sink = new RotationFrameSink(output, options);
+            Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
+            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
+            return output.ToArray();
+        }
+
+        byte[] sequential = Rotations(1);
+        Assert.True(sequential.Length > Frames * 50);
+        Assert.Equal(sequential, Rotations(2));
+        Assert.Equal(sequential, Rotations(3));
+    }
+
     /// <summary>A take of <see cref="Frames"/> frames; frame <paramref name="damaged"/> (0-based) is <paramref name="line"/> instead.</summary>
     private static string Take(int damaged, string line, string newline)
     {
