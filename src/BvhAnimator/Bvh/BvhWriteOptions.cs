@@ -4,7 +4,7 @@ namespace BvhAnimator;
 
 /// <summary>How <see cref="BvhWriter"/> lays out its text.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
-public sealed class BvhWriteOptions
+public sealed class BvhWriteOptions : IFrameOutput
 {
     /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
     public const int MaxDecimals = Guard.MaxPrecision;
@@ -59,4 +59,12 @@ public sealed class BvhWriteOptions
             _newLine = value;
         }
     }
+
+    /// <summary>True: BVH is text.</summary>
+    public bool IsText => true;
+
+    /// <summary>Creates a <see cref="BvhFrameSink"/> writing to <paramref name="destination"/> with these options, so that <see cref="FrameWriter"/> writes any source as BVH.</summary>
+    /// <param name="destination">The stream written to; flushed on completion, never closed.</param>
+    /// <returns>A new sink.</returns>
+    public IFrameSink CreateSink(Stream destination) => new BvhFrameSink(destination, this);
 }

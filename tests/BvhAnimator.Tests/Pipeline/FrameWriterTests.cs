@@ -7,7 +7,7 @@ namespace BvhAnimator.Tests;
 /// <summary>The destinations written once for every format: a stream, a text writer, a file and a string give the same bytes.</summary>
 public sealed class FrameWriterTests
 {
-    public static TheoryData<string> Outputs => ["positions-csv", "positions-json", "rotations-euler", "matrices-json"];
+    public static TheoryData<string> Outputs => ["positions-csv", "positions-json", "rotations-euler", "matrices-json", "bvh"];
 
     private static IFrameOutput Output(string name) => name switch
     {
@@ -15,6 +15,7 @@ public sealed class FrameWriterTests
         "positions-json" => new PositionWriteOptions { Format = PositionFormat.Json },
         "rotations-euler" => new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler },
         "matrices-json" => new WorldMatrixWriteOptions { Format = MatrixFormat.Json },
+        "bvh" => new BvhWriteOptions { Decimals = 4, Indent = "  " },
         _ => throw new ArgumentOutOfRangeException(nameof(name)),
     };
 
@@ -47,6 +48,15 @@ public sealed class FrameWriterTests
         Assert.True(fromStream.Length > 100);
         Assert.Equal(fromStream, text.ToString());
         Assert.Equal(fromStream, fromString);
+    }
+
+    [Fact]
+    public void WriteToString_BvhOptionsOnAnEditedSource_GivesBvhWriterBytesOfTheEditedTake()
+    {
+        BvhData data = Take();
+        var options = new BvhWriteOptions { Decimals = 3 };
+        string viaSource = FrameWriter.WriteToString(FrameSource.FromData(data).Scale(2), options);
+        Assert.Equal(BvhWriter.WriteToString(BvhEdit.Scale(data, 2), options), viaSource);
     }
 
     [Fact]
