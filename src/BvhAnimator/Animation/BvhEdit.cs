@@ -22,10 +22,10 @@ public static class BvhEdit
     public static Matrix4d RightToLeftHanded => MatrixUtils.Scale(-1.0, 1.0, 1.0);
 
     /// <summary>The most frames <see cref="Resample"/> makes.</summary>
-    public const int MaxResampledFrames = 10_000_000;
+    public static int MaxResampledFrames => 10_000_000;
 
     /// <summary>The most values (frames times channels, 128 MiB of doubles) <see cref="Resample"/> makes.</summary>
-    public const long MaxResampledValues = 1L << 24;
+    public static long MaxResampledValues => 1L << 24;
 
     /// <summary>The number of frames resampling to <paramref name="fps"/> gives, <c>floor(lastFrameTime * fps + 1e-9) + 1</c>, without overflow.</summary>
     /// <param name="data">The take.</param>

@@ -56,7 +56,7 @@ public sealed partial class BvhReader : IDisposable
     public int ChannelCount => Skeleton.ChannelCount;
 
     /// <summary>The most frames a file without channels may declare: its frames hold nothing, so nothing else bounds them.</summary>
-    public const int MaxFramesWithoutChannels = 100_000;
+    public static int MaxFramesWithoutChannels => 100_000;
 
     /// <summary>The frame count that <c>Frames:</c> declares; the file may hold fewer (an error, or in lenient mode a warning).</summary>
     public int DeclaredFrameCount { get; private set; }

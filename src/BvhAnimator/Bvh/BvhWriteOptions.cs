@@ -7,7 +7,7 @@ namespace BvhAnimator;
 public sealed class BvhWriteOptions : IFrameOutput
 {
     /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
-    public const int MaxDecimals = Guard.MaxPrecision;
+    public static int MaxDecimals => Guard.MaxPrecision;
 
     private readonly string _indent = "\t";
     private readonly string _newLine = "\n";

@@ -9,7 +9,7 @@ namespace BvhAnimator;
 public abstract class MotionWriteOptions
 {
     /// <summary>The largest number of decimals <see cref="Precision"/> accepts.</summary>
-    public const int MaxPrecision = Guard.MaxPrecision;
+    public static int MaxPrecision => Guard.MaxPrecision;
 
     private protected MotionWriteOptions()
     {

@@ -15,7 +15,7 @@ namespace BvhAnimator.Positions;
 public sealed class TextPositionWriter : FrameFormattingWriter
 {
     /// <summary>The widest name column: longer names are not padded to.</summary>
-    public const int MaxPaddedWidth = 32;
+    public static int MaxPaddedWidth => 32;
 
     /// <summary>
     /// The bytes a column is written in at once: more than the widest padding and space (the width is
