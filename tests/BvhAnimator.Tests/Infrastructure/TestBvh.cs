@@ -88,6 +88,16 @@ internal sealed class TestBvh
     }
 
     /// <summary>
+    /// <see cref="Arm"/> with Chest 5 up and its End Site 3 further, and four frames that move the root and turn both
+    /// joints (the sampling and NumPy sink tests' take).
+    /// </summary>
+    public static TestBvh WalkingArm() => Arm("Chest", (0, 5, 0), (0, 3, 0)).Frames(
+        [0, 10, 0, 0, 0, 0, 0, 0, 0],
+        [1, 10, 0, 90, 0, 0, 0, 45, 0],
+        [2, 10, 0, 0, 30, 0, 10, 20, 30],
+        [3, 11, 1, 10, 20, 30, 40, 50, 60]);
+
+    /// <summary>
     /// A three-joint arm: ROOT Hips at the origin with <see cref="PositionsZxy"/>, Spine 1 up, LeftHand 1 along +X
     /// (both <see cref="Zxy"/>) and LeftHand's End Site 0.5 further along +X; no frames yet, frame time 0.1.
     /// Nodes: 0 Hips, 1 Spine, 2 LeftHand, 3 LeftHand_End.

@@ -6,27 +6,7 @@ namespace BvhAnimator.Tests;
 /// <summary>BVH as a sink: BvhWriter's bytes from any source; a count not known in advance spilled and stated right; overflows named by the driver.</summary>
 public sealed class BvhFrameSinkTests
 {
-    private const string Take = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          End Site
-          {
-            OFFSET 0 1 0
-          }
-        }
-        MOTION
-        Frames: 5
-        Frame Time: 0.1
-        1 2 3 0 0 0
-        4 5 6 0 90 0
-        7 8 9 0 0 0
-        1e308 2 3 0 0 0
-        4 5 6 0 0 0
-
-        """;
+    private static string Take => TestBvh.OneBone(TestBvh.PositionsZxy).Frames([1, 2, 3, 0, 0, 0], [4, 5, 6, 0, 90, 0], [7, 8, 9, 0, 0, 0], [1e308, 2, 3, 0, 0, 0], [4, 5, 6, 0, 0, 0]).ToString();
 
     [Theory]
     [InlineData("opencollar_kneel.bvh", 6, "\n")]

@@ -6,30 +6,7 @@ namespace BvhAnimator.Tests;
 /// <summary><see cref="SampledFrameSource"/>: the poses <see cref="PoseSampler"/> gives, as frames the driver feeds to a sink.</summary>
 public sealed class SampledFrameSourceTests
 {
-    private const string Walk = """
-        HIERARCHY
-        ROOT Hips
-        {
-          OFFSET 0 0 0
-          CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
-          JOINT Chest
-          {
-            OFFSET 0 5 0
-            CHANNELS 3 Zrotation Xrotation Yrotation
-            End Site
-            {
-              OFFSET 0 3 0
-            }
-          }
-        }
-        MOTION
-        Frames: 4
-        Frame Time: 0.1
-        0 10 0 0 0 0 0 0 0
-        1 10 0 90 0 0 0 45 0
-        2 10 0 0 30 0 10 20 30
-        3 11 1 10 20 30 40 50 60
-        """;
+    private static string Walk => TestBvh.WalkingArm().ToString();
 
     private static BvhData Data() => BvhParser.ParseText(Walk, "walk.bvh");
 
