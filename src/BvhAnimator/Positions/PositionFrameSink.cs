@@ -10,10 +10,7 @@ namespace BvhAnimator.Positions;
 /// </remarks>
 public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
 {
-    private readonly Func<BvhSkeleton, double, string, BvhPositionWriter>? _open;
-    private BvhPositionWriter? _writer;
-    private ForwardKinematics? _kinematics;
-    private Vector3d[] _positions = [];
+    private readonly PoseSinkState<BvhPositionWriter, Vector3d> _state;
 
     /// <summary>Creates the sink.</summary>
     /// <param name="writer">The writer, made for the source's skeleton (after any edits) and frame time; <see cref="BvhPositionWriter.Complete"/> is called by <see cref="Complete"/>.</param>
@@ -22,9 +19,7 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
     public PositionFrameSink(BvhPositionWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        _writer = writer;
-        TranslationMode = Guard.Defined(translationMode);
+        _state = new(writer, translationMode);
     }
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
@@ -36,17 +31,17 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     {
         ArgumentNullException.ThrowIfNull(destination);
         ArgumentNullException.ThrowIfNull(options);
-        TranslationMode = options.TranslationMode;
-        _open = (skeleton, frameTime, sourceName) =>
-            BvhPositionWriter.Create(options.Format, destination, skeleton, frameTime, sourceName, options.Precision, nodes);
+        _state = new(
+            (skeleton, frameTime, sourceName) => BvhPositionWriter.Create(options.Format, destination, skeleton, frameTime, sourceName, options.Precision, nodes),
+            options.TranslationMode);
     }
 
     /// <summary>The writer the positions go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
     /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public BvhPositionWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
+    public BvhPositionWriter Writer => _state.Writer;
 
     /// <summary>How position channels combine with OFFSETs.</summary>
-    public BvhTranslationMode TranslationMode { get; }
+    public BvhTranslationMode TranslationMode => _state.TranslationMode;
 
     bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
 
@@ -63,22 +58,15 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
-    {
-        ArgumentNullException.ThrowIfNull(skeleton);
-        ArgumentNullException.ThrowIfNull(sourceName);
-        _writer ??= _open!(skeleton, frameTime, sourceName);
-        _kinematics = new ForwardKinematics(skeleton, TranslationMode);
-        _positions = new Vector3d[_kinematics.NodeCount];
-    }
+        => _state.Begin(skeleton, frameTime, sourceName);
 
     /// <inheritdoc/>
     /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called.</exception>
     /// <exception cref="BvhOverflowException">A position or the time is not finite.</exception>
     public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
     {
-        ForwardKinematics kinematics = _kinematics ?? throw new InvalidOperationException("Begin was not called.");
-        kinematics.ComputePositions(values, _positions);
-        Writer.WriteFrame(index, time, _positions);
+        _state.Kinematics.ComputePositions(values, _state.Pose);
+        Writer.WriteFrame(index, time, _state.Pose);
     }
 
     /// <inheritdoc/>
@@ -90,7 +78,7 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     }
 
     IFrameFormatter IParallelFrameSink.CreateFormatter() =>
-        new Formatter(Writer, new ForwardKinematics(_kinematics?.Skeleton ?? Writer.Skeleton, TranslationMode));
+        new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 

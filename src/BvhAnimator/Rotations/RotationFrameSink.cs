@@ -9,18 +9,14 @@ namespace BvhAnimator.Rotations;
 /// </remarks>
 public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
 {
-    private readonly Func<BvhSkeleton, double, string, RotationWriter>? _open;
-    private RotationWriter? _writer;
-    private ForwardKinematics? _kinematics;
-    private QuaternionD[] _rotations = [];
+    private readonly PoseSinkState<RotationWriter, QuaternionD> _state;
 
     /// <summary>Creates the sink.</summary>
     /// <param name="writer">The writer, made for the source's skeleton; <see cref="RotationWriter.Complete"/> is called by <see cref="Complete"/>. It is not disposed with the sink.</param>
     /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
     public RotationFrameSink(RotationWriter writer)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        _writer = writer;
+        _state = new(writer, BvhTranslationMode.Replace);
     }
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name, and disposes it with itself.</summary>
@@ -31,12 +27,12 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     public RotationFrameSink(Stream destination, RotationWriteOptions? options, NodeSelection? nodes = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
-        _open = (skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options, nodes);
+        _state = new((skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options, nodes), BvhTranslationMode.Replace);
     }
 
     /// <summary>The writer the rotations go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
     /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public RotationWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
+    public RotationWriter Writer => _state.Writer;
 
     bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
 
@@ -45,22 +41,15 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
-    {
-        ArgumentNullException.ThrowIfNull(skeleton);
-        ArgumentNullException.ThrowIfNull(sourceName);
-        _writer ??= _open!(skeleton, frameTime, sourceName);
-        _kinematics = new ForwardKinematics(skeleton);
-        _rotations = new QuaternionD[_kinematics.NodeCount];
-    }
+        => _state.Begin(skeleton, frameTime, sourceName);
 
     /// <inheritdoc/>
     /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called.</exception>
     /// <exception cref="BvhOverflowException">The time is not finite.</exception>
     public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
     {
-        ForwardKinematics kinematics = _kinematics ?? throw new InvalidOperationException("Begin was not called.");
-        kinematics.ComputeLocalRotations(values, _rotations);
-        Writer.WriteFrame(index, time, _rotations);
+        _state.Kinematics.ComputeLocalRotations(values, _state.Pose);
+        Writer.WriteFrame(index, time, _state.Pose);
     }
 
     /// <inheritdoc/>
@@ -69,13 +58,13 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     /// <summary>Disposes the writer the sink made for a stream; a writer given to the constructor belongs to the caller.</summary>
     public void Dispose()
     {
-        if (_open is not null)
+        if (_state.OwnsWriter)
         {
-            _writer?.Dispose();
+            _state.WriterOrNull?.Dispose();
         }
     }
 
-    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(Writer, new ForwardKinematics(_kinematics?.Skeleton ?? Writer.Skeleton));
+    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 

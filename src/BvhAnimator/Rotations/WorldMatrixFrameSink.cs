@@ -6,10 +6,7 @@ namespace BvhAnimator.Rotations;
 /// <remarks>Feed it with <see cref="FramePipeline.Run"/>; each frame is written with its index and time (<c>Index * FrameTime</c> seconds).</remarks>
 public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
 {
-    private readonly Func<BvhSkeleton, double, string, WorldMatrixWriter>? _open;
-    private WorldMatrixWriter? _writer;
-    private ForwardKinematics? _kinematics;
-    private Matrix4d[] _world = [];
+    private readonly PoseSinkState<WorldMatrixWriter, Matrix4d> _state;
 
     /// <summary>Creates the sink.</summary>
     /// <param name="writer">The writer, made for the source's skeleton; <see cref="WorldMatrixWriter.Complete"/> is called by <see cref="Complete"/>.</param>
@@ -18,9 +15,7 @@ public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
     public WorldMatrixFrameSink(WorldMatrixWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
-        ArgumentNullException.ThrowIfNull(writer);
-        _writer = writer;
-        TranslationMode = Guard.Defined(translationMode);
+        _state = new(writer, translationMode);
     }
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
@@ -32,16 +27,17 @@ public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
     {
         ArgumentNullException.ThrowIfNull(destination);
         ArgumentNullException.ThrowIfNull(options);
-        TranslationMode = options.TranslationMode;
-        _open = (skeleton, frameTime, sourceName) => new WorldMatrixWriter(destination, skeleton, frameTime, sourceName, options.Format, options.Precision, nodes);
+        _state = new(
+            (skeleton, frameTime, sourceName) => new WorldMatrixWriter(destination, skeleton, frameTime, sourceName, options.Format, options.Precision, nodes),
+            options.TranslationMode);
     }
 
     /// <summary>The writer the matrices go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
     /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public WorldMatrixWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
+    public WorldMatrixWriter Writer => _state.Writer;
 
     /// <summary>How position channels combine with OFFSETs.</summary>
-    public BvhTranslationMode TranslationMode { get; }
+    public BvhTranslationMode TranslationMode => _state.TranslationMode;
 
     bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
 
@@ -50,22 +46,15 @@ public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
-    {
-        ArgumentNullException.ThrowIfNull(skeleton);
-        ArgumentNullException.ThrowIfNull(sourceName);
-        _writer ??= _open!(skeleton, frameTime, sourceName);
-        _kinematics = new ForwardKinematics(skeleton, TranslationMode);
-        _world = new Matrix4d[_kinematics.NodeCount];
-    }
+        => _state.Begin(skeleton, frameTime, sourceName);
 
     /// <inheritdoc/>
     /// <exception cref="InvalidOperationException"><see cref="Begin"/> was not called.</exception>
     /// <exception cref="BvhOverflowException">A matrix element or the time is not finite.</exception>
     public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
     {
-        ForwardKinematics kinematics = _kinematics ?? throw new InvalidOperationException("Begin was not called.");
-        kinematics.ComputeWorldMatrices(values, _world);
-        Writer.WriteFrame(index, time, _world);
+        _state.Kinematics.ComputeWorldMatrices(values, _state.Pose);
+        Writer.WriteFrame(index, time, _state.Pose);
     }
 
     /// <inheritdoc/>
@@ -77,7 +66,7 @@ public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
     }
 
     IFrameFormatter IParallelFrameSink.CreateFormatter() =>
-        new Formatter(Writer, new ForwardKinematics(_kinematics?.Skeleton ?? Writer.Skeleton, TranslationMode));
+        new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 
