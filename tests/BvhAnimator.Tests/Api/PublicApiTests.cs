@@ -10,7 +10,8 @@ namespace BvhAnimator.Tests;
 /// </summary>
 /// <remarks>
 /// To update the snapshot after a deliberate change, run the test with <c>BVHANIMATOR_UPDATE_API=1</c>: it rewrites the file
-/// (and still fails once, so that the change is seen). The file received is also written to the test output folder.
+/// (and still fails once, so that the change is seen). Nothing else is written: the test runs beside others that watch the
+/// output folder for strays.
 /// </remarks>
 public sealed class PublicApiTests
 {
@@ -23,7 +24,6 @@ public sealed class PublicApiTests
     {
         string actual = Describe(typeof(BvhData).Assembly);
         string path = Path.Combine(TestPaths.RepoRoot, "tests", "BvhAnimator.Tests", "Api", SnapshotName);
-        File.WriteAllText(Path.Combine(AppContext.BaseDirectory, "BvhAnimator.api.received.txt"), actual);
         string expected = File.Exists(path) ? File.ReadAllText(path).ReplaceLineEndings("\n") : "";
         if (expected != actual && Environment.GetEnvironmentVariable("BVHANIMATOR_UPDATE_API") == "1")
         {
