@@ -176,9 +176,9 @@ public sealed class BvhResampler
                     }
                 }
 
-                var qa = QuaternionD.FromEuler(order, a[columns[0]], a[columns[1]], a[columns[2]]);
-                var qb = QuaternionD.FromEuler(order, b[columns[0]], b[columns[1]], b[columns[2]]);
-                (double x, double y, double z) = QuaternionD.Slerp(qa, qb, w).ToEuler(order);
+                Quaterniond qa = EulerAngles.ToQuaternion(order, a[columns[0]], a[columns[1]], a[columns[2]]);
+                Quaterniond qb = EulerAngles.ToQuaternion(order, b[columns[0]], b[columns[1]], b[columns[2]]);
+                (double x, double y, double z) = EulerAngles.FromQuaternion(Quaterniond.Slerp(qa, qb, w), order);
                 target[columns[0]] = x;
                 target[columns[1]] = y;
                 target[columns[2]] = z;

@@ -38,7 +38,7 @@ public sealed partial class ForwardKinematics
     /// <c>ToMatrix()</c> of it is the rotation block of <see cref="ComputeLocalMatrix"/>.
     /// </remarks>
     /// <exception cref="ArgumentException">A buffer is too short.</exception>
-    public void ComputeLocalRotations(ReadOnlySpan<double> frame, Span<QuaternionD> rotations)
+    public void ComputeLocalRotations(ReadOnlySpan<double> frame, Span<Quaterniond> rotations)
     {
         CheckFrame(frame);
         CheckBuffer(rotations.Length, nameof(rotations));
@@ -50,12 +50,12 @@ public sealed partial class ForwardKinematics
 
     /// <summary>Computes every node's local rotation for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
     /// <param name="frame">The 0-based frame number.</param>
-    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/> gives them.</returns>
+    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them.</returns>
     /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public QuaternionD[] ComputeLocalRotations(int frame)
+    public Quaterniond[] ComputeLocalRotations(int frame)
     {
-        var rotations = new QuaternionD[NodeCount];
+        var rotations = new Quaterniond[NodeCount];
         ComputeLocalRotations(FrameValues(frame), rotations);
         return rotations;
     }
@@ -69,7 +69,7 @@ public sealed partial class ForwardKinematics
     /// <see cref="ComputeWorldMatrices(ReadOnlySpan{double}, Span{Matrix4d})"/> to rounding; the sign is the product's.
     /// </remarks>
     /// <exception cref="ArgumentException">A buffer is too short.</exception>
-    public void ComputeWorldRotations(ReadOnlySpan<double> frame, Span<QuaternionD> rotations)
+    public void ComputeWorldRotations(ReadOnlySpan<double> frame, Span<Quaterniond> rotations)
     {
         ComputeLocalRotations(frame, rotations);
         ComposeWorldRotations(rotations);
@@ -77,12 +77,12 @@ public sealed partial class ForwardKinematics
 
     /// <summary>Computes every node's world rotation for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
     /// <param name="frame">The 0-based frame number.</param>
-    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{QuaternionD})"/> gives them.</returns>
+    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them.</returns>
     /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public QuaternionD[] ComputeWorldRotations(int frame)
+    public Quaterniond[] ComputeWorldRotations(int frame)
     {
-        var rotations = new QuaternionD[NodeCount];
+        var rotations = new Quaterniond[NodeCount];
         ComputeWorldRotations(FrameValues(frame), rotations);
         return rotations;
     }
@@ -116,7 +116,7 @@ public sealed partial class ForwardKinematics
     }
 
     /// <summary>Turns local rotations, by node index, into world rotations in place: <c>world = parent world * local</c>.</summary>
-    internal void ComposeWorldRotations(Span<QuaternionD> rotations)
+    internal void ComposeWorldRotations(Span<Quaterniond> rotations)
     {
         for (int i = 0; i < NodeCount; i++)
         {

@@ -22,8 +22,8 @@ namespace BvhAnimator;
 /// An instance keeps a scratch buffer of world transforms (3x4 affine rows), so use one instance per thread.
 /// </para>
 /// <para>
-/// Rotations are also given as unit quaternions (<see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>,
-/// <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>), and the <c>T</c> of each local
+/// Rotations are also given as unit quaternions (<see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>,
+/// <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>), and the <c>T</c> of each local
 /// transform as a vector (<see cref="ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>), so a local
 /// pose needs no matrix inverse.
 /// </para>
@@ -344,16 +344,16 @@ public sealed partial class ForwardKinematics
     }
 
     /// <summary>The <c>R</c> of node <paramref name="index"/>'s <c>M = T * R</c> as the product of its rotation channels' quaternions in listed order.</summary>
-    internal QuaternionD LocalRotation(ReadOnlySpan<double> frame, int index)
+    internal Quaterniond LocalRotation(ReadOnlySpan<double> frame, int index)
     {
-        QuaternionD q = QuaternionD.Identity;
+        Quaterniond q = Quaterniond.Identity;
         BvhChannel[] channels = _channels[index];
         int column = _channelStart[index];
         for (int k = 0; k < channels.Length; k++)
         {
             if (channels[k].IsRotation())
             {
-                q *= QuaternionD.AboutAxis(channels[k].Axis(), frame[column + k]);
+                q *= Quaterniond.AboutAxis(channels[k].Axis(), frame[column + k]);
             }
         }
 

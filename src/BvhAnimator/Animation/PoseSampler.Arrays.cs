@@ -25,20 +25,20 @@ public sealed partial class PoseSampler
 
     /// <summary>Computes every node's local rotation at playback time <paramref name="time"/>.</summary>
     /// <param name="time">Playback time in seconds.</param>
-    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="SampleLocalRotations(double, Span{QuaternionD})"/> gives them.</returns>
-    public QuaternionD[] SampleLocalRotations(double time)
+    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="SampleLocalRotations(double, Span{Quaterniond})"/> gives them.</returns>
+    public Quaterniond[] SampleLocalRotations(double time)
     {
-        var result = new QuaternionD[NodeCount];
+        var result = new Quaterniond[NodeCount];
         SampleLocalRotations(time, result);
         return result;
     }
 
     /// <summary>Computes every node's world rotation at playback time <paramref name="time"/>.</summary>
     /// <param name="time">Playback time in seconds.</param>
-    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="SampleWorldRotations(double, Span{QuaternionD})"/> gives them.</returns>
-    public QuaternionD[] SampleWorldRotations(double time)
+    /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="SampleWorldRotations(double, Span{Quaterniond})"/> gives them.</returns>
+    public Quaterniond[] SampleWorldRotations(double time)
     {
-        var result = new QuaternionD[NodeCount];
+        var result = new Quaterniond[NodeCount];
         SampleWorldRotations(time, result);
         return result;
     }

@@ -23,8 +23,8 @@ public sealed partial class PoseSampler
     private readonly BvhData _data;
     private readonly ForwardKinematics _kinematics;
     private readonly int[] _parents;
-    private readonly QuaternionD[] _rotations;
-    private readonly QuaternionD[] _nextRotations;
+    private readonly Quaterniond[] _rotations;
+    private readonly Quaterniond[] _nextRotations;
     private readonly Vector3d[] _translations;
     private readonly Vector3d[] _nextTranslations;
     private readonly Matrix4d[] _world;
@@ -45,8 +45,8 @@ public sealed partial class PoseSampler
         _kinematics = new ForwardKinematics(data, translationMode);
         int count = _kinematics.NodeCount;
         _parents = data.Skeleton.ParentIndices;
-        _rotations = new QuaternionD[count];
-        _nextRotations = new QuaternionD[count];
+        _rotations = new Quaterniond[count];
+        _nextRotations = new Quaterniond[count];
         _translations = new Vector3d[count];
         _nextTranslations = new Vector3d[count];
         _world = new Matrix4d[count];
@@ -133,19 +133,19 @@ public sealed partial class PoseSampler
     /// <summary>Computes every node's local rotation, the <c>R</c> of <c>M = T * R</c>, at playback time <paramref name="time"/>.</summary>
     /// <param name="time">Playback time in seconds.</param>
     /// <param name="rotations">Receives <see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>:
-    /// at a frame those of <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>,
+    /// at a frame those of <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>,
     /// between frames their SLERP (or the nearest frame's).</param>
-    public void SampleLocalRotations(double time, Span<QuaternionD> rotations)
+    public void SampleLocalRotations(double time, Span<Quaterniond> rotations)
     {
         _kinematics.CheckBuffer(rotations.Length, nameof(rotations));
         SampleLocal(time);
         _rotations.CopyTo(rotations);
     }
 
-    /// <summary>Computes every node's world rotation at playback time <paramref name="time"/>: <c>parent world * local</c> of <see cref="SampleLocalRotations(double, Span{QuaternionD})"/>.</summary>
+    /// <summary>Computes every node's world rotation at playback time <paramref name="time"/>: <c>parent world * local</c> of <see cref="SampleLocalRotations(double, Span{Quaterniond})"/>.</summary>
     /// <param name="time">Playback time in seconds.</param>
     /// <param name="rotations">Receives <see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>; the rotation of <see cref="SampleWorldMatrices(double, Span{Matrix4d})"/> to rounding.</param>
-    public void SampleWorldRotations(double time, Span<QuaternionD> rotations)
+    public void SampleWorldRotations(double time, Span<Quaterniond> rotations)
     {
         SampleLocalRotations(time, rotations);
         _kinematics.ComposeWorldRotations(rotations);
@@ -202,7 +202,7 @@ public sealed partial class PoseSampler
         double w = bracket.Weight;
         for (int i = 0; i < NodeCount; i++)
         {
-            _rotations[i] = QuaternionD.Slerp(_rotations[i], _nextRotations[i], w);
+            _rotations[i] = Quaterniond.Slerp(_rotations[i], _nextRotations[i], w);
             _translations[i] = Vector3d.Lerp(_translations[i], _nextTranslations[i], w);
         }
 

@@ -152,10 +152,10 @@ public sealed class SampledFrameSource : FrameSource
     /// <exception cref="BvhOverflowException">A position is not finite.</exception>
     public void ComputePositions(Span<Vector3d> positions) => _sampler.SamplePositions(Current(), positions);
 
-    /// <summary>Computes every node's local rotation of the current frame, as <see cref="PoseSampler.SampleLocalRotations(double, Span{QuaternionD})"/> at <see cref="SampleTime"/>.</summary>
+    /// <summary>Computes every node's local rotation of the current frame, as <see cref="PoseSampler.SampleLocalRotations(double, Span{Quaterniond})"/> at <see cref="SampleTime"/>.</summary>
     /// <param name="rotations">Receives <see cref="PoseSampler.NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>.</param>
     /// <exception cref="InvalidOperationException">There is no current frame.</exception>
-    public void ComputeLocalRotations(Span<QuaternionD> rotations) => _sampler.SampleLocalRotations(Current(), rotations);
+    public void ComputeLocalRotations(Span<Quaterniond> rotations) => _sampler.SampleLocalRotations(Current(), rotations);
 
     private double Current() => _current ? SampleTime : throw new InvalidOperationException("There is no current frame: call MoveNext first.");
 }

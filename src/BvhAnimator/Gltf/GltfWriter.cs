@@ -13,7 +13,7 @@ namespace BvhAnimator.Gltf;
 /// <b>Animation.</b> One animation named after the source file. Key times are <c>frame * FrameTime</c> seconds
 /// (0-based frames) as float32, with <c>min</c> and <c>max</c>. Every joint with rotation channels has a LINEAR
 /// <c>rotation</c> sampler: the unit quaternion (x, y, z, w) of its rotation channels composed in CHANNELS order,
-/// exactly <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>, made
+/// exactly <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>, made
 /// sign-continuous from frame to frame. Every joint with position channels (the root or any other) has a LINEAR
 /// <c>translation</c> sampler: <see cref="ForwardKinematics.ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>
 /// under <see cref="GltfWriteOptions.TranslationMode"/>. So a viewer's world positions at a frame's time are

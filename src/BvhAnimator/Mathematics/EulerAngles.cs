@@ -2,7 +2,8 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
-/// <summary>Conversions between rotation matrices and Euler (Tait-Bryan) angles in degrees.</summary>
+/// <summary>Conversions between Euler (Tait-Bryan) angles in degrees and rotation matrices or quaternions: the one place for
+/// Euler angles in the library.</summary>
 /// <remarks>
 /// <para>
 /// For an <see cref="EulerOrder"/> with axes <c>(i, j, k)</c> the rotation is
@@ -84,14 +85,35 @@ public static class EulerAngles
 
     /// <summary>The rotation matrix of Euler angles in degrees.</summary>
     /// <param name="order">The order of the angles.</param>
-    /// <param name="first">The first angle in degrees, about <c>order.Axis(0)</c>.</param>
-    /// <param name="second">The second angle in degrees, about <c>order.Axis(1)</c>.</param>
-    /// <param name="third">The third angle in degrees, about <c>order.Axis(2)</c>.</param>
+    /// <param name="firstDegrees">The first angle in degrees, about <c>order.Axis(0)</c>.</param>
+    /// <param name="secondDegrees">The second angle in degrees, about <c>order.Axis(1)</c>.</param>
+    /// <param name="thirdDegrees">The third angle in degrees, about <c>order.Axis(2)</c>.</param>
     /// <returns><c>R_first(first) * R_second(second) * R_third(third)</c>, built from <see cref="MatrixUtils.RotateX(double)"/>,
     /// <see cref="MatrixUtils.RotateY(double)"/> and <see cref="MatrixUtils.RotateZ(double)"/>.</returns>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
-    public static Matrix4d ToMatrix(EulerOrder order, double first, double second, double third) =>
-        Rotate(order.Axis(0), first) * Rotate(order.Axis(1), second) * Rotate(order.Axis(2), third);
+    public static Matrix4d ToMatrix(EulerOrder order, double firstDegrees, double secondDegrees, double thirdDegrees) =>
+        Rotate(order.Axis(0), firstDegrees) * Rotate(order.Axis(1), secondDegrees) * Rotate(order.Axis(2), thirdDegrees);
+
+    /// <summary>The rotation of Euler angles in degrees, as a quaternion.</summary>
+    /// <param name="order">The order of the angles.</param>
+    /// <param name="firstDegrees">The first angle in degrees, about <c>order.Axis(0)</c>.</param>
+    /// <param name="secondDegrees">The second angle in degrees, about <c>order.Axis(1)</c>.</param>
+    /// <param name="thirdDegrees">The third angle in degrees, about <c>order.Axis(2)</c>.</param>
+    /// <returns>The unit quaternion of <c>R_first(first) * R_second(second) * R_third(third)</c>, with <see cref="Quaterniond.W"/> ≥ 0;
+    /// equal (to rounding) to <see cref="Quaterniond.CreateFromRotationMatrix"/> of <see cref="ToMatrix"/>, and exact at
+    /// multiples of 90 degrees.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
+    public static Quaterniond ToQuaternion(EulerOrder order, double firstDegrees, double secondDegrees, double thirdDegrees) =>
+        Quaterniond.FromEulerDegrees(order, firstDegrees, secondDegrees, thirdDegrees);
+
+    /// <summary>Extracts Euler angles in degrees from a rotation quaternion.</summary>
+    /// <param name="rotation">The rotation; a quaternion not of unit length stands for <c>q / |q|</c>.</param>
+    /// <param name="order">The order of the angles.</param>
+    /// <returns>The angles as <see cref="FromMatrix(in Matrix4d, EulerOrder)"/> returns them for the quaternion's matrix: the
+    /// inverse of <see cref="ToQuaternion"/> up to the choice of equivalent angles.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
+    public static (double First, double Second, double Third) FromQuaternion(Quaterniond rotation, EulerOrder order) =>
+        FromMatrix(rotation.ToMatrix(), order);
 
     private static Matrix4d Rotate(int axis, double degrees) => axis switch
     {

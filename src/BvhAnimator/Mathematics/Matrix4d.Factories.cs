@@ -63,7 +63,7 @@ public readonly partial struct Matrix4d
     /// <param name="radians">The angle in radians, counter-clockwise when the axis points at the viewer (right-handed).</param>
     /// <returns><c>R = c I + s [u]× + (1 - c) u uᵀ</c> with <c>u = axis / |axis|</c>; the same rotation as
     /// <see cref="MatrixUtils.RotateAroundAxis(Vector3d, double)"/> in degrees and as <see cref="CreateFromQuaternion"/>
-    /// of <see cref="QuaternionD.FromAxisAngle(Vector3d, double)"/>.</returns>
+    /// of <see cref="Quaterniond.CreateFromAxisAngle(Vector3d, double)"/>.</returns>
     /// <exception cref="ArgumentException"><paramref name="axis"/> is zero or not finite.</exception>
     public static Matrix4d CreateFromAxisAngle(Vector3d axis, double radians)
     {
@@ -86,10 +86,10 @@ public readonly partial struct Matrix4d
     /// <summary>The rotation matrix of a quaternion.</summary>
     /// <param name="quaternion">The rotation; one not of unit length gives the rotation of <c>q / |q|</c>, the zero quaternion the identity.</param>
     /// <returns>The rotation in the upper 3x3 block, the last row and column those of the identity.</returns>
-    /// <remarks>The column-vector matrix: <c>CreateFromQuaternion(q) * v</c> equals <see cref="QuaternionD.Rotate(Vector3d)"/>.</remarks>
-    public static Matrix4d CreateFromQuaternion(QuaternionD quaternion)
+    /// <remarks>The column-vector matrix: <c>CreateFromQuaternion(q) * v</c> equals <see cref="Quaterniond.Rotate(Vector3d)"/>.</remarks>
+    public static Matrix4d CreateFromQuaternion(Quaterniond quaternion)
     {
-        double n = QuaternionD.Dot(quaternion, quaternion);
+        double n = Quaterniond.Dot(quaternion, quaternion);
         double s = n > 0.0 ? 2.0 / n : 0.0;
         (double x, double y, double z, double w) = (quaternion.X, quaternion.Y, quaternion.Z, quaternion.W);
         double xs = x * s;

@@ -17,7 +17,7 @@ namespace BvhAnimator.Numpy;
 /// <c>rotation_nodes</c> (int64 [joints], the index in <c>names</c> of each joint of <c>local_rotations</c>: the selected nodes that are not End Sites);
 /// <c>frame_time</c> (float64 scalar, seconds per frame written); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"xyzw"</c> or <c>"wxyz"</c>);
 /// <c>positions</c> (float64 [frames, nodes, 3], as the <c>.npy</c>);
-/// <c>local_rotations</c> (float64 [frames, joints, 4], unit quaternions as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/>
+/// <c>local_rotations</c> (float64 [frames, joints, 4], unit quaternions as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>
 /// gives them: the <c>R</c> of <c>M = T * R</c>, relative to the joint's BVH parent, in <see cref="NumpyExportOptions.QuaternionOrder"/>).
 /// </para>
 /// <para>

@@ -28,7 +28,7 @@ public sealed class NumpyFrameSink : IFrameSink
     private int[] _nodes = [];
     private int[] _joints = [];
     private Vector3d[] _positions = [];
-    private QuaternionD[] _rotations = [];
+    private Quaterniond[] _rotations = [];
     private double[] _positionRow = [];
     private double[] _rotationRow = [];
     private NpzWriter? _npz;
@@ -100,7 +100,7 @@ public sealed class NumpyFrameSink : IFrameSink
             return;
         }
 
-        _rotations = new QuaternionD[skeleton.Joints.Count];
+        _rotations = new Quaterniond[skeleton.Joints.Count];
         _rotationRow = new double[_joints.Length * 4];
         _npz = new NpzWriter(_destination, _options.Compression);
         WriteSkeleton(_npz, skeleton, selection, _joints, frameTime, _options.QuaternionOrder);
@@ -233,7 +233,7 @@ public sealed class NumpyFrameSink : IFrameSink
     {
         for (int k = 0; k < _joints.Length; k++)
         {
-            QuaternionD q = _rotations[_joints[k]];
+            Quaterniond q = _rotations[_joints[k]];
             Span<double> target = _rotationRow.AsSpan(4 * k, 4);
             (target[0], target[1], target[2], target[3]) = wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
         }

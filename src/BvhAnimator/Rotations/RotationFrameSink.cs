@@ -9,7 +9,7 @@ namespace BvhAnimator.Rotations;
 /// </remarks>
 public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
 {
-    private readonly PoseSinkState<RotationWriter, QuaternionD> _state;
+    private readonly PoseSinkState<RotationWriter, Quaterniond> _state;
 
     /// <summary>Creates the sink.</summary>
     /// <param name="writer">The writer, made for the source's skeleton; <see cref="RotationWriter.Complete"/> is called by <see cref="Complete"/>. It is not disposed with the sink.</param>
@@ -71,8 +71,8 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     /// <summary>One worker's forward kinematics and rotation buffers.</summary>
     private sealed class Formatter(RotationWriter writer, ForwardKinematics kinematics) : IFrameFormatter
     {
-        private readonly QuaternionD[] _local = new QuaternionD[kinematics.NodeCount];
-        private readonly (QuaternionD[] World, double[] Values) _buffers = writer.CreateFormatBuffers();
+        private readonly Quaterniond[] _local = new Quaterniond[kinematics.NodeCount];
+        private readonly (Quaterniond[] World, double[] Values) _buffers = writer.CreateFormatBuffers();
 
         public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
         {

@@ -63,7 +63,7 @@ public sealed class RotationWriter : IDisposable
     private readonly int[] _joints;
     private readonly byte[][] _names;
     private readonly byte[][] _orders;
-    private readonly QuaternionD[] _world;
+    private readonly Quaterniond[] _world;
     private readonly double[] _values;
     private readonly Utf8Buffer? _buffer;
     private readonly Utf8JsonWriter? _json;
@@ -95,7 +95,7 @@ public sealed class RotationWriter : IDisposable
         Skeleton = skeleton;
         Options = options;
         _joints = _layout.Selection.IndexArray;
-        _world = new QuaternionD[skeleton.Joints.Count];
+        _world = new Quaterniond[skeleton.Joints.Count];
         _values = new double[_layout.ComponentCount];
         _orders = [.. _layout.Orders.Select(o => Encoding.UTF8.GetBytes(o.ToString()))];
         if (_format == RotationFormat.Json)
@@ -146,11 +146,11 @@ public sealed class RotationWriter : IDisposable
     /// <summary>Writes one frame's rotations.</summary>
     /// <param name="frame">The 0-based frame number.</param>
     /// <param name="time">The frame's time in seconds (not written by <see cref="RotationFormat.Npz"/>, but checked all the same).</param>
-    /// <param name="localRotations">Every node's local rotation, by <see cref="BvhJoint.Index"/>, as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{QuaternionD})"/> gives them; world rotations are composed from them.</param>
+    /// <param name="localRotations">Every node's local rotation, by <see cref="BvhJoint.Index"/>, as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them; world rotations are composed from them.</param>
     /// <exception cref="ArgumentException"><paramref name="localRotations"/> holds fewer rotations than the skeleton has nodes.</exception>
     /// <exception cref="BvhOverflowException">The time is not finite.</exception>
     /// <exception cref="IOException">Npz: a temporary file cannot be written (a full disk).</exception>
-    public void WriteFrame(int frame, double time, ReadOnlySpan<QuaternionD> localRotations)
+    public void WriteFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations)
     {
         _kinematics.CheckBuffer(localRotations.Length, nameof(localRotations));
         BvhOverflowException.CheckTime(time, frame);
@@ -197,11 +197,11 @@ public sealed class RotationWriter : IDisposable
     /// <summary>Discards an unfinished <c>.npz</c>'s temporary files; nothing for the other formats. The output is not closed.</summary>
     public void Dispose() => _npz?.Dispose();
 
-    private static QuaternionD Rotation(RotationSpace space, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, int node) =>
+    private static Quaterniond Rotation(RotationSpace space, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Quaterniond> world, int node) =>
         space == RotationSpace.World ? world[node] : local[node];
 
     /// <summary>Composes the world rotations into <paramref name="world"/> when a space written needs them.</summary>
-    private void ComposeWorld(ReadOnlySpan<QuaternionD> local, Span<QuaternionD> world)
+    private void ComposeWorld(ReadOnlySpan<Quaterniond> local, Span<Quaterniond> world)
     {
         if (_layout.NeedsWorld)
         {
@@ -224,7 +224,7 @@ public sealed class RotationWriter : IDisposable
     /// <param name="world">Room for every node's world rotation.</param>
     /// <param name="values">Room for one rotation's components.</param>
     /// <param name="sink">Where the bytes go.</param>
-    internal void FormatFrame(int frame, double time, ReadOnlySpan<QuaternionD> localRotations, QuaternionD[] world, double[] values, Utf8Buffer sink)
+    internal void FormatFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations, Quaterniond[] world, double[] values, Utf8Buffer sink)
     {
         BvhOverflowException.CheckTime(time, frame);
         ComposeWorld(localRotations, world);
@@ -242,7 +242,7 @@ public sealed class RotationWriter : IDisposable
     internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer!.Append(bytes);
 
     /// <summary>Buffers of the right size for <see cref="FormatFrame"/>: every node's world rotation, one rotation's components.</summary>
-    internal (QuaternionD[] World, double[] Values) CreateFormatBuffers() => (new QuaternionD[_world.Length], new double[_values.Length]);
+    internal (Quaterniond[] World, double[] Values) CreateFormatBuffers() => (new Quaterniond[_world.Length], new double[_values.Length]);
 
     private bool IsEuler => _layout.Representation == RotationRepresentation.Euler;
 
@@ -325,7 +325,7 @@ public sealed class RotationWriter : IDisposable
         npz.WriteArray(name, NpyDataType.Unicode(value.Length), [], writer => writer.Write(value));
 
     /// <summary>One row of each growing array: the frame number, then per space every joint's components (the numbers the CSV rounds).</summary>
-    private void WriteNpzFrame(int frame, ReadOnlySpan<QuaternionD> local)
+    private void WriteNpzFrame(int frame, ReadOnlySpan<Quaterniond> local)
     {
         _frameRows!.WriteRow([(long)frame]);
         int count = _layout.ComponentCount;
@@ -341,7 +341,7 @@ public sealed class RotationWriter : IDisposable
         }
     }
 
-    private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<QuaternionD> local)
+    private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<Quaterniond> local)
     {
         json.WriteStartObject();
         json.WriteNumber("frame", frame);
@@ -368,7 +368,7 @@ public sealed class RotationWriter : IDisposable
         JsonNumbers.FlushIfFull(json);
     }
 
-    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, double[] values)
+    private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Quaterniond> world, double[] values)
     {
         Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
         prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
@@ -398,7 +398,7 @@ public sealed class RotationWriter : IDisposable
         }
     }
 
-    private void WriteTextFrame(Utf8Buffer text, int frame, double time, ReadOnlySpan<QuaternionD> local, ReadOnlySpan<QuaternionD> world, double[] values)
+    private void WriteTextFrame(Utf8Buffer text, int frame, double time, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Quaterniond> world, double[] values)
     {
         Span<byte> number = stackalloc byte[FixedFormatter.MaxLength];
         text.Append(Encoding.UTF8.GetBytes(string.Create(CultureInfo.InvariantCulture, $"Frame {frame} (t = ")));

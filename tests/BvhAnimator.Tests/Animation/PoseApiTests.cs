@@ -22,18 +22,18 @@ public sealed class PoseApiTests
     {
         var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
 
-        QuaternionD[] frame0 = kinematics.ComputeLocalRotations(0);
-        QuaternionD[] frame1 = kinematics.ComputeLocalRotations(1);
-        QuaternionD[] frame2 = kinematics.ComputeLocalRotations(2);
+        Quaterniond[] frame0 = kinematics.ComputeLocalRotations(0);
+        Quaterniond[] frame1 = kinematics.ComputeLocalRotations(1);
+        Quaterniond[] frame2 = kinematics.ComputeLocalRotations(2);
 
-        AssertQuaternion(new QuaternionD(0, 0, s_half, s_half), frame0[0], "frame 0 Hips: Rz(90)");
-        Assert.Equal(QuaternionD.Identity, frame0[1]);
-        Assert.Equal(QuaternionD.Identity, frame0[2]);
-        AssertQuaternion(new QuaternionD(s_half, 0, 0, s_half), frame1[0], "frame 1 Hips: Rx(90)");
-        AssertQuaternion(new QuaternionD(0, s_half, 0, s_half), frame1[1], "frame 1 Arm: Ry(90)");
+        AssertQuaternion(new Quaterniond(0, 0, s_half, s_half), frame0[0], "frame 0 Hips: Rz(90)");
+        Assert.Equal(Quaterniond.Identity, frame0[1]);
+        Assert.Equal(Quaterniond.Identity, frame0[2]);
+        AssertQuaternion(new Quaterniond(s_half, 0, 0, s_half), frame1[0], "frame 1 Hips: Rx(90)");
+        AssertQuaternion(new Quaterniond(0, s_half, 0, s_half), frame1[1], "frame 1 Arm: Ry(90)");
 
         // qz(90) * qx(90) = (½, ½, ½, ½), 120° about (1, 1, 1); the other order would give (½, -½, ½, ½).
-        AssertQuaternion(new QuaternionD(0.5, 0.5, 0.5, 0.5), frame2[1], "frame 2 Arm: Rz(90) Rx(90)");
+        AssertQuaternion(new Quaterniond(0.5, 0.5, 0.5, 0.5), frame2[1], "frame 2 Arm: Rz(90) Rx(90)");
     }
 
     [Fact]
@@ -41,12 +41,12 @@ public sealed class PoseApiTests
     {
         var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
 
-        QuaternionD[] world = kinematics.ComputeWorldRotations(1);
-        QuaternionD[] local = kinematics.ComputeLocalRotations(1);
+        Quaterniond[] world = kinematics.ComputeWorldRotations(1);
+        Quaterniond[] local = kinematics.ComputeLocalRotations(1);
 
         // qx(90) * qy(90) = (½, ½, ½, ½) by hand.
-        AssertQuaternion(new QuaternionD(s_half, 0, 0, s_half), world[0], "Hips");
-        AssertQuaternion(new QuaternionD(0.5, 0.5, 0.5, 0.5), world[1], "Arm");
+        AssertQuaternion(new Quaterniond(s_half, 0, 0, s_half), world[0], "Hips");
+        AssertQuaternion(new Quaterniond(0.5, 0.5, 0.5, 0.5), world[1], "Arm");
         AssertQuaternion(world[0] * local[1], world[1], "Arm = Hips world * Arm local");
         AssertQuaternion(world[1], world[2], "End Site, no rotation channels");
     }
@@ -93,7 +93,7 @@ public sealed class PoseApiTests
         Assert.Throws<InvalidOperationException>(() => fromSkeleton.ComputePositions(0));
         Assert.Throws<ArgumentOutOfRangeException>(() => fromData.ComputeWorldMatrices(3));
         Assert.Throws<ArgumentOutOfRangeException>(() => fromData.ComputeLocalRotations(-1));
-        Assert.Throws<ArgumentException>(() => fromData.ComputeWorldRotations(data.GetFrame(0), new QuaternionD[2]));
+        Assert.Throws<ArgumentException>(() => fromData.ComputeWorldRotations(data.GetFrame(0), new Quaterniond[2]));
         Assert.Throws<ArgumentException>(() => fromData.ComputeLocalTranslations(data.GetFrame(0)[..5], new Vector3d[3]));
     }
 
@@ -102,14 +102,14 @@ public sealed class PoseApiTests
     {
         var sampler = new PoseSampler(BvhParser.ParseText(Tiny));
 
-        QuaternionD[] local = sampler.SampleLocalRotations(0.25);
+        Quaterniond[] local = sampler.SampleLocalRotations(0.25);
         Vector3d[] translations = sampler.SampleLocalTranslations(0.25);
-        QuaternionD[] world = sampler.SampleWorldRotations(0.25);
+        Quaterniond[] world = sampler.SampleWorldRotations(0.25);
 
         // Halfway between qz(90) and qx(90) (60° apart in 4D) is their normalized sum (1, 0, 1, 2) / √6.
         double k = 1.0 / Math.Sqrt(6.0);
-        AssertQuaternion(new QuaternionD(k, 0, k, 2 * k), local[0], "Hips");
-        AssertQuaternion(QuaternionD.FromAxisAngle(Vector3d.UnitY, 45), local[1], "Arm: half of Ry(90)");
+        AssertQuaternion(new Quaterniond(k, 0, k, 2 * k), local[0], "Hips");
+        AssertQuaternion(Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(45)), local[1], "Arm: half of Ry(90)");
         Approx.Equal(new Vector3d(2, 2.5, 3), translations[0], Tol, "Hips translation");
         AssertQuaternion(local[0] * local[1], world[1], "Arm world");
     }
@@ -139,7 +139,7 @@ public sealed class PoseApiTests
 
         Assert.Equal(positions, sampler.SamplePositions(0.7));
         Assert.Equal(matrices, sampler.SampleWorldMatrices(0.7));
-        Assert.Throws<ArgumentException>(() => sampler.SampleLocalRotations(0.7, new QuaternionD[1]));
+        Assert.Throws<ArgumentException>(() => sampler.SampleLocalRotations(0.7, new Quaterniond[1]));
     }
 
     [Theory]
@@ -151,8 +151,8 @@ public sealed class PoseApiTests
         for (int frame = 0; frame < data.FrameCount; frame += Math.Max(1, data.FrameCount / 4))
         {
             Matrix4d[] world = kinematics.ComputeWorldMatrices(frame);
-            QuaternionD[] worldRotations = kinematics.ComputeWorldRotations(frame);
-            QuaternionD[] localRotations = kinematics.ComputeLocalRotations(frame);
+            Quaterniond[] worldRotations = kinematics.ComputeWorldRotations(frame);
+            Quaterniond[] localRotations = kinematics.ComputeLocalRotations(frame);
             Vector3d[] translations = kinematics.ComputeLocalTranslations(frame);
             Vector3d[] positions = kinematics.ComputePositions(frame);
             for (int i = 0; i < kinematics.NodeCount; i++)
@@ -176,7 +176,7 @@ public sealed class PoseApiTests
         {
             double time = (k + 0.37) * Math.Max(1, data.FrameCount / 4) * data.FrameTime;
             Matrix4d[] world = sampler.SampleWorldMatrices(time);
-            QuaternionD[] rotations = sampler.SampleWorldRotations(time);
+            Quaterniond[] rotations = sampler.SampleWorldRotations(time);
             for (int i = 0; i < sampler.NodeCount; i++)
             {
                 AssertRotationBlock(world[i], rotations[i].ToMatrix(), $"{file} t={time} node {i}");
@@ -184,7 +184,7 @@ public sealed class PoseApiTests
         }
     }
 
-    private static void AssertQuaternion(QuaternionD expected, QuaternionD actual, string what) =>
+    private static void AssertQuaternion(Quaterniond expected, Quaterniond actual, string what) =>
         Assert.True(expected.ApproximatelyEquals(actual, Tol), $"{what}: expected {expected}, got {actual}");
 
     private static void AssertRotationBlock(in Matrix4d expected, in Matrix4d actual, string what)

@@ -24,13 +24,13 @@ internal sealed class GltfTestReader
         Array.Fill(_parents, -1);
         Names = new string[NodeCount];
         Translations = new Vector3d[NodeCount];
-        Rotations = new QuaternionD[NodeCount];
+        Rotations = new Quaterniond[NodeCount];
         for (int i = 0; i < NodeCount; i++)
         {
             JsonElement node = nodes[i];
             Names[i] = node.TryGetProperty("name", out JsonElement name) ? name.GetString()! : "";
             Translations[i] = node.TryGetProperty("translation", out JsonElement t) ? new Vector3d(t[0].GetDouble(), t[1].GetDouble(), t[2].GetDouble()) : Vector3d.Zero;
-            Rotations[i] = node.TryGetProperty("rotation", out JsonElement r) ? new QuaternionD(r[0].GetDouble(), r[1].GetDouble(), r[2].GetDouble(), r[3].GetDouble()) : QuaternionD.Identity;
+            Rotations[i] = node.TryGetProperty("rotation", out JsonElement r) ? new Quaterniond(r[0].GetDouble(), r[1].GetDouble(), r[2].GetDouble(), r[3].GetDouble()) : Quaterniond.Identity;
             if (node.TryGetProperty("children", out JsonElement children))
             {
                 foreach (JsonElement c in children.EnumerateArray())
@@ -67,7 +67,7 @@ internal sealed class GltfTestReader
     public Vector3d[] Translations { get; }
 
     /// <summary>Each node's static rotation.</summary>
-    public QuaternionD[] Rotations { get; }
+    public Quaterniond[] Rotations { get; }
 
     /// <summary>The node's parent index, or -1.</summary>
     public int ParentOf(int node) => _parents[node];
@@ -155,7 +155,7 @@ internal sealed class GltfTestReader
     private Matrix4d[] Evaluate(Func<float[], (int Key, double U)> at)
     {
         var translations = (Vector3d[])Translations.Clone();
-        var rotations = (QuaternionD[])Rotations.Clone();
+        var rotations = (Quaterniond[])Rotations.Clone();
         foreach ((int node, string path, float[] times, float[] values) in _channels)
         {
             (int k, double u) = at(times);
@@ -165,7 +165,7 @@ internal sealed class GltfTestReader
             }
             else if (path == "rotation")
             {
-                rotations[node] = QuaternionD.Slerp(Quat(values, k), Quat(values, Math.Min(k + 1, times.Length - 1)), u);
+                rotations[node] = Quaterniond.Slerp(Quat(values, k), Quat(values, Math.Min(k + 1, times.Length - 1)), u);
             }
         }
 
@@ -212,5 +212,5 @@ internal sealed class GltfTestReader
 
     private static Vector3d Vec3(float[] v, int k) => new(v[3 * k], v[(3 * k) + 1], v[(3 * k) + 2]);
 
-    private static QuaternionD Quat(float[] v, int k) => new(v[4 * k], v[(4 * k) + 1], v[(4 * k) + 2], v[(4 * k) + 3]);
+    private static Quaterniond Quat(float[] v, int k) => new(v[4 * k], v[(4 * k) + 1], v[(4 * k) + 2], v[(4 * k) + 3]);
 }

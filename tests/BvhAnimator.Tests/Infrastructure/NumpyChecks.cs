@@ -55,10 +55,10 @@ internal static class NumpyChecks
         var kinematics = new ForwardKinematics(data);
         for (int f = 0; f < frames; f++)
         {
-            QuaternionD[] expected = kinematics.ComputeLocalRotations(start + f);
+            Quaterniond[] expected = kinematics.ComputeLocalRotations(start + f);
             for (int k = 0; k < joints.Length; k++)
             {
-                QuaternionD q = expected[joints[k].Index];
+                Quaterniond q = expected[joints[k].Index];
                 double[] components = order == QuaternionOrder.Wxyz ? [q.W, q.X, q.Y, q.Z] : [q.X, q.Y, q.Z, q.W];
                 for (int c = 0; c < 4; c++)
                 {

@@ -88,7 +88,7 @@ internal static class RotationNpzChecks
             for (int f = 0; f < frames; f++)
             {
                 int frame = expected.Start + f;
-                QuaternionD[] rotations = space == "world" ? kinematics.ComputeWorldRotations(frame) : kinematics.ComputeLocalRotations(frame);
+                Quaterniond[] rotations = space == "world" ? kinematics.ComputeWorldRotations(frame) : kinematics.ComputeLocalRotations(frame);
                 Matrix4d[] world = kinematics.ComputeWorldMatrices(frame);
                 for (int k = 0; k < joints.Length; k++)
                 {
@@ -141,13 +141,13 @@ internal static class RotationNpzChecks
         return Enum.Parse<EulerOrder>(listed + string.Concat("XYZ".Where(a => !listed.Contains(a, StringComparison.Ordinal))));
     }
 
-    private static void CheckQuaternion(QuaternionD q, ReadOnlySpan<double> row, QuaternionOrder order, string at)
+    private static void CheckQuaternion(Quaterniond q, ReadOnlySpan<double> row, QuaternionOrder order, string at)
     {
         (double w, double x, double y, double z) = order == QuaternionOrder.Wxyz ? (row[0], row[1], row[2], row[3]) : (row[3], row[0], row[1], row[2]);
         Assert.True(w >= 0.0, $"{at}: w = {w}");
 
         // w >= 0 picks q or -q; where w is about 0 either may come out, so match the sign the row chose.
-        double sign = Math.Abs(q.W) > Tolerance ? Math.Sign(q.W) : Math.Sign(QuaternionD.Dot(q, new QuaternionD(x, y, z, w)));
+        double sign = Math.Abs(q.W) > Tolerance ? Math.Sign(q.W) : Math.Sign(Quaterniond.Dot(q, new Quaterniond(x, y, z, w)));
         Approx.Equal(sign * q.W, w, Tolerance, at + " w");
         Approx.Equal(sign * q.X, x, Tolerance, at + " x");
         Approx.Equal(sign * q.Y, y, Tolerance, at + " y");

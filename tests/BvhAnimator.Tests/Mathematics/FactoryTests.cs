@@ -105,7 +105,7 @@ public sealed class FactoryTests
     [Fact]
     public void CreateFromQuaternion_QuarterTurnAboutZ_MapsXToY()
     {
-        var q = new QuaternionD(0, 0, s_half, s_half);
+        var q = new Quaterniond(0, 0, s_half, s_half);
 
         var m = Matrix4d.CreateFromQuaternion(q);
 
@@ -117,38 +117,38 @@ public sealed class FactoryTests
     [Fact]
     public void QuaternionDConstructor_ComponentsInSystemNumericsOrder_ScalarLast()
     {
-        var q = new QuaternionD(1, 2, 3, 4);
+        var q = new Quaterniond(1, 2, 3, 4);
         var numerics = new Quaternion(1, 2, 3, 4);
 
         Assert.Equal((1.0, 2.0, 3.0, 4.0), (q.X, q.Y, q.Z, q.W));
-        Assert.Equal(q, QuaternionD.FromQuaternion(numerics));
+        Assert.Equal(q, Quaterniond.FromQuaternion(numerics));
         Assert.Equal(numerics, q.ToQuaternion());
-        Assert.Equal(new QuaternionD(0, 0, 0, 1), QuaternionD.Identity);
+        Assert.Equal(new Quaterniond(0, 0, 0, 1), Quaterniond.Identity);
     }
 
     [Fact]
     public void ToQuaternion_QuarterTurnAboutZ_RotatesPointLikeSystemNumerics()
     {
         // 90° about +Z: (1, 2, 3) goes to (-2, 1, 3).
-        var q = QuaternionD.FromAxisAngle(Vector3d.UnitZ, 90);
+        var q = Quaterniond.CreateFromAxisAngle(Vector3d.UnitZ, double.DegreesToRadians(90));
         var p = new Vector3d(1, 2, 3);
 
         var viaNumerics = Vector3.Transform(p.ToVector3(), q.ToQuaternion());
 
-        Approx.Equal(new Vector3d(-2, 1, 3), q.Rotate(p), 1e-15, "QuaternionD.Rotate");
+        Approx.Equal(new Vector3d(-2, 1, 3), q.Rotate(p), 1e-15, "Quaterniond.Rotate");
         Approx.Equal(new Vector3d(-2, 1, 3), Vector3d.FromVector3(viaNumerics), 1e-6, "Vector3.Transform");
     }
 
     [Fact]
     public void Multiply_QuaternionD_ComposesAsSystemNumericsConcatenate()
     {
-        var a = QuaternionD.FromAxisAngle(Vector3d.UnitX, 90);
-        var b = QuaternionD.FromAxisAngle(Vector3d.UnitY, 90);
+        var a = Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(90));
+        var b = Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(90));
 
         var numerics = Quaternion.Concatenate(b.ToQuaternion(), a.ToQuaternion());
 
-        Assert.True(QuaternionD.FromQuaternion(numerics).ApproximatelyEquals(a * b, 1e-7), (a * b).ToString());
-        Assert.True((a * b).ApproximatelyEquals(new QuaternionD(0.5, 0.5, 0.5, 0.5), 1e-15), (a * b).ToString());
+        Assert.True(Quaterniond.FromQuaternion(numerics).ApproximatelyEquals(a * b, 1e-7), (a * b).ToString());
+        Assert.True((a * b).ApproximatelyEquals(new Quaterniond(0.5, 0.5, 0.5, 0.5), 1e-15), (a * b).ToString());
     }
 
     [Fact]

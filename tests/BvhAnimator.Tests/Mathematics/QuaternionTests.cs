@@ -36,26 +36,26 @@ public class QuaternionTests
     // ---- Construction, norm, q and -q ----
 
     [Fact]
-    public void FromAxisAngle_RandomAxesAndAngles_HasUnitNorm()
+    public void CreateFromAxisAngle_RandomAxesAndAngles_HasUnitNorm()
     {
         var random = new Random(101);
         for (int n = 0; n < RandomCases; n++)
         {
-            var q = QuaternionD.FromAxisAngle(RandomVector(random, 10.0), RandomAngle(random, 720.0));
+            var q = Quaterniond.CreateFromAxisAngle(RandomVector(random, 10.0), double.DegreesToRadians(RandomAngle(random, 720.0)));
             Approx.Equal(1.0, q.Length, Tol, $"case {n}: |q| of {q}");
         }
     }
 
     [Fact]
-    public void FromEulerAndFromMatrix_RandomAngles_HaveUnitNormAndNonNegativeW()
+    public void ToQuaternionAndFromMatrix_RandomAngles_HaveUnitNormAndNonNegativeW()
     {
         var random = new Random(102);
         for (int n = 0; n < RandomCases; n++)
         {
             var order = (EulerOrder)random.Next(6);
             (double a, double b, double c) = RandomEuler(random);
-            var fromEuler = QuaternionD.FromEuler(order, a, b, c);
-            var fromMatrix = QuaternionD.FromMatrix(EulerAngles.ToMatrix(order, a, b, c));
+            Quaterniond fromEuler = EulerAngles.ToQuaternion(order, a, b, c);
+            var fromMatrix = Quaterniond.CreateFromRotationMatrix(EulerAngles.ToMatrix(order, a, b, c));
 
             Approx.Equal(1.0, fromEuler.Length, Tol, $"case {n}: |FromEuler({order}, {a}, {b}, {c})|");
             Approx.Equal(1.0, fromMatrix.Length, Tol, $"case {n}: |FromMatrix({order}, {a}, {b}, {c})|");
@@ -67,24 +67,24 @@ public class QuaternionTests
     [Fact]
     public void Normalized_ScaledQuaternion_HasUnitNormAndSameDirection()
     {
-        var q = new QuaternionD(-4.0, 1.0, 2.0, 2.0);
+        var q = new Quaterniond(-4.0, 1.0, 2.0, 2.0);
 
-        QuaternionD unit = q.Normalized();
+        Quaterniond unit = q.Normalized();
 
         Approx.Equal(1.0, unit.Length, Tol, "|q / |q||");
-        Assert.True(unit.ApproximatelyEquals(new QuaternionD(-0.8, 0.2, 0.4, 0.4), Tol), unit.ToString());
+        Assert.True(unit.ApproximatelyEquals(new Quaterniond(-0.8, 0.2, 0.4, 0.4), Tol), unit.ToString());
     }
 
     [Fact]
     public void Normalized_Zero_Throws()
     {
-        Assert.Throws<InvalidOperationException>(() => new QuaternionD(0.0, 0.0, 0.0, 0.0).Normalized());
+        Assert.Throws<InvalidOperationException>(() => new Quaterniond(0.0, 0.0, 0.0, 0.0).Normalized());
     }
 
     [Fact]
-    public void FromAxisAngle_ZeroAxis_Throws()
+    public void CreateFromAxisAngle_ZeroAxis_Throws()
     {
-        Assert.Throws<ArgumentException>(() => QuaternionD.FromAxisAngle(Vector3d.Zero, 30.0));
+        Assert.Throws<ArgumentException>(() => Quaterniond.CreateFromAxisAngle(Vector3d.Zero, double.DegreesToRadians(30.0)));
     }
 
     [Fact]
@@ -93,8 +93,8 @@ public class QuaternionTests
         var random = new Random(103);
         for (int n = 0; n < RandomCases; n++)
         {
-            QuaternionD q = RandomRotation(random);
-            QuaternionD negated = -q;
+            Quaterniond q = RandomRotation(random);
+            Quaterniond negated = -q;
             Vector3d v = RandomVector(random, 5.0);
 
             Assert.NotEqual(q, negated);
@@ -107,8 +107,8 @@ public class QuaternionTests
     [Fact]
     public void IsSameRotation_DifferentRotations_IsFalse()
     {
-        var a = QuaternionD.FromAxisAngle(Vector3d.UnitX, 30.0);
-        var b = QuaternionD.FromAxisAngle(Vector3d.UnitX, 31.0);
+        var a = Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(30.0));
+        var b = Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(31.0));
 
         Assert.False(a.IsSameRotation(b));
         Assert.False(a.ApproximatelyEquals(-a));
@@ -124,32 +124,32 @@ public class QuaternionTests
     [InlineData(180.0)]
     [InlineData(270.0)]
     [InlineData(333.0)]
-    public void FromAxisAngle_CoordinateAxes_EqualsMatrixUtilsRotations(double degrees)
+    public void CreateFromAxisAngle_CoordinateAxes_EqualsMatrixUtilsRotations(double degrees)
     {
-        Approx.Equal(MatrixUtils.RotateX(degrees), QuaternionD.FromAxisAngle(Vector3d.UnitX, degrees).ToMatrix(), Tol, "about +X");
-        Approx.Equal(MatrixUtils.RotateY(degrees), QuaternionD.FromAxisAngle(Vector3d.UnitY, degrees).ToMatrix(), Tol, "about +Y");
-        Approx.Equal(MatrixUtils.RotateZ(degrees), QuaternionD.FromAxisAngle(Vector3d.UnitZ, degrees).ToMatrix(), Tol, "about +Z");
-        Approx.Equal(MatrixUtils.RotateX(-degrees), QuaternionD.FromAxisAngle(new Vector3d(-3.0, 0.0, 0.0), degrees).ToMatrix(), Tol, "about -X");
+        Approx.Equal(MatrixUtils.RotateX(degrees), Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(degrees)).ToMatrix(), Tol, "about +X");
+        Approx.Equal(MatrixUtils.RotateY(degrees), Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(degrees)).ToMatrix(), Tol, "about +Y");
+        Approx.Equal(MatrixUtils.RotateZ(degrees), Quaterniond.CreateFromAxisAngle(Vector3d.UnitZ, double.DegreesToRadians(degrees)).ToMatrix(), Tol, "about +Z");
+        Approx.Equal(MatrixUtils.RotateX(-degrees), Quaterniond.CreateFromAxisAngle(new Vector3d(-3.0, 0.0, 0.0), double.DegreesToRadians(degrees)).ToMatrix(), Tol, "about -X");
     }
 
     [Theory]
     [InlineData(1.0, 2.0, 3.0, 40.0)]
     [InlineData(-1.0, 0.5, 0.0, 180.0)]
     [InlineData(0.0, 0.0, 7.0, -75.0)]
-    public void FromAxisAngle_ArbitraryAxis_EqualsRotateAroundAxis(double x, double y, double z, double degrees)
+    public void CreateFromAxisAngle_ArbitraryAxis_EqualsRotateAroundAxis(double x, double y, double z, double degrees)
     {
         var axis = new Vector3d(x, y, z);
 
-        Approx.Equal(MatrixUtils.RotateAroundAxis(axis, degrees), QuaternionD.FromAxisAngle(axis, degrees).ToMatrix(), Tol, "axis-angle");
+        Approx.Equal(MatrixUtils.RotateAroundAxis(axis, degrees), Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(degrees)).ToMatrix(), Tol, "axis-angle");
     }
 
     [Fact]
-    public void FromAxisAngle_NinetyAboutZ_HasHandComputedComponents()
+    public void CreateFromAxisAngle_NinetyAboutZ_HasHandComputedComponents()
     {
-        var q = QuaternionD.FromAxisAngle(Vector3d.UnitZ, 90.0);
+        var q = Quaterniond.CreateFromAxisAngle(Vector3d.UnitZ, double.DegreesToRadians(90.0));
         double h = Math.Sqrt(0.5);
 
-        Assert.True(q.ApproximatelyEquals(new QuaternionD(0.0, 0.0, h, h), 1e-15), q.ToString());
+        Assert.True(q.ApproximatelyEquals(new Quaterniond(0.0, 0.0, h, h), 1e-15), q.ToString());
         Approx.Equal(Vector3d.UnitY, q.Rotate(Vector3d.UnitX), Tol, "Rz(90) * X");
     }
 
@@ -161,9 +161,9 @@ public class QuaternionTests
         var random = new Random(104);
         for (int n = 0; n < RandomCases; n++)
         {
-            QuaternionD q = RandomRotation(random);
+            Quaterniond q = RandomRotation(random);
 
-            var back = QuaternionD.FromMatrix(q.ToMatrix());
+            var back = Quaterniond.CreateFromRotationMatrix(q.ToMatrix());
 
             Assert.True(back.IsSameRotation(q, Tol), $"case {n}: {q} came back as {back}");
             Assert.True(back.W >= 0.0, $"case {n}: W = {back.W}");
@@ -181,9 +181,9 @@ public class QuaternionTests
         var axis = new Vector3d(x, y, z);
         Vector3d unit = axis.Normalized();
 
-        var q = QuaternionD.FromMatrix(MatrixUtils.RotateAroundAxis(axis, 180.0));
+        var q = Quaterniond.CreateFromRotationMatrix(MatrixUtils.RotateAroundAxis(axis, 180.0));
 
-        Assert.True(q.IsSameRotation(new QuaternionD(unit.X, unit.Y, unit.Z, 0.0), Tol), q.ToString());
+        Assert.True(q.IsSameRotation(new Quaterniond(unit.X, unit.Y, unit.Z, 0.0), Tol), q.ToString());
         Approx.Equal(1.0, q.Length, Tol, "|q|");
     }
 
@@ -210,8 +210,8 @@ public class QuaternionTests
         var random = new Random(106);
         for (int n = 0; n < RandomCases; n++)
         {
-            QuaternionD a = RandomRotation(random);
-            QuaternionD b = RandomRotation(random);
+            Quaterniond a = RandomRotation(random);
+            Quaterniond b = RandomRotation(random);
 
             Approx.Equal(a.ToMatrix() * b.ToMatrix(), (a * b).ToMatrix(), Tol, $"case {n}: a * b");
         }
@@ -220,8 +220,8 @@ public class QuaternionTests
     [Fact]
     public void Multiply_AboutXThenY_IsNotCommutative()
     {
-        var x = QuaternionD.FromAxisAngle(Vector3d.UnitX, 90.0);
-        var y = QuaternionD.FromAxisAngle(Vector3d.UnitY, 90.0);
+        var x = Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(90.0));
+        var y = Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(90.0));
 
         Approx.Equal(MatrixUtils.RotateX(90.0) * MatrixUtils.RotateY(90.0), (x * y).ToMatrix(), Tol, "Rx * Ry");
         Approx.Equal(MatrixUtils.RotateY(90.0) * MatrixUtils.RotateX(90.0), (y * x).ToMatrix(), Tol, "Ry * Rx");
@@ -234,8 +234,8 @@ public class QuaternionTests
         var random = new Random(107);
         for (int n = 0; n < RandomCases; n++)
         {
-            QuaternionD a = RandomRotation(random);
-            QuaternionD b = RandomRotation(random);
+            Quaterniond a = RandomRotation(random);
+            Quaterniond b = RandomRotation(random);
             Vector3d v = RandomVector(random, 10.0);
 
             Approx.Equal(a.ToMatrix().TransformDirection(v), a.Rotate(v), 1e-11, $"case {n}: rotate {v} by {a}");
@@ -249,10 +249,10 @@ public class QuaternionTests
         var random = new Random(108);
         for (int n = 0; n < 200; n++)
         {
-            QuaternionD q = RandomRotation(random);
+            Quaterniond q = RandomRotation(random);
             Vector3d v = RandomVector(random, 3.0);
 
-            Assert.True((q * q.Conjugate()).ApproximatelyEquals(QuaternionD.Identity, Tol), $"case {n}");
+            Assert.True((q * q.Conjugate()).ApproximatelyEquals(Quaterniond.Identity, Tol), $"case {n}");
             Approx.Equal(v, q.Conjugate().Rotate(q.Rotate(v)), Tol, $"case {n}: q* q v");
         }
     }
@@ -265,23 +265,23 @@ public class QuaternionTests
         var random = new Random(109);
         for (int n = 0; n < 500; n++)
         {
-            QuaternionD a = RandomRotation(random);
-            QuaternionD b = RandomRotation(random);
-            QuaternionD expectedEnd = QuaternionD.Dot(a, b) < 0.0 ? -b : b;
+            Quaterniond a = RandomRotation(random);
+            Quaterniond b = RandomRotation(random);
+            Quaterniond expectedEnd = Quaterniond.Dot(a, b) < 0.0 ? -b : b;
 
-            Assert.Equal(a, QuaternionD.Slerp(a, b, 0.0));
-            Assert.Equal(expectedEnd, QuaternionD.Slerp(a, b, 1.0));
-            Assert.True(QuaternionD.Slerp(a, b, 1.0).IsSameRotation(b, 0.0), $"case {n}");
+            Assert.Equal(a, Quaterniond.Slerp(a, b, 0.0));
+            Assert.Equal(expectedEnd, Quaterniond.Slerp(a, b, 1.0));
+            Assert.True(Quaterniond.Slerp(a, b, 1.0).IsSameRotation(b, 0.0), $"case {n}");
         }
     }
 
     [Fact]
     public void Slerp_OneWithNegativeDot_ReturnsNegatedEndExactly()
     {
-        var a = QuaternionD.FromAxisAngle(Vector3d.UnitY, 10.0);
-        QuaternionD b = -QuaternionD.FromAxisAngle(Vector3d.UnitY, 30.0);
+        var a = Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(10.0));
+        Quaterniond b = -Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(30.0));
 
-        var end = QuaternionD.Slerp(a, b, 1.0);
+        var end = Quaterniond.Slerp(a, b, 1.0);
 
         Assert.Equal(-b, end);
         Assert.Equal(b.W, -end.W);
@@ -296,9 +296,9 @@ public class QuaternionTests
     {
         var axis = new Vector3d(x, y, z);
 
-        var half = QuaternionD.Slerp(QuaternionD.Identity, QuaternionD.FromAxisAngle(axis, 90.0), 0.5);
+        var half = Quaterniond.Slerp(Quaterniond.Identity, Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(90.0)), 0.5);
 
-        Assert.True(half.ApproximatelyEquals(QuaternionD.FromAxisAngle(axis, 45.0), Tol), half.ToString());
+        Assert.True(half.ApproximatelyEquals(Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(45.0)), Tol), half.ToString());
         Approx.Equal(1.0, half.Length, Tol, "|half|");
     }
 
@@ -310,12 +310,12 @@ public class QuaternionTests
     public void Slerp_SameAxis_InterpolatesTheAngleLinearly(double from, double to, double t, double expected)
     {
         var axis = new Vector3d(0.3, -1.0, 2.0);
-        var a = QuaternionD.FromAxisAngle(axis, from);
-        var b = QuaternionD.FromAxisAngle(axis, to);
+        var a = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(from));
+        var b = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(to));
 
-        var result = QuaternionD.Slerp(a, b, t);
+        var result = Quaterniond.Slerp(a, b, t);
 
-        Assert.True(result.IsSameRotation(QuaternionD.FromAxisAngle(axis, expected), Tol), result.ToString());
+        Assert.True(result.IsSameRotation(Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(expected)), Tol), result.ToString());
         Approx.Equal(1.0, result.Length, Tol, "|result|");
     }
 
@@ -325,14 +325,14 @@ public class QuaternionTests
         // 10 and 30 degrees about one axis; b is stored negated, so Dot(a, b) < 0 and a naive slerp would turn
         // the long way round, through 190 degrees, instead of through 20.
         var axis = new Vector3d(1.0, 1.0, 0.0);
-        var a = QuaternionD.FromAxisAngle(axis, 10.0);
-        QuaternionD b = -QuaternionD.FromAxisAngle(axis, 30.0);
-        Assert.True(QuaternionD.Dot(a, b) < 0.0);
+        var a = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(10.0));
+        Quaterniond b = -Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(30.0));
+        Assert.True(Quaterniond.Dot(a, b) < 0.0);
 
-        var half = QuaternionD.Slerp(a, b, 0.5);
+        var half = Quaterniond.Slerp(a, b, 0.5);
 
-        Assert.True(half.IsSameRotation(QuaternionD.FromAxisAngle(axis, 20.0), Tol), half.ToString());
-        Assert.True(QuaternionD.Dot(a, half) > 0.99, $"Dot(a, half) = {QuaternionD.Dot(a, half)}");
+        Assert.True(half.IsSameRotation(Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(20.0)), Tol), half.ToString());
+        Assert.True(Quaterniond.Dot(a, half) > 0.99, $"Dot(a, half) = {Quaterniond.Dot(a, half)}");
     }
 
     [Fact]
@@ -341,11 +341,11 @@ public class QuaternionTests
         var random = new Random(110);
         for (int n = 0; n < 500; n++)
         {
-            QuaternionD a = RandomRotation(random);
-            QuaternionD b = RandomRotation(random);
+            Quaterniond a = RandomRotation(random);
+            Quaterniond b = RandomRotation(random);
             double t = random.NextDouble();
 
-            var result = QuaternionD.Slerp(a, b, t);
+            var result = Quaterniond.Slerp(a, b, t);
 
             double total = RotationAngle(a.Conjugate() * b);
             Assert.True(total <= 180.0 + 1e-9, $"case {n}: total {total}");
@@ -365,13 +365,13 @@ public class QuaternionTests
     public void Slerp_NearlyEqualQuaternions_IsFiniteAndUnit(double degreesApart)
     {
         var axis = new Vector3d(2.0, -1.0, 0.5);
-        var a = QuaternionD.FromAxisAngle(axis, 33.0);
-        var b = QuaternionD.FromAxisAngle(axis, 33.0 + degreesApart);
-        var expected = QuaternionD.FromAxisAngle(axis, 33.0 + (degreesApart * 0.25));
+        var a = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(33.0));
+        var b = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(33.0 + degreesApart));
+        var expected = Quaterniond.CreateFromAxisAngle(axis, double.DegreesToRadians(33.0 + (degreesApart * 0.25)));
 
         foreach (double t in new[] { 0.25, 0.5, 0.999 })
         {
-            var result = QuaternionD.Slerp(a, b, t);
+            var result = Quaterniond.Slerp(a, b, t);
 
             Assert.True(
                 double.IsFinite(result.W) && double.IsFinite(result.X) && double.IsFinite(result.Y) && double.IsFinite(result.Z),
@@ -380,7 +380,7 @@ public class QuaternionTests
             Assert.True(result.ApproximatelyEquals(a, 1e-6), $"t = {t}: {result} is not near {a}");
         }
 
-        Assert.True(QuaternionD.Slerp(a, b, 0.25).ApproximatelyEquals(expected, Tol), QuaternionD.Slerp(a, b, 0.25).ToString());
+        Assert.True(Quaterniond.Slerp(a, b, 0.25).ApproximatelyEquals(expected, Tol), Quaterniond.Slerp(a, b, 0.25).ToString());
     }
 
     [Fact]
@@ -390,11 +390,11 @@ public class QuaternionTests
         var random = new Random(112);
         for (int n = 0; n < 200; n++)
         {
-            QuaternionD a = Scaled(RandomRotation(random), 1.0 + (1e-3 * random.NextDouble()));
-            QuaternionD b = Scaled(RandomRotation(random), 1.0 - (1e-3 * random.NextDouble()));
+            Quaterniond a = Scaled(RandomRotation(random), 1.0 + (1e-3 * random.NextDouble()));
+            Quaterniond b = Scaled(RandomRotation(random), 1.0 - (1e-3 * random.NextDouble()));
             double t = 0.05 + (0.9 * random.NextDouble());
 
-            var result = QuaternionD.Slerp(a, b, t);
+            var result = Quaterniond.Slerp(a, b, t);
 
             Approx.Equal(1.0, result.Length, 1e-15, $"case {n}: |Slerp({a}, {b}, {t})|");
         }
@@ -406,18 +406,18 @@ public class QuaternionTests
         var random = new Random(111);
         for (int n = 0; n < 200; n++)
         {
-            QuaternionD q = RandomRotation(random);
+            Quaterniond q = RandomRotation(random);
             double t = random.NextDouble();
 
-            var result = QuaternionD.Slerp(q, q, t);
+            var result = Quaterniond.Slerp(q, q, t);
 
             Assert.False(double.IsNaN(result.W + result.X + result.Y + result.Z), $"case {n}: {result}");
             Assert.True(result.ApproximatelyEquals(q, 1e-15), $"case {n}: {q} became {result}");
             Approx.Equal(1.0, result.Length, 1e-15, $"case {n}: |result|");
         }
 
-        var identity = QuaternionD.Slerp(QuaternionD.Identity, QuaternionD.Identity, 0.5);
-        Assert.Equal(QuaternionD.Identity, identity);
+        var identity = Quaterniond.Slerp(Quaterniond.Identity, Quaterniond.Identity, 0.5);
+        Assert.Equal(Quaterniond.Identity, identity);
     }
 
     // ---- Euler angles ----
@@ -448,18 +448,18 @@ public class QuaternionTests
 
     [Theory]
     [MemberData(nameof(AllOrders))]
-    public void ToEuler_RandomQuaternion_RoundTripsThroughFromEuler(EulerOrder order)
+    public void FromQuaternion_RandomQuaternion_RoundTripsThroughFromEuler(EulerOrder order)
     {
         var random = new Random(300 + (int)order);
         for (int n = 0; n < RandomCases; n++)
         {
-            QuaternionD q = RandomRotation(random);
+            Quaterniond q = RandomRotation(random);
 
-            (double first, double second, double third) = q.ToEuler(order);
+            (double first, double second, double third) = EulerAngles.FromQuaternion(q, order);
 
             string what = $"{order} case {n} {q} -> ({first:R}, {second:R}, {third:R})";
             AssertInRange(first, second, third, what);
-            Assert.True(QuaternionD.FromEuler(order, first, second, third).IsSameRotation(q, 1e-9), what);
+            Assert.True(EulerAngles.ToQuaternion(order, first, second, third).IsSameRotation(q, 1e-9), what);
             Approx.Equal(q.ToMatrix(), EulerAngles.ToMatrix(order, first, second, third), 1e-9, what);
         }
     }
@@ -484,8 +484,8 @@ public class QuaternionTests
                 Approx.Equal(m, EulerAngles.ToMatrix(order, first, second, third), 1e-9, what);
 
                 // Through a quaternion the lock is only reached to rounding, and must still be detected.
-                var q = QuaternionD.FromEuler(order, a, middle, c);
-                (double qFirst, double qSecond, double qThird) = q.ToEuler(order);
+                Quaterniond q = EulerAngles.ToQuaternion(order, a, middle, c);
+                (double qFirst, double qSecond, double qThird) = EulerAngles.FromQuaternion(q, order);
                 string qWhat = $"{order} quaternion ({a}, {middle}, {c}) -> ({qFirst:R}, {qSecond:R}, {qThird:R})";
                 Assert.True(qThird == 0.0, qWhat + ": third is not 0");
                 Approx.Equal(middle, qSecond, 1e-6, qWhat + " second");
@@ -581,15 +581,15 @@ public class QuaternionTests
 
     [Theory]
     [MemberData(nameof(AllOrders))]
-    public void FromEuler_RandomAngles_EqualsFromMatrixOfEulerMatrix(EulerOrder order)
+    public void ToQuaternion_RandomAngles_EqualsFromMatrixOfEulerMatrix(EulerOrder order)
     {
         var random = new Random(400 + (int)order);
         for (int n = 0; n < RandomCases; n++)
         {
             (double a, double b, double c) = RandomEuler(random);
 
-            var fromEuler = QuaternionD.FromEuler(order, a, b, c);
-            var fromMatrix = QuaternionD.FromMatrix(EulerAngles.ToMatrix(order, a, b, c));
+            Quaterniond fromEuler = EulerAngles.ToQuaternion(order, a, b, c);
+            var fromMatrix = Quaterniond.CreateFromRotationMatrix(EulerAngles.ToMatrix(order, a, b, c));
 
             string what = $"{order} case {n} ({a:R}, {b:R}, {c:R}): {fromEuler} vs {fromMatrix}";
             if (Math.Abs(fromMatrix.W) > 1e-6)
@@ -604,13 +604,13 @@ public class QuaternionTests
     }
 
     [Fact]
-    public void FromEuler_BvhZxy_ComposesAxisQuaternionsInListedOrder()
+    public void ToQuaternion_BvhZxy_ComposesAxisQuaternionsInListedOrder()
     {
-        QuaternionD expected = QuaternionD.FromAxisAngle(Vector3d.UnitZ, 30.0)
-            * QuaternionD.FromAxisAngle(Vector3d.UnitX, 40.0)
-            * QuaternionD.FromAxisAngle(Vector3d.UnitY, 50.0);
+        Quaterniond expected = Quaterniond.CreateFromAxisAngle(Vector3d.UnitZ, double.DegreesToRadians(30.0))
+            * Quaterniond.CreateFromAxisAngle(Vector3d.UnitX, double.DegreesToRadians(40.0))
+            * Quaterniond.CreateFromAxisAngle(Vector3d.UnitY, double.DegreesToRadians(50.0));
 
-        Assert.True(QuaternionD.FromEuler(EulerOrder.ZXY, 30.0, 40.0, 50.0).ApproximatelyEquals(expected, Tol));
+        Assert.True(EulerAngles.ToQuaternion(EulerOrder.ZXY, 30.0, 40.0, 50.0).ApproximatelyEquals(expected, Tol));
     }
 
     // ---- EulerOrders ----
@@ -672,9 +672,9 @@ public class QuaternionTests
     [Fact]
     public void Equality_ExactComponents_AgreeWithOperatorsAndHash()
     {
-        var a = new QuaternionD(-0.5, 0.5, 0.5, 0.5);
-        var b = new QuaternionD(-0.5, 0.5, 0.5, 0.5);
-        var c = new QuaternionD(-0.5, 0.5, 0.5 + 1e-16, 0.5);
+        var a = new Quaterniond(-0.5, 0.5, 0.5, 0.5);
+        var b = new Quaterniond(-0.5, 0.5, 0.5, 0.5);
+        var c = new Quaterniond(-0.5, 0.5, 0.5 + 1e-16, 0.5);
 
         Assert.True(a == b);
         Assert.False(a != b);
@@ -689,12 +689,12 @@ public class QuaternionTests
     public void ToString_GermanCulture_IsInvariantWithScalarLast()
     {
         using var scope = new CultureScope("de-DE");
-        var q = new QuaternionD(-1.25, 2.0, 0.0, 0.5);
+        var q = new Quaterniond(-1.25, 2.0, 0.0, 0.5);
 
         Assert.Equal("(-1.25, 2, 0, 0.5)", q.ToString());
         Assert.Equal("(-1.25, 2.00, 0.00, 0.50)", q.ToString("F2", null));
         Assert.Equal("(-1,25, 2,00, 0,00, 0,50)", q.ToString("F2", CultureInfo.CurrentCulture));
-        Assert.Equal("(0, 0, 0, 1)", QuaternionD.Identity.ToString());
+        Assert.Equal("(0, 0, 0, 1)", Quaterniond.Identity.ToString());
     }
 
     // ---- Helpers ----
@@ -717,20 +717,20 @@ public class QuaternionTests
     }
 
     /// <summary>A uniformly distributed unit quaternion (Shoemake's subgroup algorithm), either sign of W.</summary>
-    private static QuaternionD RandomRotation(Random random)
+    private static Quaterniond RandomRotation(Random random)
     {
         double u1 = random.NextDouble();
         double u2 = random.NextDouble() * 2.0 * Math.PI;
         double u3 = random.NextDouble() * 2.0 * Math.PI;
         double r1 = Math.Sqrt(1.0 - u1);
         double r2 = Math.Sqrt(u1);
-        return new QuaternionD(r1 * Math.Sin(u2), r1 * Math.Cos(u2), r2 * Math.Sin(u3), r2 * Math.Cos(u3));
+        return new Quaterniond(r1 * Math.Sin(u2), r1 * Math.Cos(u2), r2 * Math.Sin(u3), r2 * Math.Cos(u3));
     }
 
-    private static QuaternionD Scaled(QuaternionD q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
+    private static Quaterniond Scaled(Quaterniond q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
 
     /// <summary>The rotation angle of a unit quaternion in degrees, 0 to 180.</summary>
-    private static double RotationAngle(QuaternionD q)
+    private static double RotationAngle(Quaterniond q)
     {
         double vector = Math.Sqrt((q.X * q.X) + (q.Y * q.Y) + (q.Z * q.Z));
         return 2.0 * Math.Atan2(vector, Math.Abs(q.W)) * (180.0 / Math.PI);

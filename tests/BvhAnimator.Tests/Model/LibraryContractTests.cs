@@ -197,7 +197,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(double) => 1.0,
             _ when type == typeof(bool) => false,
             _ when type == typeof(Matrix4d) => Matrix4d.Identity,
-            _ when type == typeof(QuaternionD) => QuaternionD.Identity,
+            _ when type == typeof(Quaterniond) => Quaterniond.Identity,
             _ when type == typeof(SkeletonView) => SkeletonView.FromPreset(SkeletonViewPreset.Front),
             _ when type == typeof(BvhOverflowException) => new BvhOverflowException("x.bvh", 0, "Hips", "world position"),
             _ when type.IsValueType => Activator.CreateInstance(type),

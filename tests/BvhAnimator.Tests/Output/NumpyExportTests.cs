@@ -79,7 +79,7 @@ public sealed class NumpyExportTests
         double[] rotations = npz["local_rotations"].Doubles();
         var sampler = new PoseSampler(data);
         var expected = new Vector3d[sampler.NodeCount];
-        var expectedRotations = new QuaternionD[sampler.NodeCount];
+        var expectedRotations = new Quaterniond[sampler.NodeCount];
         int[] joints = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Index)];
         foreach (int k in new[] { 0, 1, 7, frames - 1 })
         {

@@ -86,7 +86,7 @@ public sealed class RotationWriterTests
         var kinematics = new ForwardKinematics(data);
         Assert.All(json.RootElement.GetProperty("eulerOrders").EnumerateArray(), o => Assert.Equal(order.ToString(), o.GetString()));
         int frame = 40;
-        QuaternionD[] world = kinematics.ComputeWorldRotations(frame);
+        Quaterniond[] world = kinematics.ComputeWorldRotations(frame);
         JsonElement rows = json.RootElement.GetProperty("frames")[frame].GetProperty("world");
         int k = 0;
         foreach (BvhJoint joint in data.Joints.Where(j => !j.IsEndSite))
@@ -107,6 +107,29 @@ public sealed class RotationWriterTests
         Approx.Equal(90.0, double.Parse(row[5], CultureInfo.InvariantCulture), 1e-6, "rx (the middle angle)");
         Approx.Equal(0.0, double.Parse(row[6], CultureInfo.InvariantCulture), 1e-6, "ry (the third angle)");
         Approx.Equal(50.0, double.Parse(row[7], CultureInfo.InvariantCulture), 1e-6, "rz (the first angle, z + y)");
+    }
+
+    [Theory]
+    [InlineData(RotationFormat.Csv, 6, "180.000000")]
+    [InlineData(RotationFormat.Text, 3, "180.000")]
+    [InlineData(RotationFormat.Json, 6, "180")]
+    public void Write_AngleThatRoundsToMinus180_IsWrittenAs180InsideTheRange(RotationFormat format, int precision, string expected)
+    {
+        // Zrotation -179.9999999 is extracted as itself; at 3 or 6 decimals it would print as -180, outside (-180, 180].
+        BvhData data = BvhParser.ParseText(TestBvh.OneBone(TestBvh.Zxy).Frame(-179.9999999, 0, 0).ToString());
+        string text = FrameWriter.WriteToString(FrameSource.FromData(data), new RotationWriteOptions { Format = format, Representation = RotationRepresentation.Euler, Precision = precision });
+        Assert.DoesNotContain("-180", text, StringComparison.Ordinal);
+        Assert.Contains(expected, text, StringComparison.Ordinal);
+    }
+
+    [Fact]
+    public void Write_AngleThatRoundsToMinus180InNpz_KeepsTheUnroundedValue()
+    {
+        BvhData data = BvhParser.ParseText(TestBvh.OneBone(TestBvh.Zxy).Frame(-179.9999999, 0, 0).ToString());
+        using var output = new MemoryStream();
+        FrameWriter.Write(FrameSource.FromData(data), output, new RotationWriteOptions { Format = RotationFormat.Npz, Representation = RotationRepresentation.Euler });
+        double[] rz = NpyReader.ReadArchive(output.ToArray())["local_rotations"].Doubles();
+        Approx.Equal(-179.9999999, rz[2], 1e-9, "rz");
     }
 
     [Fact]
@@ -157,10 +180,10 @@ public sealed class RotationWriterTests
         {
             string what = $"{file} frame {row[0]} {row[2]}";
             double[] q = [.. row[4..].Select(v => double.Parse(v, CultureInfo.InvariantCulture))];
-            QuaternionD expected = kinematics.ComputeWorldRotations(int.Parse(row[0], CultureInfo.InvariantCulture))[data[row[2]].Index];
+            Quaterniond expected = kinematics.ComputeWorldRotations(int.Parse(row[0], CultureInfo.InvariantCulture))[data[row[2]].Index];
             Assert.True(q[0] >= 0.0, $"{what}: w = {q[0]}");
             Approx.Equal(1.0, Math.Sqrt(q.Sum(c => c * c)), 1e-12, $"{what} |q|");
-            Assert.True(new QuaternionD(q[1], q[2], q[3], q[0]).IsSameRotation(expected, 1e-12), $"{what}: {string.Join(',', q)} vs {expected}");
+            Assert.True(new Quaterniond(q[1], q[2], q[3], q[0]).IsSameRotation(expected, 1e-12), $"{what}: {string.Join(',', q)} vs {expected}");
         }
     }
 
@@ -205,7 +228,7 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseText(TwoJoints);
         var writer = new RotationWriter(new MemoryStream(), data.Skeleton, 0.1, "x");
-        Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new QuaternionD[2]));
+        Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new Quaterniond[2]));
     }
 
     [Fact]
@@ -239,7 +262,7 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var kinematics = new ForwardKinematics(data);
-        QuaternionD[] local = kinematics.ComputeLocalRotations(12);
+        Quaterniond[] local = kinematics.ComputeLocalRotations(12);
         using var output = new MemoryStream();
         using var writer = new RotationWriter(output, data.Skeleton, data.FrameTime, "kneel", new RotationWriteOptions { Format = RotationFormat.Npz, Space = RotationSpace.Both, Representation = RotationRepresentation.Euler });
         for (int frame = 0; frame < 100; frame++)

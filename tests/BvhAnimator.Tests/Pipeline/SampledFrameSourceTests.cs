@@ -18,7 +18,7 @@ public sealed class SampledFrameSourceTests
         var reference = new PoseSampler(data);
         using var source = SampledFrameSource.AtRate(sampler, 24.0, start: 2, end: 6);
         var positions = new Vector3d[sampler.NodeCount];
-        var rotations = new QuaternionD[sampler.NodeCount];
+        var rotations = new Quaterniond[sampler.NodeCount];
         var indices = new List<int>();
         while (source.MoveNext())
         {

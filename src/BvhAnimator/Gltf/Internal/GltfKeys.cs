@@ -33,7 +33,7 @@ internal sealed class GltfKeys : IDisposable
     private readonly double _frameTime;
     private readonly GltfTarget[] _outputs;
     private readonly int[] _start;
-    private readonly QuaternionD[] _previous;
+    private readonly Quaterniond[] _previous;
     private readonly long _fixedBytes;
     private readonly List<float[]> _memory = [];
     private SpillFile? _spill;
@@ -59,8 +59,8 @@ internal sealed class GltfKeys : IDisposable
 
         FloatsPerFrame = floats;
         FramesPerBlock = Math.Clamp(BlockBytes / Math.Max(4 * floats, 1), 16, 4096);
-        _previous = new QuaternionD[skeleton.Joints.Count];
-        Array.Fill(_previous, QuaternionD.Identity);
+        _previous = new Quaterniond[skeleton.Joints.Count];
+        Array.Fill(_previous, Quaterniond.Identity);
         _current = new float[FramesPerBlock * floats];
     }
 
@@ -109,8 +109,8 @@ internal sealed class GltfKeys : IDisposable
             Span<float> key = block.Slice((_start[k] * FramesPerBlock) + (j * output.Width), output.Width);
             if (output.IsRotation)
             {
-                QuaternionD q = _kinematics.LocalRotation(frame, output.Node);
-                if (QuaternionD.Dot(q, _previous[output.Node]) < 0.0)
+                Quaterniond q = _kinematics.LocalRotation(frame, output.Node);
+                if (Quaterniond.Dot(q, _previous[output.Node]) < 0.0)
                 {
                     q = -q;
                 }

@@ -13,6 +13,12 @@ internal sealed class RotationLayout
     private static readonly string[] s_euler = ["rx", "ry", "rz"];
     private static readonly string[] s_matrix = ["r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"];
 
+    /// <summary>
+    /// Below this an extracted Euler angle (in (-180, 180]) would be printed as -180 at the output's precision, outside the
+    /// documented range: such an angle is written as 180, the same rotation. Binary output keeps every value (-180 itself).
+    /// </summary>
+    private readonly double _printedMinus180;
+
     public RotationLayout(NodeSelection nodes, RotationWriteOptions options)
     {
         Selection = nodes.Where(j => !j.IsEndSite);
@@ -23,6 +29,7 @@ internal sealed class RotationLayout
 
         Representation = options.Representation;
         QuaternionOrder = options.QuaternionOrder;
+        _printedMinus180 = options.Format == RotationFormat.Npz ? -180.0 : -180.0 + (0.5 * Math.Pow(10.0, -options.Precision));
         Spaces = options.Space switch
         {
             RotationSpace.Local => [RotationSpace.Local],
@@ -93,12 +100,12 @@ internal sealed class RotationLayout
     /// Quaternions are written with <c>w &gt;= 0</c> (<c>q</c> and <c>-q</c> are the same rotation); Euler angles by axis
     /// (X, Y, Z), in degrees, extracted in the joint's order; matrices row by row.
     /// </remarks>
-    public void Fill(QuaternionD q, int k, Span<double> destination)
+    public void Fill(Quaterniond q, int k, Span<double> destination)
     {
         switch (Representation)
         {
             case RotationRepresentation.Quaternion:
-                QuaternionD c = q.W < 0.0 ? -q : q;
+                Quaterniond c = q.W < 0.0 ? -q : q;
                 if (QuaternionOrder == QuaternionOrder.Wxyz)
                 {
                     (destination[0], destination[1], destination[2], destination[3]) = (c.W, c.X, c.Y, c.Z);
@@ -111,10 +118,10 @@ internal sealed class RotationLayout
                 break;
             case RotationRepresentation.Euler:
                 EulerOrder order = Orders[k];
-                (double first, double second, double third) = EulerAngles.FromMatrix(q.ToMatrix(), order);
-                destination[order.Axis(0)] = first;
+                (double first, double second, double third) = EulerAngles.FromQuaternion(q, order);
+                destination[order.Axis(0)] = IntoPrintedRange(first);
                 destination[order.Axis(1)] = second;
-                destination[order.Axis(2)] = third;
+                destination[order.Axis(2)] = IntoPrintedRange(third);
                 break;
             default:
                 Matrix4d m = q.ToMatrix();
@@ -126,6 +133,10 @@ internal sealed class RotationLayout
                 break;
         }
     }
+
+    /// <summary>An angle in (-180, 180] that would print as -180 (rounded at the precision written) becomes 180: round first, then
+    /// bring the value into the range.</summary>
+    private double IntoPrintedRange(double degrees) => degrees < _printedMinus180 ? 180.0 : degrees;
 
     /// <summary>The word for a space in the outputs: <c>local</c> or <c>world</c>.</summary>
     public static string SpaceName(RotationSpace space) => space == RotationSpace.World ? "world" : "local";

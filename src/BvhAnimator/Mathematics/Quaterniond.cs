@@ -14,14 +14,15 @@ namespace BvhAnimator;
 /// <para>
 /// Rotations follow <see cref="Matrix4d"/>'s column-vector convention: <c>a * b</c> (the Hamilton product)
 /// applies <c>b</c> first, exactly as the matrix product <c>a.ToMatrix() * b.ToMatrix()</c> does.
-/// Angles in the public API are in degrees; Euler angles follow <see cref="EulerOrder"/>.
+/// Units follow the library's one rule: the <c>Create*</c> factories take radians, as <see cref="System.Numerics"/> does;
+/// Euler angles (<see cref="EulerAngles"/>) and <see cref="MatrixUtils"/> take degrees, as BVH does.
 /// </para>
 /// </remarks>
 /// <param name="x">The <c>i</c> component.</param>
 /// <param name="y">The <c>j</c> component.</param>
 /// <param name="z">The <c>k</c> component.</param>
 /// <param name="w">The scalar part.</param>
-public readonly struct QuaternionD(double x, double y, double z, double w) : IEquatable<QuaternionD>, IFormattable
+public readonly struct Quaterniond(double x, double y, double z, double w) : IEquatable<Quaterniond>, IFormattable
 {
     /// <summary>Below this angle (in radians, between the two quaternions in 4D) <see cref="Slerp"/> interpolates linearly.</summary>
     private const double SlerpLinearThreshold = 1e-6;
@@ -39,18 +40,19 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     public double Z { get; } = z;
 
     /// <summary>The identity rotation <c>(0, 0, 0, 1)</c>: X, Y and Z zero, W one.</summary>
-    public static QuaternionD Identity { get; } = new(0.0, 0.0, 0.0, 1.0);
+    public static Quaterniond Identity { get; } = new(0.0, 0.0, 0.0, 1.0);
 
     /// <summary>The Euclidean norm <c>√(w² + x² + y² + z²)</c>; 1 for a rotation.</summary>
     public double Length => Math.Sqrt(Dot(this, this));
 
-    /// <summary>The rotation by <paramref name="degrees"/> about <paramref name="axis"/>.</summary>
+    /// <summary>The rotation by <paramref name="radians"/> about <paramref name="axis"/>, as <see cref="System.Numerics.Quaternion.CreateFromAxisAngle"/>.</summary>
     /// <param name="axis">The axis direction; any non-zero, finite length.</param>
-    /// <param name="degrees">The angle in degrees, counter-clockwise when the axis points at the viewer (right-handed).</param>
-    /// <returns>The unit quaternion <c>(cos(θ/2), sin(θ/2) * axis / |axis|)</c>; for the coordinate axes the same rotation as
-    /// <see cref="MatrixUtils.RotateX(double)"/>, <see cref="MatrixUtils.RotateY(double)"/> and <see cref="MatrixUtils.RotateZ(double)"/>.</returns>
+    /// <param name="radians">The angle in radians, counter-clockwise when the axis points at the viewer (right-handed).
+    /// For degrees, pass <c>double.DegreesToRadians(degrees)</c>, or use <see cref="MatrixUtils.RotateAroundAxis(Vector3d, double)"/>.</param>
+    /// <returns>The unit quaternion <c>(sin(θ/2) * axis / |axis|, cos(θ/2))</c>: the same rotation as
+    /// <see cref="Matrix4d.CreateFromAxisAngle(Vector3d, double)"/>.</returns>
     /// <exception cref="ArgumentException"><paramref name="axis"/> is zero or not finite.</exception>
-    public static QuaternionD FromAxisAngle(Vector3d axis, double degrees)
+    public static Quaterniond CreateFromAxisAngle(Vector3d axis, double radians)
     {
         double length = axis.Length;
         if (length == 0.0 || !double.IsFinite(length))
@@ -58,26 +60,19 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
             throw new ArgumentException("The axis must be a non-zero, finite vector.", nameof(axis));
         }
 
-        (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
+        (double s, double c) = Math.SinCos(radians * 0.5);
         double k = s / length;
-        return new QuaternionD(axis.X * k, axis.Y * k, axis.Z * k, c);
+        return new Quaterniond(axis.X * k, axis.Y * k, axis.Z * k, c);
     }
 
-    /// <summary>The rotation of Euler angles in degrees.</summary>
-    /// <param name="order">The order of the angles.</param>
-    /// <param name="first">The first angle in degrees, about <c>order.Axis(0)</c>.</param>
-    /// <param name="second">The second angle in degrees, about <c>order.Axis(1)</c>.</param>
-    /// <param name="third">The third angle in degrees, about <c>order.Axis(2)</c>.</param>
-    /// <returns>The unit quaternion of <c>R_first(first) * R_second(second) * R_third(third)</c>, with <see cref="W"/> ≥ 0;
-    /// equal (to rounding) to <see cref="FromMatrix"/> of <see cref="EulerAngles.ToMatrix(EulerOrder, double, double, double)"/>.</returns>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
-    public static QuaternionD FromEuler(EulerOrder order, double first, double second, double third)
+    /// <summary>The rotation of Euler angles in degrees: the one implementation behind <see cref="EulerAngles.ToQuaternion"/>.</summary>
+    internal static Quaterniond FromEulerDegrees(EulerOrder order, double firstDegrees, double secondDegrees, double thirdDegrees)
     {
-        QuaternionD q = AboutAxis(order.Axis(0), first) * AboutAxis(order.Axis(1), second) * AboutAxis(order.Axis(2), third);
+        Quaterniond q = AboutAxis(order.Axis(0), firstDegrees) * AboutAxis(order.Axis(1), secondDegrees) * AboutAxis(order.Axis(2), thirdDegrees);
         return Canonical(q.NormalizedOrIdentity());
     }
 
-    /// <summary>The rotation of the upper 3x3 block of a matrix, by Shepperd's method.</summary>
+    /// <summary>The rotation of the upper 3x3 block of a matrix, by Shepperd's method (as <see cref="System.Numerics.Quaternion.CreateFromRotationMatrix"/>, in double precision).</summary>
     /// <param name="rotation">A matrix whose upper 3x3 block is a rotation; the rest is ignored.</param>
     /// <returns>The unit quaternion of the rotation, with <see cref="W"/> ≥ 0.</returns>
     /// <remarks>
@@ -86,36 +81,36 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// never divides by a small number, even for rotations by 180 degrees. The result is normalized, which absorbs
     /// small departures of the block from orthonormality.
     /// </remarks>
-    public static QuaternionD FromMatrix(in Matrix4d rotation)
+    public static Quaterniond CreateFromRotationMatrix(in Matrix4d rotation)
     {
         double m00 = rotation.M11;
         double m11 = rotation.M22;
         double m22 = rotation.M33;
         double trace = m00 + m11 + m22;
-        QuaternionD q;
+        Quaterniond q;
         if (trace >= m00 && trace >= m11 && trace >= m22)
         {
             double w = 0.5 * Math.Sqrt(1.0 + trace);
             double k = 0.25 / w;
-            q = new QuaternionD((rotation.M32 - rotation.M23) * k, (rotation.M13 - rotation.M31) * k, (rotation.M21 - rotation.M12) * k, w);
+            q = new Quaterniond((rotation.M32 - rotation.M23) * k, (rotation.M13 - rotation.M31) * k, (rotation.M21 - rotation.M12) * k, w);
         }
         else if (m00 >= m11 && m00 >= m22)
         {
             double x = 0.5 * Math.Sqrt(1.0 + m00 - m11 - m22);
             double k = 0.25 / x;
-            q = new QuaternionD(x, (rotation.M12 + rotation.M21) * k, (rotation.M13 + rotation.M31) * k, (rotation.M32 - rotation.M23) * k);
+            q = new Quaterniond(x, (rotation.M12 + rotation.M21) * k, (rotation.M13 + rotation.M31) * k, (rotation.M32 - rotation.M23) * k);
         }
         else if (m11 >= m22)
         {
             double y = 0.5 * Math.Sqrt(1.0 - m00 + m11 - m22);
             double k = 0.25 / y;
-            q = new QuaternionD((rotation.M12 + rotation.M21) * k, y, (rotation.M23 + rotation.M32) * k, (rotation.M13 - rotation.M31) * k);
+            q = new Quaterniond((rotation.M12 + rotation.M21) * k, y, (rotation.M23 + rotation.M32) * k, (rotation.M13 - rotation.M31) * k);
         }
         else
         {
             double z = 0.5 * Math.Sqrt(1.0 - m00 - m11 + m22);
             double k = 0.25 / z;
-            q = new QuaternionD((rotation.M13 + rotation.M31) * k, (rotation.M23 + rotation.M32) * k, z, (rotation.M21 - rotation.M12) * k);
+            q = new Quaterniond((rotation.M13 + rotation.M31) * k, (rotation.M23 + rotation.M32) * k, z, (rotation.M21 - rotation.M12) * k);
         }
 
         return Canonical(q.NormalizedOrIdentity());
@@ -135,20 +130,13 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// <summary>Converts from a single-precision <see cref="System.Numerics.Quaternion"/>; exact.</summary>
     /// <param name="value">The quaternion to widen.</param>
     /// <returns>The same components in double precision.</returns>
-    public static QuaternionD FromQuaternion(System.Numerics.Quaternion value) => new(value.X, value.Y, value.Z, value.W);
-
-    /// <summary>The Euler angles of this rotation, in degrees.</summary>
-    /// <param name="order">The order of the angles.</param>
-    /// <returns>The angles as <see cref="EulerAngles.FromMatrix(in Matrix4d, EulerOrder)"/> returns them for <see cref="ToMatrix"/>:
-    /// the inverse of <see cref="FromEuler"/> up to the choice of equivalent angles.</returns>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="order"/> is not defined.</exception>
-    public (double First, double Second, double Third) ToEuler(EulerOrder order) => EulerAngles.FromMatrix(ToMatrix(), order);
+    public static Quaterniond FromQuaternion(System.Numerics.Quaternion value) => new(value.X, value.Y, value.Z, value.W);
 
     /// <summary>The Hamilton product: the composition that applies <paramref name="b"/> first, then <paramref name="a"/>.</summary>
     /// <param name="a">The rotation applied second.</param>
     /// <param name="b">The rotation applied first.</param>
     /// <returns><c>a * b</c>, with <c>(a * b).Rotate(v) == a.Rotate(b.Rotate(v))</c>.</returns>
-    public static QuaternionD operator *(QuaternionD a, QuaternionD b) => new(
+    public static Quaterniond operator *(Quaterniond a, Quaterniond b) => new(
         (a.W * b.X) + (a.X * b.W) + (a.Y * b.Z) - (a.Z * b.Y),
         (a.W * b.Y) - (a.X * b.Z) + (a.Y * b.W) + (a.Z * b.X),
         (a.W * b.Z) + (a.X * b.Y) - (a.Y * b.X) + (a.Z * b.W),
@@ -157,28 +145,28 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// <summary>Negates every component; the result is the same rotation.</summary>
     /// <param name="q">The quaternion.</param>
     /// <returns><c>(-x, -y, -z, -w)</c>.</returns>
-    public static QuaternionD operator -(QuaternionD q) => new(-q.X, -q.Y, -q.Z, -q.W);
+    public static Quaterniond operator -(Quaterniond q) => new(-q.X, -q.Y, -q.Z, -q.W);
 
     /// <summary>Exact component-wise equality.</summary>
     /// <param name="a">The first quaternion.</param>
     /// <param name="b">The second quaternion.</param>
     /// <returns><see langword="true"/> when all four components are equal; <c>q</c> and <c>-q</c> are not.</returns>
-    public static bool operator ==(QuaternionD a, QuaternionD b) => a.Equals(b);
+    public static bool operator ==(Quaterniond a, Quaterniond b) => a.Equals(b);
 
     /// <summary>Exact component-wise inequality.</summary>
     /// <param name="a">The first quaternion.</param>
     /// <param name="b">The second quaternion.</param>
     /// <returns><see langword="true"/> when any component differs.</returns>
-    public static bool operator !=(QuaternionD a, QuaternionD b) => !a.Equals(b);
+    public static bool operator !=(Quaterniond a, Quaterniond b) => !a.Equals(b);
 
     /// <summary>The conjugate <c>(-x, -y, -z, w)</c>; for a unit quaternion, the inverse rotation.</summary>
     /// <returns>The conjugate.</returns>
-    public QuaternionD Conjugate() => new(-X, -Y, -Z, W);
+    public Quaterniond Conjugate() => new(-X, -Y, -Z, W);
 
     /// <summary>Returns this quaternion scaled to length 1.</summary>
     /// <returns>The unit quaternion in the same direction, the same rotation.</returns>
     /// <exception cref="InvalidOperationException">The quaternion is zero or not finite.</exception>
-    public QuaternionD Normalized()
+    public Quaterniond Normalized()
     {
         double length = Length;
         if (length == 0.0 || !double.IsFinite(length))
@@ -193,7 +181,7 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// <param name="a">The first quaternion.</param>
     /// <param name="b">The second quaternion.</param>
     /// <returns>The dot product; for unit quaternions the cosine of half the angle between the rotations, up to sign.</returns>
-    public static double Dot(QuaternionD a, QuaternionD b) => (a.W * b.W) + (a.X * b.X) + (a.Y * b.Y) + (a.Z * b.Z);
+    public static double Dot(Quaterniond a, Quaterniond b) => (a.W * b.W) + (a.X * b.X) + (a.Y * b.Y) + (a.Z * b.Z);
 
     /// <summary>Rotates a vector: <c>q v q*</c>.</summary>
     /// <param name="v">The vector (or point; the rotation is about the origin).</param>
@@ -224,10 +212,10 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// for nearly equal inputs, and below 1e-6 radians the result is the normalized linear interpolation, so equal or
     /// nearly equal inputs never give NaN.
     /// </remarks>
-    public static QuaternionD Slerp(QuaternionD a, QuaternionD b, double t)
+    public static Quaterniond Slerp(Quaterniond a, Quaterniond b, double t)
     {
         bool flip = Dot(a, b) < 0.0;
-        QuaternionD target = flip ? -b : b;
+        Quaterniond target = flip ? -b : b;
         if (t == 0.0)
         {
             return a;
@@ -238,8 +226,8 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
             return target;
         }
 
-        QuaternionD difference = Add(a, Scale(target, -1.0));
-        QuaternionD sum = Add(a, target);
+        Quaterniond difference = Add(a, Scale(target, -1.0));
+        Quaterniond sum = Add(a, target);
         double angle = 2.0 * Math.Atan2(difference.Length, sum.Length);
         double wa;
         double wb;
@@ -263,7 +251,7 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// <param name="tolerance">The largest allowed absolute difference per component.</param>
     /// <returns><see langword="true"/> when the quaternions are equal within the tolerance; <c>q</c> and <c>-q</c> are not,
     /// see <see cref="IsSameRotation"/>.</returns>
-    public bool ApproximatelyEquals(QuaternionD other, double tolerance = 1e-9) =>
+    public bool ApproximatelyEquals(Quaterniond other, double tolerance = 1e-9) =>
         Math.Abs(W - other.W) <= tolerance && Math.Abs(X - other.X) <= tolerance &&
         Math.Abs(Y - other.Y) <= tolerance && Math.Abs(Z - other.Z) <= tolerance;
 
@@ -271,14 +259,14 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     /// <param name="other">The quaternion to compare with.</param>
     /// <param name="tolerance">The largest allowed absolute difference per component, after negating one side if needed.</param>
     /// <returns><see langword="true"/> when <see cref="ApproximatelyEquals"/> holds for <paramref name="other"/> or for <c>-other</c>.</returns>
-    public bool IsSameRotation(QuaternionD other, double tolerance = 1e-9) =>
+    public bool IsSameRotation(Quaterniond other, double tolerance = 1e-9) =>
         ApproximatelyEquals(other, tolerance) || ApproximatelyEquals(-other, tolerance);
 
     /// <inheritdoc/>
-    public bool Equals(QuaternionD other) => W.Equals(other.W) && X.Equals(other.X) && Y.Equals(other.Y) && Z.Equals(other.Z);
+    public bool Equals(Quaterniond other) => W.Equals(other.W) && X.Equals(other.X) && Y.Equals(other.Y) && Z.Equals(other.Z);
 
     /// <inheritdoc/>
-    public override bool Equals(object? obj) => obj is QuaternionD other && Equals(other);
+    public override bool Equals(object? obj) => obj is Quaterniond other && Equals(other);
 
     /// <inheritdoc/>
     public override int GetHashCode() => HashCode.Combine(W, X, Y, Z);
@@ -300,26 +288,26 @@ public readonly struct QuaternionD(double x, double y, double z, double w) : IEq
     }
 
     /// <summary>The rotation by <paramref name="degrees"/> about coordinate axis <paramref name="axis"/> (0 X, 1 Y, 2 Z), exact at multiples of 90 degrees.</summary>
-    internal static QuaternionD AboutAxis(int axis, double degrees)
+    internal static Quaterniond AboutAxis(int axis, double degrees)
     {
         (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
         return axis switch
         {
-            0 => new QuaternionD(s, 0.0, 0.0, c),
-            1 => new QuaternionD(0.0, s, 0.0, c),
-            _ => new QuaternionD(0.0, 0.0, s, c),
+            0 => new Quaterniond(s, 0.0, 0.0, c),
+            1 => new Quaterniond(0.0, s, 0.0, c),
+            _ => new Quaterniond(0.0, 0.0, s, c),
         };
     }
 
-    private static QuaternionD Add(QuaternionD a, QuaternionD b) => new(a.X + b.X, a.Y + b.Y, a.Z + b.Z, a.W + b.W);
+    private static Quaterniond Add(Quaterniond a, Quaterniond b) => new(a.X + b.X, a.Y + b.Y, a.Z + b.Z, a.W + b.W);
 
-    private static QuaternionD Scale(QuaternionD q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
+    private static Quaterniond Scale(Quaterniond q, double s) => new(q.X * s, q.Y * s, q.Z * s, q.W * s);
 
     /// <summary>The same rotation with W ≥ 0 and no negative zeros.</summary>
-    private static QuaternionD Canonical(QuaternionD q) =>
-        q.W < 0.0 ? new QuaternionD(-q.X + 0.0, -q.Y + 0.0, -q.Z + 0.0, -q.W + 0.0) : new QuaternionD(q.X + 0.0, q.Y + 0.0, q.Z + 0.0, q.W + 0.0);
+    private static Quaterniond Canonical(Quaterniond q) =>
+        q.W < 0.0 ? new Quaterniond(-q.X + 0.0, -q.Y + 0.0, -q.Z + 0.0, -q.W + 0.0) : new Quaterniond(q.X + 0.0, q.Y + 0.0, q.Z + 0.0, q.W + 0.0);
 
-    private QuaternionD NormalizedOrIdentity()
+    private Quaterniond NormalizedOrIdentity()
     {
         double length = Length;
         return length == 0.0 ? Identity : Scale(this, 1.0 / length);
