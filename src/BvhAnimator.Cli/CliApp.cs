@@ -146,7 +146,7 @@ internal static class CliApp
     }
 
     /// <summary>Writes one error line, control characters escaped: names and paths in it may come from anywhere.</summary>
-    public static void WriteError(TextWriter stderr, string message) => stderr.WriteLine(BvhText.EscapeControls(message));
+    public static void WriteError(TextWriter stderr, string message) => stderr.WriteLine(BvhText.ForDisplay(message));
 
     private static BvhParseOptions Options(bool lenient) => lenient ? new BvhParseOptions { Lenient = true } : BvhParseOptions.Default;
 

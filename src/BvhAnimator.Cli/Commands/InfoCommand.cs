@@ -34,7 +34,7 @@ internal static class InfoCommand
             json.WriteNumber("frames", data.FrameCount);
             json.WriteNumber("frameTime", data.FrameTime);
             json.WriteStartArray("joints");
-            foreach (BvhJoint joint in data.Joints)
+            foreach (BvhJoint joint in data.Skeleton.Joints)
             {
                 json.WriteStartObject();
                 json.WriteString("name", joint.UniqueName);
@@ -78,7 +78,7 @@ internal static class InfoCommand
     {
         CultureInfo inv = CultureInfo.InvariantCulture;
         var text = new StringBuilder();
-        int endSites = data.Joints.Count(j => j.IsEndSite);
+        int endSites = data.Skeleton.Joints.Count(j => j.IsEndSite);
         if (data.FrameCount > 0 && !double.IsFinite((data.FrameCount - 1) * data.FrameTime))
         {
             // The last frame's time overflows, as the positions output would report.
@@ -88,14 +88,14 @@ internal static class InfoCommand
         // The rate is shown where it says something: finite and at least 0.01 fps.
         double rate = 1.0 / data.FrameTime;
         string fps = data.FrameTime > 0.0 && double.IsFinite(rate) && rate >= 0.01 ? string.Create(inv, $" ({rate:0.##} fps)") : "";
-        text.Append(inv, $"File:        {BvhText.EscapeControls(data.SourceName)}\n");
+        text.Append(inv, $"File:        {BvhText.ForDisplay(data.SourceName)}\n");
         text.Append(inv, $"Frames:      {data.FrameCount}\n");
         text.Append(inv, $"Frame time:  {data.FrameTime:0.#########} s{fps}\n");
         text.Append(double.IsFinite(data.Duration) ? string.Create(inv, $"Duration:    {data.Duration:0.###} s\n") : "Duration:    more than a double holds\n");
-        text.Append(inv, $"Joints:      {data.Joints.Count - endSites} + {endSites} End Sites, {data.Roots.Count} root{(data.Roots.Count == 1 ? "" : "s")}\n");
-        text.Append(inv, $"Channels:    {data.ChannelCount} per frame\n");
+        text.Append(inv, $"Joints:      {data.Skeleton.Joints.Count - endSites} + {endSites} End Sites, {data.Skeleton.Roots.Count} root{(data.Skeleton.Roots.Count == 1 ? "" : "s")}\n");
+        text.Append(inv, $"Channels:    {data.Skeleton.ChannelCount} per frame\n");
         text.Append('\n');
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             // Indent by depth, but keep lines short for absurdly deep chains.
             if (joint.Depth <= MaxIndentDepth)
@@ -108,7 +108,7 @@ internal static class InfoCommand
             }
 
             string kind = joint.IsEndSite ? "End Site" : joint.IsRoot ? "ROOT" : "JOINT";
-            text.Append(inv, $"{kind} {BvhText.EscapeControls(joint.UniqueName)}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
+            text.Append(inv, $"{kind} {BvhText.ForDisplay(joint.UniqueName)}  offset ({Number(joint.Offset.X)}, {Number(joint.Offset.Y)}, {Number(joint.Offset.Z)})");
             if (joint.Channels.Count > 0)
             {
                 text.Append("  channels ").AppendJoin(' ', joint.Channels.Select(c => c.ToBvhName()));
@@ -117,10 +117,10 @@ internal static class InfoCommand
             text.Append('\n');
         }
 
-        List<BvhJoint> sensitive = [.. data.Joints.Where(j => j.HasPositionChannels && j.Offset != Vector3d.Zero)];
+        List<BvhJoint> sensitive = [.. data.Skeleton.Joints.Where(j => j.HasPositionChannels && j.Offset != Vector3d.Zero)];
         if (sensitive.Count > 0)
         {
-            string names = string.Join(", ", sensitive.Take(5).Select(j => BvhText.EscapeControls(j.UniqueName))) + (sensitive.Count > 5 ? $", and {sensitive.Count - 5} more" : "");
+            string names = string.Join(", ", sensitive.Take(5).Select(j => BvhText.ForDisplay(j.UniqueName))) + (sensitive.Count > 5 ? $", and {sensitive.Count - 5} more" : "");
             text.Append('\n');
             text.Append(inv, $"Note: {sensitive.Count} joint{(sensitive.Count == 1 ? " has" : "s have")} position channels and a non-zero OFFSET ({names}).\n");
             text.Append("      Their positions depend on --translation: 'replace' (the default) uses the channel values in place\n");

@@ -20,7 +20,7 @@ internal sealed class ProgressLine : IProgress<int>, IDisposable
     private ProgressLine(TextWriter stderr, string what)
     {
         _stderr = stderr;
-        _what = BvhText.EscapeControls(what);
+        _what = BvhText.ForDisplay(what);
     }
 
     /// <summary>A progress line when <paramref name="stderr"/> is the console's and a terminal; otherwise null.</summary>

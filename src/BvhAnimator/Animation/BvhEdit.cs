@@ -72,7 +72,7 @@ public static class BvhEdit
         end = Math.Min(end, data.FrameCount);
         ArgumentOutOfRangeException.ThrowIfNegative(start);
         ArgumentOutOfRangeException.ThrowIfGreaterThan(start, end);
-        int channels = data.ChannelCount;
+        int channels = data.Skeleton.ChannelCount;
         double[] motion = data.Motion.Span.Slice(start * channels, (end - start) * channels).ToArray();
         return new BvhData(Clone(data.Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), end - start, data.FrameTime, motion, data.SourceName);
     }
@@ -105,7 +105,7 @@ public static class BvhEdit
 
         var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, fps, interpolation);
         long frames = resampler.FrameCount;
-        int channels = data.ChannelCount;
+        int channels = data.Skeleton.ChannelCount;
         if (frames > MaxResampledFrames || frames * channels > MaxResampledValues)
         {
             throw new ArgumentOutOfRangeException(nameof(fps), fps, $"Resampling makes {frames} frames of {channels} channels; at most {MaxResampledFrames} frames and {MaxResampledValues} values are made.");

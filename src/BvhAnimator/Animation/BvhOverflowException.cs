@@ -54,7 +54,7 @@ public sealed class BvhOverflowException : ArithmeticException
     /// <param name="frame">The frame, used when <see cref="Frame"/> is not known.</param>
     /// <returns>A new exception.</returns>
     /// <exception cref="ArgumentNullException"><paramref name="sourceName"/> is null.</exception>
-    public BvhOverflowException At(string sourceName, int frame)
+    internal BvhOverflowException At(string sourceName, int frame)
     {
         ArgumentNullException.ThrowIfNull(sourceName);
         return new(SourceName ?? sourceName, Frame >= 0 ? Frame : frame, JointName, Quantity);

@@ -1,29 +1,27 @@
 namespace BvhAnimator;
 
-/// <content>Evaluation by frame number into new arrays, and local and world rotations as quaternions and local translations.</content>
+/// <content>Evaluation into new arrays, and local and world rotations as quaternions and local translations.</content>
 public sealed partial class ForwardKinematics
 {
-    /// <summary>Computes every node's world position for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
-    /// <param name="frame">The 0-based frame number.</param>
+    /// <summary>Computes every node's world position for one frame, into a new array.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <returns><see cref="NodeCount"/> positions, by <see cref="BvhJoint.Index"/>, in the file's length unit.</returns>
-    /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public Vector3d[] ComputePositions(int frame)
+    /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
+    public Vector3d[] ComputePositions(ReadOnlySpan<double> frame)
     {
         var positions = new Vector3d[NodeCount];
-        ComputePositions(FrameValues(frame), positions);
+        ComputePositions(frame, positions);
         return positions;
     }
 
-    /// <summary>Computes every node's world transform <c>M'</c> for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
-    /// <param name="frame">The 0-based frame number.</param>
+    /// <summary>Computes every node's world transform <c>M'</c> for one frame, into a new array.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <returns><see cref="NodeCount"/> matrices, by <see cref="BvhJoint.Index"/>, column-vector convention.</returns>
-    /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public Matrix4d[] ComputeWorldMatrices(int frame)
+    /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
+    public Matrix4d[] ComputeWorldMatrices(ReadOnlySpan<double> frame)
     {
         var worldMatrices = new Matrix4d[NodeCount];
-        ComputeWorldMatrices(FrameValues(frame), worldMatrices);
+        ComputeWorldMatrices(frame, worldMatrices);
         return worldMatrices;
     }
 
@@ -48,15 +46,14 @@ public sealed partial class ForwardKinematics
         }
     }
 
-    /// <summary>Computes every node's local rotation for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
-    /// <param name="frame">The 0-based frame number.</param>
+    /// <summary>Computes every node's local rotation for one frame, into a new array.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them.</returns>
-    /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public Quaterniond[] ComputeLocalRotations(int frame)
+    /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
+    public Quaterniond[] ComputeLocalRotations(ReadOnlySpan<double> frame)
     {
         var rotations = new Quaterniond[NodeCount];
-        ComputeLocalRotations(FrameValues(frame), rotations);
+        ComputeLocalRotations(frame, rotations);
         return rotations;
     }
 
@@ -75,15 +72,14 @@ public sealed partial class ForwardKinematics
         ComposeWorldRotations(rotations);
     }
 
-    /// <summary>Computes every node's world rotation for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
-    /// <param name="frame">The 0-based frame number.</param>
+    /// <summary>Computes every node's world rotation for one frame, into a new array.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <returns><see cref="NodeCount"/> unit quaternions, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeWorldRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them.</returns>
-    /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public Quaterniond[] ComputeWorldRotations(int frame)
+    /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
+    public Quaterniond[] ComputeWorldRotations(ReadOnlySpan<double> frame)
     {
         var rotations = new Quaterniond[NodeCount];
-        ComputeWorldRotations(FrameValues(frame), rotations);
+        ComputeWorldRotations(frame, rotations);
         return rotations;
     }
 
@@ -103,15 +99,14 @@ public sealed partial class ForwardKinematics
         }
     }
 
-    /// <summary>Computes every node's local translation for frame <paramref name="frame"/> of <see cref="Data"/>.</summary>
-    /// <param name="frame">The 0-based frame number.</param>
+    /// <summary>Computes every node's local translation for one frame, into a new array.</summary>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <returns><see cref="NodeCount"/> vectors, by <see cref="BvhJoint.Index"/>, as <see cref="ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/> gives them.</returns>
-    /// <exception cref="InvalidOperationException">This instance was built from a skeleton, without a take.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not a frame of the take.</exception>
-    public Vector3d[] ComputeLocalTranslations(int frame)
+    /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
+    public Vector3d[] ComputeLocalTranslations(ReadOnlySpan<double> frame)
     {
         var translations = new Vector3d[NodeCount];
-        ComputeLocalTranslations(FrameValues(frame), translations);
+        ComputeLocalTranslations(frame, translations);
         return translations;
     }
 
@@ -135,13 +130,5 @@ public sealed partial class ForwardKinematics
         {
             throw new ArgumentException($"The buffer holds {length} values; {NodeCount} are needed.", name);
         }
-    }
-
-    private ReadOnlySpan<double> FrameValues(int frame)
-    {
-        BvhData data = Data ?? throw new InvalidOperationException("This ForwardKinematics was built from a skeleton; build it from a BvhData to evaluate by frame number.");
-        ArgumentOutOfRangeException.ThrowIfNegative(frame);
-        ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(frame, data.FrameCount);
-        return data.GetFrame(frame);
     }
 }

@@ -17,8 +17,9 @@ namespace BvhAnimator;
 /// <para>
 /// Matrices follow <see cref="Matrix4d"/>'s column-vector convention. Buffers are indexed by
 /// <see cref="BvhJoint.Index"/> (HIERARCHY order, End Sites included). The span overloads, which take one
-/// frame's channel values, allocate nothing; the overloads that take a 0-based frame number of the
-/// <see cref="Data"/> given to the constructor return new arrays.
+/// frame's channel values and a buffer, allocate nothing; the overloads that take only the values return new arrays.
+/// Every method takes the frame's values, so one instance serves a whole take (<c>fk.ComputePositions(data.GetFrame(10))</c>),
+/// a streamed file (<see cref="BvhReader.ReadFrame"/>) and any frame source alike.
 /// An instance keeps a scratch buffer of world transforms (3x4 affine rows), so use one instance per thread.
 /// </para>
 /// <para>
@@ -74,18 +75,6 @@ public sealed partial class ForwardKinematics
         _world = new double[count * AffineSize];
     }
 
-    /// <summary>Prepares evaluation of the frames of <paramref name="data"/>, by frame number too.</summary>
-    /// <param name="data">The take: its skeleton is evaluated and its frames are what the frame-number overloads read.</param>
-    /// <param name="translationMode">How position channels combine with OFFSETs; <see cref="BvhTranslationMode.Replace"/> by default.</param>
-    public ForwardKinematics(BvhData data, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
-        : this(SkeletonOf(data), translationMode)
-    {
-        Data = data;
-    }
-
-    /// <summary>The take given to the constructor, whose frames the frame-number overloads read; <see langword="null"/> when built from a skeleton.</summary>
-    public BvhData? Data { get; }
-
     /// <summary>The skeleton evaluated.</summary>
     public BvhSkeleton Skeleton { get; }
 
@@ -129,7 +118,7 @@ public sealed partial class ForwardKinematics
     /// <c>M'</c>, mapping world coordinates into the joint's own frame of reference (the course's
     /// object space).
     /// </summary>
-    /// <param name="frame">One frame's values.</param>
+    /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them), such as <see cref="BvhData.GetFrame(int)"/> of a 0-based frame number.</param>
     /// <param name="index">The node's <see cref="BvhJoint.Index"/>.</param>
     /// <returns><c>M'^-1</c>; <c>ComputeWorldToObject(frame, i).TransformPoint(position of i)</c> is the origin.</returns>
     public Matrix4d ComputeWorldToObject(ReadOnlySpan<double> frame, int index)
@@ -358,11 +347,5 @@ public sealed partial class ForwardKinematics
         }
 
         return q;
-    }
-
-    private static BvhSkeleton SkeletonOf(BvhData data)
-    {
-        ArgumentNullException.ThrowIfNull(data);
-        return data.Skeleton;
     }
 }

@@ -42,7 +42,7 @@ public sealed partial class PoseSampler
         }
 
         _data = data;
-        _kinematics = new ForwardKinematics(data, translationMode);
+        _kinematics = new ForwardKinematics(data.Skeleton, translationMode);
         int count = _kinematics.NodeCount;
         _parents = data.Skeleton.ParentIndices;
         _rotations = new Quaterniond[count];

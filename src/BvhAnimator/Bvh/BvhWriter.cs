@@ -11,7 +11,7 @@ namespace BvhAnimator;
 /// <c>CHANNELS</c> line (channels in the joint's order; <c>CHANNELS 0</c> for a joint without channels,
 /// so the structure is explicit) and its children in order, <c>JOINT</c> blocks and <c>End Site</c>
 /// blocks (an OFFSET only); then <c>MOTION</c>, <c>Frames: N</c>, <c>Frame Time: T</c> and one line per
-/// frame holding that frame's <see cref="BvhData.ChannelCount"/> values separated by single spaces.
+/// frame holding that frame's <see cref="BvhSkeleton.ChannelCount"/> values separated by single spaces.
 /// Lines are indented by depth with <see cref="BvhWriteOptions.Indent"/>.
 /// </para>
 /// <para>
@@ -126,7 +126,7 @@ public static class BvhWriter
         {
             if (!double.IsFinite(motion[i]))
             {
-                int channels = data.ChannelCount;
+                int channels = data.Skeleton.ChannelCount;
                 throw new ArgumentException(
                     $"Value {i % channels} of frame {i / channels} is {motion[i].ToString(CultureInfo.InvariantCulture)}; BVH values must be finite.",
                     nameof(data));

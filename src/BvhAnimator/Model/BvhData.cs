@@ -1,5 +1,4 @@
 using System.Collections.ObjectModel;
-using System.Diagnostics.CodeAnalysis;
 
 namespace BvhAnimator;
 
@@ -7,7 +6,7 @@ namespace BvhAnimator;
 /// <remarks>
 /// <para>
 /// The motion values sit in one contiguous array, frame after frame; <see cref="GetFrame(int)"/>
-/// returns frame <c>f</c> (0-based) as the <see cref="ChannelCount"/> values starting at
+/// returns frame <c>f</c> (0-based) as the <see cref="BvhSkeleton.ChannelCount"/> values starting at
 /// <c>f * ChannelCount</c>. Positions are in the file's length unit, angles in degrees.
 /// </para>
 /// <para>This type holds data only; <see cref="BvhParser"/> reads it and <see cref="ForwardKinematics"/> evaluates it.</para>
@@ -57,42 +56,9 @@ public sealed class BvhData
         Warnings = new ReadOnlyCollection<BvhWarning>(warnings?.ToArray() ?? []);
     }
 
-    /// <summary>The hierarchy.</summary>
+    /// <summary>The hierarchy: its joints, roots (the exercise's <c>rootJoint</c> is <c>Skeleton.Root</c>), lookup by name
+    /// (<c>Skeleton["Hips"]</c>) and the number of values in one frame (<see cref="BvhSkeleton.ChannelCount"/>).</summary>
     public BvhSkeleton Skeleton { get; }
-
-    /// <summary>The first root joint (the exercise's <c>rootJoint</c>).</summary>
-    public BvhJoint Root => Skeleton.Root;
-
-    /// <summary>The root joints in file order.</summary>
-    public IReadOnlyList<BvhJoint> Roots => Skeleton.Roots;
-
-    /// <summary>Every node, End Sites included, in HIERARCHY order.</summary>
-    public IReadOnlyList<BvhJoint> Joints => Skeleton.Joints;
-
-    /// <summary>The node with this exact name or unique name: <see cref="BvhSkeleton.this[string]"/>.</summary>
-    /// <param name="name">The name, for example <c>Hips</c> or <c>Head_End</c>.</param>
-    /// <returns>The node.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
-    /// <exception cref="KeyNotFoundException">No node has that name; the message suggests the closest names.</exception>
-    public BvhJoint this[string name] => Skeleton[name];
-
-    /// <summary>Looks up a node by exact name or unique name: <see cref="BvhSkeleton.TryGetJoint"/>.</summary>
-    /// <param name="name">The name.</param>
-    /// <param name="joint">The node, or <see langword="null"/>.</param>
-    /// <returns>Whether a node has that name.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
-    public bool TryGetJoint(string name, [NotNullWhen(true)] out BvhJoint? joint) => Skeleton.TryGetJoint(name, out joint);
-
-    /// <summary>Finds a node by name or unique name: <see cref="BvhSkeleton.FindJoint"/>.</summary>
-    /// <param name="name">The name.</param>
-    /// <param name="comparison">How names compare; ordinal (exact) by default.</param>
-    /// <returns>The first matching node in HIERARCHY order, or <see langword="null"/>.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="comparison"/> is not a defined value.</exception>
-    public BvhJoint? FindJoint(string name, StringComparison comparison = StringComparison.Ordinal) => Skeleton.FindJoint(name, comparison);
-
-    /// <summary>The number of values in one frame.</summary>
-    public int ChannelCount => Skeleton.ChannelCount;
 
     /// <summary>The number of frames (the exercise's <c>numFrames</c>).</summary>
     public int FrameCount { get; }
@@ -112,7 +78,7 @@ public sealed class BvhData
     /// <summary>Every motion value, frame after frame (the exercise's <c>keyframes</c>, flattened).</summary>
     public ReadOnlyMemory<double> Motion => _motion;
 
-    /// <summary>The values of one frame: <see cref="ChannelCount"/> of them, each joint's channels in HIERARCHY order.</summary>
+    /// <summary>The values of one frame: <see cref="BvhSkeleton.ChannelCount"/> of them, each joint's channels in HIERARCHY order.</summary>
     /// <param name="frame">The 0-based frame index.</param>
     /// <returns>A view of the frame's values.</returns>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="frame"/> is not in <c>[0, FrameCount)</c>.</exception>
@@ -123,7 +89,7 @@ public sealed class BvhData
             throw new ArgumentOutOfRangeException(nameof(frame), frame, $"The frame index must be in [0, {FrameCount}).");
         }
 
-        return new ReadOnlySpan<double>(_motion, frame * ChannelCount, ChannelCount);
+        return new ReadOnlySpan<double>(_motion, frame * Skeleton.ChannelCount, Skeleton.ChannelCount);
     }
 
     /// <summary>The time of a frame in seconds: <c>frame * FrameTime</c>.</summary>

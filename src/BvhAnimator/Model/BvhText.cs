@@ -19,7 +19,7 @@ public static class BvhText
     /// <param name="text">The text.</param>
     /// <returns>The text with no control characters, or <paramref name="text"/> itself when it had none.</returns>
     /// <exception cref="ArgumentNullException"><paramref name="text"/> is null.</exception>
-    public static string EscapeControls(string text)
+    internal static string EscapeControls(string text)
     {
         ArgumentNullException.ThrowIfNull(text);
         int first = IndexOfControl(text);
@@ -37,6 +37,19 @@ public static class BvhText
 
         return escaped.ToString();
     }
+
+    /// <summary>
+    /// Text from a file (a joint name, a source name) or a message, made safe to show to people on a terminal or in a log:
+    /// the rule every human-readable output of the library follows. C0 controls and DEL (U+0000 to U+001F, U+007F) become
+    /// <c>\xNN</c>, C1 controls (U+0080 to U+009F) become <c>\u00NN</c>; everything else, backslashes included, is kept, so
+    /// text already shown this way is unchanged.
+    /// </summary>
+    /// <remarks>The library's own messages (<see cref="BvhFormatException"/>, <see cref="BvhWarning"/>, ...) already follow it;
+    /// a host needs this for text it prints itself, as the CLI does for <c>info</c> and its error lines.</remarks>
+    /// <param name="text">The text.</param>
+    /// <returns>The text with no control characters, or <paramref name="text"/> itself when it had none.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="text"/> is null.</exception>
+    public static string ForDisplay(string text) => EscapeControls(text);
 
     /// <summary>The most characters of a value that a message quotes (40); a longer value is cut there, followed by "...".</summary>
     public static int MaxQuoted => 40;

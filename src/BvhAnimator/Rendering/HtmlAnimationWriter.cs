@@ -276,7 +276,7 @@ public static class HtmlAnimationWriter
         {
             BvhData data = page.Data;
             SkeletonView view = page.View;
-            IReadOnlyList<BvhJoint> joints = data.Joints;
+            IReadOnlyList<BvhJoint> joints = data.Skeleton.Joints;
             json.WriteStartObject();
             json.WriteNumber("version", 1);
             json.WriteString("title", page.Title);

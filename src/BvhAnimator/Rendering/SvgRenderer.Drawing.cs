@@ -88,7 +88,7 @@ public static partial class SvgRenderer
     private static void WriteSkeleton(Scene scene, TextWriter w)
     {
         SkeletonView view = scene.View;
-        IReadOnlyList<BvhJoint> joints = scene.Data.Joints;
+        IReadOnlyList<BvhJoint> joints = scene.Data.Skeleton.Joints;
         double jointRadius = JointRadiusPerBoneWidth * scene.BoneWidth;
         double headRadius = HeadRadiusPerJointRadius * jointRadius;
         w.Write("    <g class=\"skeleton\">\n");
@@ -135,7 +135,7 @@ public static partial class SvgRenderer
         w.Write("    <g class=\"labels\" font-family=\"sans-serif\"");
         WriteAttribute(w, "font-size", LabelFontSize);
         w.Write(" fill=\"" + LabelColor + "\">\n");
-        foreach (BvhJoint joint in scene.Data.Joints)
+        foreach (BvhJoint joint in scene.Data.Skeleton.Joints)
         {
             Vector3d p = scene.Positions[joint.Index];
             if ((joint.IsEndSite && joint.Index != scene.Head) || !IsFinite(p))
@@ -166,7 +166,7 @@ public static partial class SvgRenderer
         SkeletonView view = scene.View;
         Vector3d[] positions = scene.Positions;
         var items = new List<Item>(positions.Length * 2);
-        foreach (BvhJoint joint in scene.Data.Joints)
+        foreach (BvhJoint joint in scene.Data.Skeleton.Joints)
         {
             Vector3d p = positions[joint.Index];
             if (!IsFinite(p))

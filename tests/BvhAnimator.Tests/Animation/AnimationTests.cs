@@ -81,7 +81,7 @@ public sealed class AnimationTests
         for (int i = 0; i < fk.NodeCount; i++)
         {
             Matrix4d toObject = fk.ComputeWorldToObject(data.GetFrame(40), i);
-            Approx.Equal(Vector3d.Zero, toObject.TransformPoint(positions[i]), 1e-9, data.Joints[i].Name);
+            Approx.Equal(Vector3d.Zero, toObject.TransformPoint(positions[i]), 1e-9, data.Skeleton.Joints[i].Name);
         }
     }
 
@@ -93,7 +93,7 @@ public sealed class AnimationTests
         foreach (EulerOrder order in Enum.GetValues<EulerOrder>())
         {
             BvhData converted = BvhEdit.ChangeRotationOrder(data, order);
-            Assert.All(converted.Joints.Where(j => j.HasRotationChannels), j => Assert.Equal(order, j.RotationOrder));
+            Assert.All(converted.Skeleton.Joints.Where(j => j.HasRotationChannels), j => Assert.Equal(order, j.RotationOrder));
             AssertSamePositions(data, converted, p => p, 1e-6, $"{Path.GetFileName(path)} {order}");
         }
     }
@@ -127,7 +127,7 @@ public sealed class AnimationTests
         BvhData resampled = BvhEdit.Resample(data, 60.0);
         Assert.Equal(0, resampled.FrameCount);
         Assert.Equal(1.0 / 60.0, resampled.FrameTime);
-        Assert.Equal(data.Joints.Select(j => j.Name), resampled.Joints.Select(j => j.Name));
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.Name), resampled.Skeleton.Joints.Select(j => j.Name));
     }
 
     [Fact]
@@ -146,7 +146,7 @@ public sealed class AnimationTests
             fk.ComputePositions(doubled.GetFrame(k), actual);
             for (int i = 0; i < actual.Length; i++)
             {
-                Approx.Equal(expected[i], actual[i], 1e-6, $"frame {k}, {doubled.Joints[i].Name}");
+                Approx.Equal(expected[i], actual[i], 1e-6, $"frame {k}, {doubled.Skeleton.Joints[i].Name}");
             }
         }
     }
@@ -159,7 +159,7 @@ public sealed class AnimationTests
         BvhData data = FirstFrames(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), 20);
         var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, fps);
         var frames = new List<double[]>();
-        double[] buffer = new double[data.ChannelCount];
+        double[] buffer = new double[data.Skeleton.ChannelCount];
         for (int f = 0; f < data.FrameCount; f++)
         {
             resampler.Add(data.GetFrame(f));
@@ -181,7 +181,7 @@ public sealed class AnimationTests
             fk.ComputePositions(frames[k], actual);
             for (int i = 0; i < actual.Length; i++)
             {
-                Approx.Equal(expected[i], actual[i], 1e-6, $"{fps} fps, frame {k}, {data.Joints[i].Name}");
+                Approx.Equal(expected[i], actual[i], 1e-6, $"{fps} fps, frame {k}, {data.Skeleton.Joints[i].Name}");
             }
         }
     }
@@ -191,9 +191,9 @@ public sealed class AnimationTests
     {
         BvhData data = FirstFrames(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), 3);
         var resampler = new BvhResampler(data.Skeleton, data.FrameCount, data.FrameTime, 100.0);
-        double[] buffer = new double[data.ChannelCount];
+        double[] buffer = new double[data.Skeleton.ChannelCount];
 
-        Assert.Throws<ArgumentException>(() => resampler.Add(new double[data.ChannelCount + 1]));
+        Assert.Throws<ArgumentException>(() => resampler.Add(new double[data.Skeleton.ChannelCount + 1]));
         resampler.Add(data.GetFrame(0));
         Assert.False(resampler.TryRead(buffer)); // frame 0 at 0 s is known only with frame 1 beside it
         resampler.Add(data.GetFrame(1));
@@ -204,7 +204,7 @@ public sealed class AnimationTests
 
         resampler.Add(data.GetFrame(2));
         Assert.Throws<InvalidOperationException>(() => resampler.Add(data.GetFrame(2)));
-        Assert.Throws<ArgumentException>(() => resampler.TryRead(new double[data.ChannelCount - 1]));
+        Assert.Throws<ArgumentException>(() => resampler.TryRead(new double[data.Skeleton.ChannelCount - 1]));
     }
 
     [Fact]
@@ -245,7 +245,7 @@ public sealed class AnimationTests
         Assert.StartsWith("frame,time,joint,m11,m12,m13,m14,", matrices.Stdout, StringComparison.Ordinal);
         Assert.Equal(1 + OriginalNodes(), matrices.Stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries).Length);
 
-        static int OriginalNodes() => BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")).Joints.Count;
+        static int OriginalNodes() => BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")).Skeleton.Joints.Count;
     }
 
     [Fact]
@@ -292,7 +292,7 @@ public sealed class AnimationTests
         Approx.Equal(new Vector3d(5, 0, 0), p[2], 1e-12, "B (OFFSET, no position channels)");
         Approx.Equal(new Vector3d(3, 0, 0), p[3], 1e-12, "B_End: (5,0,0) + Rz(90)(0,2,0)");
         BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data));
-        Assert.Equal(2, back.Roots.Count);
+        Assert.Equal(2, back.Skeleton.Roots.Count);
         Assert.Equal(data.Motion.ToArray(), back.Motion.ToArray());
     }
 
@@ -312,7 +312,7 @@ public sealed class AnimationTests
             b.ComputePositions(actual.GetFrame(f), pb);
             for (int i = 0; i < pa.Length; i++)
             {
-                Approx.Equal(map(pa[i]), pb[i], tolerance * Math.Max(1.0, pa[i].Length), $"{what}: frame {f}, {expected.Joints[i].Name}");
+                Approx.Equal(map(pa[i]), pb[i], tolerance * Math.Max(1.0, pa[i].Length), $"{what}: frame {f}, {expected.Skeleton.Joints[i].Name}");
             }
         }
     }

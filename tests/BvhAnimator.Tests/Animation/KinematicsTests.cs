@@ -137,7 +137,7 @@ public sealed class KinematicsTests
         var fk = new ForwardKinematics(data.Skeleton);
         var world = new Matrix4d[fk.NodeCount];
         var random = new Random(1234);
-        double[] frame = new double[data.ChannelCount];
+        double[] frame = new double[data.Skeleton.ChannelCount];
         for (int trial = 0; trial < 20; trial++)
         {
             for (int i = 0; i < frame.Length; i++)
@@ -146,8 +146,8 @@ public sealed class KinematicsTests
             }
 
             fk.ComputeWorldMatrices(frame, world);
-            var expected = new Matrix4d[data.Joints.Count];
-            foreach (BvhJoint joint in data.Joints)
+            var expected = new Matrix4d[data.Skeleton.Joints.Count];
+            foreach (BvhJoint joint in data.Skeleton.Joints)
             {
                 Matrix4d local = Local(joint, frame);
                 expected[joint.Index] = joint.Parent is null ? local : expected[joint.Parent.Index] * local;

@@ -18,13 +18,14 @@ public sealed class PoseApiTests
     public static TheoryData<string> DataFiles => new(Directory.GetFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Select(Path.GetFileName)!);
 
     [Fact]
-    public void ComputeLocalRotations_FrameNumbers_AreProductsOfChannelQuaternionsInListedOrder()
+    public void ComputeLocalRotations_FrameValues_AreProductsOfChannelQuaternionsInListedOrder()
     {
-        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
+        BvhData data = BvhParser.ParseText(Tiny);
+        var kinematics = new ForwardKinematics(data.Skeleton);
 
-        Quaterniond[] frame0 = kinematics.ComputeLocalRotations(0);
-        Quaterniond[] frame1 = kinematics.ComputeLocalRotations(1);
-        Quaterniond[] frame2 = kinematics.ComputeLocalRotations(2);
+        Quaterniond[] frame0 = kinematics.ComputeLocalRotations(data.GetFrame(0));
+        Quaterniond[] frame1 = kinematics.ComputeLocalRotations(data.GetFrame(1));
+        Quaterniond[] frame2 = kinematics.ComputeLocalRotations(data.GetFrame(2));
 
         AssertQuaternion(new Quaterniond(0, 0, s_half, s_half), frame0[0], "frame 0 Hips: Rz(90)");
         Assert.Equal(Quaterniond.Identity, frame0[1]);
@@ -39,10 +40,11 @@ public sealed class PoseApiTests
     [Fact]
     public void ComputeWorldRotations_Frame1_ChildIsParentWorldTimesLocal()
     {
-        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
+        BvhData data = BvhParser.ParseText(Tiny);
+        var kinematics = new ForwardKinematics(data.Skeleton);
 
-        Quaterniond[] world = kinematics.ComputeWorldRotations(1);
-        Quaterniond[] local = kinematics.ComputeLocalRotations(1);
+        Quaterniond[] world = kinematics.ComputeWorldRotations(data.GetFrame(1));
+        Quaterniond[] local = kinematics.ComputeLocalRotations(data.GetFrame(1));
 
         // qx(90) * qy(90) = (½, ½, ½, ½) by hand.
         AssertQuaternion(new Quaterniond(s_half, 0, 0, s_half), world[0], "Hips");
@@ -56,8 +58,8 @@ public sealed class PoseApiTests
     {
         BvhData data = BvhParser.ParseText(Tiny);
 
-        Vector3d[] replace = new ForwardKinematics(data).ComputeLocalTranslations(1);
-        Vector3d[] add = new ForwardKinematics(data, BvhTranslationMode.Add).ComputeLocalTranslations(1);
+        Vector3d[] replace = new ForwardKinematics(data.Skeleton).ComputeLocalTranslations(data.GetFrame(1));
+        Vector3d[] add = new ForwardKinematics(data.Skeleton, BvhTranslationMode.Add).ComputeLocalTranslations(data.GetFrame(1));
 
         Assert.Equal(new Vector3d(4, 5, 6), replace[0]);
         Assert.Equal(new Vector3d(5, 7, 9), add[0]);
@@ -66,35 +68,32 @@ public sealed class PoseApiTests
     }
 
     [Fact]
-    public void ComputePositions_FrameNumbers_MatchHandComputedPositions()
+    public void ComputePositions_FrameValues_MatchHandComputedPositions()
     {
-        var kinematics = new ForwardKinematics(BvhParser.ParseText(Tiny));
+        BvhData data = BvhParser.ParseText(Tiny);
+        var kinematics = new ForwardKinematics(data.Skeleton);
 
-        Vector3d[] frame0 = kinematics.ComputePositions(0);
-        Vector3d[] frame1 = kinematics.ComputePositions(1);
+        Vector3d[] frame0 = kinematics.ComputePositions(data.GetFrame(0));
+        Vector3d[] frame1 = kinematics.ComputePositions(data.GetFrame(1));
 
         // Frame 0: Rz(90) turns +Y to -X.  Frame 1: Rx(90) turns the arm to +Z; 120° about (1, 1, 1) turns the End Site's +Y to +Z.
         Approx.Equal(new Vector3d(-10, 0, 0), frame0[1], Tol, "frame 0 Arm");
         Approx.Equal(new Vector3d(-15, 0, 0), frame0[2], Tol, "frame 0 End Site");
         Approx.Equal(new Vector3d(4, 5, 16), frame1[1], 1e-14, "frame 1 Arm");
         Approx.Equal(new Vector3d(4, 5, 21), frame1[2], 1e-14, "frame 1 End Site");
-        Assert.Equal(frame1[2], kinematics.ComputeWorldMatrices(1)[2].Translation);
+        Assert.Equal(frame1[2], kinematics.ComputeWorldMatrices(data.GetFrame(1))[2].Translation);
     }
 
     [Fact]
-    public void FrameNumberOverloads_SkeletonOnlyOrFrameOutsideTake_Throw()
+    public void ArrayOverloads_TooFewValuesOrTooShortBuffer_Throw()
     {
         BvhData data = BvhParser.ParseText(Tiny);
-        var fromSkeleton = new ForwardKinematics(data.Skeleton);
-        var fromData = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
 
-        Assert.Null(fromSkeleton.Data);
-        Assert.Same(data, fromData.Data);
-        Assert.Throws<InvalidOperationException>(() => fromSkeleton.ComputePositions(0));
-        Assert.Throws<ArgumentOutOfRangeException>(() => fromData.ComputeWorldMatrices(3));
-        Assert.Throws<ArgumentOutOfRangeException>(() => fromData.ComputeLocalRotations(-1));
-        Assert.Throws<ArgumentException>(() => fromData.ComputeWorldRotations(data.GetFrame(0), new Quaterniond[2]));
-        Assert.Throws<ArgumentException>(() => fromData.ComputeLocalTranslations(data.GetFrame(0)[..5], new Vector3d[3]));
+        Assert.Throws<ArgumentException>(() => kinematics.ComputePositions(data.GetFrame(0)[..^1]));
+        Assert.Throws<ArgumentException>(() => kinematics.ComputeWorldMatrices(ReadOnlySpan<double>.Empty));
+        Assert.Throws<ArgumentException>(() => kinematics.ComputeLocalRotations(data.GetFrame(0)[1..]));
+        Assert.Throws<ArgumentException>(() => kinematics.ComputeWorldRotations(data.GetFrame(0), new Quaterniond[2]));
     }
 
     [Fact]
@@ -118,13 +117,13 @@ public sealed class PoseApiTests
     public void SampleLocalRotations_AtFrameAndNearest_AreThatFramesRotations()
     {
         BvhData data = BvhParser.ParseText(Tiny);
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         var nearest = new PoseSampler(data) { Interpolation = InterpolationMode.Nearest };
 
-        Assert.Equal(kinematics.ComputeLocalRotations(1), new PoseSampler(data).SampleLocalRotations(0.5));
-        Assert.Equal(kinematics.ComputeLocalRotations(1), nearest.SampleLocalRotations(0.3));
-        Assert.Equal(kinematics.ComputeLocalTranslations(2), nearest.SampleLocalTranslations(99.0));
-        Assert.Equal(kinematics.ComputeWorldRotations(0), nearest.SampleWorldRotations(0.2));
+        Assert.Equal(kinematics.ComputeLocalRotations(data.GetFrame(1)), new PoseSampler(data).SampleLocalRotations(0.5));
+        Assert.Equal(kinematics.ComputeLocalRotations(data.GetFrame(1)), nearest.SampleLocalRotations(0.3));
+        Assert.Equal(kinematics.ComputeLocalTranslations(data.GetFrame(2)), nearest.SampleLocalTranslations(99.0));
+        Assert.Equal(kinematics.ComputeWorldRotations(data.GetFrame(0)), nearest.SampleWorldRotations(0.2));
     }
 
     [Fact]
@@ -147,14 +146,14 @@ public sealed class PoseApiTests
     public void ComputeRotations_RealFiles_AgreeWithWorldAndLocalMatrices(string file)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         for (int frame = 0; frame < data.FrameCount; frame += Math.Max(1, data.FrameCount / 4))
         {
-            Matrix4d[] world = kinematics.ComputeWorldMatrices(frame);
-            Quaterniond[] worldRotations = kinematics.ComputeWorldRotations(frame);
-            Quaterniond[] localRotations = kinematics.ComputeLocalRotations(frame);
-            Vector3d[] translations = kinematics.ComputeLocalTranslations(frame);
-            Vector3d[] positions = kinematics.ComputePositions(frame);
+            Matrix4d[] world = kinematics.ComputeWorldMatrices(data.GetFrame(frame));
+            Quaterniond[] worldRotations = kinematics.ComputeWorldRotations(data.GetFrame(frame));
+            Quaterniond[] localRotations = kinematics.ComputeLocalRotations(data.GetFrame(frame));
+            Vector3d[] translations = kinematics.ComputeLocalTranslations(data.GetFrame(frame));
+            Vector3d[] positions = kinematics.ComputePositions(data.GetFrame(frame));
             for (int i = 0; i < kinematics.NodeCount; i++)
             {
                 Matrix4d local = kinematics.ComputeLocalMatrix(data.GetFrame(frame), i);

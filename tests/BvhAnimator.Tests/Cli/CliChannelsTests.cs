@@ -32,7 +32,7 @@ public sealed class CliChannelsTests : IDisposable
         Assert.Equal(0, result.ExitCode);
         string[] lines = result.Stdout.Split('\n');
         Assert.StartsWith("frame,time,hip.Xposition,hip.Yposition,hip.Zposition,hip.Xrotation,hip.Zrotation,hip.Yrotation,abdomen.Xrotation,", lines[0], StringComparison.Ordinal);
-        Assert.Equal(2 + BvhParser.ParseFile(s_kneel).ChannelCount, lines[0].Split(',').Length);
+        Assert.Equal(2 + BvhParser.ParseFile(s_kneel).Skeleton.ChannelCount, lines[0].Split(',').Length);
 
         // Line 2 of the file's MOTION data, its numbers in their shortest exact form.
         string motionLine = File.ReadAllLines(s_kneel).SkipWhile(l => !l.StartsWith("Frame Time", StringComparison.Ordinal)).ElementAt(2);
@@ -74,13 +74,13 @@ public sealed class CliChannelsTests : IDisposable
         Assert.Equal(0, result.ExitCode);
         BvhData original = BvhParser.ParseFile(s_kneel);
         BvhData edited = BvhParser.ParseFile(output);
-        int c = original["lShldr"].ColumnOf(BvhChannel.ZRotation);
+        int c = original.Skeleton["lShldr"].ColumnOf(BvhChannel.ZRotation);
         Assert.Equal(-33.25, edited.GetFrame(7)[c]);
         Assert.NotEqual(original.GetFrame(7)[c], edited.GetFrame(7)[c]);
         BvhData reference = BvhParser.ParseText(CliRunner.Run("convert", s_kneel, "-o", "-").Stdout);
         for (int i = 0; i < reference.Motion.Length; i++)
         {
-            if (i != (7 * reference.ChannelCount) + c)
+            if (i != (7 * reference.Skeleton.ChannelCount) + c)
             {
                 Assert.Equal(reference.Motion.Span[i], edited.Motion.Span[i]);
             }

@@ -231,7 +231,7 @@ public sealed class CliRotationsNpzTests
             // world_rotations[3, 2] is frame 8's chest: the rotation block of ComputeWorldMatrices, row by row.
             BvhData data = BvhParser.ParseFile(s_kneel);
             Assert.Equal("chest", ours["names"].Strings()[2]);
-            Matrix4d chest = new ForwardKinematics(data).ComputeWorldMatrices(8)[data["chest"].Index];
+            Matrix4d chest = new ForwardKinematics(data.Skeleton).ComputeWorldMatrices(data.GetFrame(8))[data.Skeleton["chest"].Index];
             double[][] rows = [.. root.GetProperty("value").EnumerateArray().Select(r => r.EnumerateArray().Select(v => v.GetDouble()).ToArray())];
             for (int e = 0; e < 9; e++)
             {

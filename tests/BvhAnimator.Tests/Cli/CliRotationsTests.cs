@@ -64,7 +64,7 @@ public sealed class CliRotationsTests
         Assert.True(result.ExitCode == 0, result.Stderr);
         using var json = JsonDocument.Parse(result.StdoutBytes);
         BvhData data = BvhParser.ParseFile(s_kneel);
-        int joints = data.Joints.Count(j => !j.IsEndSite);
+        int joints = data.Skeleton.Joints.Count(j => !j.IsEndSite);
         Assert.Equal(joints, json.RootElement.GetProperty("eulerOrders").GetArrayLength());
         Assert.Equal(data.FrameCount, json.RootElement.GetProperty("frames").GetArrayLength());
         Assert.All(json.RootElement.GetProperty("frames").EnumerateArray(), f => Assert.Equal(joints, f.GetProperty("world").GetArrayLength()));

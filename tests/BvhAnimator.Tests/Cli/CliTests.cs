@@ -25,8 +25,8 @@ public sealed class CliTests
         BvhData data = BvhParser.ParseFile(s_footTop);
         string[] lines = result.Stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries);
         Assert.Equal("frame,time,joint,x,y,z", lines[0]);
-        Assert.Equal(1 + (data.FrameCount * data.Joints.Count), lines.Length);
-        Assert.StartsWith("1,0.033333,hip,", lines[1 + data.Joints.Count], StringComparison.Ordinal);
+        Assert.Equal(1 + (data.FrameCount * data.Skeleton.Joints.Count), lines.Length);
+        Assert.StartsWith("1,0.033333,hip,", lines[1 + data.Skeleton.Joints.Count], StringComparison.Ordinal);
         Assert.Equal("", result.Stderr);
     }
 
@@ -40,7 +40,7 @@ public sealed class CliTests
         Assert.Contains("Frame 1 (t = 0.033333 s)", lines);
 
         // Every node line of a block has the same length: names padded, numbers right-aligned.
-        int nodes = BvhParser.ParseFile(s_footTop).Joints.Count;
+        int nodes = BvhParser.ParseFile(s_footTop).Skeleton.Joints.Count;
         Assert.Single(lines.Skip(1).Take(nodes).Select(l => l.Length).Distinct());
         Assert.StartsWith("  hip ", lines[1], StringComparison.Ordinal);
     }
@@ -55,8 +55,8 @@ public sealed class CliTests
         BvhData data = BvhParser.ParseFile(s_kneel);
         Assert.Equal(s_kneel, root.GetProperty("source").GetString());
         Assert.Equal(data.FrameTime, root.GetProperty("frameTime").GetDouble());
-        Assert.Equal(data.Joints.Select(j => j.Name), root.GetProperty("joints").EnumerateArray().Select(e => e.GetString()!));
-        Assert.Equal(data.Joints.Select(j => j.Parent?.Index ?? -1), root.GetProperty("parents").EnumerateArray().Select(e => e.GetInt32()));
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.Name), root.GetProperty("joints").EnumerateArray().Select(e => e.GetString()!));
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.Parent?.Index ?? -1), root.GetProperty("parents").EnumerateArray().Select(e => e.GetInt32()));
         JsonElement[] frames = [.. root.GetProperty("frames").EnumerateArray()];
         Assert.Equal([3, 4], frames.Select(f => f.GetProperty("frame").GetInt32()));
 
@@ -68,7 +68,7 @@ public sealed class CliTests
         for (int i = 0; i < rows.Length; i++)
         {
             var got = new Vector3d(rows[i][0].GetDouble(), rows[i][1].GetDouble(), rows[i][2].GetDouble());
-            Approx.Equal(positions[i], got, 5e-7, $"frame 4, {data.Joints[i].Name}");
+            Approx.Equal(positions[i], got, 5e-7, $"frame 4, {data.Skeleton.Joints[i].Name}");
         }
     }
 
@@ -349,7 +349,7 @@ public sealed class CliTests
         Assert.Equal(1 + data.FrameCount, lines.Length);
         Assert.StartsWith("frame,time,hip.x,hip.y,hip.z,abdomen.x,", lines[0], StringComparison.Ordinal);
         Assert.StartsWith("0,0.000000,0.00,43.53,0.00,0.00,46.95,0.00,", lines[1], StringComparison.Ordinal);
-        Assert.Equal(2 + (3 * data.Joints.Count), lines[1].Split(',').Length);
+        Assert.Equal(2 + (3 * data.Skeleton.Joints.Count), lines[1].Split(',').Length);
     }
 
     [Fact]

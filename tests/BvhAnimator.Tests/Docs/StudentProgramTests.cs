@@ -13,11 +13,11 @@ public sealed class StudentProgramTests
     private static (BvhJoint Head, Vector3d Position, Matrix4d ParentWorld) PrintHead(string path, TextWriter output)
     {
         BvhData data = BvhParser.ParseFile(path);
-        BvhJoint head = data.FindJoint("head", StringComparison.OrdinalIgnoreCase)
+        BvhJoint head = data.Skeleton.FindJoint("head", StringComparison.OrdinalIgnoreCase)
             ?? throw new InvalidOperationException("no head");
-        var kinematics = new ForwardKinematics(data);
-        Vector3d position = kinematics.ComputePositions(10)[head.Index];
-        Matrix4d parentWorld = kinematics.ComputeWorldMatrices(10)[head.Parent!.Index];
+        var kinematics = new ForwardKinematics(data.Skeleton);
+        Vector3d position = kinematics.ComputePositions(data.GetFrame(10))[head.Index];
+        Matrix4d parentWorld = kinematics.ComputeWorldMatrices(data.GetFrame(10))[head.Parent!.Index];
 
         output.WriteLine(string.Create(CultureInfo.InvariantCulture, $"{head.Name} at frame 10: {position:F4}"));
         output.WriteLine($"{head.Parent.Name}'s world matrix:");

@@ -13,13 +13,13 @@ internal static class NumpyChecks
         Assert.Equal([frames, nodes.Indices.Count, 3], array.Shape);
         Assert.False(array.FortranOrder);
         double[] values = array.Doubles();
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         for (int f = 0; f < frames; f++)
         {
-            Vector3d[] expected = kinematics.ComputePositions(start + f);
+            Vector3d[] expected = kinematics.ComputePositions(data.GetFrame(start + f));
             for (int k = 0; k < nodes.Indices.Count; k++)
             {
-                BvhJoint joint = data.Joints[nodes.Indices[k]];
+                BvhJoint joint = data.Skeleton.Joints[nodes.Indices[k]];
                 for (int axis = 0; axis < 3; axis++)
                 {
                     Approx.Equal(expected[joint.Index][axis], values[(((f * nodes.Indices.Count) + k) * 3) + axis], 0.0, Where(what, "positions", f, k, axis, joint));
@@ -32,7 +32,7 @@ internal static class NumpyChecks
     public static void Archive(BvhData data, Dictionary<string, NpyArray> npz, NodeSelection nodes, int start, int end, QuaternionOrder order, string what)
     {
         Assert.Equal(["names", "parents", "offsets", "rotation_nodes", "frame_time", "quaternion_order", "positions", "local_rotations"], npz.Keys);
-        BvhJoint[] selected = [.. nodes.Indices.Select(i => data.Joints[i])];
+        BvhJoint[] selected = [.. nodes.Indices.Select(i => data.Skeleton.Joints[i])];
         Assert.Equal(selected.Select(j => j.UniqueName), npz["names"].Strings());
         Assert.Equal(nodes.ParentIndices.Select(p => (long)p), npz["parents"].Int64s());
         Assert.Equal([selected.Length, 3], npz["offsets"].Shape);
@@ -52,10 +52,10 @@ internal static class NumpyChecks
         int frames = Math.Min(end, data.FrameCount) - start;
         Assert.Equal([frames, joints.Length, 4], array.Shape);
         double[] values = array.Doubles();
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         for (int f = 0; f < frames; f++)
         {
-            Quaterniond[] expected = kinematics.ComputeLocalRotations(start + f);
+            Quaterniond[] expected = kinematics.ComputeLocalRotations(data.GetFrame(start + f));
             for (int k = 0; k < joints.Length; k++)
             {
                 Quaterniond q = expected[joints[k].Index];

@@ -45,7 +45,7 @@ internal static class RotationNpzChecks
     public static void Check(BvhData data, Dictionary<string, NpyArray> npz, RotationNpzExpectation expected, string what)
     {
         Assert.Equal(expected.Keys, npz.Keys);
-        BvhJoint[] joints = [.. (expected.Joints is string list ? NodeSelection.Parse(data.Skeleton, list).Indices.Select(i => data.Joints[i]) : data.Joints).Where(j => !j.IsEndSite)];
+        BvhJoint[] joints = [.. (expected.Joints is string list ? NodeSelection.Parse(data.Skeleton, list).Indices.Select(i => data.Skeleton.Joints[i]) : data.Skeleton.Joints).Where(j => !j.IsEndSite)];
         int frames = Math.Min(expected.End, data.FrameCount) - expected.Start;
 
         Assert.Equal([joints.Length], npz["names"].Shape);
@@ -77,7 +77,7 @@ internal static class RotationNpzChecks
         Assert.Equal([frames], npz["frames"].Shape);
         Assert.Equal(Enumerable.Range(expected.Start, frames).Select(f => (long)f), npz["frames"].Int64s());
 
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         foreach (string space in expected.Spaces)
         {
             NpyArray array = npz[space + "_rotations"];
@@ -88,8 +88,8 @@ internal static class RotationNpzChecks
             for (int f = 0; f < frames; f++)
             {
                 int frame = expected.Start + f;
-                Quaterniond[] rotations = space == "world" ? kinematics.ComputeWorldRotations(frame) : kinematics.ComputeLocalRotations(frame);
-                Matrix4d[] world = kinematics.ComputeWorldMatrices(frame);
+                Quaterniond[] rotations = space == "world" ? kinematics.ComputeWorldRotations(data.GetFrame(frame)) : kinematics.ComputeLocalRotations(data.GetFrame(frame));
+                Matrix4d[] world = kinematics.ComputeWorldMatrices(data.GetFrame(frame));
                 for (int k = 0; k < joints.Length; k++)
                 {
                     BvhJoint joint = joints[k];

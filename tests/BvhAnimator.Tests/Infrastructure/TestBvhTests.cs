@@ -27,14 +27,14 @@ public sealed class TestBvhTests
 
         BvhData data = BvhParser.ParseText(text, "arm.bvh");
 
-        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
-        Assert.Equal([null, "Hips", "Chest"], data.Joints.Select(j => j.Parent?.Name));
-        Assert.Equal([new Vector3d(0, 0, 0), new Vector3d(0, 5.5, 0), new Vector3d(0, 3, 0)], data.Joints.Select(j => j.Offset));
+        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Skeleton.Joints.Select(j => j.Name));
+        Assert.Equal([null, "Hips", "Chest"], data.Skeleton.Joints.Select(j => j.Parent?.Name));
+        Assert.Equal([new Vector3d(0, 0, 0), new Vector3d(0, 5.5, 0), new Vector3d(0, 3, 0)], data.Skeleton.Joints.Select(j => j.Offset));
         Assert.Equal(
             [BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition, BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation],
-            data.Root.Channels);
-        Assert.Equal([BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation], data["Chest"].Channels);
-        Assert.True(data.Joints[2].IsEndSite);
+            data.Skeleton.Root.Channels);
+        Assert.Equal([BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation], data.Skeleton["Chest"].Channels);
+        Assert.True(data.Skeleton.Joints[2].IsEndSite);
         Assert.Equal((2, 0.04), (data.FrameCount, data.FrameTime));
         Assert.Equal([1, 2, 3, 4, 5, 6, 7, 8, 9.25], data.GetFrame(1).ToArray());
         Assert.Empty(data.Warnings);
@@ -56,11 +56,11 @@ public sealed class TestBvhTests
 
         BvhData data = BvhParser.ParseText(text);
 
-        Assert.Equal(["A", "B", "B_End", "C", "D", "A_End", "E", "E_End"], data.Joints.Select(j => j.Name));
-        Assert.Equal(["A", "E"], data.Roots.Select(r => r.Name));
-        Assert.Empty(data["C"].Channels);
-        Assert.Equal([BvhChannel.YRotation], data["D"].Channels);
-        Assert.Equal(new Vector3d(5, 0, 0), data["E"].Offset);
+        Assert.Equal(["A", "B", "B_End", "C", "D", "A_End", "E", "E_End"], data.Skeleton.Joints.Select(j => j.Name));
+        Assert.Equal(["A", "E"], data.Skeleton.Roots.Select(r => r.Name));
+        Assert.Empty(data.Skeleton["C"].Channels);
+        Assert.Equal([BvhChannel.YRotation], data.Skeleton["D"].Channels);
+        Assert.Equal(new Vector3d(5, 0, 0), data.Skeleton["E"].Offset);
         Assert.Equal([1.0, 2, 3, 4, 5, 6, 7], data.GetFrame(0).ToArray());
     }
 
@@ -108,7 +108,7 @@ public sealed class TestBvhTests
         Assert.Contains("\r\n\t\tJOINT LeftHand\r\n", text, StringComparison.Ordinal);
         Assert.EndsWith("\r\n1 2 3 4 5 6 7 8 9 10 11 12", text, StringComparison.Ordinal);
         BvhData data = BvhParser.ParseText(text);
-        Assert.Equal(["Hips", "Spine", "LeftHand", "LeftHand_End"], data.Joints.Select(j => j.Name));
+        Assert.Equal(["Hips", "Spine", "LeftHand", "LeftHand_End"], data.Skeleton.Joints.Select(j => j.Name));
         Assert.Equal(BvhParser.ParseText(plain).GetFrame(0).ToArray(), data.GetFrame(0).ToArray());
     }
 

@@ -22,9 +22,9 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.Equal(3, data["Head"].Index);
-        Assert.Same(data.Skeleton["Head"], data["Head"]);
-        Assert.Equal(1, data["head"].Index);
+        Assert.Equal(3, data.Skeleton["Head"].Index);
+        Assert.Same(data.Skeleton["Head"], data.Skeleton["Head"]);
+        Assert.Equal(1, data.Skeleton["head"].Index);
     }
 
     [Fact]
@@ -32,15 +32,15 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.True(data["head_End"].IsEndSite);
-        Assert.Equal(4, data["Head~2"].Index);
-        Assert.Equal(new Vector3d(0, 3, 0), data["Head~2"].Offset);
+        Assert.True(data.Skeleton["head_End"].IsEndSite);
+        Assert.Equal(4, data.Skeleton["Head~2"].Index);
+        Assert.Equal(new Vector3d(0, 3, 0), data.Skeleton["Head~2"].Offset);
     }
 
     [Fact]
     public void Indexer_Typo_ThrowsKeyNotFoundSuggestingClosest()
     {
-        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["Hps"]);
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data().Skeleton["Hps"]);
 
         Assert.Equal("no joint 'Hps'; did you mean 'Hips'?", e.Message);
     }
@@ -53,10 +53,24 @@ public sealed class JointLookupTests
         Assert.Equal("no joint 'HEAD'; did you mean 'head' or 'Head'?", e.Message);
     }
 
+    [Theory]
+    [InlineData("opencollar_kneel.bvh", "LeftHand", "lHand")]
+    [InlineData("opencollar_kneel.bvh", "Hand_R", "rHand")]
+    [InlineData("pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh", "mixamorig:LeftHand", "LeftHand")]
+    [InlineData("pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh", "l_hand", "LeftHand")]
+    public void Indexer_SameJointNamedAnotherWay_SuggestsIt(string file, string asked, string suggested)
+    {
+        BvhSkeleton skeleton = BvhParser.ParseFile(TestPaths.DataFile(file)).Skeleton;
+
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => skeleton[asked]);
+
+        Assert.Equal($"no joint '{asked}'; did you mean '{suggested}'?", e.Message);
+    }
+
     [Fact]
     public void Indexer_NothingClose_SaysHowManyNodes()
     {
-        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["LeftFoot"]);
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data().Skeleton["LeftFoot"]);
 
         Assert.Equal("no joint 'LeftFoot'; the skeleton has 5 nodes, the first 'Hips'", e.Message);
     }
@@ -64,7 +78,7 @@ public sealed class JointLookupTests
     [Fact]
     public void Indexer_ControlCharacterInName_IsEscaped()
     {
-        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data()["\u001b[2J"]);
+        KeyNotFoundException e = Assert.Throws<KeyNotFoundException>(() => Data().Skeleton["\u001b[2J"]);
 
         Assert.DoesNotContain('\u001b', e.Message);
         Assert.Contains("\\x1b", e.Message, StringComparison.Ordinal);
@@ -75,7 +89,7 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.True(data.TryGetJoint("Hips", out BvhJoint? hips));
+        Assert.True(data.Skeleton.TryGetJoint("Hips", out BvhJoint? hips));
         Assert.Equal(0, hips.Index);
         Assert.False(data.Skeleton.TryGetJoint("hips", out BvhJoint? none));
         Assert.Null(none);
@@ -86,8 +100,8 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.Null(data.FindJoint("HIPS"));
-        Assert.Equal(0, data.FindJoint("Hips")?.Index);
+        Assert.Null(data.Skeleton.FindJoint("HIPS"));
+        Assert.Equal(0, data.Skeleton.FindJoint("Hips")?.Index);
     }
 
     [Fact]
@@ -95,17 +109,17 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.Equal(0, data.FindJoint("HIPS", StringComparison.OrdinalIgnoreCase)?.Index);
-        Assert.Equal(1, data.FindJoint("HEAD", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Equal(0, data.Skeleton.FindJoint("HIPS", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Equal(1, data.Skeleton.FindJoint("HEAD", StringComparison.OrdinalIgnoreCase)?.Index);
         Assert.Equal(4, data.Skeleton.FindJoint("head~2", StringComparison.OrdinalIgnoreCase)?.Index);
-        Assert.Equal(2, data.FindJoint("HEAD_end", StringComparison.OrdinalIgnoreCase)?.Index);
-        Assert.Null(data.FindJoint("Neck", StringComparison.OrdinalIgnoreCase));
+        Assert.Equal(2, data.Skeleton.FindJoint("HEAD_end", StringComparison.OrdinalIgnoreCase)?.Index);
+        Assert.Null(data.Skeleton.FindJoint("Neck", StringComparison.OrdinalIgnoreCase));
     }
 
     [Fact]
     public void FindJoint_UndefinedComparison_ThrowsArgumentOutOfRange()
     {
-        Assert.Throws<ArgumentOutOfRangeException>(() => Data().FindJoint("Hips", (StringComparison)42));
+        Assert.Throws<ArgumentOutOfRangeException>(() => Data().Skeleton.FindJoint("Hips", (StringComparison)42));
     }
 
     [Fact]
@@ -113,14 +127,14 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.Equal(EulerOrder.ZXY, data["Hips"].RotationOrder);
-        Assert.Equal(EulerOrder.YXZ, data["Head"].RotationOrder);
-        Assert.Null(data["head"].RotationOrder);
-        Assert.True(data["head"].HasRotationChannels);
-        Assert.Null(data["Head~2"].RotationOrder);
-        Assert.False(data["Head~2"].HasRotationChannels);
-        Assert.True(data["Head~2"].HasPositionChannels);
-        Assert.Null(data["head_End"].RotationOrder);
+        Assert.Equal(EulerOrder.ZXY, data.Skeleton["Hips"].RotationOrder);
+        Assert.Equal(EulerOrder.YXZ, data.Skeleton["Head"].RotationOrder);
+        Assert.Null(data.Skeleton["head"].RotationOrder);
+        Assert.True(data.Skeleton["head"].HasRotationChannels);
+        Assert.Null(data.Skeleton["Head~2"].RotationOrder);
+        Assert.False(data.Skeleton["Head~2"].HasRotationChannels);
+        Assert.True(data.Skeleton["Head~2"].HasPositionChannels);
+        Assert.Null(data.Skeleton["head_End"].RotationOrder);
     }
 
     [Fact]
@@ -128,15 +142,15 @@ public sealed class JointLookupTests
     {
         BvhData data = Data();
 
-        Assert.Equal(0, data.Root.ColumnOf(BvhChannel.XPosition));
-        Assert.Equal(3, data.Root.ColumnOf(BvhChannel.ZRotation));
-        Assert.Equal(5, data.Root.ColumnOf(BvhChannel.YRotation));
-        Assert.Equal(7, data["head"].ColumnOf(BvhChannel.XRotation));
-        Assert.Equal(-1, data["head"].ColumnOf(BvhChannel.YRotation));
-        Assert.Equal(8, data["Head"].ColumnOf(BvhChannel.YRotation));
-        Assert.Equal(11, data["Head~2"].ColumnOf(BvhChannel.YPosition));
-        Assert.Equal(-1, data["head_End"].ColumnOf(BvhChannel.XPosition));
-        Assert.Equal(20.0, data.GetFrame(1)[data["head"].ColumnOf(BvhChannel.XRotation)]);
+        Assert.Equal(0, data.Skeleton.Root.ColumnOf(BvhChannel.XPosition));
+        Assert.Equal(3, data.Skeleton.Root.ColumnOf(BvhChannel.ZRotation));
+        Assert.Equal(5, data.Skeleton.Root.ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(7, data.Skeleton["head"].ColumnOf(BvhChannel.XRotation));
+        Assert.Equal(-1, data.Skeleton["head"].ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(8, data.Skeleton["Head"].ColumnOf(BvhChannel.YRotation));
+        Assert.Equal(11, data.Skeleton["Head~2"].ColumnOf(BvhChannel.YPosition));
+        Assert.Equal(-1, data.Skeleton["head_End"].ColumnOf(BvhChannel.XPosition));
+        Assert.Equal(20.0, data.GetFrame(1)[data.Skeleton["head"].ColumnOf(BvhChannel.XRotation)]);
     }
 
     [Fact]

@@ -162,7 +162,7 @@ public sealed class BvhWriterTests
 
         Assert.Contains("\nROOT A\n", text, StringComparison.Ordinal);
         Assert.Contains("\nROOT B\n", text, StringComparison.Ordinal);
-        Assert.Equal(["A", "B"], back.Roots.Select(r => r.Name));
+        Assert.Equal(["A", "B"], back.Skeleton.Roots.Select(r => r.Name));
         AssertSameHierarchy(data, back);
         AssertSameMotion(data, back, v => 0.5e-6 + (Math.Abs(v) * 1e-15));
     }
@@ -218,9 +218,9 @@ public sealed class BvhWriterTests
         BvhData back = RunWithStack(1 << 20, () =>
             BvhParser.ParseText(BvhWriter.WriteToString(data, new BvhWriteOptions { Indent = "" })));
 
-        Assert.Equal(depth + 1, back.Joints.Count);
-        Assert.True(back.Joints[^1].IsEndSite);
-        Assert.Equal(depth, back.Joints[^1].Depth);
+        Assert.Equal(depth + 1, back.Skeleton.Joints.Count);
+        Assert.True(back.Skeleton.Joints[^1].IsEndSite);
+        Assert.Equal(depth, back.Skeleton.Joints[^1].Depth);
         AssertSameHierarchy(data, back);
         AssertSameMotion(data, back, _ => 0.0);
     }
@@ -424,7 +424,7 @@ public sealed class BvhWriterTests
 
         BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data));
 
-        Assert.Equal(name, back.Joints[1].Name);
+        Assert.Equal(name, back.Skeleton.Joints[1].Name);
         AssertSameHierarchy(data, back);
     }
 
@@ -472,8 +472,8 @@ public sealed class BvhWriterTests
         BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(original), path + " (written)");
         var expectedKinematics = new ForwardKinematics(original.Skeleton);
         var actualKinematics = new ForwardKinematics(back.Skeleton);
-        var expected = new Vector3d[original.Joints.Count];
-        var actual = new Vector3d[back.Joints.Count];
+        var expected = new Vector3d[original.Skeleton.Joints.Count];
+        var actual = new Vector3d[back.Skeleton.Joints.Count];
         int step = original.FrameCount < 1000 ? 1 : 10;
         for (int f = 0; f < original.FrameCount; f += step)
         {
@@ -483,7 +483,7 @@ public sealed class BvhWriterTests
             {
                 if (!expected[j].ApproximatelyEquals(actual[j], 1e-4))
                 {
-                    Approx.Equal(expected[j], actual[j], 1e-4, $"{Path.GetFileName(path)} frame {f} {original.Joints[j].Name}");
+                    Approx.Equal(expected[j], actual[j], 1e-4, $"{Path.GetFileName(path)} frame {f} {original.Skeleton.Joints[j].Name}");
                 }
             }
         }
@@ -491,13 +491,13 @@ public sealed class BvhWriterTests
 
     private static void AssertSameHierarchy(BvhData expected, BvhData actual)
     {
-        Assert.Equal(expected.Roots.Select(r => r.Index), actual.Roots.Select(r => r.Index));
-        Assert.Equal(expected.Joints.Count, actual.Joints.Count);
-        Assert.Equal(expected.ChannelCount, actual.ChannelCount);
-        for (int i = 0; i < expected.Joints.Count; i++)
+        Assert.Equal(expected.Skeleton.Roots.Select(r => r.Index), actual.Skeleton.Roots.Select(r => r.Index));
+        Assert.Equal(expected.Skeleton.Joints.Count, actual.Skeleton.Joints.Count);
+        Assert.Equal(expected.Skeleton.ChannelCount, actual.Skeleton.ChannelCount);
+        for (int i = 0; i < expected.Skeleton.Joints.Count; i++)
         {
-            BvhJoint e = expected.Joints[i];
-            BvhJoint a = actual.Joints[i];
+            BvhJoint e = expected.Skeleton.Joints[i];
+            BvhJoint a = actual.Skeleton.Joints[i];
             string where = $"node {i} '{e.Name}'";
             Assert.True(e.Name == a.Name, $"{where}: name '{a.Name}'");
             Assert.True(e.IsEndSite == a.IsEndSite, $"{where}: IsEndSite {a.IsEndSite}");
@@ -515,7 +515,7 @@ public sealed class BvhWriterTests
         ReadOnlySpan<double> e = expected.Motion.Span;
         ReadOnlySpan<double> a = actual.Motion.Span;
         Assert.Equal(e.Length, a.Length);
-        int channels = Math.Max(1, expected.ChannelCount);
+        int channels = Math.Max(1, expected.Skeleton.ChannelCount);
         for (int i = 0; i < e.Length; i++)
         {
             double limit = tolerance(e[i]);
@@ -530,7 +530,7 @@ public sealed class BvhWriterTests
     private static BvhData WithRandomMotion(BvhData data, int frames, int seed)
     {
         var random = new Random(seed);
-        double[] motion = new double[frames * data.ChannelCount];
+        double[] motion = new double[frames * data.Skeleton.ChannelCount];
         for (int i = 0; i < motion.Length; i++)
         {
             motion[i] = (random.NextDouble() - 0.5) * 800.0;

@@ -98,20 +98,20 @@ public sealed class ChannelTableTests
 
         BvhData edited = ChannelTableReader.ReadText(string.Join('\n', lines), data.Skeleton, data.FrameTime);
 
-        Assert.Equal(x + 10.0, edited.GetFrame(40)[data.Root.ColumnOf(BvhChannel.XPosition)]);
-        Vector3d[] before = new ForwardKinematics(data).ComputePositions(40);
-        Vector3d[] after = new ForwardKinematics(edited).ComputePositions(40);
+        Assert.Equal(x + 10.0, edited.GetFrame(40)[data.Skeleton.Root.ColumnOf(BvhChannel.XPosition)]);
+        Vector3d[] before = new ForwardKinematics(data.Skeleton).ComputePositions(data.GetFrame(40));
+        Vector3d[] after = new ForwardKinematics(edited.Skeleton).ComputePositions(edited.GetFrame(40));
         for (int i = 0; i < before.Length; i++)
         {
             // The root's translation is applied last (M = T * R): every node shifts by the same world vector.
-            Approx.Equal(before[i] + new Vector3d(10.0, 0.0, 0.0), after[i], 1e-9, $"frame 40, {data.Joints[i].UniqueName}");
+            Approx.Equal(before[i] + new Vector3d(10.0, 0.0, 0.0), after[i], 1e-9, $"frame 40, {data.Skeleton.Joints[i].UniqueName}");
         }
 
         for (int frame = 0; frame < data.FrameCount; frame++)
         {
-            for (int c = 0; c < data.ChannelCount; c++)
+            for (int c = 0; c < data.Skeleton.ChannelCount; c++)
             {
-                if (frame != 40 || c != data.Root.ColumnOf(BvhChannel.XPosition))
+                if (frame != 40 || c != data.Skeleton.Root.ColumnOf(BvhChannel.XPosition))
                 {
                     Assert.Equal(data.GetFrame(frame)[c], edited.GetFrame(frame)[c]);
                 }
@@ -123,8 +123,8 @@ public sealed class ChannelTableTests
     public void ReadText_EditedShoulderRotation_ForearmMovesShoulderStays()
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
-        BvhJoint shoulder = data["lShldr"];
-        BvhJoint forearm = data["lForeArm"];
+        BvhJoint shoulder = data.Skeleton["lShldr"];
+        BvhJoint forearm = data.Skeleton["lForeArm"];
         int column = 2 + shoulder.ColumnOf(BvhChannel.ZRotation);
         string[] lines = ChannelTableWriter.WriteToString(data).Split('\n');
         Assert.Equal("lShldr.Zrotation", lines[0].Split(',')[column]);
@@ -135,8 +135,8 @@ public sealed class ChannelTableTests
         BvhData edited = ChannelTableReader.ReadText(string.Join('\n', lines), data.Skeleton, data.FrameTime);
 
         Assert.Equal(45.0, edited.GetFrame(12)[column - 2]);
-        Vector3d[] before = new ForwardKinematics(data).ComputePositions(12);
-        Vector3d[] after = new ForwardKinematics(edited).ComputePositions(12);
+        Vector3d[] before = new ForwardKinematics(data.Skeleton).ComputePositions(data.GetFrame(12));
+        Vector3d[] after = new ForwardKinematics(edited.Skeleton).ComputePositions(edited.GetFrame(12));
         Approx.Equal(before[shoulder.Index], after[shoulder.Index], 1e-12, "the shoulder");
         Assert.True((before[forearm.Index] - after[forearm.Index]).Length > 1.0, "the forearm moves");
         Approx.Equal((before[forearm.Index] - before[shoulder.Index]).Length, (after[forearm.Index] - after[shoulder.Index]).Length, 1e-9, "the upper arm's length");
@@ -162,7 +162,7 @@ public sealed class ChannelTableTests
         {
             if (BitConverter.DoubleToInt64Bits(a[i]) != BitConverter.DoubleToInt64Bits(b[i]))
             {
-                Assert.Fail($"value {i % expected.ChannelCount} of frame {i / expected.ChannelCount}: expected {a[i]:R}, got {b[i]:R}");
+                Assert.Fail($"value {i % expected.Skeleton.ChannelCount} of frame {i / expected.Skeleton.ChannelCount}: expected {a[i]:R}, got {b[i]:R}");
             }
         }
     }

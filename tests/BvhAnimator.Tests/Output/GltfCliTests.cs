@@ -67,11 +67,11 @@ public sealed class GltfCliTests : IDisposable
         Assert.Equal(0, result.ExitCode);
         BvhData edited = BvhEdit.Scale(BvhEdit.ChangeBasis(BvhEdit.Slice(BvhParser.ParseFile(input), 10, 20), BvhEdit.YUpToZUp, BvhTranslationMode.Replace), 0.01);
         var gltf = GltfTestReader.Load(output);
-        Vector3d[] expected = new ForwardKinematics(edited).ComputePositions(3);
+        Vector3d[] expected = new ForwardKinematics(edited.Skeleton).ComputePositions(edited.GetFrame(3));
         Vector3d[] actual = gltf.WorldPositions((float)(3 * edited.FrameTime));
         for (int i = 0; i < expected.Length; i++)
         {
-            Approx.Equal(expected[i], actual[i], 1e-6, $"node {edited.Joints[i].UniqueName}");
+            Approx.Equal(expected[i], actual[i], 1e-6, $"node {edited.Skeleton.Joints[i].UniqueName}");
         }
     }
 
@@ -271,11 +271,11 @@ public sealed class GltfCliTests : IDisposable
             BvhData data = BvhParser.ParseFile(input);
             int frame = Math.Min(data.FrameCount, 40) - 1;
             var gltf = GltfTestReader.Load(Path.Combine(outputs, Path.GetFileNameWithoutExtension(input) + ".gltf"));
-            Vector3d[] expected = new ForwardKinematics(data).ComputePositions(frame);
+            Vector3d[] expected = new ForwardKinematics(data.Skeleton).ComputePositions(data.GetFrame(frame));
             Vector3d[] actual = gltf.WorldPositions((float)(frame * data.FrameTime));
             for (int i = 0; i < expected.Length; i++)
             {
-                Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"{Path.GetFileName(input)} frame {frame}, node {data.Joints[i].UniqueName}");
+                Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"{Path.GetFileName(input)} frame {frame}, node {data.Skeleton.Joints[i].UniqueName}");
             }
         }
     }
@@ -359,11 +359,11 @@ public sealed class GltfCliTests : IDisposable
         Assert.Empty(Directory.GetFileSystemEntries(temporary));
         BvhData data = BvhParser.ParseFile(input);
         var gltf = GltfTestReader.Load(Path.Combine(_dir, "wide.glb"));
-        Vector3d[] expected = new ForwardKinematics(data).ComputePositions(1999);
+        Vector3d[] expected = new ForwardKinematics(data.Skeleton).ComputePositions(data.GetFrame(1999));
         Vector3d[] actual = gltf.WorldPositions((float)(1999 * data.FrameTime));
         for (int i = 0; i < expected.Length; i++)
         {
-            Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"node {data.Joints[i].UniqueName}");
+            Approx.Equal(expected[i], actual[i], GltfExportTests.Tolerance, $"node {data.Skeleton.Joints[i].UniqueName}");
         }
     }
 

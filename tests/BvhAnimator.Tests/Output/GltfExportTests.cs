@@ -91,9 +91,9 @@ public sealed class GltfExportTests
 
         GltfTestReader gltf = Read(data, new GltfWriteOptions());
 
-        Assert.Equal(data.Joints.Select(j => j.UniqueName), gltf.Names.Take(data.Joints.Count));
-        Assert.Equal(["Hips bones", "Prop bones"], gltf.Names.Skip(data.Joints.Count));
-        foreach (BvhJoint joint in data.Joints)
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.UniqueName), gltf.Names.Take(data.Skeleton.Joints.Count));
+        Assert.Equal(["Hips bones", "Prop bones"], gltf.Names.Skip(data.Skeleton.Joints.Count));
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             Assert.Equal(joint.Parent?.Index ?? -1, gltf.ParentOf(joint.Index));
             Assert.Equal(joint.Offset, gltf.Translations[joint.Index]);
@@ -149,7 +149,7 @@ public sealed class GltfExportTests
 
         Matrix4d[] rest = RestWorld(gltf);
         JsonElement skins = gltf.Root.GetProperty("skins");
-        Assert.Equal(data.Roots.Count, skins.GetArrayLength());
+        Assert.Equal(data.Skeleton.Roots.Count, skins.GetArrayLength());
         foreach (JsonElement skin in skins.EnumerateArray())
         {
             int[] joints = [.. skin.GetProperty("joints").EnumerateArray().Select(j => j.GetInt32())];
@@ -205,7 +205,7 @@ public sealed class GltfExportTests
 
         GltfTestReader gltf = Read(data, new GltfWriteOptions { BoneMesh = false });
 
-        Assert.Equal(data.Joints.Count, gltf.NodeCount);
+        Assert.Equal(data.Skeleton.Joints.Count, gltf.NodeCount);
         Assert.False(gltf.Root.TryGetProperty("skins", out _));
         Assert.False(gltf.Root.TryGetProperty("meshes", out _));
         Assert.Equal(10, gltf.Channels.Count);
@@ -300,7 +300,7 @@ public sealed class GltfExportTests
 
             Assert.Equal(root.TryGetProperty("buffers", out _), mesh);
             Assert.Equal(format == GltfFormat.SeparateBuffer && mesh, File.Exists(Path.Combine(folder, "take.bin")));
-            Assert.Equal(data.Joints.Count + (mesh ? 1 : 0), GltfTestReader.Load(path).NodeCount);
+            Assert.Equal(data.Skeleton.Joints.Count + (mesh ? 1 : 0), GltfTestReader.Load(path).NodeCount);
         }
         finally
         {
@@ -340,7 +340,7 @@ public sealed class GltfExportTests
     public void Write_TakeLongerThanTheMemoryBlocks_SpillsAndStillMatchesForwardKinematics()
     {
         BvhData pirouette = BvhParser.ParseFile(TestPaths.DataFile("threejs_pirouette.bvh"));
-        long keyBytes = pirouette.Joints.Sum(j => (j.HasRotationChannels ? 16L : 0L) + (j.HasPositionChannels ? 12L : 0L));
+        long keyBytes = pirouette.Skeleton.Joints.Sum(j => (j.HasRotationChannels ? 16L : 0L) + (j.HasPositionChannels ? 12L : 0L));
         int repeats = (int)((3 * GltfKeys.MemoryLimit / (keyBytes * pirouette.FrameCount)) + 1);
         double[] motion = [.. Enumerable.Repeat(pirouette.Motion.ToArray(), repeats).SelectMany(m => m)];
         var data = new BvhData(pirouette.Skeleton, pirouette.FrameCount * repeats, pirouette.FrameTime, motion, "long.bvh");
@@ -358,7 +358,7 @@ public sealed class GltfExportTests
         var writer = new GltfStreamWriter(data.Skeleton, data.FrameTime, data.SourceName);
         using var stream = new MemoryStream();
 
-        Assert.Throws<ArgumentException>(() => writer.WriteFrame(new double[data.ChannelCount - 1]));
+        Assert.Throws<ArgumentException>(() => writer.WriteFrame(new double[data.Skeleton.ChannelCount - 1]));
         writer.WriteFrame(data.GetFrame(0));
         writer.Complete(stream);
         long written = stream.Length;
@@ -406,7 +406,7 @@ public sealed class GltfExportTests
     private static GltfTestReader CheckPositions(BvhData data, BvhTranslationMode mode)
     {
         GltfTestReader gltf = Read(data, new GltfWriteOptions { TranslationMode = mode });
-        var kinematics = new ForwardKinematics(data, mode);
+        var kinematics = new ForwardKinematics(data.Skeleton, mode);
         const double tolerance = Tolerance;
         string file = Path.GetFileName(data.SourceName);
         var expected = new Vector3d[kinematics.NodeCount];
@@ -437,7 +437,7 @@ public sealed class GltfExportTests
     {
         for (int i = 0; i < expected.Length; i++)
         {
-            Approx.Equal(expected[i], actual[i], tolerance, $"{what}, node {data.Joints[i].UniqueName}");
+            Approx.Equal(expected[i], actual[i], tolerance, $"{what}, node {data.Skeleton.Joints[i].UniqueName}");
         }
     }
 

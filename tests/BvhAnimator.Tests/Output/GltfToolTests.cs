@@ -118,7 +118,7 @@ public sealed class GltfToolTests(ITestOutputHelper output)
 
             JsonElement samples = result.RootElement.GetProperty("samples");
             Assert.Equal(frames.Length, samples.GetArrayLength());
-            var kinematics = new ForwardKinematics(data, mode);
+            var kinematics = new ForwardKinematics(data.Skeleton, mode);
             var expected = new Vector3d[kinematics.NodeCount];
             for (int s = 0; s < frames.Length; s++)
             {
@@ -128,7 +128,7 @@ public sealed class GltfToolTests(ITestOutputHelper output)
                 {
                     JsonElement p = positions[i];
                     var actual = new Vector3d(p[0].GetDouble(), p[1].GetDouble(), p[2].GetDouble());
-                    Approx.Equal(expected[i], actual, GltfExportTests.Tolerance, $"three.js, {Path.GetFileName(data.SourceName)} ({mode}) frame {frames[s]}, node {data.Joints[i].UniqueName}");
+                    Approx.Equal(expected[i], actual, GltfExportTests.Tolerance, $"three.js, {Path.GetFileName(data.SourceName)} ({mode}) frame {frames[s]}, node {data.Skeleton.Joints[i].UniqueName}");
                 }
             }
         }

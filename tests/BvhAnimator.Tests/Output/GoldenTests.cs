@@ -37,7 +37,7 @@ public sealed class GoldenTests
         BvhData data = BvhParser.ParseFile(bvhPath);
         using TextReader expected = GoldenCsv.OpenExpected(expectedDir, name);
         int rows = GoldenCsv.Compare(expected, result.Stdout, name);
-        Assert.Equal(data.FrameCount * data.Joints.Count, rows);
+        Assert.Equal(data.FrameCount * data.Skeleton.Joints.Count, rows);
     }
 
     private static TheoryData<string> FilesIn(string dir) => [.. Names(dir)];

@@ -212,7 +212,7 @@ public sealed class NodeSelectionTests
         NodeSelection? nodes = patterns is null ? null : NodeSelection.Parse(data.Skeleton, patterns);
         using var output = new MemoryStream();
         var writer = BvhPositionWriter.Create(format, output, data.Skeleton, data.FrameTime, data.SourceName, 1, nodes);
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         var positions = new Vector3d[data.Skeleton.Joints.Count];
         for (int frame = 0; frame < data.FrameCount; frame++)
         {
@@ -228,7 +228,7 @@ public sealed class NodeSelectionTests
     {
         using var output = new MemoryStream();
         var writer = new WorldMatrixWriter(output, data.Skeleton, data.FrameTime, data.SourceName, format, 1, nodes);
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         var world = new Matrix4d[data.Skeleton.Joints.Count];
         for (int frame = 0; frame < data.FrameCount; frame++)
         {

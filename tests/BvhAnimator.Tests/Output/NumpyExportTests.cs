@@ -80,14 +80,14 @@ public sealed class NumpyExportTests
         var sampler = new PoseSampler(data);
         var expected = new Vector3d[sampler.NodeCount];
         var expectedRotations = new Quaterniond[sampler.NodeCount];
-        int[] joints = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Index)];
+        int[] joints = [.. data.Skeleton.Joints.Where(j => !j.IsEndSite).Select(j => j.Index)];
         foreach (int k in new[] { 0, 1, 7, frames - 1 })
         {
             sampler.SamplePositions(k / 25.0, expected);
             sampler.SampleLocalRotations(k / 25.0, expectedRotations);
-            for (int n = 0; n < data.Joints.Count; n++)
+            for (int n = 0; n < data.Skeleton.Joints.Count; n++)
             {
-                Approx.Equal(expected[n], new Vector3d(positions[(((k * data.Joints.Count) + n) * 3) + 0], positions[(((k * data.Joints.Count) + n) * 3) + 1], positions[(((k * data.Joints.Count) + n) * 3) + 2]), 0.0, $"sample {k}, node {n}");
+                Approx.Equal(expected[n], new Vector3d(positions[(((k * data.Skeleton.Joints.Count) + n) * 3) + 0], positions[(((k * data.Skeleton.Joints.Count) + n) * 3) + 1], positions[(((k * data.Skeleton.Joints.Count) + n) * 3) + 2]), 0.0, $"sample {k}, node {n}");
             }
 
             for (int j = 0; j < joints.Length; j++)

@@ -83,13 +83,13 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         using var json = JsonDocument.Parse(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Json, Representation = RotationRepresentation.Euler, Space = RotationSpace.World, EulerOrder = order, Precision = 12 }));
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         Assert.All(json.RootElement.GetProperty("eulerOrders").EnumerateArray(), o => Assert.Equal(order.ToString(), o.GetString()));
         int frame = 40;
-        Quaterniond[] world = kinematics.ComputeWorldRotations(frame);
+        Quaterniond[] world = kinematics.ComputeWorldRotations(data.GetFrame(frame));
         JsonElement rows = json.RootElement.GetProperty("frames")[frame].GetProperty("world");
         int k = 0;
-        foreach (BvhJoint joint in data.Joints.Where(j => !j.IsEndSite))
+        foreach (BvhJoint joint in data.Skeleton.Joints.Where(j => !j.IsEndSite))
         {
             double[] byAxis = [.. rows[k++].EnumerateArray().Select(v => v.GetDouble())];
             Matrix4d back = EulerAngles.ToMatrix(order, byAxis[order.Axis(0)], byAxis[order.Axis(1)], byAxis[order.Axis(2)]);
@@ -152,19 +152,19 @@ public sealed class RotationWriterTests
         int[] parents = [.. root.GetProperty("parents").EnumerateArray().Select(p => p.GetInt32())];
         string[] names = [.. root.GetProperty("joints").EnumerateArray().Select(n => n.GetString()!)];
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
-        var kinematics = new ForwardKinematics(data);
-        Assert.Equal(data.Joints.Where(j => !j.IsEndSite).Select(j => j.UniqueName), names);
+        var kinematics = new ForwardKinematics(data.Skeleton);
+        Assert.Equal(data.Skeleton.Joints.Where(j => !j.IsEndSite).Select(j => j.UniqueName), names);
         foreach (JsonElement frame in root.GetProperty("frames").EnumerateArray())
         {
             int f = frame.GetProperty("frame").GetInt32();
-            Matrix4d[] expected = kinematics.ComputeWorldMatrices(f);
+            Matrix4d[] expected = kinematics.ComputeWorldMatrices(data.GetFrame(f));
             Matrix4d[] local = Matrices(frame.GetProperty("local"));
             Matrix4d[] world = Matrices(frame.GetProperty("world"));
             for (int k = 0; k < names.Length; k++)
             {
                 Matrix4d composed = parents[k] < 0 ? local[k] : world[parents[k]] * local[k];
                 Approx.Equal(composed, world[k], 1e-9, $"{file} frame {f} {names[k]}: parent world * local vs world");
-                Approx.Equal(RotationBlock(expected[data[names[k]].Index]), world[k], 1e-9, $"{file} frame {f} {names[k]}: world vs ComputeWorldMatrices");
+                Approx.Equal(RotationBlock(expected[data.Skeleton[names[k]].Index]), world[k], 1e-9, $"{file} frame {f} {names[k]}: world vs ComputeWorldMatrices");
             }
         }
     }
@@ -175,12 +175,12 @@ public sealed class RotationWriterTests
     {
         var options = new RotationWriteOptions { Format = RotationFormat.Csv, Space = RotationSpace.World, Precision = 15 };
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
-        var kinematics = new ForwardKinematics(data);
+        var kinematics = new ForwardKinematics(data.Skeleton);
         foreach (string[] row in Rows(Stream(file, options, 0, 25)))
         {
             string what = $"{file} frame {row[0]} {row[2]}";
             double[] q = [.. row[4..].Select(v => double.Parse(v, CultureInfo.InvariantCulture))];
-            Quaterniond expected = kinematics.ComputeWorldRotations(int.Parse(row[0], CultureInfo.InvariantCulture))[data[row[2]].Index];
+            Quaterniond expected = kinematics.ComputeWorldRotations(data.GetFrame(int.Parse(row[0], CultureInfo.InvariantCulture)))[data.Skeleton[row[2]].Index];
             Assert.True(q[0] >= 0.0, $"{what}: w = {q[0]}");
             Approx.Equal(1.0, Math.Sqrt(q.Sum(c => c * c)), 1e-12, $"{what} |q|");
             Assert.True(new Quaterniond(q[1], q[2], q[3], q[0]).IsSameRotation(expected, 1e-12), $"{what}: {string.Join(',', q)} vs {expected}");
@@ -193,7 +193,7 @@ public sealed class RotationWriterTests
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var options = new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Space = RotationSpace.Both };
         string[] whole = RotationExport.WriteToString(data, options).Split('\n');
-        int perFrame = 2 * data.Joints.Count(j => !j.IsEndSite);
+        int perFrame = 2 * data.Skeleton.Joints.Count(j => !j.IsEndSite);
         string streamed = Stream("opencollar_kneel.bvh", options, 10, 13);
         Assert.Equal([whole[0], .. whole[(1 + (10 * perFrame))..(1 + (13 * perFrame))], ""], streamed.Split('\n'));
     }
@@ -261,8 +261,8 @@ public sealed class RotationWriterTests
     public void WriteFrame_Npz_RowsWaitOnDiskNotInTheOutputOrInMemory()
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
-        var kinematics = new ForwardKinematics(data);
-        Quaterniond[] local = kinematics.ComputeLocalRotations(12);
+        var kinematics = new ForwardKinematics(data.Skeleton);
+        Quaterniond[] local = kinematics.ComputeLocalRotations(data.GetFrame(12));
         using var output = new MemoryStream();
         using var writer = new RotationWriter(output, data.Skeleton, data.FrameTime, "kneel", new RotationWriteOptions { Format = RotationFormat.Npz, Space = RotationSpace.Both, Representation = RotationRepresentation.Euler });
         for (int frame = 0; frame < 100; frame++)

@@ -85,8 +85,8 @@ public sealed class HostileInputTests
     {
         string name = new('n', 60_000);
         BvhData data = BvhParser.ParseText(Small.Replace("ROOT Hips", "ROOT " + name, StringComparison.Ordinal), "x.bvh");
-        Assert.Equal(name, data.Root.Name);
-        Assert.Equal(name + "_End", data.Joints[1].Name);
+        Assert.Equal(name, data.Skeleton.Root.Name);
+        Assert.Equal(name + "_End", data.Skeleton.Joints[1].Name);
     }
 
     [Fact]

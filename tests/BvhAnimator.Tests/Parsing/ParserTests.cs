@@ -100,14 +100,14 @@ public sealed class ParserTests
 
         Assert.Equal(
             ["Hips", "Chest", "Neck", "Head", "Head_End", "LeftUpLeg", "LeftLowLeg", "LeftFoot", "LeftFoot_End"],
-            data.Joints.Select(j => j.Name));
+            data.Skeleton.Joints.Select(j => j.Name));
         Assert.Equal(
             [false, false, false, false, true, false, false, false, true],
-            data.Joints.Select(j => j.IsEndSite));
-        Assert.Equal([0, 1, 2, 3, 4, 5, 6, 7, 8], data.Joints.Select(j => j.Index));
-        Assert.Equal([0, 1, 2, 3, 4, 1, 2, 3, 4], data.Joints.Select(j => j.Depth));
-        Assert.Same(data.Joints[0], data.Root);
-        Assert.Single(data.Roots);
+            data.Skeleton.Joints.Select(j => j.IsEndSite));
+        Assert.Equal([0, 1, 2, 3, 4, 5, 6, 7, 8], data.Skeleton.Joints.Select(j => j.Index));
+        Assert.Equal([0, 1, 2, 3, 4, 1, 2, 3, 4], data.Skeleton.Joints.Select(j => j.Depth));
+        Assert.Same(data.Skeleton.Joints[0], data.Skeleton.Root);
+        Assert.Single(data.Skeleton.Roots);
         Assert.Equal("classic.bvh", data.SourceName);
     }
 
@@ -115,26 +115,26 @@ public sealed class ParserTests
     public void Parse_ClassicExample_LinksParentsAndChildren()
     {
         BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
-        BvhJoint hips = data.Root;
+        BvhJoint hips = data.Skeleton.Root;
 
         Assert.Null(hips.Parent);
         Assert.True(hips.IsRoot);
         Assert.Equal(["Chest", "LeftUpLeg"], hips.Children.Select(j => j.Name));
         Assert.Equal(
             [null, "Hips", "Chest", "Neck", "Head", "Hips", "LeftUpLeg", "LeftLowLeg", "LeftFoot"],
-            data.Joints.Select(j => j.Parent?.Name));
-        Assert.Equal([2, 1, 1, 1, 0, 1, 1, 1, 0], data.Joints.Select(j => j.Children.Count));
+            data.Skeleton.Joints.Select(j => j.Parent?.Name));
+        Assert.Equal([2, 1, 1, 1, 0, 1, 1, 1, 0], data.Skeleton.Joints.Select(j => j.Children.Count));
 
-        BvhJoint head = data.Joints[3];
+        BvhJoint head = data.Skeleton.Joints[3];
         BvhJoint headEnd = Assert.Single(head.Children);
         Assert.Equal("Head_End", headEnd.Name);
         Assert.True(headEnd.IsEndSite);
         Assert.Same(head, headEnd.Parent);
-        Assert.Same(data.Joints[4], headEnd);
-        Assert.Same(data.Joints[7], data.Joints[8].Parent);
-        Assert.Same(hips, data.Joints[5].Parent);
-        Assert.Same(data.Joints[2], data.Skeleton.FindJoint("Neck"));
-        Assert.Same(data.Joints[8], data.Skeleton.FindJoint("LeftFoot_End"));
+        Assert.Same(data.Skeleton.Joints[4], headEnd);
+        Assert.Same(data.Skeleton.Joints[7], data.Skeleton.Joints[8].Parent);
+        Assert.Same(hips, data.Skeleton.Joints[5].Parent);
+        Assert.Same(data.Skeleton.Joints[2], data.Skeleton.FindJoint("Neck"));
+        Assert.Same(data.Skeleton.Joints[8], data.Skeleton.FindJoint("LeftFoot_End"));
     }
 
     [Fact]
@@ -147,10 +147,10 @@ public sealed class ParserTests
             new(0, 0, 0), new(0, 5.21, 0), new(0, 18.65, 0), new(0, 5.45, 0), new(0, 3.87, 0),
             new(3.91, 0, 0), new(0, -18.34, 0), new(0, -17.37, 0), new(0, -3.46, 0),
         ];
-        Assert.Equal(expected.Length, data.Joints.Count);
+        Assert.Equal(expected.Length, data.Skeleton.Joints.Count);
         for (int i = 0; i < expected.Length; i++)
         {
-            Assert.Equal(expected[i], data.Joints[i].Offset);
+            Assert.Equal(expected[i], data.Skeleton.Joints[i].Offset);
         }
     }
 
@@ -164,19 +164,19 @@ public sealed class ParserTests
                 BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition,
                 BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation,
             ],
-            data.Root.Channels);
-        Assert.True(data.Root.HasPositionChannels);
+            data.Skeleton.Root.Channels);
+        Assert.True(data.Skeleton.Root.HasPositionChannels);
         foreach (int i in new[] { 1, 2, 3, 5, 6, 7 })
         {
-            Assert.Equal(s_zxy, data.Joints[i].Channels);
-            Assert.False(data.Joints[i].HasPositionChannels);
+            Assert.Equal(s_zxy, data.Skeleton.Joints[i].Channels);
+            Assert.False(data.Skeleton.Joints[i].HasPositionChannels);
         }
 
-        Assert.Empty(data.Joints[4].Channels);
-        Assert.Empty(data.Joints[8].Channels);
-        Assert.Equal([EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null], data.Joints.Select(j => j.RotationOrder));
-        Assert.Equal([0, 6, 9, 12, 15, 15, 18, 21, 24], data.Joints.Select(j => j.ChannelOffset));
-        Assert.Equal(24, data.ChannelCount);
+        Assert.Empty(data.Skeleton.Joints[4].Channels);
+        Assert.Empty(data.Skeleton.Joints[8].Channels);
+        Assert.Equal([EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null, EulerOrder.ZXY, EulerOrder.ZXY, EulerOrder.ZXY, null], data.Skeleton.Joints.Select(j => j.RotationOrder));
+        Assert.Equal([0, 6, 9, 12, 15, 15, 18, 21, 24], data.Skeleton.Joints.Select(j => j.ChannelOffset));
+        Assert.Equal(24, data.Skeleton.ChannelCount);
     }
 
     [Fact]
@@ -186,7 +186,7 @@ public sealed class ParserTests
 
         Assert.Equal(2, data.FrameCount);
         Assert.Equal(0.033333, data.FrameTime);
-        Assert.Equal(24, data.ChannelCount);
+        Assert.Equal(24, data.Skeleton.ChannelCount);
         Assert.Equal(s_classicFrame0, data.GetFrame(0).ToArray());
         Assert.Equal(s_classicFrame1, data.GetFrame(1).ToArray());
         Assert.Equal([.. s_classicFrame0, .. s_classicFrame1], data.Motion.ToArray());
@@ -197,14 +197,14 @@ public sealed class ParserTests
     public void Parse_ClassicExample_FrameColumnsMatchChannelOffsets()
     {
         BvhData data = BvhParser.ParseText(ClassicExample, "classic.bvh");
-        BvhJoint leftFoot = data.Joints[7];
+        BvhJoint leftFoot = data.Skeleton.Joints[7];
 
         ReadOnlySpan<double> frame = data.GetFrame(1);
         Assert.Equal(132.67, frame[leftFoot.ChannelOffset]);
         Assert.Equal(-81.86, frame[leftFoot.ChannelOffset + 1]);
         Assert.Equal(136.80, frame[leftFoot.ChannelOffset + 2]);
-        Assert.Equal(7.67, frame[data.Joints[2].ChannelOffset]);
-        Assert.Equal(-166.97, frame[data.Root.ChannelOffset + 5]);
+        Assert.Equal(7.67, frame[data.Skeleton.Joints[2].ChannelOffset]);
+        Assert.Equal(-166.97, frame[data.Skeleton.Root.ChannelOffset + 5]);
     }
 
     // ---------------------------------------------------------------- channels
@@ -242,10 +242,10 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "order.bvh");
 
-        Assert.Equal(EulerOrders.Parse(order), data.Root.RotationOrder);
-        Assert.Equal(order.Select(axis => (BvhChannel)(3 + axis - 'X')), data.Root.Channels);
-        Assert.Equal(EulerOrder.YXZ, data.Joints[1].RotationOrder);
-        Assert.Equal([BvhChannel.YRotation, BvhChannel.XRotation, BvhChannel.ZRotation], data.Joints[1].Channels);
+        Assert.Equal(EulerOrders.Parse(order), data.Skeleton.Root.RotationOrder);
+        Assert.Equal(order.Select(axis => (BvhChannel)(3 + axis - 'X')), data.Skeleton.Root.Channels);
+        Assert.Equal(EulerOrder.YXZ, data.Skeleton.Joints[1].RotationOrder);
+        Assert.Equal([BvhChannel.YRotation, BvhChannel.XRotation, BvhChannel.ZRotation], data.Skeleton.Joints[1].Channels);
         Assert.Equal([1.0, 2, 3, 4, 5, 6], data.GetFrame(0).ToArray());
     }
 
@@ -284,12 +284,12 @@ public sealed class ParserTests
             """;
 
         BvhData data = BvhParser.ParseText(text, "count.bvh");
-        BvhJoint chest = data.Joints[1];
+        BvhJoint chest = data.Skeleton.Joints[1];
 
         Assert.Equal(names.Take(count).Select(ParseChannelName), chest.Channels);
         Assert.Equal(1, chest.ChannelOffset);
-        Assert.Equal(1 + count, data.Joints[2].ChannelOffset);
-        Assert.Equal(1 + count, data.ChannelCount);
+        Assert.Equal(1 + count, data.Skeleton.Joints[2].ChannelOffset);
+        Assert.Equal(1 + count, data.Skeleton.ChannelCount);
         Assert.Equal([7.0, .. Enumerable.Range(1, count).Select(i => i * 10.0)], data.GetFrame(0).ToArray());
     }
 
@@ -326,7 +326,7 @@ public sealed class ParserTests
             """;
 
         BvhData data = BvhParser.ParseText(text, "zero.bvh");
-        BvhJoint spine = data.Joints[1];
+        BvhJoint spine = data.Skeleton.Joints[1];
 
         Assert.Equal("Spine", spine.Name);
         Assert.Empty(spine.Channels);
@@ -334,9 +334,9 @@ public sealed class ParserTests
         Assert.False(spine.HasRotationChannels);
         Assert.Equal(3, spine.ChannelOffset);
         Assert.Equal(new Vector3d(0, 1, 0), spine.Offset);
-        Assert.Equal(3, data.Joints[2].ChannelOffset);
-        Assert.Equal(6, data.ChannelCount);
-        Assert.Equal([4.0, 5, 6], data.GetFrame(0)[data.Joints[2].ChannelOffset..].ToArray());
+        Assert.Equal(3, data.Skeleton.Joints[2].ChannelOffset);
+        Assert.Equal(6, data.Skeleton.ChannelCount);
+        Assert.Equal([4.0, 5, 6], data.GetFrame(0)[data.Skeleton.Joints[2].ChannelOffset..].ToArray());
     }
 
     [Fact]
@@ -365,13 +365,13 @@ public sealed class ParserTests
             """;
 
         BvhData data = BvhParser.ParseText(Text, "two.bvh");
-        BvhJoint knee = data.Joints[1];
+        BvhJoint knee = data.Skeleton.Joints[1];
 
         Assert.Equal([BvhChannel.ZRotation, BvhChannel.XRotation], knee.Channels);
         Assert.Null(knee.RotationOrder);
         Assert.True(knee.HasRotationChannels);
         Assert.Equal(3, knee.ChannelOffset);
-        Assert.Equal(5, data.ChannelCount);
+        Assert.Equal(5, data.Skeleton.ChannelCount);
         Assert.Equal(45.0, data.GetFrame(0)[3]);
         Assert.Equal(-30.0, data.GetFrame(0)[4]);
     }
@@ -402,9 +402,9 @@ public sealed class ParserTests
             """;
 
         BvhData data = BvhParser.ParseText(Text, "pos.bvh");
-        BvhJoint chest = data.Joints[1];
+        BvhJoint chest = data.Skeleton.Joints[1];
 
-        Assert.False(data.Root.HasPositionChannels);
+        Assert.False(data.Skeleton.Root.HasPositionChannels);
         Assert.True(chest.HasPositionChannels);
         Assert.Equal(
             [
@@ -436,11 +436,11 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "end.bvh");
 
-        BvhJoint endNode = Assert.Single(data.Root.Children);
+        BvhJoint endNode = Assert.Single(data.Skeleton.Root.Children);
         Assert.True(endNode.IsEndSite);
         Assert.Equal("Hips_End", endNode.Name);
         Assert.Equal(new Vector3d(0, 1, 0), endNode.Offset);
-        Assert.Equal(2, data.Joints.Count);
+        Assert.Equal(2, data.Skeleton.Joints.Count);
     }
 
     [Theory]
@@ -492,8 +492,8 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(Text, "mixed.bvh");
 
-        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
-        Assert.Equal(new Vector3d(0, 2, 0), data.Joints[2].Offset);
+        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Skeleton.Joints.Select(j => j.Name));
+        Assert.Equal(new Vector3d(0, 2, 0), data.Skeleton.Joints[2].Offset);
         Assert.Equal(1, data.FrameCount);
         Assert.Equal(0.5, data.FrameTime);
         Assert.Equal([1.0, 2, 3, 4], data.GetFrame(0).ToArray());
@@ -529,10 +529,10 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "names.bvh");
 
-        Assert.Equal("mixamorig:Hips", data.Root.Name);
-        Assert.Equal(expected, data.Joints[1].Name);
-        Assert.Equal(expected + "_End", data.Joints[2].Name);
-        Assert.Same(data.Joints[1], data.Skeleton.FindJoint(expected));
+        Assert.Equal("mixamorig:Hips", data.Skeleton.Root.Name);
+        Assert.Equal(expected, data.Skeleton.Joints[1].Name);
+        Assert.Equal(expected + "_End", data.Skeleton.Joints[2].Name);
+        Assert.Same(data.Skeleton.Joints[1], data.Skeleton.FindJoint(expected));
     }
 
     [Theory]
@@ -563,10 +563,10 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "brace.bvh");
 
-        Assert.Equal("Hips", data.Root.Name);
-        Assert.Equal(expected, data.Joints[1].Name);
-        Assert.Equal(new Vector3d(0, 1, 0), data.Joints[1].Offset);
-        Assert.Equal([BvhChannel.ZRotation], data.Joints[1].Channels);
+        Assert.Equal("Hips", data.Skeleton.Root.Name);
+        Assert.Equal(expected, data.Skeleton.Joints[1].Name);
+        Assert.Equal(new Vector3d(0, 1, 0), data.Skeleton.Joints[1].Offset);
+        Assert.Equal([BvhChannel.ZRotation], data.Skeleton.Joints[1].Channels);
     }
 
     // ---------------------------------------------------------------- layout
@@ -659,7 +659,7 @@ public sealed class ParserTests
 
         Assert.Equal(3, data.FrameCount);
         Assert.Equal([1.0, 2, 3, 4, 5, 6, 7, 8, 9], data.Motion.ToArray());
-        Assert.Equal(["Hips", "Hips_End"], data.Joints.Select(j => j.Name));
+        Assert.Equal(["Hips", "Hips_End"], data.Skeleton.Joints.Select(j => j.Name));
         Assert.Empty(data.Warnings);
     }
 
@@ -716,7 +716,7 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "numbers.bvh");
 
-        Assert.Equal(expected, data.Root.Offset.X);
+        Assert.Equal(expected, data.Skeleton.Root.Offset.X);
         Assert.Equal(expected, data.GetFrame(0)[1]);
     }
 
@@ -781,15 +781,15 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(text, "turkish.bvh");
 
-        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Joints.Select(j => j.Name));
+        Assert.Equal(["Hips", "Chest", "Chest_End"], data.Skeleton.Joints.Select(j => j.Name));
         Assert.Equal(
             [
                 BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition,
                 BvhChannel.ZRotation, BvhChannel.XRotation, BvhChannel.YRotation,
             ],
-            data.Root.Channels);
-        Assert.Equal([BvhChannel.XRotation], data.Joints[1].Channels);
-        Assert.True(data.Joints[2].IsEndSite);
+            data.Skeleton.Root.Channels);
+        Assert.Equal([BvhChannel.XRotation], data.Skeleton.Joints[1].Channels);
+        Assert.True(data.Skeleton.Joints[2].IsEndSite);
         Assert.Equal(1, data.FrameCount);
         Assert.Equal(0.5, data.FrameTime);
         Assert.Equal([1.0, 2, 3, 4, 5, 6, 7], data.GetFrame(0).ToArray());
@@ -834,18 +834,18 @@ public sealed class ParserTests
 
         BvhData data = BvhParser.ParseText(Text, "roots.bvh");
 
-        Assert.Equal(2, data.Roots.Count);
-        Assert.Equal(["Hips", "Prop"], data.Roots.Select(r => r.Name));
-        Assert.Same(data.Roots[0], data.Root);
-        Assert.Equal(["Hips", "Chest", "Chest_End", "Prop", "Prop_End"], data.Joints.Select(j => j.Name));
-        Assert.Null(data.Roots[1].Parent);
-        Assert.Equal(0, data.Roots[1].Depth);
-        Assert.Equal(3, data.Roots[1].Index);
-        Assert.Equal(new Vector3d(5, 0, 0), data.Roots[1].Offset);
-        Assert.Equal([0, 3, 4, 4, 6], data.Joints.Select(j => j.ChannelOffset));
-        Assert.Equal(6, data.ChannelCount);
+        Assert.Equal(2, data.Skeleton.Roots.Count);
+        Assert.Equal(["Hips", "Prop"], data.Skeleton.Roots.Select(r => r.Name));
+        Assert.Same(data.Skeleton.Roots[0], data.Skeleton.Root);
+        Assert.Equal(["Hips", "Chest", "Chest_End", "Prop", "Prop_End"], data.Skeleton.Joints.Select(j => j.Name));
+        Assert.Null(data.Skeleton.Roots[1].Parent);
+        Assert.Equal(0, data.Skeleton.Roots[1].Depth);
+        Assert.Equal(3, data.Skeleton.Roots[1].Index);
+        Assert.Equal(new Vector3d(5, 0, 0), data.Skeleton.Roots[1].Offset);
+        Assert.Equal([0, 3, 4, 4, 6], data.Skeleton.Joints.Select(j => j.ChannelOffset));
+        Assert.Equal(6, data.Skeleton.ChannelCount);
         Assert.Equal([11.0, 12, 13, 14, 15, 16], data.GetFrame(1).ToArray());
-        Assert.Equal(15.0, data.GetFrame(1)[data.Roots[1].ChannelOffset]);
+        Assert.Equal(15.0, data.GetFrame(1)[data.Skeleton.Roots[1].ChannelOffset]);
     }
 
     // ---------------------------------------------------------------- entry points
@@ -985,7 +985,7 @@ public sealed class ParserTests
         BvhData data = BvhParser.ParseText(text, "none.bvh");
 
         Assert.Equal(0, data.FrameCount);
-        Assert.Equal(3, data.ChannelCount);
+        Assert.Equal(3, data.Skeleton.ChannelCount);
         Assert.Empty(data.Warnings);
         Assert.Equal(0, data.Motion.Length);
     }
@@ -995,11 +995,11 @@ public sealed class ParserTests
     /// <summary>Asserts that two parses describe the same hierarchy and motion.</summary>
     internal static void AssertSameData(BvhData expected, BvhData actual)
     {
-        Assert.Equal(expected.Joints.Count, actual.Joints.Count);
-        for (int i = 0; i < expected.Joints.Count; i++)
+        Assert.Equal(expected.Skeleton.Joints.Count, actual.Skeleton.Joints.Count);
+        for (int i = 0; i < expected.Skeleton.Joints.Count; i++)
         {
-            BvhJoint e = expected.Joints[i];
-            BvhJoint a = actual.Joints[i];
+            BvhJoint e = expected.Skeleton.Joints[i];
+            BvhJoint a = actual.Skeleton.Joints[i];
             Assert.Equal(e.Name, a.Name);
             Assert.Equal(e.Offset, a.Offset);
             Assert.Equal(e.Channels, a.Channels);
@@ -1010,8 +1010,8 @@ public sealed class ParserTests
             Assert.Equal(e.Children.Select(c => c.Index), a.Children.Select(c => c.Index));
         }
 
-        Assert.Equal(expected.Roots.Select(r => r.Index), actual.Roots.Select(r => r.Index));
-        Assert.Equal(expected.ChannelCount, actual.ChannelCount);
+        Assert.Equal(expected.Skeleton.Roots.Select(r => r.Index), actual.Skeleton.Roots.Select(r => r.Index));
+        Assert.Equal(expected.Skeleton.ChannelCount, actual.Skeleton.ChannelCount);
         Assert.Equal(expected.FrameCount, actual.FrameCount);
         Assert.Equal(expected.FrameTime, actual.FrameTime);
         Assert.Equal(expected.Motion.ToArray(), actual.Motion.ToArray());

@@ -174,21 +174,21 @@ public sealed class TextSafetyTests : IDisposable
     }
 
     [Fact]
-    public void EscapeControls_C0DelAndC1_AreEscapedAndTheRestKept()
+    public void ForDisplay_C0DelAndC1_AreEscapedAndTheRestKept()
     {
-        Assert.Equal("a\\x00\\x1f\\x7f\\u0080\\u009f\u00a0é\\z", BvhText.EscapeControls("a\0\u001f\u007f\u0080\u009f\u00a0é\\z"));
-        Assert.Same("plain", BvhText.EscapeControls("plain"));
+        Assert.Equal("a\\x00\\x1f\\x7f\\u0080\\u009f\u00a0é\\z", BvhText.ForDisplay("a\0\u001f\u007f\u0080\u009f\u00a0é\\z"));
+        Assert.Same("plain", BvhText.ForDisplay("plain"));
     }
 
     [Fact]
     public void Parse_JointNamedLikeAnEndSite_GetsAUniqueOutputNameAndAWarning()
     {
         BvhData data = BvhParser.ParseText(Colliding, "x.bvh");
-        Assert.Equal(["Hips", "Hips_End", "Hips_End_End", "Hips_End~2"], data.Joints.Select(j => j.UniqueName));
-        Assert.Equal("Hips_End", data.Joints[3].Name);
+        Assert.Equal(["Hips", "Hips_End", "Hips_End_End", "Hips_End~2"], data.Skeleton.Joints.Select(j => j.UniqueName));
+        Assert.Equal("Hips_End", data.Skeleton.Joints[3].Name);
         BvhWarning warning = Assert.Single(data.Warnings);
         Assert.Equal("x.bvh(14,3): warning: the End Site name 'Hips_End' is used again (first on line 6); FindJoint returns the first, outputs call this one 'Hips_End~2'", warning.ToString());
-        Assert.Same(data.Joints[3], data.Skeleton.FindJoint("Hips_End~2"));
+        Assert.Same(data.Skeleton.Joints[3], data.Skeleton.FindJoint("Hips_End~2"));
     }
 
     [Fact]
@@ -274,7 +274,7 @@ public sealed class TextSafetyTests : IDisposable
     {
         using var stream = new MemoryStream();
         var writer = BvhPositionWriter.Create(format, stream, data);
-        writer.WriteFrame(0, new Vector3d[data.Joints.Count]);
+        writer.WriteFrame(0, new Vector3d[data.Skeleton.Joints.Count]);
         writer.Complete();
         return Encoding.UTF8.GetString(stream.ToArray());
     }

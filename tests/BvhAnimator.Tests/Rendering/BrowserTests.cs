@@ -236,7 +236,7 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     {
         int drawn = 0, total = 0;
         var missing = new List<string>();
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             if (joint.IsEndSite)
             {
@@ -262,7 +262,7 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     private static (int Dx, int Dy, int Score) FindCanvasOffset(PngImage image, BvhData data, (double X, double Y)[] projected)
     {
         var points = new List<(int X, int Y)>();
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             if (!joint.IsEndSite)
             {
@@ -298,7 +298,7 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
     private static (int Checked, int Ink, (int X, int Y)? FirstInk) CountInkFarFromSkeleton(PngImage image, BvhData data, (double X, double Y)[] projected)
     {
         var bones = new List<(double Ax, double Ay, double Bx, double By)>();
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             if (joint.Parent is { } parent)
             {

@@ -48,10 +48,10 @@ public sealed class HtmlAnimationTests
 
         Assert.Equal(data.FrameCount, root.GetProperty("frameCount").GetInt32());
         Assert.Equal(data.FrameTime, root.GetProperty("frameTime").GetDouble());
-        Assert.Equal(data.Joints.Count, root.GetProperty("nodeCount").GetInt32());
-        Assert.Equal(data.Joints.Select(j => j.Name), root.GetProperty("names").EnumerateArray().Select(e => e.GetString()));
-        Assert.Equal(data.Joints.Select(j => j.Parent?.Index ?? -1), root.GetProperty("parents").EnumerateArray().Select(e => e.GetInt32()));
-        Assert.Equal(data.Joints.Select(j => j.IsEndSite), root.GetProperty("isEndSite").EnumerateArray().Select(e => e.GetBoolean()));
+        Assert.Equal(data.Skeleton.Joints.Count, root.GetProperty("nodeCount").GetInt32());
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.Name), root.GetProperty("names").EnumerateArray().Select(e => e.GetString()));
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.Parent?.Index ?? -1), root.GetProperty("parents").EnumerateArray().Select(e => e.GetInt32()));
+        Assert.Equal(data.Skeleton.Joints.Select(j => j.IsEndSite), root.GetProperty("isEndSite").EnumerateArray().Select(e => e.GetBoolean()));
         Assert.Equal(-1, root.GetProperty("parents")[0].GetInt32());
         Assert.Equal(data.Skeleton.FindJoint("head")!.Index, root.GetProperty("head").GetInt32());
         Assert.Equal("opencollar_kneel.bvh", root.GetProperty("title").GetString());
@@ -88,7 +88,7 @@ public sealed class HtmlAnimationTests
                     double tolerance = ((max[axis] - min[axis]) / 65535.0) + 1e-12;
                     Assert.True(
                         Math.Abs(decoded - expected) <= tolerance,
-                        $"frame {frame}, node {data.Joints[node].Name}, axis {axis}: decoded {decoded}, expected {expected}, tolerance {tolerance}");
+                        $"frame {frame}, node {data.Skeleton.Joints[node].Name}, axis {axis}: decoded {decoded}, expected {expected}, tolerance {tolerance}");
                     trueMin[axis] = Math.Min(trueMin[axis], expected);
                     trueMax[axis] = Math.Max(trueMax[axis], expected);
                 }
@@ -239,20 +239,20 @@ public sealed class HtmlAnimationTests
     {
         BvhData kneel = Kneel();
         const int Frames = 1000;
-        double[] motion = new double[Frames * kneel.ChannelCount];
+        double[] motion = new double[Frames * kneel.Skeleton.ChannelCount];
         ReadOnlySpan<double> source = kneel.Motion.Span;
         for (int frame = 0; frame < Frames; frame++)
         {
-            source.Slice((frame % kneel.FrameCount) * kneel.ChannelCount, kneel.ChannelCount).CopyTo(motion.AsSpan(frame * kneel.ChannelCount));
+            source.Slice((frame % kneel.FrameCount) * kneel.Skeleton.ChannelCount, kneel.Skeleton.ChannelCount).CopyTo(motion.AsSpan(frame * kneel.Skeleton.ChannelCount));
         }
 
         var data = new BvhData(kneel.Skeleton, Frames, kneel.FrameTime, motion);
-        Assert.InRange(data.Joints.Count, 20, 30);
+        Assert.InRange(data.Skeleton.Joints.Count, 20, 30);
 
         using var output = new MemoryStream();
         HtmlAnimationWriter.Write(data, output, new HtmlRenderOptions());
 
-        Assert.True(output.Length < 300L * Frames, $"{output.Length} bytes for {Frames} frames of {data.Joints.Count} nodes");
+        Assert.True(output.Length < 300L * Frames, $"{output.Length} bytes for {Frames} frames of {data.Skeleton.Joints.Count} nodes");
         using JsonDocument meta = Meta(Encoding.UTF8.GetString(output.ToArray()));
         Assert.Equal(Frames, meta.RootElement.GetProperty("frameCount").GetInt32());
     }

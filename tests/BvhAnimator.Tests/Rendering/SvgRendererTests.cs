@@ -86,7 +86,7 @@ public sealed partial class SvgRendererTests
         var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 10));
 
         List<XElement> circles = JointCircles(doc);
-        string[] expected = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Name).Order(StringComparer.Ordinal)];
+        string[] expected = [.. data.Skeleton.Joints.Where(j => !j.IsEndSite).Select(j => j.Name).Order(StringComparer.Ordinal)];
         Assert.Equal(expected, circles.Select(c => (string)c.Attribute("data-joint")!).Order(StringComparer.Ordinal));
         Assert.All(circles, c => Assert.Equal((string?)c.Attribute("data-joint"), (string?)c.Element(s_svg + "title")));
         Assert.Equal(expected.Length, doc.Descendants(s_svg + "circle").Count());
@@ -100,7 +100,7 @@ public sealed partial class SvgRendererTests
         var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 10));
 
         List<XElement> bones = [.. doc.Descendants(s_svg + "line").Where(l => (string?)l.Attribute("class") == "bone")];
-        string[] expected = [.. data.Joints.Where(j => j.Parent is not null).Select(j => j.Name).Order(StringComparer.Ordinal)];
+        string[] expected = [.. data.Skeleton.Joints.Where(j => j.Parent is not null).Select(j => j.Name).Order(StringComparer.Ordinal)];
         Assert.Equal(expected, bones.Select(b => (string)b.Attribute("data-bone")!).Order(StringComparer.Ordinal));
         Assert.Contains(bones, b => ((string)b.Attribute("data-bone")!).EndsWith("_End", StringComparison.Ordinal));
         Assert.All(bones, b => Assert.Equal("round", (string?)b.Attribute("stroke-linecap")));
@@ -131,7 +131,7 @@ public sealed partial class SvgRendererTests
             var doc = XDocument.Parse(SvgRenderer.WriteToString(data, frame, options));
 
             List<XElement> circles = JointCircles(doc);
-            Assert.Equal(data.Joints.Count(j => !j.IsEndSite), circles.Count);
+            Assert.Equal(data.Skeleton.Joints.Count(j => !j.IsEndSite), circles.Count);
             foreach (XElement circle in circles)
             {
                 BvhJoint joint = data.Skeleton.Joints.Single(j => j.Name == (string)circle.Attribute("data-joint")!);
@@ -397,7 +397,7 @@ public sealed partial class SvgRendererTests
         Assert.Empty(GridLines(plain));
         Assert.Empty(plain.Descendants(s_svg + "text"));
         Assert.NotEmpty(GridLines(labelled));
-        string[] expected = [.. data.Joints.Where(j => !j.IsEndSite).Select(j => j.Name).Order(StringComparer.Ordinal)];
+        string[] expected = [.. data.Skeleton.Joints.Where(j => !j.IsEndSite).Select(j => j.Name).Order(StringComparer.Ordinal)];
         Assert.Equal(expected, labelled.Descendants(s_svg + "text").Select(t => t.Value).Order(StringComparer.Ordinal));
     }
 
@@ -406,7 +406,7 @@ public sealed partial class SvgRendererTests
     {
         string text = TestBvh.Root("a&b <\"c'd\">", (0, 0, 0), TestBvh.Positions, TestBvh.Joint("x>y", (0, 5, 0), "")).Frame(0, 0, 0).ToString();
         BvhData data = BvhParser.ParseText(text);
-        Assert.Equal("a&b <\"c'd\">", data.Root.Name);
+        Assert.Equal("a&b <\"c'd\">", data.Skeleton.Root.Name);
 
         var doc = XDocument.Parse(SvgRenderer.WriteToString(data, 0, new SvgRenderOptions { Labels = true }));
 

@@ -18,8 +18,97 @@ internal static class NameSuggestions
     /// there are none, the names at the smallest edit distance, ignoring case, if that is at most a third of the name's
     /// length (and at least 1, at most 3 edits). At most 3, the first in HIERARCHY order.
     /// </summary>
-    public static List<string> Closest(string name, IReadOnlyList<BvhJoint> joints) =>
-        Closest(name, JointNames(joints), Math.Clamp(name.Length / 3, 1, 3), MaxJointSuggestions, ignoreCase: true, preferCaseVariants: true);
+    /// <remarks>
+    /// When spelling finds nothing, the names are compared by what they say: without a rig prefix (<c>mixamorig:</c>), case,
+    /// separators, and with the side written one way (<c>LeftHand</c>, <c>lHand</c>, <c>Hand_L</c> and <c>mixamorig:LeftHand</c>
+    /// are all <c>l</c> + <c>hand</c>), so <c>data.Skeleton["LeftHand"]</c> in a file that says <c>lHand</c> offers it.
+    /// </remarks>
+    public static List<string> Closest(string name, IReadOnlyList<BvhJoint> joints)
+    {
+        List<string> spelled = Closest(name, JointNames(joints), Math.Clamp(name.Length / 3, 1, 3), MaxJointSuggestions, ignoreCase: true, preferCaseVariants: true);
+        if (spelled.Count > 0)
+        {
+            return spelled;
+        }
+
+        string key = MeaningKey(name);
+        if (key.Length < 2)
+        {
+            return spelled;
+        }
+
+        var meant = new List<string>();
+        int examined = 0;
+        foreach (string candidate in JointNames(joints))
+        {
+            if (++examined > MaxCandidates || meant.Count == MaxJointSuggestions)
+            {
+                break;
+            }
+
+            if (string.Equals(MeaningKey(candidate), key, StringComparison.Ordinal) && !meant.Contains(candidate))
+            {
+                meant.Add(candidate);
+            }
+        }
+
+        return meant;
+    }
+
+    /// <summary>
+    /// A joint name reduced to what it says: the part after the last <c>:</c> or <c>|</c> (a rig or namespace prefix), lower
+    /// case, letters and digits only, with a side word (<c>left</c>/<c>right</c> or a lone <c>l</c>/<c>r</c>, at the start or at
+    /// the end after a separator) written as one leading <c>l</c> or <c>r</c>.
+    /// </summary>
+    internal static string MeaningKey(string name)
+    {
+        ReadOnlySpan<char> rest = name.AsSpan();
+        int prefix = rest.LastIndexOfAny(':', '|');
+        rest = rest[(prefix + 1)..];
+        var words = new List<string>();
+        var word = new System.Text.StringBuilder();
+        for (int i = 0; i < rest.Length; i++)
+        {
+            char c = rest[i];
+            bool boundary = !char.IsLetterOrDigit(c) || (i > 0 && char.IsUpper(c) && char.IsLower(rest[i - 1]));
+            if (boundary && word.Length > 0)
+            {
+                words.Add(word.ToString());
+                word.Clear();
+            }
+
+            if (char.IsLetterOrDigit(c))
+            {
+                word.Append(char.ToLowerInvariant(c));
+            }
+        }
+
+        if (word.Length > 0)
+        {
+            words.Add(word.ToString());
+        }
+
+        string side = "";
+        if (words.Count > 1 && Side(words[0]) is string first)
+        {
+            side = first;
+            words.RemoveAt(0);
+        }
+        else if (words.Count > 1 && Side(words[^1]) is string last)
+        {
+            side = last;
+            words.RemoveAt(words.Count - 1);
+        }
+
+        return side + string.Concat(words);
+    }
+
+    private static string? Side(string word) => word switch
+    {
+        "l" or "left" => "l",
+        "r" or "right" => "r",
+        _ => null,
+    };
 
     /// <summary>The first of the words at the smallest edit distance, case counting, if that is at most a third of the word's length (at least 2); or null.</summary>
     public static string? ClosestWord(string word, IEnumerable<string> candidates) =>

@@ -13,7 +13,7 @@ internal static class SkeletonHead
     /// <returns>The head's <see cref="BvhJoint.Index"/>, or -1.</returns>
     public static int Find(BvhData data, ForwardKinematics kinematics)
     {
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             if (!joint.IsEndSite && joint.Name.Contains("head", StringComparison.OrdinalIgnoreCase))
             {
@@ -30,7 +30,7 @@ internal static class SkeletonHead
         TakeBounds.ComputePositions(data, kinematics, 0, positions);
         int best = -1;
         double bestY = double.NegativeInfinity;
-        foreach (BvhJoint joint in data.Joints)
+        foreach (BvhJoint joint in data.Skeleton.Joints)
         {
             Vector3d p = positions[joint.Index];
             if (joint.IsEndSite && double.IsFinite(p.X) && double.IsFinite(p.Y) && double.IsFinite(p.Z) && p.Y > bestY)
