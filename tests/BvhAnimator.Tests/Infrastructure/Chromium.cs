@@ -52,10 +52,12 @@ internal static class Chromium
     /// <summary>Opens <paramref name="url"/>, lets it run <paramref name="virtualTimeBudgetMs"/> virtual milliseconds and returns the serialised DOM.</summary>
     /// <param name="url">The page (a file:// URL).</param>
     /// <param name="virtualTimeBudgetMs">Virtual milliseconds the page may run before the dump.</param>
+    /// <param name="width">The window's width in CSS pixels.</param>
+    /// <param name="height">The window's height in CSS pixels.</param>
     /// <returns>The DOM as HTML.</returns>
-    public static string DumpDom(string url, int virtualTimeBudgetMs)
+    public static string DumpDom(string url, int virtualTimeBudgetMs, int width = 1000, int height = 1000)
     {
-        (int exitCode, string stdout, string stderr) = Run(["--window-size=1000,1000", $"--virtual-time-budget={virtualTimeBudgetMs}", "--dump-dom", url]);
+        (int exitCode, string stdout, string stderr) = Run([$"--window-size={width},{height}", $"--virtual-time-budget={virtualTimeBudgetMs}", "--dump-dom", url]);
         if (exitCode != 0 || stdout.Length == 0)
         {
             throw new InvalidOperationException($"Chromium dumped no DOM (exit code {exitCode}).\nstderr:\n{stderr}");

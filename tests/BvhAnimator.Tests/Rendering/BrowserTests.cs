@@ -175,6 +175,58 @@ public sealed partial class BrowserTests(ITestOutputHelper output)
         Assert.True(worst < 0.5, $"the page projects up to {worst:F3} px away from the library");
     }
 
+    [ChromiumTheory]
+    [InlineData(900, 800, false)]
+    [InlineData(1200, 1000, true)]
+    [InlineData(500, 700, false)]
+    public void Html_WindowSize_CanvasAndControlsFitTheWindow(int windowWidth, int windowHeight, bool roomForFullSize)
+    {
+        BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
+        string html = HtmlAnimationWriter.WriteToString(data, new HtmlRenderOptions { Width = 800, Height = 800 });
+
+        // A script after the page's own writes where the canvas and the controls ended up, in CSS pixels.
+        const string Probe = """
+            <script>
+            (function () {
+              function box(id) { var r = document.getElementById(id).getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom].map(function (v) { return v.toFixed(1); }).join(' '); }
+              document.body.dataset.window = window.innerWidth + ' ' + window.innerHeight;
+              document.body.dataset.canvas = box('view');
+              document.body.dataset.bar = box('bar');
+              document.body.dataset.play = box('play');
+            })();
+            </script>
+            </body>
+            """;
+        int end = html.LastIndexOf("</body>", StringComparison.Ordinal);
+        string probed = string.Concat(html.AsSpan(0, end), Probe, html.AsSpan(end + "</body>".Length));
+        string dom = WithTempDir(dir =>
+        {
+            string htmlPath = Path.Combine(dir, "take.html");
+            File.WriteAllText(htmlPath, probed, new UTF8Encoding(encoderShouldEmitUTF8Identifier: false));
+            return Chromium.DumpDom(Chromium.FileUrl(htmlPath, "frame=0"), virtualTimeBudgetMs: 1000, windowWidth, windowHeight);
+        });
+
+        Dictionary<string, string> body = BodyAttributes(dom);
+        double[] Box(string name) => [.. body.GetValueOrDefault("data-" + name, "").Split(' ', StringSplitOptions.RemoveEmptyEntries).Select(v => double.Parse(v, CultureInfo.InvariantCulture))];
+        double[] window = Box("window"), canvas = Box("canvas"), bar = Box("bar"), play = Box("play");
+        output.WriteLine($"window {windowWidth}x{windowHeight} (inner {string.Join('x', window)}): canvas {string.Join(' ', canvas)}, bar {string.Join(' ', bar)}, play button {string.Join(' ', play)}");
+        Assert.Equal(2, window.Length);
+        Assert.True(canvas.Length == 4 && bar.Length == 4 && play.Length == 4, "the probe found no layout");
+        double width = canvas[2] - canvas[0], height = canvas[3] - canvas[1];
+        Assert.True(bar[3] <= window[1] + 0.5, $"the controls end at {bar[3]} px, below the window's {window[1]} px");
+        Assert.True(play[3] <= window[1] && play[2] <= window[0], "the play button is outside the window");
+        Assert.True(canvas[2] <= window[0] + 0.5, $"the canvas ends at {canvas[2]} px, right of the window's {window[0]} px");
+        Assert.True(Math.Abs(width - height) <= 1.0, $"the 800x800 canvas shows as {width}x{height}: its shape changed");
+        if (roomForFullSize)
+        {
+            Assert.Equal(800.0, width, 0.5);
+        }
+        else
+        {
+            Assert.True(width < 800.0, $"the canvas kept {width} px in a {windowWidth}x{windowHeight} window");
+        }
+    }
+
     [ChromiumFact]
     public void Html_Play_AdvancesFrames()
     {

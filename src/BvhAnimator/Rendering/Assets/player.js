@@ -38,6 +38,20 @@
   var tip = document.getElementById('tip'), playButton = document.getElementById('play');
   var slider = document.getElementById('slider'), speedSelect = document.getElementById('speed');
   var readout = document.getElementById('readout');
+
+  // The page fits the window: the canvas shrinks (keeping its shape, never past its own size) so that the controls
+  // below it stay in view; the drawing keeps its resolution and only its display size changes.
+  var bar = document.getElementById('bar');
+  function fit() {
+    var room = window.innerHeight - bar.offsetHeight;
+    var across = document.documentElement.clientWidth || window.innerWidth || W;
+    var width = Math.min(W, across, room > 0 ? room * W / H : W);
+    width = Math.max(Math.floor(width), Math.min(W, 120));
+    canvas.style.width = width + 'px';
+    canvas.style.height = Math.round(width * H / W) + 'px';
+  }
+  window.addEventListener('resize', fit);
+  if (typeof ResizeObserver === 'function') { new ResizeObserver(fit).observe(bar); } // the controls wrap as the readout fills
   slider.max = String(Math.max(0, frames - 1));
 
   // The camera: SkeletonView's orientation RotateY(yaw) * RotateX(-pitch), entry by entry.
@@ -348,4 +362,5 @@
   };
 
   applyHash();
+  fit();
 })();
