@@ -3,7 +3,7 @@ using BvhAnimator.Cli;
 
 namespace BvhAnimator.Tests;
 
-/// <summary>The option table is the command line: what it lists is accepted, what it does not is refused, and help and the README say the same.</summary>
+/// <summary>The option table is the command line: what it lists is accepted, what it does not is refused, and help and the CLI guide (src/BvhAnimator.Cli/README.md) say the same.</summary>
 public sealed class CliOptionTableTests
 {
     private static readonly string s_kneel = TestPaths.DataFile("opencollar_kneel.bvh");
@@ -125,12 +125,12 @@ public sealed class CliOptionTableTests
     [Fact]
     public void Readme_OptionsTable_IsTheOptionTable()
     {
-        string readme = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, "README.md")).ReplaceLineEndings("\n");
+        string readme = Readmes.Text(Readmes.CliGuide);
         const string Begin = "<!-- options-table -->\n";
         const string End = "<!-- /options-table -->";
         int start = readme.IndexOf(Begin, StringComparison.Ordinal);
         int end = readme.IndexOf(End, StringComparison.Ordinal);
-        Assert.True(start >= 0 && end > start, "README.md has no <!-- options-table --> block");
+        Assert.True(start >= 0 && end > start, $"{Readmes.CliGuide} has no <!-- options-table --> block");
         string expected = CliRunner.Run("help", CliApp.OptionsTableArgument).Stdout;
         Assert.Equal(HelpText.MarkdownTable(), expected);
         Assert.Equal(expected, readme[(start + Begin.Length)..end]);

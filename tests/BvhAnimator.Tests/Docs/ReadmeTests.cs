@@ -3,22 +3,25 @@ using System.Text.RegularExpressions;
 
 namespace BvhAnimator.Tests;
 
-/// <summary>Keeps the README's examples true: its commands print what it shows, and its library code is the code the tests run.</summary>
+/// <summary>Keeps the READMEs' examples true: their commands print what they show, and the library code is the code the tests run.</summary>
 public sealed partial class ReadmeTests
 {
     private const string CommandPrefix = "$ dotnet run --project src/BvhAnimator.Cli -- ";
 
-    private static readonly string s_readme = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, "README.md")).ReplaceLineEndings("\n");
+    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "channels"];
+
+    /// <summary>The blocks whose command <see cref="Readme_CommandExample_PrintsWhatTheReadmeShows"/> runs.</summary>
+    public static TheoryData<string> CommandBlocks => [.. s_commandBlocks];
+
+    /// <summary>Every block a test of this class reads: the READMEs hold these and no other (<c>DocsTests</c>).</summary>
+    public static readonly string[] TestedBlocks =
+    [
+        .. s_commandBlocks,
+        "library", "library-output", "numpy-python", "numpy-output", "rotations-numpy-python", "rotations-numpy-output",
+    ];
 
     [Theory]
-    [InlineData("text")]
-    [InlineData("csv")]
-    [InlineData("info")]
-    [InlineData("sample")]
-    [InlineData("matrices")]
-    [InlineData("rotations")]
-    [InlineData("rotations-euler")]
-    [InlineData("channels")]
+    [MemberData(nameof(CommandBlocks))]
     public void Readme_CommandExample_PrintsWhatTheReadmeShows(string name)
     {
         string[] block = Block(name);
@@ -72,7 +75,7 @@ public sealed partial class ReadmeTests
     [Fact]
     public void Readme_TestCommand_IsWhatCiRuns()
     {
-        Assert.Contains("$ dotnet test BvhAnimator.sln", s_readme, StringComparison.Ordinal);
+        Assert.Contains("$ dotnet test BvhAnimator.sln", Readmes.Text("README.md"), StringComparison.Ordinal);
         string ci = File.ReadAllText(Path.Combine(TestPaths.RepoRoot, ".ci", "run"));
         Assert.Contains("dotnet test BvhAnimator.sln", ci, StringComparison.Ordinal);
     }
@@ -83,7 +86,7 @@ public sealed partial class ReadmeTests
     /// </summary>
     private static void RunNumpySnippet(string command, string name)
     {
-        Assert.Contains(command, s_readme, StringComparison.Ordinal);
+        Assert.Contains(command, Readmes.Text(Readmes.Holding(name + "-python")), StringComparison.Ordinal);
         string folder = Directory.CreateTempSubdirectory("bvhanimator-readme-").FullName;
         try
         {
@@ -100,16 +103,7 @@ public sealed partial class ReadmeTests
         }
     }
 
-    /// <summary>The lines of the fenced block after <c>&lt;!-- readme-example: name --&gt;</c>.</summary>
-    private static string[] Block(string name)
-    {
-        string marker = $"<!-- readme-example: {name} -->\n";
-        int at = s_readme.IndexOf(marker, StringComparison.Ordinal);
-        Assert.True(at >= 0, $"README.md has no '{marker.Trim()}'");
-        int open = s_readme.IndexOf('\n', at + marker.Length) + 1;
-        int close = s_readme.IndexOf("\n```", open, StringComparison.Ordinal);
-        return s_readme[open..close].Split('\n');
-    }
+    private static string[] Block(string name) => Readmes.Block(name);
 
     [GeneratedRegex(@"\s*\|\s*head\s+-(\d+)\s*$")]
     private static partial Regex HeadPipe();
