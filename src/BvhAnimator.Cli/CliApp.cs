@@ -92,7 +92,7 @@ internal static class CliApp
         }
     }
 
-    /// <summary>The hidden argument of <c>help</c> that prints the README's option table.</summary>
+    /// <summary>The hidden argument of <c>help</c> that prints the CLI guide's option table (src/BvhAnimator.Cli/README.md).</summary>
     public const string OptionsTableArgument = "--options-table";
 
     private static ExitCode RunCommand(CommandSpec command, string[] args, Stream stdin, Stream stdout, TextWriter stderr)

@@ -2,7 +2,7 @@ using System.Text;
 
 namespace BvhAnimator.Cli;
 
-/// <summary>The --help texts and the README's option table, made from <see cref="CommandTable"/> and <see cref="OptionTable"/>.</summary>
+/// <summary>The --help texts and the CLI guide's option table, made from <see cref="CommandTable"/> and <see cref="OptionTable"/>.</summary>
 internal static class HelpText
 {
     public const string TryHelp = "Try 'bvhanimator --help' for more information.";
@@ -58,7 +58,7 @@ internal static class HelpText
         return text.Append('\n').ToString();
     }
 
-    /// <summary>The README's option table (between its <c>&lt;!-- options-table --&gt;</c> markers).</summary>
+    /// <summary>The CLI guide's option table (src/BvhAnimator.Cli/README.md) (between its <c>&lt;!-- options-table --&gt;</c> markers).</summary>
     public static string MarkdownTable()
     {
         var text = new StringBuilder();

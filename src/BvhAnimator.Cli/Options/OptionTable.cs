@@ -2,7 +2,7 @@ namespace BvhAnimator.Cli;
 
 /// <summary>
 /// Every option of every command, declared once: the parser, the range checks, each command's help,
-/// "did you mean", the shell completions and the README's option table all come from here.
+/// "did you mean", the shell completions and the option table of the CLI guide (src/BvhAnimator.Cli/README.md) all come from here.
 /// </summary>
 internal static class OptionTable
 {
@@ -31,7 +31,7 @@ internal static class OptionTable
             Default = "text",
             Variants = new Dictionary<string, OptionVariant>(StringComparer.Ordinal)
             {
-                [Info] = new(["text", "json"], "text", "text: the tree; json: one document (schema in the README)"),
+                [Info] = new(["text", "json"], "text", "text: the tree; json: one document (schema in the CLI guide)"),
                 [Matrices] = new(["csv", "json"], "csv", "csv: frame,time,joint,m11,...,m44; json: one document"),
                 [Rotations] = new(["text", "csv", "json", "npz"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document; npz: NumPy arrays (local_rotations and/or world_rotations, frames, names, parents, frame_time, components)"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
