@@ -37,7 +37,7 @@ internal static class ConvertCommand
             using (Edited frames = Edit(Source(args, job, reader), args, bvhOutput: true))
             {
                 target ??= OutputTarget.Open(job.Output, job.Stdout, input: null);
-                using var sink = new BvhFrameSink(target.Stream, new BvhWriteOptions { Decimals = args.Int("--decimals") });
+                using var sink = new BvhFrameSink(target.Stream, new BvhWriteOptions { Precision = args.Int("--precision") });
                 job.Frames = FramePipeline.Run(frames.Source, new FinitePosesSink(sink, frames.Mode, frames.First), threads: 1);
                 Warn(job, reader);
             }

@@ -23,6 +23,16 @@ internal static class Suggest
         return new UsageException(closest is null ? $"unknown option {BvhText.Quote(option)}" : $"unknown option {BvhText.Quote(option)}; did you mean '{closest}'?");
     }
 
+    /// <summary>Options renamed before 1.0, old name to new: an old name is unknown, and its error names the new one.</summary>
+    private static readonly Dictionary<string, string> s_renamed = new(StringComparer.Ordinal)
+    {
+        ["--decimals"] = "--precision",
+    };
+
+    /// <summary>The new name of <paramref name="option"/> when it was renamed and <paramref name="command"/> takes the new one, else null.</summary>
+    public static string? Renamed(string option, string command) =>
+        s_renamed.TryGetValue(option, out string? renamed) && OptionTable.Find(renamed)?.Commands.Contains(command) == true ? renamed : null;
+
     /// <summary>The candidate within a small edit distance (a third of the word, at least 2), case counting, or null: the library's one search (<see cref="NameSuggestions"/>).</summary>
     public static string? Closest(string word, IEnumerable<string> candidates) => BvhText.ClosestWord(word, candidates);
 }

@@ -47,7 +47,7 @@ internal static class OptionParser
             return spec;
         }
 
-        string? closest = Suggest.Closest(arg, OptionTable.For(command).SelectMany(o => o.Names));
+        string? closest = Suggest.Closest(arg, OptionTable.For(command).SelectMany(o => o.Names)) ?? Suggest.Renamed(arg, command);
         string hint = closest is null ? "" : $"; did you mean '{closest}'?";
         if (spec is not null)
         {

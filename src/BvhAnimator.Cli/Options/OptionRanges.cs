@@ -8,7 +8,7 @@ namespace BvhAnimator.Cli;
 /// </summary>
 internal static class OptionRanges
 {
-    /// <summary>Decimals per number: <c>-p</c>, <c>--precision</c> and <c>--decimals</c>.</summary>
+    /// <summary>Decimals per number: <c>-p</c>, <c>--precision</c>.</summary>
     public static readonly NumberRange Precision = new(0, 15);
 
     /// <summary>The <c>-j</c> values accepted; more than <see cref="MaxThreadsPerCore"/> per core acts as that many.</summary>

@@ -70,9 +70,9 @@ internal static class GltfOutput
             throw new UsageException("--axes unity makes a left-handed take, and glTF is right-handed (+Y up): export without it and let the engine's glTF importer convert");
         }
 
-        if (args.Has("--decimals"))
+        if (args.Has("--precision"))
         {
-            throw new UsageException("--decimals is for BVH output; glTF stores float32 values");
+            throw new UsageException("--precision is for BVH output; glTF stores float32 values");
         }
     }
 

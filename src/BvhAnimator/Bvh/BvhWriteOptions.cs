@@ -6,21 +6,18 @@ namespace BvhAnimator;
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
 public sealed class BvhWriteOptions : IFrameOutput
 {
-    /// <summary>The largest number of decimals <see cref="Decimals"/> accepts.</summary>
-    public static int MaxDecimals => Guard.MaxPrecision;
-
     private readonly string _indent = "\t";
     private readonly string _newLine = "\n";
 
     /// <summary>
-    /// Decimals per motion value, 0 to <see cref="MaxDecimals"/>; 6 by default. Values are rounded to the
+    /// Digits after the decimal point per motion value, 0 to <see cref="MotionWriteOptions.MaxPrecision"/> (the one limit of every writer); 6 by default. Values are rounded to the
     /// nearest such decimal, as the runtime's <c>"F"</c> format rounds, so a value read back differs
     /// from the one written by at most half a unit in the last place: 0.5e-6 for 6 decimals, in the
     /// channel's unit (the file's length unit for positions, degrees for rotations).
     /// </summary>
     /// <remarks>OFFSETs use at least this many decimals, and more when fewer would not read back exactly.</remarks>
-    /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MaxDecimals"/>.</exception>
-    public int Decimals { get; init => field = Guard.Precision(value); } = 6;
+    /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
+    public int Precision { get; init => field = Guard.Precision(value); } = 6;
 
     /// <summary>The text written once per level of depth before each HIERARCHY line; one tab by default.</summary>
     /// <remarks>

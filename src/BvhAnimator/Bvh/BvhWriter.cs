@@ -17,7 +17,7 @@ namespace BvhAnimator;
 /// <para>
 /// Numbers use the invariant culture whatever the current culture is, with <c>.</c> as the decimal
 /// point, and a value that rounds to zero is written without a minus sign. Motion values have exactly
-/// <see cref="BvhWriteOptions.Decimals"/> decimals (positions in the file's length unit, angles in
+/// <see cref="BvhWriteOptions.Precision"/> decimals (positions in the file's length unit, angles in
 /// degrees). OFFSETs (in the file's length unit) have at least that many and more when needed, so that
 /// they read back as the very same doubles. The frame time (seconds) is written in the runtime's
 /// round-trip form (<c>"R"</c>), so it too reads back exactly.

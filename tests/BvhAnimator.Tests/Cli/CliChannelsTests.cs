@@ -92,7 +92,7 @@ public sealed class CliChannelsTests : IDisposable
     {
         string table = Path.Combine(_dir, "kneel.csv");
         Assert.Equal(0, CliRunner.Run("channels", s_kneel, "-o", table).ExitCode);
-        string[] edits = ["--scale", "0.01", "--axes", "y-up-to-z-up", "--fps", "25", "--decimals", "4"];
+        string[] edits = ["--scale", "0.01", "--axes", "y-up-to-z-up", "--fps", "25", "--precision", "4"];
         CliResult fromTable = CliRunner.Run(["convert", table, "--hierarchy", s_kneel, "-o", "-", .. edits]);
         CliResult fromBvh = CliRunner.Run(["convert", s_kneel, "-o", "-", .. edits]);
         Assert.Equal(0, fromTable.ExitCode);
@@ -183,10 +183,10 @@ public sealed class CliChannelsTests : IDisposable
         Assert.True(channels.ExitCode == 0, channels.Stderr);
         foreach (string decimals in (string[])["6", "15"])
         {
-            CliResult rebuilt = CliRunner.Run("convert", table, "--hierarchy", path, "-o", "-", "--decimals", decimals);
-            CliResult reference = CliRunner.Run("convert", path, "-o", "-", "--decimals", decimals);
+            CliResult rebuilt = CliRunner.Run("convert", table, "--hierarchy", path, "-o", "-", "--precision", decimals);
+            CliResult reference = CliRunner.Run("convert", path, "-o", "-", "--precision", decimals);
             Assert.True(rebuilt.ExitCode == 0, rebuilt.Stderr);
-            Assert.True(reference.StdoutBytes.AsSpan().SequenceEqual(rebuilt.StdoutBytes), $"{path}: --decimals {decimals} differs");
+            Assert.True(reference.StdoutBytes.AsSpan().SequenceEqual(rebuilt.StdoutBytes), $"{path}: --precision {decimals} differs");
         }
 
         Assert.Equal("frame,time"u8.ToArray(), File.ReadAllBytes(table)[..10]); // no byte order mark

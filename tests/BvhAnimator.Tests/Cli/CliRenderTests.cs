@@ -28,6 +28,27 @@ public sealed class CliRenderTests
     }
 
     [Fact]
+    public void Convert_OldDecimalsOption_IsUnknownAndSuggestsPrecision()
+    {
+        CliResult result = CliRunner.Run("convert", s_kneel, "-o", "-", "--decimals", "3");
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains("unknown option '--decimals'; did you mean '--precision'?", result.Stderr, StringComparison.Ordinal);
+        Assert.Empty(result.StdoutBytes);
+    }
+
+    [Theory]
+    [InlineData("--precision")]
+    [InlineData("-p")]
+    public void Convert_PrecisionOption_SetsTheDigitsOfEveryMotionValue(string option)
+    {
+        CliResult result = CliRunner.Run("convert", s_kneel, "-o", "-", option, "2");
+        Assert.True(result.ExitCode == 0, result.Stderr);
+        string[] lines = result.Stdout.Split('\n');
+        string firstFrame = lines[Array.FindIndex(lines, l => l.StartsWith("Frame Time:", StringComparison.Ordinal)) + 1];
+        Assert.All(firstFrame.Split(' ', StringSplitOptions.RemoveEmptyEntries), v => Assert.Matches(@"^-?\d+\.\d\d$", v));
+    }
+
+    [Fact]
     public void Run_UnrelatedOption_SuggestsNothing()
     {
         CliResult result = CliRunner.Run(s_kneel, "--zzzzzzzz");

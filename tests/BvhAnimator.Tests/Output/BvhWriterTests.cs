@@ -121,7 +121,7 @@ public sealed class BvhWriterTests
     {
         BvhData data = WithRandomMotion(BvhParser.ParseText(SmallInput), frames: 200, seed: 15);
 
-        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = 15 }));
+        BvhData back = BvhParser.ParseText(BvhWriter.WriteToString(data, new BvhWriteOptions { Precision = 15 }));
 
         AssertSameHierarchy(data, back);
         AssertSameMotion(data, back, _ => 1e-12);
@@ -138,7 +138,7 @@ public sealed class BvhWriterTests
     {
         BvhData data = WithRandomMotion(BvhParser.ParseText(SmallInput), frames: 50, seed: decimals);
 
-        string text = BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = decimals });
+        string text = BvhWriter.WriteToString(data, new BvhWriteOptions { Precision = decimals });
 
         string[] lines = text.Split('\n');
         int motion = Array.IndexOf(lines, "MOTION");
@@ -448,8 +448,8 @@ public sealed class BvhWriterTests
     [Fact]
     public void Options_InvalidValues_Throw()
     {
-        Assert.Throws<ArgumentOutOfRangeException>(() => new BvhWriteOptions { Decimals = -1 });
-        Assert.Throws<ArgumentOutOfRangeException>(() => new BvhWriteOptions { Decimals = 16 });
+        Assert.Throws<ArgumentOutOfRangeException>(() => new BvhWriteOptions { Precision = -1 });
+        Assert.Throws<ArgumentOutOfRangeException>(() => new BvhWriteOptions { Precision = 16 });
         Assert.Throws<ArgumentException>(() => new BvhWriteOptions { Indent = "-" });
         Assert.Throws<ArgumentNullException>(() => new BvhWriteOptions { Indent = null! });
         Assert.Throws<ArgumentException>(() => new BvhWriteOptions { NewLine = "\n\r" });

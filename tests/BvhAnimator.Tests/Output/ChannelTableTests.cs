@@ -149,7 +149,7 @@ public sealed class ChannelTableTests
         BvhData back = ChannelTableReader.ReadText(table, data.Skeleton, data.FrameTime, path + ".csv");
         AssertSameMotion(data, back);
         Assert.Equal(BvhWriter.WriteToString(data), BvhWriter.WriteToString(back));
-        Assert.Equal(BvhWriter.WriteToString(data, new BvhWriteOptions { Decimals = 15 }), BvhWriter.WriteToString(back, new BvhWriteOptions { Decimals = 15 }));
+        Assert.Equal(BvhWriter.WriteToString(data, new BvhWriteOptions { Precision = 15 }), BvhWriter.WriteToString(back, new BvhWriteOptions { Precision = 15 }));
     }
 
     private static void AssertSameMotion(BvhData expected, BvhData actual)

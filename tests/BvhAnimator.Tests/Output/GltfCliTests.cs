@@ -133,7 +133,8 @@ public sealed class GltfCliTests : IDisposable
     [Theory]
     [InlineData("--axes", "unity", "right-handed")]
     [InlineData("--bin", null, "beside it")]
-    [InlineData("--decimals", "3", "for BVH output")]
+    [InlineData("--precision", "3", "for BVH output")]
+    [InlineData("-p", "3", "for BVH output")]
     public void Convert_GlbWithAnOptionItCannotHonour_IsAUsageError(string option, string? value, string message)
     {
         string[] args = ["convert", TestPaths.DataFile("opencollar_kneel.bvh"), "-o", Path.Combine(_dir, "a.glb"), option, .. value is null ? Array.Empty<string>() : [value]];

@@ -13,7 +13,7 @@ public sealed class BvhFrameSinkTests
     [InlineData("pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh", 3, "\r\n")]
     public void Run_ReaderIntoSink_WritesBvhWritersBytes(string name, int decimals, string newLine)
     {
-        var options = new BvhWriteOptions { Decimals = decimals, NewLine = newLine, Indent = "  " };
+        var options = new BvhWriteOptions { Precision = decimals, NewLine = newLine, Indent = "  " };
         string path = TestPaths.DataFile(name);
         byte[] expected = Encoding.UTF8.GetBytes(BvhWriter.WriteToString(BvhParser.ParseFile(path, BvhParseOptions.Default), options));
         using var reader = BvhReader.Open(path);

@@ -15,7 +15,7 @@ public sealed class FrameWriterTests
         "positions-json" => new PositionWriteOptions { Format = PositionFormat.Json },
         "rotations-euler" => new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler },
         "matrices-json" => new WorldMatrixWriteOptions { Format = MatrixFormat.Json },
-        "bvh" => new BvhWriteOptions { Decimals = 4, Indent = "  " },
+        "bvh" => new BvhWriteOptions { Precision = 4, Indent = "  " },
         _ => throw new ArgumentOutOfRangeException(nameof(name)),
     };
 
@@ -54,7 +54,7 @@ public sealed class FrameWriterTests
     public void WriteToString_BvhOptionsOnAnEditedSource_GivesBvhWriterBytesOfTheEditedTake()
     {
         BvhData data = Take();
-        var options = new BvhWriteOptions { Decimals = 3 };
+        var options = new BvhWriteOptions { Precision = 3 };
         string viaSource = FrameWriter.WriteToString(FrameSource.FromData(data).Scale(2), options);
         Assert.Equal(BvhWriter.WriteToString(BvhEdit.Scale(data, 2), options), viaSource);
     }

@@ -13,7 +13,7 @@ internal static class BvhTextLayout
 
     /// <summary>The layout <paramref name="options"/> asks for, written to <paramref name="sink"/>.</summary>
     public static Layout For(Utf8Buffer sink, BvhWriteOptions options) =>
-        new(sink, Encoding.ASCII.GetBytes(options.NewLine), Encoding.ASCII.GetBytes(options.Indent), options.Decimals);
+        new(sink, Encoding.ASCII.GetBytes(options.NewLine), Encoding.ASCII.GetBytes(options.Indent), options.Precision);
 
     /// <summary>Each node's name as UTF-8, by <see cref="BvhJoint.Index"/> (null for End Sites), checked to read back.</summary>
     /// <exception cref="ArgumentException">A joint name would not read back (the parameter named is <c>data</c>).</exception>
@@ -209,14 +209,14 @@ internal static class BvhTextLayout
 
     /// <summary>
     /// Writes a space and an OFFSET coordinate with at least <paramref name="decimals"/> decimals: the
-    /// fewest, up to <see cref="BvhWriteOptions.MaxDecimals"/>, that read back as the same double, else
+    /// fewest, up to <see cref="Guard.MaxPrecision"/>, that read back as the same double, else
     /// the round-trip form.
     /// </summary>
     private static void AppendOffset(Utf8Buffer sink, double value, int decimals)
     {
         sink.Append((byte)' ');
         Span<byte> free = sink.Free;
-        for (int d = decimals; d <= BvhWriteOptions.MaxDecimals; d++)
+        for (int d = decimals; d <= Guard.MaxPrecision; d++)
         {
             int length = FixedFormatter.Format(value, d, free);
             if (BvhNumber.TryParse(free[..length], out double parsed) && parsed == value)
