@@ -127,7 +127,7 @@ internal static class PositionsCommand
             {
                 TranslationMode = OptionValues.Translation(args),
                 Nodes = nodes,
-                QuaternionOrder = args.Choice("--quaternion-order") == "wxyz" ? QuaternionOrder.Wxyz : QuaternionOrder.Xyzw,
+                QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,
                 Start = start,
                 End = end,
                 Fps = fps,

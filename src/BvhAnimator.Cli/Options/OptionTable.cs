@@ -46,16 +46,7 @@ internal static class OptionTable
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
-        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w)", [Positions, Rotations])
-        {
-            Choices = ["wxyz", "xyzw"],
-            Default = "wxyz",
-            Variants = new Dictionary<string, OptionVariant>(StringComparer.Ordinal)
-            {
-                [Positions] = new(["xyzw", "wxyz"], "xyzw", "with npz: the component order of local_rotations, scalar last (xyzw, as SciPy) or first (wxyz)"),
-                [Rotations] = new(["wxyz", "xyzw"], "wxyz", "scalar first (w,x,y,z) or last (x,y,z,w)"),
-            },
-        },
+        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w, as SciPy); for positions, of local_rotations with -f npz", [Positions, Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table)", [Positions, Convert]) { Range = OptionRanges.Fps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },

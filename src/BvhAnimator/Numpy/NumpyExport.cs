@@ -15,7 +15,7 @@ namespace BvhAnimator.Numpy;
 /// <c>parents</c> (int64 [nodes], the index in <c>names</c> of the nearest selected ancestor, -1 for none, as the JSON output);
 /// <c>offsets</c> (float64 [nodes, 3], each node's OFFSET from its BVH parent);
 /// <c>rotation_nodes</c> (int64 [joints], the index in <c>names</c> of each joint of <c>local_rotations</c>: the selected nodes that are not End Sites);
-/// <c>frame_time</c> (float64 scalar, seconds per frame written); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"xyzw"</c> or <c>"wxyz"</c>);
+/// <c>frame_time</c> (float64 scalar, seconds per frame written); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"wxyz"</c> or <c>"xyzw"</c>);
 /// <c>positions</c> (float64 [frames, nodes, 3], as the <c>.npy</c>);
 /// <c>local_rotations</c> (float64 [frames, joints, 4], unit quaternions as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>
 /// gives them: the <c>R</c> of <c>M = T * R</c>, relative to the joint's BVH parent, in <see cref="NumpyExportOptions.QuaternionOrder"/>).

@@ -15,9 +15,9 @@ public sealed class NumpyExportOptions
     /// <summary>The nodes written (of the take's skeleton), in HIERARCHY order; every node, End Sites included, when null.</summary>
     public NodeSelection? Nodes { get; init; }
 
-    /// <summary>The component order of each quaternion row of <c>local_rotations</c>; <see cref="QuaternionOrder.Xyzw"/> by default.</summary>
+    /// <summary>The component order of each quaternion row of <c>local_rotations</c>; <see cref="QuaternionOrder.Wxyz"/> (scalar first) by default, as every writer.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
-    public QuaternionOrder QuaternionOrder { get; init => field = Guard.Defined(value); } = QuaternionOrder.Xyzw;
+    public QuaternionOrder QuaternionOrder { get; init => field = Guard.Defined(value); } = QuaternionOrder.Wxyz;
 
     /// <summary>The first frame written, 0-based (of the resampled take with <see cref="Fps"/>); 0 by default.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative.</exception>

@@ -94,7 +94,7 @@ public sealed class CliNumpyTests
             Assert.True(result.ExitCode == 0, result.Stderr);
             Assert.Equal(["dme_cmu_rest_1frame.npz", "opencollar_kneel.npz"], Directory.EnumerateFiles(folder).Select(Path.GetFileName).Order(StringComparer.Ordinal));
             BvhData data = BvhParser.ParseFile(b);
-            NumpyChecks.Archive(data, NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, "dme_cmu_rest_1frame.npz"))), NodeSelection.All(data.Skeleton), 0, 1, QuaternionOrder.Xyzw, b);
+            NumpyChecks.Archive(data, NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, "dme_cmu_rest_1frame.npz"))), NodeSelection.All(data.Skeleton), 0, 1, QuaternionOrder.Wxyz, b);
         }
         finally
         {

@@ -63,7 +63,7 @@ public sealed partial class ReadmeTests
 
     [NumpyFact]
     public void Readme_NumpySnippet_PrintsWhatTheReadmeShows() =>
-        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- data/bvh/opencollar_kneel.bvh -f npz --quaternion-order wxyz -o kneel.npz", "numpy");
+        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- data/bvh/opencollar_kneel.bvh -f npz -o kneel.npz", "numpy");
 
     [NumpyFact]
     public void Readme_RotationsNumpySnippet_PrintsWhatTheReadmeShows() =>

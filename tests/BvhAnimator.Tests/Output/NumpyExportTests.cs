@@ -55,7 +55,7 @@ public sealed class NumpyExportTests
         BvhData data = BvhParser.ParseText(ShortFile, "short.bvh", new BvhParseOptions { Lenient = true });
         Assert.Equal(3, data.FrameCount);
         NumpyChecks.Positions(data, NpyReader.Read(npy.ToArray()), NodeSelection.All(data.Skeleton), 0, 3, "npy");
-        NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), NodeSelection.All(data.Skeleton), 0, 3, QuaternionOrder.Xyzw, "npz");
+        NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), NodeSelection.All(data.Skeleton), 0, 3, QuaternionOrder.Wxyz, "npz");
     }
 
     [Fact]
@@ -92,7 +92,12 @@ public sealed class NumpyExportTests
 
             for (int j = 0; j < joints.Length; j++)
             {
-                Approx.Equal(expectedRotations[joints[j]].W, rotations[(((k * joints.Length) + j) * 4) + 3], 0.0, $"sample {k}, joint {j}, w");
+                Quaterniond q = expectedRotations[joints[j]];
+                double[] wxyz = [q.W, q.X, q.Y, q.Z];
+                for (int c = 0; c < 4; c++)
+                {
+                    Approx.Equal(wxyz[c], rotations[(((k * joints.Length) + j) * 4) + c], 0.0, $"sample {k}, joint {j}, component {"wxyz"[c]}");
+                }
             }
         }
     }
@@ -106,7 +111,7 @@ public sealed class NumpyExportTests
         NumpyExport.WriteArchive(data, stored);
         NumpyExport.WriteArchive(data, deflated, new NumpyExportOptions { Compression = CompressionLevel.Optimal });
         Assert.True(deflated.Length < stored.Length, $"deflated {deflated.Length} bytes, stored {stored.Length}");
-        NumpyChecks.Archive(data, NpyReader.ReadArchive(deflated.ToArray()), NodeSelection.All(data.Skeleton), 0, data.FrameCount, QuaternionOrder.Xyzw, "deflated");
+        NumpyChecks.Archive(data, NpyReader.ReadArchive(deflated.ToArray()), NodeSelection.All(data.Skeleton), 0, data.FrameCount, QuaternionOrder.Wxyz, "deflated");
     }
 
     [Fact]
