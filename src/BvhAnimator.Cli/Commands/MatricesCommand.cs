@@ -9,6 +9,7 @@ internal static class MatricesCommand
     {
         NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
         MatrixFormat format = args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv;
-        return output => new WorldMatrixFrameSink(new WorldMatrixWriter(output, bvh.Skeleton, bvh.FrameTime, bvh.SourceName, format, args.Int("--precision"), nodes), OptionValues.Translation(args));
+        var options = new WorldMatrixWriteOptions { Format = format, Precision = args.Int("--precision"), Nodes = nodes, TranslationMode = OptionValues.Translation(args) };
+        return output => new WorldMatrixFrameSink(output, options);
     }, job.Threads);
 }

@@ -48,7 +48,7 @@ internal static class PositionsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, start, end, fps: null) is NumpyExportOptions numpy)
+        if (NumpyOptions(args, nodes, fps: null) is NumpyExportOptions numpy)
         {
             try
             {
@@ -65,10 +65,10 @@ internal static class PositionsCommand
             return;
         }
 
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"), nodes);
         try
         {
-            PositionExport.Write(reader, writer, OptionValues.Translation(args), start, end, job.Threads, job.Progress);
+            using var source = FrameSource.FromReader(reader, start, end, job.Progress);
+            job.Frames = FrameWriter.Write(source, target.Stream, TextOptions(args, nodes), job.Threads);
         }
         finally
         {
@@ -76,7 +76,6 @@ internal static class PositionsCommand
             job.Warn(reader.Warnings);
         }
 
-        job.Frames = Math.Max(0, Math.Min(end, reader.FramesRead) - start);
         target.Commit();
     }
 
@@ -101,17 +100,25 @@ internal static class PositionsCommand
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
         using var source = SampledFrameSource.AtRate(sampler, fps, start, end);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
+        if (NumpyOptions(args, nodes, fps) is NumpyExportOptions numpy)
         {
             job.Frames = WriteNumpy(args, source, target.Stream, numpy);
             target.Commit();
             return;
         }
 
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, source.FrameTime, data.SourceName, args.Int("--precision"), nodes);
-        job.Frames = FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
+        job.Frames = FrameWriter.Write(source, target.Stream, TextOptions(args, nodes), threads: 1);
         target.Commit();
     }
+
+    /// <summary>The library's options for the text formats (text, csv, wide csv, json).</summary>
+    public static PositionWriteOptions TextOptions(ParsedArgs args, NodeSelection? nodes) => new()
+    {
+        Format = OptionValues.Format(args),
+        Precision = args.Int("--precision"),
+        Nodes = nodes,
+        TranslationMode = OptionValues.Translation(args),
+    };
 
     /// <summary>The source's frames as --format npz (poses and skeleton) or npy (positions).</summary>
     private static int WriteNumpy(ParsedArgs args, FrameSource source, Stream destination, NumpyExportOptions numpy) =>
@@ -121,15 +128,13 @@ internal static class PositionsCommand
     private static string? BinaryFormat(ParsedArgs args) => NumpyOutput.IsNumpy(args.Choice("--format")) ? args.Choice("--format") : null;
 
     /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
-    private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, int start, int end, double? fps) =>
+    private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, double? fps) =>
         NumpyOutput.IsNumpy(args.Choice("--format"))
             ? new NumpyExportOptions
             {
                 TranslationMode = OptionValues.Translation(args),
                 Nodes = nodes,
                 QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,
-                Start = start,
-                End = end,
                 Fps = fps,
                 Interpolation = OptionValues.Interpolation(args),
             }

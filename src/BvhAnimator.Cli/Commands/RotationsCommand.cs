@@ -28,11 +28,11 @@ internal static class RotationsCommand
             throw new UsageException($"--joints {BvhText.Quote(args.Text("--joints"))} selects only End Sites, which have no rotation; name joints");
         }
 
-        RotationWriteOptions options = Options(args);
-        return output => new RotationFrameSink(output, options, nodes);
+        RotationWriteOptions options = Options(args, nodes);
+        return output => new RotationFrameSink(output, options);
     }, job.Threads, binary: args.Choice("--format") == "npz" ? "npz" : null);
 
-    private static RotationWriteOptions Options(ParsedArgs args) => new()
+    private static RotationWriteOptions Options(ParsedArgs args, NodeSelection? nodes) => new()
     {
         Format = args.Choice("--format") switch
         {
@@ -56,5 +56,6 @@ internal static class RotationsCommand
         QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,
         EulerOrder = args.Text("--euler-order") is string order ? EulerOrders.Parse(order) : null,
         Precision = args.Int("--precision"),
+        Nodes = nodes,
     };
 }

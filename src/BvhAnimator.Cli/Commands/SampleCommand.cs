@@ -1,5 +1,4 @@
 using System.Globalization;
-using BvhAnimator.Positions;
 
 namespace BvhAnimator.Cli;
 
@@ -28,11 +27,10 @@ internal static class SampleCommand
         double speed = args.Number("--speed") ?? 1.0;
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args), End = OptionValues.End(args), Speed = speed };
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, data.FrameTime, data.SourceName, args.Int("--precision"), nodes);
         using var source = SampledFrameSource.AtTimes(sampler, times);
         try
         {
-            FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
+            FrameWriter.Write(source, target.Stream, PositionsCommand.TextOptions(args, nodes), threads: 1);
         }
         catch (ArgumentOutOfRangeException) when (source.Index >= 0 && source.Index < times.Count)
         {

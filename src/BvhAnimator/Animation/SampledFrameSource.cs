@@ -11,8 +11,8 @@ namespace BvhAnimator;
 /// <para>
 /// The sampler interpolates each joint's local transform (its translation linearly, its rotation by SLERP); a sink that writes
 /// poses asks this source for them (<see cref="ComputePositions"/>, <see cref="ComputeLocalRotations"/>) rather than evaluating
-/// <see cref="Values"/>, so that its output is exactly the sampler's: <see cref="Positions.SampledPositionSink"/>, and the
-/// <see cref="Numpy.NumpyFrameSink"/> given this source. <see cref="Values"/> holds channel values for any other sink: a frame's
+/// <see cref="Values"/>, so that its output is exactly the sampler's: <see cref="Positions.PositionFrameSink"/> and
+/// <see cref="Numpy.NumpyFrameSink"/> fed by this source. <see cref="Values"/> holds channel values for any other sink: a frame's
 /// own values at a frame, else those <see cref="BvhResampler"/> interpolates between the same two frames; their forward
 /// kinematics give the sampler's pose up to rounding.
 /// </para>

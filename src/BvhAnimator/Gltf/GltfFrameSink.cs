@@ -18,8 +18,32 @@ namespace BvhAnimator.Gltf;
 public sealed class GltfFrameSink : IFrameSink
 {
     private readonly Action<GltfStreamWriter> _complete;
+    private readonly GltfWriteOptions? _options;
+    private GltfStreamWriter? _writer;
     private ForwardKinematics? _kinematics;
     private int[] _translated = [];
+
+    /// <summary>Creates a sink that makes its writer when it begins (for the source's skeleton, frame time and name) and writes a binary or embedded-buffer glTF to <paramref name="destination"/>; it disposes that writer with itself.</summary>
+    /// <param name="destination">A writable stream, written forward only by <see cref="Complete"/>, then flushed; it is not closed (the sink only borrows it).</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">The stream is not writable, or the format is <see cref="GltfFormat.SeparateBuffer"/> (use <see cref="GltfWriter.WriteFile"/>, or a writer and a completion that writes both streams).</exception>
+    public GltfFrameSink(Stream destination, GltfWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(destination);
+        if (!destination.CanWrite)
+        {
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
+        }
+
+        if (options?.Format == GltfFormat.SeparateBuffer)
+        {
+            throw new ArgumentException("A separate buffer needs a second stream: use GltfWriter.WriteFile, or a GltfStreamWriter and Complete(json, buffer, bufferUri).", nameof(options));
+        }
+
+        _options = options ?? new GltfWriteOptions();
+        _complete = w => w.Complete(destination);
+    }
 
     /// <summary>Creates the sink that writes a binary or embedded-buffer glTF (as the writer's options say) to <paramref name="destination"/>.</summary>
     /// <param name="writer">The writer, made for the source's skeleton and frame time; it belongs to the caller, who disposes it.</param>
@@ -39,12 +63,13 @@ public sealed class GltfFrameSink : IFrameSink
     {
         ArgumentNullException.ThrowIfNull(writer);
         ArgumentNullException.ThrowIfNull(complete);
-        Writer = writer;
+        _writer = writer;
         _complete = complete;
     }
 
-    /// <summary>The writer the frames go to.</summary>
-    public GltfStreamWriter Writer { get; }
+    /// <summary>The writer the frames go to: the one given, or the one the sink made when it began.</summary>
+    /// <exception cref="InvalidOperationException">The sink makes its writer and has not begun.</exception>
+    public GltfStreamWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
 
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
@@ -53,6 +78,7 @@ public sealed class GltfFrameSink : IFrameSink
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
+        _writer ??= new GltfStreamWriter(skeleton, frameTime, sourceName, _options);
         if (skeleton.ChannelCount != Writer.Skeleton.ChannelCount)
         {
             throw new ArgumentException($"The source's frames hold {skeleton.ChannelCount} channel values and the writer's {Writer.Skeleton.ChannelCount}: make the writer for the source's skeleton.", nameof(skeleton));
@@ -92,9 +118,13 @@ public sealed class GltfFrameSink : IFrameSink
     /// <exception cref="IOException">The destination fails.</exception>
     public void Complete() => _complete(Writer);
 
-    /// <summary>Does nothing: the writer and the destination belong to the caller.</summary>
+    /// <summary>Disposes the writer the sink made (its temporary file goes); a writer given to the constructor, and the destination, belong to the caller.</summary>
     public void Dispose()
     {
+        if (_options is not null)
+        {
+            _writer?.Dispose();
+        }
     }
 
     private static Action<GltfStreamWriter> Completion(GltfStreamWriter writer, Stream destination)

@@ -20,8 +20,7 @@ namespace BvhAnimator.Gltf;
 /// <para>
 /// Call <see cref="WriteFrame"/> for frames 0, 1, 2... (key time <c>frame * frameTime</c> seconds), then one
 /// <c>Complete</c> overload, then <see cref="Dispose"/>. <see cref="GltfFrameSink"/> does this for a <see cref="FrameSource"/>
-/// driven by <see cref="FramePipeline.Run"/>, and <see cref="GltfWriter.Write(BvhReader, Stream, GltfWriteOptions?, int, int)"/>
-/// for a <see cref="BvhReader"/>.
+/// driven by <see cref="FramePipeline.Run"/> (or <see cref="FrameWriter"/> with a <see cref="GltfWriteOptions"/>).
 /// </para>
 /// </remarks>
 public sealed class GltfStreamWriter : IDisposable

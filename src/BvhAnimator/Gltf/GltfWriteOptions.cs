@@ -1,8 +1,8 @@
 namespace BvhAnimator.Gltf;
 
-/// <summary>What <see cref="GltfWriter"/> writes: the container, the translation convention, and the bone mesh.</summary>
+/// <summary>What a glTF export writes (<see cref="GltfWriter"/>, <see cref="FrameWriter"/> or a <see cref="GltfFrameSink"/>): the container, the translation convention, and the bone mesh.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
-public sealed class GltfWriteOptions
+public sealed class GltfWriteOptions : IFrameOutput
 {
     private readonly double? _boneRadius;
 
@@ -36,4 +36,13 @@ public sealed class GltfWriteOptions
 
     /// <summary>The animation's name; null (the default) for the source file's name without its folder and extension.</summary>
     public string? AnimationName { get; init; }
+
+    /// <summary>Whether the container is text: <see cref="GltfFormat.Embedded"/> (JSON with a base64 buffer); <see cref="GltfFormat.Binary"/> is not.</summary>
+    public bool IsText => Format == GltfFormat.Embedded;
+
+    /// <summary>Creates a <see cref="GltfFrameSink"/> writing a binary or embedded-buffer glTF to <paramref name="destination"/> with these options, so that <see cref="FrameWriter"/> writes any source as glTF.</summary>
+    /// <param name="destination">The stream written to, once the last frame is in; flushed, never closed.</param>
+    /// <returns>A new sink.</returns>
+    /// <exception cref="ArgumentException">The format is <see cref="GltfFormat.SeparateBuffer"/>, which needs a second stream (<see cref="GltfWriter.WriteFile"/> writes it).</exception>
+    public IFrameSink CreateSink(Stream destination) => new GltfFrameSink(destination, this);
 }

@@ -38,7 +38,9 @@ namespace BvhAnimator.Gltf;
 /// frames) first, then the buffer, each sampler's keys over all frames; an embedded buffer is base64-encoded on the
 /// way. The keys are computed first, through a <see cref="GltfStreamWriter"/> (its first 8 MiB in memory, the rest
 /// in a temporary file), so a take that does not fit glTF is refused before anything is written, and a
-/// <see cref="BvhReader"/> is exported in bounded memory whatever its length.
+/// <see cref="BvhReader"/> is exported in bounded memory whatever its length: any <see cref="FrameSource"/> (a range of a
+/// reader's frames, edited or not) goes through <see cref="FrameWriter"/> with a <see cref="GltfWriteOptions"/>, as
+/// <c>FrameWriter.Write(FrameSource.FromReader(reader, start, end), stream, new GltfWriteOptions())</c>.
 /// </para>
 /// </remarks>
 public static class GltfWriter
@@ -110,38 +112,6 @@ public static class GltfWriter
     {
         ArgumentException.ThrowIfNullOrEmpty(path);
         Write(data, options, writer => writer.CompleteFile(path));
-    }
-
-    /// <summary>Exports the frames <c>[start, end)</c> of a reader as a binary or embedded-buffer glTF, in bounded memory whatever the take's length (see <see cref="GltfStreamWriter"/>).</summary>
-    /// <param name="reader">A reader positioned at its first frame.</param>
-    /// <param name="destination">A writable stream, written forward only once the last frame is read, then flushed; it is not closed.</param>
-    /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
-    /// <param name="start">The first frame exported, 0-based; it becomes key time 0.</param>
-    /// <param name="end">One past the last frame exported; frames past the file's end are not an error.</param>
-    /// <returns>The number of frames exported.</returns>
-    /// <exception cref="ArgumentNullException"><paramref name="reader"/> or <paramref name="destination"/> is null.</exception>
-    /// <exception cref="ArgumentException">As for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>; nothing has been written then.</exception>
-    /// <exception cref="BvhFormatException">The motion data is malformed; nothing has been written.</exception>
-    /// <exception cref="BvhOverflowException">A local translation is not finite (it overflows a double); the message names the file, frame and joint. Nothing has been written then.</exception>
-    public static int Write(BvhReader reader, Stream destination, GltfWriteOptions? options = null, int start = 0, int end = int.MaxValue)
-    {
-        ArgumentNullException.ThrowIfNull(reader);
-        ArgumentNullException.ThrowIfNull(destination);
-        ArgumentOutOfRangeException.ThrowIfNegative(start);
-        if (!destination.CanWrite)
-        {
-            throw new ArgumentException("The stream is not writable.", nameof(destination));
-        }
-
-        if (options?.Format == GltfFormat.SeparateBuffer)
-        {
-            throw new ArgumentException("A separate buffer needs a second stream: feed a GltfStreamWriter and call Complete(json, buffer, bufferUri).", nameof(options));
-        }
-
-        using var writer = new GltfStreamWriter(reader.Skeleton, reader.FrameTime, reader.SourceName, options);
-        using var source = FrameSource.FromReader(reader, start, end);
-        FramePipeline.Run(source, new GltfFrameSink(writer, destination), threads: 1);
-        return writer.FrameCount;
     }
 
     /// <summary>Writes every frame of <paramref name="data"/> through a <see cref="GltfFrameSink"/>, then the file through <paramref name="complete"/>.</summary>

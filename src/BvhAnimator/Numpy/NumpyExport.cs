@@ -28,8 +28,8 @@ namespace BvhAnimator.Numpy;
 /// contiguous entry, <c>local_rotations</c> always waits in such a file while <c>positions</c> streams (both wait when the count is unsure).
 /// </para>
 /// <para>
-/// Frames <c>[Start, End)</c> of the options are written; frame numbers are 0-based, and frame <c>k</c> of the array is frame
-/// <c>Start + k</c> of the take. The output is written forward only (a pipe will do), then flushed, not closed.
+/// Every frame is written: a range is the source's (<see cref="FrameSource.FromReader"/> and <see cref="FrameSource.FromData"/> take
+/// one), and frame <c>k</c> of the array is the source's <c>k</c>-th frame. The output is written forward only (a pipe will do), then flushed, not closed.
 /// </para>
 /// </remarks>
 public static class NumpyExport
@@ -39,7 +39,7 @@ public static class NumpyExport
     /// <summary>Streams the world positions of a reader's frames as a <c>.npy</c> array, float64 <c>[frames, nodes, 3]</c>.</summary>
     /// <param name="reader">A reader positioned at its first frame.</param>
     /// <param name="destination">The stream written to.</param>
-    /// <param name="options">Frames, nodes, translation mode; every frame and node when null. <see cref="NumpyExportOptions.Fps"/> must be null.</param>
+    /// <param name="options">Nodes, translation mode; every node when null. <see cref="NumpyExportOptions.Fps"/> must be null.</param>
     /// <param name="progress">Told the number of frames read so far, now and then.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="ArgumentException">The options resample, or select nodes of another skeleton.</exception>
@@ -50,14 +50,14 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(reader);
         ArgumentNullException.ThrowIfNull(destination);
         options = ForReader(options);
-        using var source = FrameSource.FromReader(reader, options.Start, options.End, progress);
+        using var source = FrameSource.FromReader(reader, 0, int.MaxValue, progress);
         return Write(source, destination, archive: false, options);
     }
 
     /// <summary>Writes the world positions of a loaded take (resampled with <see cref="NumpyExportOptions.Fps"/>) as a <c>.npy</c> array.</summary>
     /// <param name="data">The take.</param>
     /// <param name="destination">The stream written to.</param>
-    /// <param name="options">Frames, nodes, translation mode, resampling; every frame and node when null.</param>
+    /// <param name="options">Nodes, translation mode, resampling; every node when null.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="ArgumentException">The options select nodes of another skeleton.</exception>
     /// <exception cref="ArgumentOutOfRangeException">Resampling would make more than <see cref="int.MaxValue"/> frames.</exception>
@@ -74,7 +74,7 @@ public static class NumpyExport
     /// <summary>Streams a reader's frames and skeleton as a <c>.npz</c> archive (the arrays in the remarks above).</summary>
     /// <param name="reader">A reader positioned at its first frame.</param>
     /// <param name="destination">The stream written to.</param>
-    /// <param name="options">Frames, nodes, translation mode, quaternion order, compression; <see cref="NumpyExportOptions.Fps"/> must be null.</param>
+    /// <param name="options">Nodes, translation mode, quaternion order, compression; <see cref="NumpyExportOptions.Fps"/> must be null.</param>
     /// <param name="progress">Told the number of frames read so far, now and then.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="ArgumentException">The options resample, or select nodes of another skeleton.</exception>
@@ -86,14 +86,14 @@ public static class NumpyExport
         ArgumentNullException.ThrowIfNull(reader);
         ArgumentNullException.ThrowIfNull(destination);
         options = ForReader(options);
-        using var source = FrameSource.FromReader(reader, options.Start, options.End, progress);
+        using var source = FrameSource.FromReader(reader, 0, int.MaxValue, progress);
         return Write(source, destination, archive: true, options);
     }
 
     /// <summary>Writes a loaded take (resampled with <see cref="NumpyExportOptions.Fps"/>) and its skeleton as a <c>.npz</c> archive.</summary>
     /// <param name="data">The take.</param>
     /// <param name="destination">The stream written to.</param>
-    /// <param name="options">Frames, nodes, translation mode, quaternion order, resampling, compression.</param>
+    /// <param name="options">Nodes, translation mode, quaternion order, resampling, compression.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="ArgumentException">The options select nodes of another skeleton.</exception>
     /// <exception cref="ArgumentOutOfRangeException">Resampling would make more than <see cref="int.MaxValue"/> frames.</exception>
@@ -111,7 +111,7 @@ public static class NumpyExport
     /// <summary>Writes the world positions of a source's frames as a <c>.npy</c> array, float64 <c>[frames, nodes, 3]</c>: the function the others wrap.</summary>
     /// <param name="source">The frames, not started (for example <see cref="FrameSource.FromReader"/> with edits); a <see cref="SampledFrameSource"/> gives its sampler's poses.</param>
     /// <param name="destination">The stream written to.</param>
-    /// <param name="options">Nodes and translation mode (see <see cref="NumpyFrameSink"/>: the frames are the source's, <see cref="NumpyExportOptions.Start"/>, <see cref="NumpyExportOptions.End"/> and <see cref="NumpyExportOptions.Fps"/> are not used); the defaults when null.</param>
+    /// <param name="options">Nodes and translation mode (see <see cref="NumpyFrameSink"/>: the frames are the source's, <see cref="NumpyExportOptions.Fps"/> is not used); the defaults when null.</param>
     /// <returns>The number of frames written.</returns>
     /// <exception cref="ArgumentException">The options select nodes of another skeleton.</exception>
     /// <exception cref="BvhFormatException">The motion data is malformed.</exception>
@@ -164,8 +164,8 @@ public static class NumpyExport
 
     /// <summary>The frames of the options: the take's, or with <see cref="NumpyExportOptions.Fps"/> sampled by a <see cref="PoseSampler"/>.</summary>
     private static FrameSource ForData(BvhData data, NumpyExportOptions options) => options.Fps is double fps
-        ? SampledFrameSource.AtRate(new PoseSampler(data, options.TranslationMode) { Interpolation = options.Interpolation }, fps, options.Start, options.End)
-        : FrameSource.FromData(data, options.Start, options.End);
+        ? SampledFrameSource.AtRate(new PoseSampler(data, options.TranslationMode) { Interpolation = options.Interpolation }, fps)
+        : FrameSource.FromData(data);
 
     private static int Write(FrameSource source, Stream destination, bool archive, NumpyExportOptions? options)
     {

@@ -4,7 +4,7 @@ using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Numpy;
 
-/// <summary>What <see cref="NumpyExport"/> writes: which frames and nodes, how translations combine, the quaternion order, resampling.</summary>
+/// <summary>What <see cref="NumpyExport"/> writes: which nodes, how translations combine, the quaternion order, resampling.</summary>
 /// <remarks>Every property is checked when it is set, so an options object is always valid.</remarks>
 public sealed class NumpyExportOptions
 {
@@ -18,14 +18,6 @@ public sealed class NumpyExportOptions
     /// <summary>The component order of each quaternion row of <c>local_rotations</c>; <see cref="QuaternionOrder.Wxyz"/> (scalar first) by default, as every writer.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
     public QuaternionOrder QuaternionOrder { get; init => field = Guard.Defined(value); } = QuaternionOrder.Wxyz;
-
-    /// <summary>The first frame written, 0-based (of the resampled take with <see cref="Fps"/>); 0 by default.</summary>
-    /// <exception cref="ArgumentOutOfRangeException">The value is negative.</exception>
-    public int Start { get; init => field = value >= 0 ? value : throw new ArgumentOutOfRangeException(nameof(Start), value, "The first frame is 0 or more."); }
-
-    /// <summary>One past the last frame written; frames past the take's end are not an error. <see cref="int.MaxValue"/> (every frame) by default.</summary>
-    /// <exception cref="ArgumentOutOfRangeException">The value is negative.</exception>
-    public int End { get; init => field = value >= 0 ? value : throw new ArgumentOutOfRangeException(nameof(End), value, "The end frame is 0 or more."); } = int.MaxValue;
 
     /// <summary>
     /// Resample to this many frames per second (sample <c>k</c> at <c>k / Fps</c> seconds, as <see cref="PoseSampler"/> gives it);

@@ -1,4 +1,4 @@
-using BvhAnimator.Positions;
+using BvhAnimator.Internal;
 using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Numpy;
@@ -13,8 +13,7 @@ namespace BvhAnimator.Numpy;
 /// <para>
 /// Of the options, the sink uses <see cref="NumpyExportOptions.Nodes"/>, <see cref="NumpyExportOptions.TranslationMode"/>,
 /// <see cref="NumpyExportOptions.QuaternionOrder"/> and <see cref="NumpyExportOptions.Compression"/>: which frames arrive is the
-/// source's business (<see cref="NumpyExportOptions.Start"/>, <see cref="NumpyExportOptions.End"/> and
-/// <see cref="NumpyExportOptions.Fps"/> are not used). When <see cref="IFrameSink.Begin"/> is told the frame count, the
+/// source's business (<see cref="NumpyExportOptions.Fps"/> is not used). When <see cref="IFrameSink.Begin"/> is told the frame count, the
 /// <c>.npy</c> (and the archive's <c>positions</c>) stream straight out; otherwise their rows wait in temporary files
 /// (<see cref="NpzStreamedArray"/>). The output is written forward only, then flushed, not closed.
 /// </para>

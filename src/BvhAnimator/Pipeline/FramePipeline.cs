@@ -19,6 +19,10 @@ namespace BvhAnimator;
 /// writes finished ones in frame order: the output is byte-identical to one thread's, and memory stays bounded (about 64 MiB of
 /// blocks in flight, whatever the thread count).
 /// </para>
+/// <para>
+/// From a <see cref="SampledFrameSource"/>, the sinks that write poses (positions and NumPy) write the sampler's poses
+/// exactly, not the forward kinematics of <see cref="SampledFrameSource.Values"/>.
+/// </para>
 /// </remarks>
 public static class FramePipeline
 {
@@ -38,6 +42,11 @@ public static class FramePipeline
         ArgumentNullException.ThrowIfNull(source);
         ArgumentNullException.ThrowIfNull(sink);
         ArgumentOutOfRangeException.ThrowIfNegative(threads);
+        if (sink is ISampledPoseSink poseSink && source is SampledFrameSource sampled)
+        {
+            poseSink.UsePoses(sampled);
+        }
+
         try
         {
             sink.Begin(source.Skeleton, source.FrameTime, source.SourceName, source.FrameCount);

@@ -1,6 +1,6 @@
 namespace BvhAnimator.Positions;
 
-/// <summary>The output formats of <see cref="BvhPositionWriter"/>.</summary>
+/// <summary>The output formats of <see cref="PositionFrameSink"/>.</summary>
 public enum PositionFormat
 {
     /// <summary>A readable block per frame: a heading, then one aligned line per node.</summary>

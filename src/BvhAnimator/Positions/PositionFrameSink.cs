@@ -2,48 +2,43 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Positions;
 
-/// <summary>The world positions sink: evaluates each frame with <see cref="ForwardKinematics"/> and writes it through a <see cref="BvhPositionWriter"/> (text, CSV, wide CSV, JSON).</summary>
+/// <summary>The world positions sink: evaluates each frame with <see cref="ForwardKinematics"/> and writes it as text, CSV, wide CSV or JSON (<see cref="PositionWriteOptions.Format"/>).</summary>
 /// <remarks>
-/// Feed it with <see cref="FramePipeline.Run"/>. Each frame's positions are written with the frame's index and time (<c>Index * FrameTime</c>
-/// seconds), so the bytes are those of <see cref="BvhPositionWriter.WriteFrame(int, ReadOnlySpan{Vector3d})"/> for a writer made with the
-/// source's frame time. The text and CSV writers format frames apart, so the pipeline may format them on several threads.
+/// <para>
+/// Feed it with <see cref="FramePipeline.Run"/>, or let <see cref="FrameWriter"/> do it with a <see cref="PositionWriteOptions"/>. Rows follow
+/// HIERARCHY order (<see cref="BvhJoint.Index"/>), End Sites included (only the <see cref="MotionWriteOptions.Nodes"/> selected, when a
+/// selection is given); each frame is written with the source's index and time (<c>Index * FrameTime</c> seconds, or a
+/// <see cref="SampledFrameSource"/>'s times). Numbers use the invariant culture and <see cref="MotionWriteOptions.Precision"/> decimals
+/// (times at least 6); a value that rounds to zero is written without a minus sign.
+/// </para>
+/// <para>
+/// Fed by a <see cref="SampledFrameSource"/>, the sink writes the sampler's poses exactly (<see cref="SampledFrameSource.ComputePositions"/>),
+/// not the forward kinematics of its channel values. The text and CSV layouts format frames apart, so the pipeline may format them on
+/// several threads (a source straight from a <see cref="BvhReader"/>); the output is byte-identical to one thread's.
+/// </para>
 /// </remarks>
-public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
+public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink, ISampledPoseSink
 {
     private readonly PoseSinkState<BvhPositionWriter, Vector3d> _state;
-
-    /// <summary>Creates the sink.</summary>
-    /// <param name="writer">The writer, made for the source's skeleton (after any edits) and frame time; <see cref="BvhPositionWriter.Complete"/> is called by <see cref="Complete"/>.</param>
-    /// <param name="translationMode">How position channels combine with OFFSETs.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
-    public PositionFrameSink(BvhPositionWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
-    {
-        _state = new(writer, translationMode);
-    }
+    private SampledFrameSource? _poses;
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
-    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
-    /// <param name="options">Format, decimals and translation mode.</param>
-    /// <param name="nodes">The nodes written, of the skeleton the sink will begin with; every node when null.</param>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed (the sink only borrows it).</param>
+    /// <param name="options">Format, digits, nodes and translation mode.</param>
     /// <exception cref="ArgumentNullException"><paramref name="destination"/> or <paramref name="options"/> is null.</exception>
-    public PositionFrameSink(Stream destination, PositionWriteOptions options, NodeSelection? nodes = null)
+    public PositionFrameSink(Stream destination, PositionWriteOptions options)
     {
         ArgumentNullException.ThrowIfNull(destination);
         ArgumentNullException.ThrowIfNull(options);
         _state = new(
-            (skeleton, frameTime, sourceName) => BvhPositionWriter.Create(options.Format, destination, skeleton, frameTime, sourceName, options.Precision, nodes),
+            (skeleton, frameTime, sourceName) => BvhPositionWriter.Create(options.Format, destination, skeleton, frameTime, sourceName, options.Precision, options.Nodes),
             options.TranslationMode);
     }
 
-    /// <summary>The writer the positions go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
-    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public BvhPositionWriter Writer => _state.Writer;
+    /// <summary>The writer the positions go to, made by <see cref="Begin"/>.</summary>
+    internal BvhPositionWriter Writer => _state.Writer;
 
-    /// <summary>How position channels combine with OFFSETs.</summary>
-    public BvhTranslationMode TranslationMode => _state.TranslationMode;
-
-    bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
+    bool IParallelFrameSink.CanFormatFramesApart => _poses is null && Writer.CanFormatFramesApart;
 
     long IParallelFrameSink.FormattedFrameBytes
     {
@@ -55,8 +50,11 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
         }
     }
 
+    void ISampledPoseSink.UsePoses(SampledFrameSource poses) => _poses = poses;
+
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
+    /// <exception cref="ArgumentException">The options' <see cref="MotionWriteOptions.Nodes"/> are of another skeleton.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
         => _state.Begin(skeleton, frameTime, sourceName);
 
@@ -65,20 +63,33 @@ public sealed class PositionFrameSink : IFrameSink, IParallelFrameSink
     /// <exception cref="BvhOverflowException">A position or the time is not finite.</exception>
     public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
     {
-        _state.Kinematics.ComputePositions(values, _state.Pose);
+        if (_poses is not null)
+        {
+            if (index != _poses.Index)
+            {
+                throw new InvalidOperationException($"Frame {index} is not the sampled source's current frame ({_poses.Index}).");
+            }
+
+            _poses.ComputePositions(_state.Pose);
+        }
+        else
+        {
+            _state.Kinematics.ComputePositions(values, _state.Pose);
+        }
+
         Writer.WriteFrame(index, time, _state.Pose);
     }
 
     /// <inheritdoc/>
     public void Complete() => Writer.Complete();
 
-    /// <summary>Does nothing: the writer's stream belongs to the caller.</summary>
+    /// <summary>Releases what the sink made; the stream belongs to the caller and stays open.</summary>
     public void Dispose()
     {
     }
 
     IFrameFormatter IParallelFrameSink.CreateFormatter() =>
-        new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
+        new Formatter(Writer, _state.WorkerKinematics());
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 

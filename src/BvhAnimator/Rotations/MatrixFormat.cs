@@ -1,6 +1,6 @@
 namespace BvhAnimator.Rotations;
 
-/// <summary>The output formats of <see cref="WorldMatrixWriter"/>.</summary>
+/// <summary>The output formats of <see cref="WorldMatrixFrameSink"/>.</summary>
 public enum MatrixFormat
 {
     /// <summary>CSV with the header <c>frame,time,joint,m11,...,m44</c>, one row per node per frame.</summary>

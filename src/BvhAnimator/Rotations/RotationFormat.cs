@@ -1,6 +1,6 @@
 namespace BvhAnimator.Rotations;
 
-/// <summary>The output formats of <see cref="RotationWriter"/>.</summary>
+/// <summary>The output formats of a rotations export (<see cref="RotationWriteOptions.Format"/>).</summary>
 public enum RotationFormat
 {
     /// <summary>A readable block per frame: a legend line once, then per frame a heading and one aligned line per joint and space.</summary>
@@ -17,8 +17,8 @@ public enum RotationFormat
     /// Entries in this order: <c>names</c>, <c>parents</c>, <c>frame_time</c>, <c>representation</c>, <c>components</c>,
     /// <c>euler_orders</c> (Euler only) or <c>quaternion_order</c> (quaternions only), <c>frames</c> (int64, 0-based frame numbers),
     /// then <c>local_rotations</c> and/or <c>world_rotations</c>: <c>[frames, joints, 4]</c> quaternions, <c>[frames, joints, 3]</c>
-    /// degrees by axis, or <c>[frames, joints, 3, 3]</c> matrices. <see cref="RotationWriter"/>'s remarks give each one.
-    /// Binary: <see cref="RotationExport.WriteToString"/> and the <see cref="TextWriter"/> overload refuse it.
+    /// degrees by axis, or <c>[frames, joints, 3, 3]</c> matrices. <see cref="RotationFrameSink"/>'s remarks give each one.
+    /// Binary: <see cref="FrameWriter.WriteToString(FrameSource, IFrameOutput, int)"/> and the <see cref="TextWriter"/> overload refuse it.
     /// </remarks>
     Npz,
 }

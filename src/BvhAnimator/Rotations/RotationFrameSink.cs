@@ -1,38 +1,72 @@
 using BvhAnimator.Internal;
+using BvhAnimator.Numpy;
 
 namespace BvhAnimator.Rotations;
 
-/// <summary>The rotations sink: evaluates each frame's local rotations with <see cref="ForwardKinematics"/> and writes them through a <see cref="RotationWriter"/>.</summary>
+/// <summary>The rotations sink: evaluates each frame's local and/or world rotations with <see cref="ForwardKinematics"/> and writes them as quaternions, Euler angles or 3x3 matrices, in text, CSV, JSON or a NumPy <c>.npz</c> (<see cref="RotationWriteOptions"/>).</summary>
 /// <remarks>
-/// Feed it with <see cref="FramePipeline.Run"/>. Rotations do not depend on position channels, so there is no translation mode; each frame
-/// is written with its index and time (<c>Index * FrameTime</c> seconds), as <see cref="RotationExport"/> writes it.
+/// <para>
+/// Feed it with <see cref="FramePipeline.Run"/>, or let <see cref="FrameWriter"/> do it with a <see cref="RotationWriteOptions"/>.
+/// Rotations do not depend on position channels, so there is no translation mode; each frame is written with its index and time
+/// (<c>Index * FrameTime</c> seconds).
+/// </para>
+/// <para>
+/// Joints only: End Sites have no rotation channels (an End Site's world rotation is its parent's), so they are left out
+/// of any selection. Rows follow HIERARCHY order; with <see cref="RotationSpace.Both"/> each joint's local row comes
+/// before its world row. Frames are 0-based, times in seconds; the text formats' numbers use the invariant culture and
+/// <see cref="RotationWriteOptions.Precision"/> decimals, and a value that rounds to zero has no minus sign.
+/// </para>
+/// <para>
+/// Local is the <c>R</c> of <c>M = T * R</c>: the rotation channels composed in CHANNELS order, so
+/// <c>Zrotation Xrotation Yrotation</c> is <c>R = Rz * Rx * Ry</c> for column vectors <c>p' = R * p</c>. World is
+/// <c>parent world * local</c>, the rotation block of <c>M'</c>; neither depends on position channels or OFFSETs.
+/// Quaternions are written with <c>w &gt;= 0</c>. Euler angles are in degrees, written by axis (<c>rx, ry, rz</c>: the
+/// angles about X, Y and Z) with the order they compose in; the first and third are in (-180, 180], the middle one in
+/// [-90, 90], and in gimbal lock (middle angle ±90) the third is 0 and the first carries the rest. Matrices are row by row.
+/// </para>
+/// <para>
+/// CSV: header <c>frame,time,joint,space,</c> then <c>qw,qx,qy,qz</c> (or <c>qx,qy,qz,qw</c>), <c>order,rx,ry,rz</c> or
+/// <c>r11,...,r33</c>. JSON: <c>{"source", "frameTime", "joints", "parents", "representation", "components", "spaces",
+/// ["eulerOrders",] "frames": [{"frame", "time", "local": [[...], ...], "world": [[...], ...]}]}</c>.
+/// Text: a legend line, then per frame <c>Frame N (t = S s)</c> and one aligned line per joint and space.
+/// </para>
+/// <para>
+/// <see cref="RotationFormat.Npz"/>: a NumPy archive (<see cref="NpzWriter"/>, entries stored) holding, in this order,
+/// <c>names</c> (<c>&lt;U<i>n</i></c> [joints], <see cref="BvhJoint.UniqueName"/>); <c>parents</c> (int64 [joints], the index in
+/// <c>names</c> of the nearest written ancestor, -1 for none, as the JSON output); <c>frame_time</c> (float64 scalar, the
+/// source's seconds per frame); <c>representation</c> (string scalar: <c>quaternion</c>, <c>euler</c> or <c>matrix</c>);
+/// <c>components</c> (strings: the CSV's column names, such as <c>qw, qx, qy, qz</c>); <c>euler_orders</c> (<c>&lt;U3</c> [joints],
+/// with Euler angles only); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>wxyz</c> or <c>xyzw</c>, with quaternions only);
+/// <c>frames</c> (int64 [frames], each row's 0-based frame number, so a range that
+/// starts later starts there); then <c>local_rotations</c> and/or <c>world_rotations</c> (float64, as <see cref="RotationWriteOptions.Space"/> says):
+/// quaternions <c>[frames, joints, 4]</c> in <see cref="RotationWriteOptions.QuaternionOrder"/> with <c>w &gt;= 0</c>, Euler angles
+/// <c>[frames, joints, 3]</c> in degrees by axis (<c>rx, ry, rz</c>) in the orders of <c>euler_orders</c>, matrices
+/// <c>[frames, joints, 3, 3]</c> with <c>[f, k, row, column]</c>. The numbers are those the CSV rounds, unrounded:
+/// <see cref="RotationWriteOptions.Precision"/> does not apply, and times are not
+/// written (a row's time is <c>frames * frame_time</c>).
+/// Memory stays bounded whatever the take's length: the growing arrays wait in temporary files (see <see cref="NpzStreamedArray"/>)
+/// and are copied into the archive by <see cref="Complete"/>.
+/// </para>
+/// <para>
+/// <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
+/// </para>
 /// </remarks>
 public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly PoseSinkState<RotationWriter, Quaterniond> _state;
 
-    /// <summary>Creates the sink.</summary>
-    /// <param name="writer">The writer, made for the source's skeleton; <see cref="RotationWriter.Complete"/> is called by <see cref="Complete"/>. It is not disposed with the sink.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
-    public RotationFrameSink(RotationWriter writer)
-    {
-        _state = new(writer, BvhTranslationMode.Replace);
-    }
-
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name, and disposes it with itself.</summary>
-    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
-    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals when null.</param>
-    /// <param name="nodes">The joints written, of the skeleton the sink will begin with; every joint when null.</param>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed (the sink only borrows it).</param>
+    /// <param name="options">What to write; text, local quaternions <c>wxyz</c>, 6 decimals, every joint when null.</param>
     /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
-    public RotationFrameSink(Stream destination, RotationWriteOptions? options, NodeSelection? nodes = null)
+    public RotationFrameSink(Stream destination, RotationWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
-        _state = new((skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options, nodes), BvhTranslationMode.Replace);
+        _state = new((skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options), BvhTranslationMode.Replace);
     }
 
-    /// <summary>The writer the rotations go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
-    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public RotationWriter Writer => _state.Writer;
+    /// <summary>The writer the rotations go to, made by <see cref="Begin"/>.</summary>
+    internal RotationWriter Writer => _state.Writer;
 
     bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
 
@@ -55,16 +89,10 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     /// <inheritdoc/>
     public void Complete() => Writer.Complete();
 
-    /// <summary>Disposes the writer the sink made for a stream; a writer given to the constructor belongs to the caller.</summary>
-    public void Dispose()
-    {
-        if (_state.OwnsWriter)
-        {
-            _state.WriterOrNull?.Dispose();
-        }
-    }
+    /// <summary>Disposes the writer the sink made (an unfinished <see cref="RotationFormat.Npz"/>'s temporary files go at once); the stream belongs to the caller and stays open.</summary>
+    public void Dispose() => _state.WriterOrNull?.Dispose();
 
-    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
+    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(Writer, _state.WorkerKinematics());
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 

@@ -1,6 +1,6 @@
 namespace BvhAnimator.Rotations;
 
-/// <summary>How <see cref="RotationWriter"/> writes a rotation.</summary>
+/// <summary>How <see cref="RotationFrameSink"/> writes a rotation.</summary>
 public enum RotationRepresentation
 {
     /// <summary>A unit quaternion, scalar <c>w</c> made non-negative, in <see cref="RotationWriteOptions.QuaternionOrder"/>.</summary>

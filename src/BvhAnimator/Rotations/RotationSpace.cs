@@ -1,6 +1,6 @@
 namespace BvhAnimator.Rotations;
 
-/// <summary>Which rotations <see cref="RotationWriter"/> writes: each joint's own, its world orientation, or both.</summary>
+/// <summary>Which rotations <see cref="RotationFrameSink"/> writes: each joint's own, its world orientation, or both.</summary>
 public enum RotationSpace
 {
     /// <summary>The local rotation, the <c>R</c> of the joint's <c>M = T * R</c>, relative to its parent (what the rotation channels say).</summary>

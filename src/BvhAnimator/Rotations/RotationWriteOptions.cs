@@ -2,7 +2,7 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Rotations;
 
-/// <summary>What <see cref="RotationWriter"/> writes: the format, the space, the representation and the decimals.</summary>
+/// <summary>What a rotations export writes (<see cref="FrameWriter"/> or a <see cref="RotationFrameSink"/>): the format, the space, the representation, the digits and the joints.</summary>
 /// <remarks>
 /// Every property is checked when it is set, so an options object is always valid. Rotations do not depend on how
 /// position channels combine with OFFSETs (<see cref="BvhTranslationMode"/>), so there is no translation mode here.
@@ -38,6 +38,10 @@ public sealed class RotationWriteOptions : IFrameOutput
     /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
     public int Precision { get; init => field = Guard.Precision(value); } = 6;
+
+    /// <summary>The joints written, of the skeleton the sink begins with, in HIERARCHY order; every joint when null (the default). End Sites, which have no rotation, are left out of any selection.</summary>
+    /// <remarks>Checked when the sink begins: a selection of another skeleton, or of End Sites only, is an <see cref="ArgumentException"/> there.</remarks>
+    public NodeSelection? Nodes { get; init; }
 
     /// <summary>Whether the format is text: every format but <see cref="RotationFormat.Npz"/>.</summary>
     public bool IsText => Format != RotationFormat.Npz;

@@ -2,42 +2,39 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator.Rotations;
 
-/// <summary>The world matrices sink: evaluates each frame's world matrices with <see cref="ForwardKinematics"/> and writes them through a <see cref="WorldMatrixWriter"/>.</summary>
-/// <remarks>Feed it with <see cref="FramePipeline.Run"/>; each frame is written with its index and time (<c>Index * FrameTime</c> seconds).</remarks>
+/// <summary>The world matrices sink: evaluates each frame's world matrices <c>M'</c> with <see cref="ForwardKinematics"/> and writes them as CSV or JSON (<see cref="WorldMatrixWriteOptions.Format"/>).</summary>
+/// <remarks>
+/// <para>
+/// Feed it with <see cref="FramePipeline.Run"/>, or let <see cref="FrameWriter"/> do it with a <see cref="WorldMatrixWriteOptions"/>; each
+/// frame is written with its index and time (<c>Index * FrameTime</c> seconds).
+/// </para>
+/// <para>
+/// CSV: header <c>frame,time,joint,m11,m12,...,m44</c>, one row per node per frame, the 16 elements
+/// row by row (column-vector convention, <c>p' = M' * p</c>: the translation is <c>m14, m24, m34</c>). JSON:
+/// <c>{"source", "frameTime", "joints", "parents", "frames": [{"frame", "time", "matrices": [[16 numbers], ...]}]}</c>.
+/// <see cref="MotionWriteOptions.Nodes"/> limits the nodes written (JSON parents then index the selection, as <see cref="NodeSelection.ParentIndices"/> says).
+/// Numbers use the invariant culture and <see cref="MotionWriteOptions.Precision"/> decimals; frames are 0-based and times in seconds.
+/// </para>
+/// </remarks>
 public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly PoseSinkState<WorldMatrixWriter, Matrix4d> _state;
 
-    /// <summary>Creates the sink.</summary>
-    /// <param name="writer">The writer, made for the source's skeleton; <see cref="WorldMatrixWriter.Complete"/> is called by <see cref="Complete"/>.</param>
-    /// <param name="translationMode">How position channels combine with OFFSETs.</param>
-    /// <exception cref="ArgumentNullException"><paramref name="writer"/> is null.</exception>
-    /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
-    public WorldMatrixFrameSink(WorldMatrixWriter writer, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
-    {
-        _state = new(writer, translationMode);
-    }
-
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name.</summary>
-    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed.</param>
-    /// <param name="options">Format, decimals and translation mode.</param>
-    /// <param name="nodes">The nodes written, of the skeleton the sink will begin with; every node when null.</param>
+    /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed (the sink only borrows it).</param>
+    /// <param name="options">Format, digits, nodes and translation mode.</param>
     /// <exception cref="ArgumentNullException"><paramref name="destination"/> or <paramref name="options"/> is null.</exception>
-    public WorldMatrixFrameSink(Stream destination, WorldMatrixWriteOptions options, NodeSelection? nodes = null)
+    public WorldMatrixFrameSink(Stream destination, WorldMatrixWriteOptions options)
     {
         ArgumentNullException.ThrowIfNull(destination);
         ArgumentNullException.ThrowIfNull(options);
         _state = new(
-            (skeleton, frameTime, sourceName) => new WorldMatrixWriter(destination, skeleton, frameTime, sourceName, options.Format, options.Precision, nodes),
+            (skeleton, frameTime, sourceName) => new WorldMatrixWriter(destination, skeleton, frameTime, sourceName, options.Format, options.Precision, options.Nodes),
             options.TranslationMode);
     }
 
-    /// <summary>The writer the matrices go to (made by <see cref="Begin"/> when the sink was created for a stream).</summary>
-    /// <exception cref="InvalidOperationException">The sink was created for a stream and has not begun.</exception>
-    public WorldMatrixWriter Writer => _state.Writer;
-
-    /// <summary>How position channels combine with OFFSETs.</summary>
-    public BvhTranslationMode TranslationMode => _state.TranslationMode;
+    /// <summary>The writer the matrices go to, made by <see cref="Begin"/>.</summary>
+    internal WorldMatrixWriter Writer => _state.Writer;
 
     bool IParallelFrameSink.CanFormatFramesApart => Writer.CanFormatFramesApart;
 
@@ -60,13 +57,13 @@ public sealed class WorldMatrixFrameSink : IFrameSink, IParallelFrameSink
     /// <inheritdoc/>
     public void Complete() => Writer.Complete();
 
-    /// <summary>Does nothing: the writer's stream belongs to the caller.</summary>
+    /// <summary>Releases what the sink made; the stream belongs to the caller and stays open.</summary>
     public void Dispose()
     {
     }
 
     IFrameFormatter IParallelFrameSink.CreateFormatter() =>
-        new Formatter(Writer, _state.WorkerKinematics(Writer.Skeleton));
+        new Formatter(Writer, _state.WorkerKinematics());
 
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes) => Writer.WriteFormatted(bytes);
 

@@ -3,7 +3,6 @@ using System.Text;
 using System.Text.Json;
 using BvhAnimator.Cli;
 using BvhAnimator.Internal;
-using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;
 

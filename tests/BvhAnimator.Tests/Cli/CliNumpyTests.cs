@@ -44,7 +44,11 @@ public sealed class CliNumpyTests
         CliResult result = CliRunner.Run(path, "-f", "npz", "--fps", "24", "--interpolate", "nearest", "--frames", "3:40");
         Assert.True(result.ExitCode == 0, result.Stderr);
         using var expected = new MemoryStream();
-        NumpyExport.WriteArchive(BvhParser.ParseFile(path), expected, new NumpyExportOptions { Fps = 24, Interpolation = InterpolationMode.Nearest, Start = 3, End = 40 });
+        using (var source = SampledFrameSource.AtRate(new PoseSampler(BvhParser.ParseFile(path)) { Interpolation = InterpolationMode.Nearest }, 24, 3, 40))
+        {
+            NumpyExport.WriteArchive(source, expected);
+        }
+
         Assert.Equal(expected.ToArray(), result.StdoutBytes);
         Assert.Equal([37, 24, 3], NpyReader.ReadArchive(result.StdoutBytes)["positions"].Shape);
     }

@@ -54,7 +54,7 @@ public sealed class CliRotationsTests
             Representation = RotationRepresentation.Matrix,
             Precision = 4,
         };
-        Assert.Equal(RotationExport.WriteToString(data, options), result.Stdout);
+        Assert.Equal(FrameWriter.WriteToString(FrameSource.FromData(data), options), result.Stdout);
     }
 
     [Fact]

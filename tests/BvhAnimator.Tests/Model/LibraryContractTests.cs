@@ -2,6 +2,7 @@ using System.Reflection;
 using System.Text;
 using BvhAnimator.ChannelTables;
 using BvhAnimator.Gltf;
+using BvhAnimator.Internal;
 using BvhAnimator.Numpy;
 using BvhAnimator.Positions;
 using BvhAnimator.Rendering;
@@ -228,29 +229,22 @@ public sealed class LibraryContractTests
             _ when type == typeof(FrameSource) => FrameSource.FromData(Data()),
             _ when type == typeof(PoseSampler) => new PoseSampler(Data()),
             _ when type == typeof(SampledFrameSource) => SampledFrameSource.AtRate(new PoseSampler(Data()), 30.0),
-            _ when type == typeof(SampledPositionSink) => SampledPositionSink(),
             _ when type == typeof(NumpyFrameSink) => new NumpyFrameSink(new MemoryStream(), archive: false),
             _ when type == typeof(WorldMatrixWriter) => new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv),
             _ when type == typeof(ChannelTableWriter) => new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1),
-            _ when type == typeof(WorldMatrixFrameSink) => new WorldMatrixFrameSink(new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv)),
+            _ when type == typeof(WorldMatrixFrameSink) => new WorldMatrixFrameSink(new MemoryStream(), new WorldMatrixWriteOptions()),
             _ when type == typeof(ChannelTableFrameSink) => new ChannelTableFrameSink(new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1)),
             _ when type == typeof(BvhFrameSink) => new BvhFrameSink(new MemoryStream()),
             _ when type == typeof(GltfStreamWriter) => new GltfStreamWriter(Data().Skeleton, 0.1, "x"),
             _ when type == typeof(GltfFrameSink) => new GltfFrameSink(new GltfStreamWriter(Data().Skeleton, 0.1, "x"), new MemoryStream()),
             _ when type == typeof(Action<GltfStreamWriter>) => new Action<GltfStreamWriter>(_ => { }),
-            _ when type == typeof(RotationFrameSink) => new RotationFrameSink(new RotationWriter(new MemoryStream(), Data().Skeleton, 0.1, "x")),
-            _ when type == typeof(IFrameSink) || type == typeof(PositionFrameSink) => new PositionFrameSink(BvhPositionWriter.Create(PositionFormat.Text, new MemoryStream(), Data())),
+            _ when type == typeof(RotationFrameSink) => new RotationFrameSink(new MemoryStream()),
+            _ when type == typeof(IFrameSink) || type == typeof(PositionFrameSink) => new PositionFrameSink(new MemoryStream(), new PositionWriteOptions()),
             _ when typeof(BvhPositionWriter).IsAssignableFrom(type) => Instance(typeof(TextPositionWriter)),
             _ when type.IsGenericType && type.GetGenericArguments().Length == 1 && type.IsAssignableFrom(type.GetGenericArguments()[0].MakeArrayType()) =>
                 OneElementArray(type.GetGenericArguments()[0]),
             _ => throw new InvalidOperationException($"no sample argument of type {type}"),
         };
-    }
-
-    private static SampledPositionSink SampledPositionSink()
-    {
-        var source = SampledFrameSource.AtRate(new PoseSampler(Data()), 30.0);
-        return new SampledPositionSink(BvhPositionWriter.Create(PositionFormat.Text, new MemoryStream(), source.Skeleton, source.FrameTime, source.SourceName), source);
     }
 
     private static Array OneElementArray(Type element)

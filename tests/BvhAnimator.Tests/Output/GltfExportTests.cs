@@ -330,7 +330,8 @@ public sealed class GltfExportTests
         using var reader = BvhReader.Open(path);
         using var actual = new MemoryStream();
 
-        int frames = GltfWriter.Write(reader, actual, null, start, end);
+        using var source = FrameSource.FromReader(reader, start, end);
+        int frames = FrameWriter.Write(source, actual, new GltfWriteOptions());
 
         Assert.Equal(end - start, frames);
         Assert.Equal(expected.ToArray(), actual.ToArray());

@@ -1,5 +1,6 @@
 using System.Text;
 using System.Text.Json;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 using BvhAnimator.Rotations;
 
@@ -188,7 +189,7 @@ public sealed class NodeSelectionTests
     [Theory]
     [InlineData(PositionFormat.Csv)]
     [InlineData(PositionFormat.Text)]
-    public void PositionExportWrite_SubsetInParallel_SameBytesAsSequential(PositionFormat format)
+    public void FrameWriterWrite_PositionsSubsetInParallel_SameBytesAsSequential(PositionFormat format)
     {
         string file = TestPaths.DataFile("opencollar_kneel.bvh");
         Assert.Equal(Export(file, format, 1), Export(file, format, 4));
@@ -201,8 +202,8 @@ public sealed class NodeSelectionTests
         using var reader = BvhReader.Open(file);
         NodeSelection? nodes = patterns is null ? null : NodeSelection.Parse(reader.Skeleton, patterns);
         using var output = new MemoryStream();
-        var writer = BvhPositionWriter.Create(format, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 6, nodes);
-        PositionExport.Write(reader, writer, threads: threads);
+        using var source = FrameSource.FromReader(reader);
+        FrameWriter.Write(source, output, new PositionWriteOptions { Format = format, Nodes = nodes }, threads);
         return output.ToArray();
     }
 

@@ -30,9 +30,10 @@ public sealed class NumpyExportTests
         using var reader = BvhReader.Open(path);
         var nodes = NodeSelection.Parse(reader.Skeleton, "Hips,Chest3,*Wrist*,Head_End"); // of the reader's skeleton; the same indices as data's
         Assert.Equal(7, nodes.Indices.Count); // Hips, Chest3, both wrists and their End Sites, Head_End
-        var options = new NumpyExportOptions { Nodes = nodes, Start = 100, End = 350, QuaternionOrder = QuaternionOrder.Wxyz };
+        var options = new NumpyExportOptions { Nodes = nodes, QuaternionOrder = QuaternionOrder.Wxyz };
         var output = new MemoryStream();
-        Assert.Equal(250, NumpyExport.WriteArchive(reader, output, options));
+        using var source = FrameSource.FromReader(reader, 100, 350);
+        Assert.Equal(250, NumpyExport.WriteArchive(source, output, options));
         NumpyChecks.Archive(data, NpyReader.ReadArchive(output.ToArray()), nodes, 100, 350, QuaternionOrder.Wxyz, path);
     }
 

@@ -110,11 +110,10 @@ public sealed class ParallelExportTests
         {
             using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
             using var output = new MemoryStream();
-            var writer = new WorldMatrixWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, format, 5);
             using var source = FrameSource.FromReader(reader);
-            using var sink = new WorldMatrixFrameSink(writer);
-            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
+            using var sink = new WorldMatrixFrameSink(output, new WorldMatrixWriteOptions { Format = format, Precision = 5 });
             Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
+            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
             return output.ToArray();
         }
 
@@ -168,8 +167,8 @@ public sealed class ParallelExportTests
     {
         using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
         using var output = new MemoryStream();
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 5);
-        PositionExport.Write(reader, writer, BvhTranslationMode.Replace, start, int.MaxValue, threads);
+        using var source = FrameSource.FromReader(reader, start);
+        FrameWriter.Write(source, output, new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 5 }, threads);
         return output.ToArray();
     }
 
@@ -178,10 +177,11 @@ public sealed class ParallelExportTests
     {
         using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
         using var output = new MemoryStream();
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 5);
-        Exception error = Assert.ThrowsAny<Exception>(() => PositionExport.Write(reader, writer, BvhTranslationMode.Replace, start, int.MaxValue, threads));
+        using var source = FrameSource.FromReader(reader, start);
+        using var sink = new PositionFrameSink(output, new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 5 });
+        Exception error = Assert.ThrowsAny<Exception>(() => FramePipeline.Run(source, sink, threads));
         Assert.True(error is BvhFormatException or BvhOverflowException, $"unexpected {error.GetType().Name}: {error}");
-        writer.Complete();
+        sink.Complete();
         return (error.Message, output.ToArray());
     }
 }

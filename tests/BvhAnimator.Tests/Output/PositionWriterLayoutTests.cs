@@ -1,5 +1,6 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;

@@ -1,11 +1,12 @@
 using System.Globalization;
 using System.Text;
 using System.Text.Json;
+using BvhAnimator.Internal;
 using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 
-/// <summary>RotationWriter and RotationExport: hand-computed rotations, Euler round trips, world = parent world * local, agreement with the world matrices.</summary>
+/// <summary>The rotations writer and sink (through FrameWriter): hand-computed rotations, Euler round trips, world = parent world * local, agreement with the world matrices.</summary>
 public sealed class RotationWriterTests
 {
     // Hips Zrotation 90; Arm Xrotation 90 (channels Zrotation Xrotation Yrotation); an End Site under Arm.
@@ -18,7 +19,7 @@ public sealed class RotationWriterTests
     [Fact]
     public void WriteToString_Zrotation90_GivesCos45AndSin45AndComposedWorld()
     {
-        string csv = RotationExport.WriteToString(BvhParser.ParseText(TwoJoints), new RotationWriteOptions { Format = RotationFormat.Csv, Space = RotationSpace.Both });
+        string csv = FrameWriter.WriteToString(FrameSource.FromData(BvhParser.ParseText(TwoJoints)), new RotationWriteOptions { Format = RotationFormat.Csv, Space = RotationSpace.Both });
 
         // Local Hips: (cos 45, 0, 0, sin 45). World Arm: Rz(90) Rx(90) = (0.5, 0.5, 0.5, 0.5) as (w, x, y, z).
         Assert.Equal(
@@ -38,14 +39,14 @@ public sealed class RotationWriterTests
     {
         // Zrotation 270: the product's quaternion is (0, 0, sin 135, cos 135), w < 0; written as -q, a -90 degree turn.
         BvhData data = BvhParser.ParseText(TwoJoints.Replace("5 6 7 90 0 0 0 90 0", "0 0 0 270 0 0 0 0 0", StringComparison.Ordinal));
-        string csv = RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Csv, QuaternionOrder = QuaternionOrder.Xyzw }, NodeSelection.Parse(data.Skeleton, "Hips"));
+        string csv = FrameWriter.WriteToString(FrameSource.FromData(data), new RotationWriteOptions { Format = RotationFormat.Csv, QuaternionOrder = QuaternionOrder.Xyzw, Nodes = NodeSelection.Parse(data.Skeleton, "Hips") });
         Assert.Equal("frame,time,joint,space,qx,qy,qz,qw\n0,0.000000,Hips,local,0.000000,0.000000,-0.707107,0.707107\n", csv);
     }
 
     [Fact]
     public void WriteToString_Text_LegendThenAlignedBlockPerFrame()
     {
-        string text = RotationExport.WriteToString(BvhParser.ParseText(TwoJoints), new RotationWriteOptions { Representation = RotationRepresentation.Euler, Space = RotationSpace.World, Precision = 2 });
+        string text = FrameWriter.WriteToString(FrameSource.FromData(BvhParser.ParseText(TwoJoints)), new RotationWriteOptions { Representation = RotationRepresentation.Euler, Space = RotationSpace.World, Precision = 2 });
         Assert.Equal(
             """
               joint space order        rx        ry        rz
@@ -67,7 +68,7 @@ public sealed class RotationWriterTests
         string channels = string.Join(' ', axes.Select(a => $"{a}rotation"));
         string bvh = TestBvh.Root("J", (0, 0, 0), channels, TestBvh.EndSite(0, 1, 0)).Frame(angles).ToString();
 
-        string[] row = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 12 }))[0];
+        string[] row = Rows(FrameWriter.WriteToString(FrameSource.FromData(BvhParser.ParseText(bvh)), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 12 }))[0];
 
         Assert.Equal(axes, row[4]);
         for (int position = 0; position < 3; position++)
@@ -82,7 +83,7 @@ public sealed class RotationWriterTests
     public void WriteToString_EulerOrderOption_ReproducesTheRotation(EulerOrder order)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
-        using var json = JsonDocument.Parse(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Json, Representation = RotationRepresentation.Euler, Space = RotationSpace.World, EulerOrder = order, Precision = 12 }));
+        using var json = JsonDocument.Parse(FrameWriter.WriteToString(FrameSource.FromData(data), new RotationWriteOptions { Format = RotationFormat.Json, Representation = RotationRepresentation.Euler, Space = RotationSpace.World, EulerOrder = order, Precision = 12 }));
         var kinematics = new ForwardKinematics(data);
         Assert.All(json.RootElement.GetProperty("eulerOrders").EnumerateArray(), o => Assert.Equal(order.ToString(), o.GetString()));
         int frame = 40;
@@ -102,7 +103,7 @@ public sealed class RotationWriterTests
     {
         // Zrotation 30, Xrotation 90, Yrotation 20: in gimbal lock only z + y is determined; it goes to the first angle.
         BvhData data = BvhParser.ParseText(TwoJoints.Replace("5 6 7 90 0 0 0 90 0", "0 0 0 30 90 20 0 0 0", StringComparison.Ordinal));
-        string[] row = Rows(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 9 }))[0];
+        string[] row = Rows(FrameWriter.WriteToString(FrameSource.FromData(data), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Precision = 9 }))[0];
         Assert.Equal("ZXY", row[4]);
         Approx.Equal(90.0, double.Parse(row[5], CultureInfo.InvariantCulture), 1e-6, "rx (the middle angle)");
         Approx.Equal(0.0, double.Parse(row[6], CultureInfo.InvariantCulture), 1e-6, "ry (the third angle)");
@@ -138,7 +139,7 @@ public sealed class RotationWriterTests
         string bvh = TestBvh.Root("A", (0, 0, 0), "Yrotation Xrotation", TestBvh.Joint("B", (0, 1, 0), "Zrotation", TestBvh.Joint("C", (0, 1, 0), "", TestBvh.EndSite(0, 1, 0))))
             .Frame(25, -35, 45)
             .ToString();
-        string[][] rows = Rows(RotationExport.WriteToString(BvhParser.ParseText(bvh), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler }));
+        string[][] rows = Rows(FrameWriter.WriteToString(FrameSource.FromData(BvhParser.ParseText(bvh)), new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler }));
         Assert.Equal(["A,YXZ,-35.000000,25.000000,0.000000", "B,ZXY,0.000000,0.000000,45.000000", "C,XYZ,0.000000,0.000000,0.000000"], rows.Select(r => string.Join(',', r[2], r[4], r[5], r[6], r[7])));
     }
 
@@ -192,7 +193,7 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var options = new RotationWriteOptions { Format = RotationFormat.Csv, Representation = RotationRepresentation.Euler, Space = RotationSpace.Both };
-        string[] whole = RotationExport.WriteToString(data, options).Split('\n');
+        string[] whole = FrameWriter.WriteToString(FrameSource.FromData(data), options).Split('\n');
         int perFrame = 2 * data.Joints.Count(j => !j.IsEndSite);
         string streamed = Stream("opencollar_kneel.bvh", options, 10, 13);
         Assert.Equal([whole[0], .. whole[(1 + (10 * perFrame))..(1 + (13 * perFrame))], ""], streamed.Split('\n'));
@@ -202,7 +203,7 @@ public sealed class RotationWriterTests
     public void Constructor_SelectionWithEndSites_WritesOnlyJointsWithParentsAmongThem()
     {
         BvhData data = BvhParser.ParseText(TwoJoints);
-        using var json = JsonDocument.Parse(RotationExport.WriteToString(data, new RotationWriteOptions { Format = RotationFormat.Json }, NodeSelection.Parse(data.Skeleton, "hips,arm*")));
+        using var json = JsonDocument.Parse(FrameWriter.WriteToString(FrameSource.FromData(data), new RotationWriteOptions { Format = RotationFormat.Json, Nodes = NodeSelection.Parse(data.Skeleton, "hips,arm*") }));
         JsonElement root = json.RootElement;
         Assert.Equal(["Hips", "Arm"], root.GetProperty("joints").EnumerateArray().Select(j => j.GetString()));
         Assert.Equal([-1, 0], root.GetProperty("parents").EnumerateArray().Select(p => p.GetInt32()));
@@ -236,7 +237,7 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("threejs_pirouette.bvh"));
         using var output = new MemoryStream();
-        RotationExport.Write(data, output, new RotationWriteOptions { Format = RotationFormat.Npz });
+        FrameWriter.Write(FrameSource.FromData(data), output, new RotationWriteOptions { Format = RotationFormat.Npz });
         RotationNpzChecks.Check(data, NpyReader.ReadArchive(output.ToArray()), new RotationNpzExpectation("quaternion", "local"), "pirouette");
     }
 
@@ -248,9 +249,9 @@ public sealed class RotationWriterTests
         var options = new RotationWriteOptions { Format = RotationFormat.Npz, Representation = representation, Space = space };
         using var reader = BvhReader.Open(TestPaths.DataFile("opencollar_kneel.bvh"));
         using var output = new MemoryStream();
-        using (var writer = new RotationWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, options))
+        using (var source = FrameSource.FromReader(reader, 30, 50))
         {
-            Assert.Equal(20, RotationExport.Write(reader, writer, 30, 50));
+            Assert.Equal(20, FrameWriter.Write(source, output, options));
         }
 
         var expected = new RotationNpzExpectation(representation.ToString().ToLowerInvariant(), space.ToString().ToLowerInvariant()) { Start = 30, End = 50 };
@@ -295,16 +296,16 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseText(TwoJoints);
         var options = new RotationWriteOptions { Format = RotationFormat.Npz };
-        Assert.Equal("options", Assert.Throws<ArgumentException>(() => RotationExport.WriteToString(data, options)).ParamName);
-        Assert.Equal("options", Assert.Throws<ArgumentException>(() => RotationExport.Write(data, new StringWriter(), options)).ParamName);
+        Assert.Equal("output", Assert.Throws<ArgumentException>(() => FrameWriter.WriteToString(FrameSource.FromData(data), options)).ParamName);
+        Assert.Equal("output", Assert.Throws<ArgumentException>(() => FrameWriter.Write(FrameSource.FromData(data), new StringWriter(), options)).ParamName);
     }
 
     private static string Stream(string file, RotationWriteOptions options, int start, int end)
     {
         using var reader = BvhReader.Open(TestPaths.DataFile(file));
         using var output = new MemoryStream();
-        var writer = new RotationWriter(output, reader.Skeleton, reader.FrameTime, reader.SourceName, options);
-        RotationExport.Write(reader, writer, start, end);
+        using var source = FrameSource.FromReader(reader, start, end);
+        FrameWriter.Write(source, output, options);
         return Encoding.UTF8.GetString(output.ToArray());
     }
 

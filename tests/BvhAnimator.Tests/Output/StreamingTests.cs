@@ -1,4 +1,5 @@
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;
@@ -151,8 +152,8 @@ public sealed class StreamingTests
     {
         using var reader = BvhReader.Open(path);
         using var output = new MemoryStream();
-        var writer = BvhPositionWriter.Create(format, output, reader.Skeleton, reader.FrameTime, reader.SourceName, 5);
-        PositionExport.Write(reader, writer, BvhTranslationMode.Replace, start, end, threads);
+        using var source = FrameSource.FromReader(reader, start, end);
+        FrameWriter.Write(source, output, new PositionWriteOptions { Format = format, Precision = 5 }, threads);
         return output.ToArray();
     }
 }

@@ -1,6 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 using Xunit.Abstractions;
 

@@ -1,4 +1,5 @@
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;

@@ -49,9 +49,9 @@ public sealed class FramePipelineTests
     {
         string text = Small.Replace("7 8 9 0 0 0", "1e300 8 9 0 0 0", StringComparison.Ordinal);
         using FrameSource source = FrameSource.FromData(BvhParser.ParseText(text, "walk.bvh")).Scale(1e10);
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, new MemoryStream(), source.Skeleton, source.FrameTime, source.SourceName);
+        using var sink = new PositionFrameSink(new MemoryStream(), new PositionWriteOptions { Format = PositionFormat.Csv });
 
-        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, new PositionFrameSink(writer)));
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
 
         Assert.Equal(("walk.bvh", 2), (e.SourceName, e.Frame));
     }

@@ -35,11 +35,11 @@ public sealed class NumpyFrameSinkTests
     public void WriteArchiveAndPositions_SampledSource_EqualTheWholeTakeWithFps(bool archive)
     {
         BvhData data = BvhParser.ParseText(Walk, "walk.bvh");
-        var options = new NumpyExportOptions { Fps = 24.0, Start = 1, End = 6, Interpolation = InterpolationMode.Slerp };
+        var options = new NumpyExportOptions { Fps = 24.0, Interpolation = InterpolationMode.Slerp };
         var expected = new MemoryStream();
         _ = archive ? NumpyExport.WriteArchive(data, expected, options) : NumpyExport.WritePositions(data, expected, options);
 
-        using var source = SampledFrameSource.AtRate(new PoseSampler(data), 24.0, 1, 6);
+        using var source = SampledFrameSource.AtRate(new PoseSampler(data), 24.0);
         var output = new MemoryStream();
         int written = archive ? NumpyExport.WriteArchive(source, output, options) : NumpyExport.WritePositions(source, output, options);
 

@@ -1,4 +1,5 @@
 using System.Text;
+using BvhAnimator.Internal;
 using BvhAnimator.Positions;
 
 namespace BvhAnimator.Tests;
@@ -62,9 +63,8 @@ public sealed class SampledFrameSourceTests
         var sampler = new PoseSampler(data) { End = PlaybackEnd.Loop, Speed = 2.0 };
         using var source = SampledFrameSource.AtTimes(sampler, times);
         var output = new MemoryStream();
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, output, data.Skeleton, data.FrameTime, data.SourceName);
 
-        Assert.Equal(4, FramePipeline.Run(source, new SampledPositionSink(writer, source)));
+        Assert.Equal(4, FrameWriter.Write(source, output, new PositionWriteOptions { Format = PositionFormat.Csv }));
 
         var expectedOutput = new MemoryStream();
         var expected = BvhPositionWriter.Create(PositionFormat.Csv, expectedOutput, data.Skeleton, data.FrameTime, data.SourceName);
@@ -83,8 +83,7 @@ public sealed class SampledFrameSourceTests
     {
         BvhData data = Data();
         using var source = SampledFrameSource.AtTimes(new PoseSampler(data) { End = PlaybackEnd.Error }, [0.1, 0.2, 5.0, 0.3]);
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, new MemoryStream(), data.Skeleton, data.FrameTime, data.SourceName);
-        var sink = new CountingSink(new SampledPositionSink(writer, source));
+        var sink = new CountingSink(new PositionFrameSink(new MemoryStream(), new PositionWriteOptions { Format = PositionFormat.Csv }));
 
         Assert.Throws<ArgumentOutOfRangeException>(() => FramePipeline.Run(source, sink));
 
@@ -114,9 +113,9 @@ public sealed class SampledFrameSourceTests
             """;
         BvhData data = BvhParser.ParseText(overflowing, "jump.bvh");
         using var source = SampledFrameSource.AtRate(new PoseSampler(data), 20.0);
-        var writer = BvhPositionWriter.Create(PositionFormat.Csv, new MemoryStream(), data.Skeleton, source.FrameTime, data.SourceName);
+        using var sink = new PositionFrameSink(new MemoryStream(), new PositionWriteOptions { Format = PositionFormat.Csv });
 
-        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, new SampledPositionSink(writer, source)));
+        BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
 
         Assert.Equal("jump.bvh: error: frame 2, joint 'Hips_End': the world position is not finite (it overflows a double)", e.Message);
     }

@@ -1,12 +1,11 @@
 using System.Runtime.CompilerServices;
 using System.Text;
-using BvhAnimator.Internal;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>CSV: <c>frame,time,joint,x,y,z</c>, one row per node per frame.</summary>
 /// <remarks>Joint names that contain a comma, a quote or a line end are quoted as RFC 4180 says.</remarks>
-public sealed class CsvPositionWriter : FrameFormattingWriter
+internal sealed class CsvPositionWriter : FrameFormattingWriter
 {
     private readonly byte[][] _names;
     private readonly int[] _nodes;

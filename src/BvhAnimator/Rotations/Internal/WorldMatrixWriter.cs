@@ -1,9 +1,8 @@
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Internal;
-using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
-namespace BvhAnimator.Rotations;
+namespace BvhAnimator.Internal;
 
 /// <summary>Writes every node's world matrix <c>M'</c> per frame, as CSV or JSON.</summary>
 /// <remarks>
@@ -20,7 +19,7 @@ namespace BvhAnimator.Rotations;
 /// through <see cref="FrameWriter"/>, to a stream, a text writer, a file or a string.
 /// </para>
 /// </remarks>
-public sealed class WorldMatrixWriter
+internal sealed class WorldMatrixWriter
 {
     private readonly Stream _output;
     private readonly BvhSkeleton _skeleton;

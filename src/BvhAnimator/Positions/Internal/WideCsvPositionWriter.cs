@@ -1,13 +1,12 @@
 using System.Globalization;
 using System.Runtime.CompilerServices;
 using System.Text;
-using BvhAnimator.Internal;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>CSV with one row per frame: <c>frame,time,&lt;node&gt;.x,&lt;node&gt;.y,&lt;node&gt;.z,...</c>, nodes in HIERARCHY order.</summary>
 /// <remarks>The layout data-frame libraries load directly; header names are quoted as RFC 4180 says when needed.</remarks>
-public sealed class WideCsvPositionWriter : FrameFormattingWriter
+internal sealed class WideCsvPositionWriter : FrameFormattingWriter
 {
     /// <summary>Creates the writer and writes the header line.</summary>
     /// <param name="output">The stream written to.</param>

@@ -1,10 +1,9 @@
 using System.Runtime.CompilerServices;
-using BvhAnimator.Internal;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>A writer whose frames are formatted independently of each other (so also in parallel).</summary>
-public abstract class FrameFormattingWriter : BvhPositionWriter
+internal abstract class FrameFormattingWriter : BvhPositionWriter
 {
     /// <summary>The room <see cref="FormatCsvPoint"/> needs.</summary>
     private protected const int CsvPointLength = 3 * (FixedFormatter.MaxLength + 1);

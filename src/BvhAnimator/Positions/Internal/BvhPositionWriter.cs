@@ -1,6 +1,6 @@
-using BvhAnimator.Internal;
+using BvhAnimator.Positions;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>Writes world positions, frame by frame, as UTF-8 text.</summary>
 /// <remarks>
@@ -12,7 +12,7 @@ namespace BvhAnimator.Positions;
 /// </para>
 /// <para>Call <see cref="WriteFrame(int, ReadOnlySpan{Vector3d})"/> for each frame in order, then <see cref="Complete"/>.</para>
 /// </remarks>
-public abstract class BvhPositionWriter
+internal abstract class BvhPositionWriter
 {
     /// <summary>Sets up the writer.</summary>
     /// <param name="output">The stream written to; it is flushed, not closed, by <see cref="Complete"/>.</param>

@@ -1,7 +1,6 @@
 using System.Text.Json;
-using BvhAnimator.Internal;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>
 /// One JSON document: <c>{"source", "frameTime", "joints": [names], "parents": [indices],
@@ -9,7 +8,7 @@ namespace BvhAnimator.Positions;
 /// <see cref="Utf8JsonWriter"/>.
 /// </summary>
 /// <remarks>Coordinates have the digits the text and CSV formats give at <see cref="BvhPositionWriter.Precision"/> decimals (correctly rounded), trailing zeros dropped; a parent index of -1 marks a root. With a <see cref="NodeSelection"/>, "joints" and "positions" hold the selected nodes only and each parent is the nearest selected ancestor's index among them (-1 when none is selected).</remarks>
-public sealed class JsonPositionWriter : BvhPositionWriter
+internal sealed class JsonPositionWriter : BvhPositionWriter
 {
     private readonly Utf8JsonWriter _json;
 

@@ -2,9 +2,8 @@ using System.Globalization;
 using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
 using System.Text;
-using BvhAnimator.Internal;
 
-namespace BvhAnimator.Positions;
+namespace BvhAnimator.Internal;
 
 /// <summary>A readable block per frame: <c>Frame N (t = S s)</c>, then one aligned line per node.</summary>
 /// <remarks>
@@ -12,7 +11,7 @@ namespace BvhAnimator.Positions;
 /// (<see cref="BvhText.EscapeControls"/>). Names are padded to the longest one of at most
 /// <see cref="MaxPaddedWidth"/> characters; a longer name is written whole and not padded to.
 /// </remarks>
-public sealed class TextPositionWriter : FrameFormattingWriter
+internal sealed class TextPositionWriter : FrameFormattingWriter
 {
     /// <summary>The widest name column: longer names are not padded to.</summary>
     public static int MaxPaddedWidth => 32;

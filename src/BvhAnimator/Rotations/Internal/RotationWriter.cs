@@ -1,57 +1,17 @@
 using System.Globalization;
 using System.Text;
 using System.Text.Json;
-using BvhAnimator.Internal;
 using BvhAnimator.Numpy;
-using BvhAnimator.Positions;
+using BvhAnimator.Rotations;
 
-namespace BvhAnimator.Rotations;
+namespace BvhAnimator.Internal;
 
 /// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles or 3x3 matrices, in text, CSV, JSON or a NumPy <c>.npz</c>.</summary>
 /// <remarks>
-/// <para>
-/// Joints only: End Sites have no rotation channels (an End Site's world rotation is its parent's), so they are left out
-/// of any selection. Rows follow HIERARCHY order; with <see cref="RotationSpace.Both"/> each joint's local row comes
-/// before its world row. Frames are 0-based, times in seconds; the text formats' numbers use the invariant culture and
-/// <see cref="RotationWriteOptions.Precision"/> decimals, and a value that rounds to zero has no minus sign.
-/// </para>
-/// <para>
-/// Local is the <c>R</c> of <c>M = T * R</c>: the rotation channels composed in CHANNELS order, so
-/// <c>Zrotation Xrotation Yrotation</c> is <c>R = Rz * Rx * Ry</c> for column vectors <c>p' = R * p</c>. World is
-/// <c>parent world * local</c>, the rotation block of <c>M'</c>; neither depends on position channels or OFFSETs.
-/// Quaternions are written with <c>w &gt;= 0</c>. Euler angles are in degrees, written by axis (<c>rx, ry, rz</c>: the
-/// angles about X, Y and Z) with the order they compose in; the first and third are in (-180, 180], the middle one in
-/// [-90, 90], and in gimbal lock (middle angle ±90) the third is 0 and the first carries the rest. Matrices are row by row.
-/// </para>
-/// <para>
-/// CSV: header <c>frame,time,joint,space,</c> then <c>qw,qx,qy,qz</c> (or <c>qx,qy,qz,qw</c>), <c>order,rx,ry,rz</c> or
-/// <c>r11,...,r33</c>. JSON: <c>{"source", "frameTime", "joints", "parents", "representation", "components", "spaces",
-/// ["eulerOrders",] "frames": [{"frame", "time", "local": [[...], ...], "world": [[...], ...]}]}</c>.
-/// Text: a legend line, then per frame <c>Frame N (t = S s)</c> and one aligned line per joint and space.
-/// </para>
-/// <para>
-/// <see cref="RotationFormat.Npz"/>: a NumPy archive (<see cref="NpzWriter"/>, entries stored) holding, in this order,
-/// <c>names</c> (<c>&lt;U<i>n</i></c> [joints], <see cref="BvhJoint.UniqueName"/>); <c>parents</c> (int64 [joints], the index in
-/// <c>names</c> of the nearest written ancestor, -1 for none, as the JSON output); <c>frame_time</c> (float64 scalar, the
-/// constructor's seconds per frame); <c>representation</c> (string scalar: <c>quaternion</c>, <c>euler</c> or <c>matrix</c>);
-/// <c>components</c> (strings: the CSV's column names, such as <c>qw, qx, qy, qz</c>); <c>euler_orders</c> (<c>&lt;U3</c> [joints],
-/// with Euler angles only); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>wxyz</c> or <c>xyzw</c>, with quaternions only);
-/// <c>frames</c> (int64 [frames], each row's frame number as passed to <see cref="WriteFrame"/>: 0-based, so a range that
-/// starts later starts there); then <c>local_rotations</c> and/or <c>world_rotations</c> (float64, as <see cref="RotationWriteOptions.Space"/> says):
-/// quaternions <c>[frames, joints, 4]</c> in <see cref="RotationWriteOptions.QuaternionOrder"/> with <c>w &gt;= 0</c>, Euler angles
-/// <c>[frames, joints, 3]</c> in degrees by axis (<c>rx, ry, rz</c>) in the orders of <c>euler_orders</c>, matrices
-/// <c>[frames, joints, 3, 3]</c> with <c>[f, k, row, column]</c>. The numbers are those the CSV rounds, unrounded:
-/// <see cref="RotationWriteOptions.Precision"/> does not apply, and the times passed to <see cref="WriteFrame"/> are not
-/// written (a row's time is <c>frames * frame_time</c> when the caller follows that rule, as <see cref="RotationExport"/> does).
-/// Memory stays bounded whatever the take's length: the growing arrays wait in temporary files (see <see cref="NpzStreamedArray"/>)
-/// and are copied into the archive by <see cref="Complete"/>.
-/// </para>
-/// <para>
-/// Call <see cref="WriteFrame"/> for each frame in order, then <see cref="Complete"/>; or use <see cref="RotationExport"/>.
-/// <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
-/// </para>
+/// The public layout is <see cref="RotationFrameSink"/>'s (its remarks). Call <see cref="WriteFrame"/> for each frame in order, then
+/// <see cref="Complete"/>; <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
 /// </remarks>
-public sealed class RotationWriter : IDisposable
+internal sealed class RotationWriter : IDisposable
 {
     private static readonly RotationWriteOptions s_defaultOptions = new();
 
@@ -78,7 +38,7 @@ public sealed class RotationWriter : IDisposable
     /// <param name="frameTime">Seconds per frame (written by JSON and Npz).</param>
     /// <param name="sourceName">The source's name (written by JSON).</param>
     /// <param name="options">Format, space, representation, orders and decimals; text, local quaternions <c>wxyz</c> and 6 decimals when null.</param>
-    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; every joint when null. End Sites in it are left out.</param>
+    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; <see cref="RotationWriteOptions.Nodes"/> (every joint) when null. End Sites in it are left out.</param>
     /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton, or only End Sites.</exception>
     /// <exception cref="IOException">Npz: a temporary file cannot be created.</exception>
     public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null)
@@ -89,7 +49,7 @@ public sealed class RotationWriter : IDisposable
         options ??= s_defaultOptions;
         _output = output;
         _kinematics = new ForwardKinematics(skeleton);
-        _layout = new RotationLayout(BvhPositionWriter.Selection(skeleton, nodes), options);
+        _layout = new RotationLayout(BvhPositionWriter.Selection(skeleton, nodes ?? options.Nodes), options);
         _format = options.Format;
         _precision = options.Precision;
         Skeleton = skeleton;
