@@ -25,7 +25,7 @@ try
     }
 
     BvhWriter.WriteFile(take, Path.Combine(folder, "last.bvh"));
-    NumpyExport.WriteFile(take, Path.Combine(folder, "last.npz"), archive: true);
+    FrameWriter.WriteFile(FrameSource.FromData(take), Path.Combine(folder, "last.npz"), new NumpyWriteOptions { Archive = true });
     Console.WriteLine("saved");
     return 0;
 }

@@ -48,27 +48,10 @@ internal static class PositionsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, fps: null) is NumpyExportOptions numpy)
-        {
-            try
-            {
-                using var source = FrameSource.FromReader(reader, start, end, job.Progress);
-                job.Frames = WriteNumpy(args, source, target.Stream, numpy);
-            }
-            finally
-            {
-                job.Progress?.Clear();
-                job.Warn(reader.Warnings);
-            }
-
-            target.Commit();
-            return;
-        }
-
         try
         {
             using var source = FrameSource.FromReader(reader, start, end, job.Progress);
-            job.Frames = FrameWriter.Write(source, target.Stream, TextOptions(args, nodes), job.Threads);
+            job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), job.Threads);
         }
         finally
         {
@@ -100,14 +83,7 @@ internal static class PositionsCommand
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
         using var source = SampledFrameSource.AtRate(sampler, fps, start, end);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, fps) is NumpyExportOptions numpy)
-        {
-            job.Frames = WriteNumpy(args, source, target.Stream, numpy);
-            target.Commit();
-            return;
-        }
-
-        job.Frames = FrameWriter.Write(source, target.Stream, TextOptions(args, nodes), threads: 1);
+        job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), threads: 1);
         target.Commit();
     }
 
@@ -120,23 +96,18 @@ internal static class PositionsCommand
         TranslationMode = OptionValues.Translation(args),
     };
 
-    /// <summary>The source's frames as --format npz (poses and skeleton) or npy (positions).</summary>
-    private static int WriteNumpy(ParsedArgs args, FrameSource source, Stream destination, NumpyExportOptions numpy) =>
-        args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(source, destination, numpy) : NumpyExport.WritePositions(source, destination, numpy);
-
     /// <summary>The --format word when it is binary (npy, npz), else null.</summary>
     private static string? BinaryFormat(ParsedArgs args) => NumpyOutput.IsNumpy(args.Choice("--format")) ? args.Choice("--format") : null;
 
-    /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
-    private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, double? fps) =>
+    /// <summary>The library's options for the --format given: NumPy's for npy and npz (binary), else the text formats'.</summary>
+    private static IFrameOutput Output(ParsedArgs args, NodeSelection? nodes) =>
         NumpyOutput.IsNumpy(args.Choice("--format"))
-            ? new NumpyExportOptions
+            ? new NumpyWriteOptions
             {
+                Archive = args.Choice("--format") == "npz",
                 TranslationMode = OptionValues.Translation(args),
                 Nodes = nodes,
                 QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,
-                Fps = fps,
-                Interpolation = OptionValues.Interpolation(args),
             }
-            : null;
+            : TextOptions(args, nodes);
 }

@@ -4,8 +4,8 @@ namespace BvhAnimator;
 
 /// <summary>
 /// Frames a <see cref="PoseSampler"/> samples from a take at chosen playback times: at a frame rate (<see cref="AtRate"/>) or at
-/// a list of times (<see cref="AtTimes"/>). The source of <c>positions --fps</c>, <c>sample</c> and the NumPy outputs'
-/// <see cref="Numpy.NumpyExportOptions.Fps"/>.
+/// a list of times (<see cref="AtTimes"/>). The source of <c>positions --fps</c> (its NumPy outputs
+/// included) and <c>sample</c>: resampling is a source, written by any <see cref="IFrameOutput"/> through <see cref="FrameWriter"/>.
 /// </summary>
 /// <remarks>
 /// <para>

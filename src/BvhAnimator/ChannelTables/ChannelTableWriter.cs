@@ -27,6 +27,8 @@ namespace BvhAnimator.ChannelTables;
 /// <para>
 /// Construct it over a stream to write frames one by one in constant memory (<see cref="WriteFrame"/>,
 /// then <see cref="Complete"/>), or write a whole take with <see cref="Write(BvhData, Stream)"/> and its siblings.
+/// The writer only borrows the stream and holds nothing else (no temporary file), so it is not <see cref="IDisposable"/>:
+/// the stream's owner closes it.
 /// </para>
 /// </remarks>
 public sealed class ChannelTableWriter

@@ -16,6 +16,8 @@ namespace BvhAnimator.Numpy;
 /// <para>
 /// Memory is one 64 KiB buffer whatever the array's size: the elements stream to the output as they come.
 /// The output is written forward only (it need not be seekable), and is neither flushed nor closed before <see cref="Complete"/>.
+/// The writer only borrows the stream and holds nothing else (no temporary file, no pooled buffer), so it is not
+/// <see cref="IDisposable"/>: the stream's owner closes it.
 /// </para>
 /// </remarks>
 public sealed class NpyWriter

@@ -3,26 +3,53 @@ using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Numpy;
 
-/// <summary>The NumPy sink: writes the frames it is given as the world positions' <c>.npy</c> array or as the <c>.npz</c> archive of poses and skeleton, the arrays <see cref="NumpyExport"/> describes.</summary>
+/// <summary>The NumPy sink: writes the frames it is given as the world positions' <c>.npy</c> array or as the <c>.npz</c> archive of poses and skeleton (<see cref="NumpyWriteOptions.Archive"/>).</summary>
 /// <remarks>
 /// <para>
-/// Feed it with <see cref="FramePipeline.Run"/> (<see cref="NumpyExport"/>'s functions do). Each frame is evaluated with
-/// <see cref="ForwardKinematics"/> in <see cref="NumpyExportOptions.TranslationMode"/>, or, when the sink is made with a
-/// <see cref="SampledFrameSource"/>, is that source's pose (exactly the <see cref="PoseSampler"/>'s).
+/// Feed it with <see cref="FramePipeline.Run"/>, or let <see cref="FrameWriter"/> do it with a <see cref="NumpyWriteOptions"/>
+/// (<c>FrameWriter.WriteFile(FrameSource.FromData(take), "take.npz", new NumpyWriteOptions { Archive = true })</c>). Each frame is
+/// evaluated with <see cref="ForwardKinematics"/> in <see cref="NumpyWriteOptions.TranslationMode"/>, or, when a
+/// <see cref="SampledFrameSource"/> feeds it, is that source's pose (exactly the <see cref="PoseSampler"/>'s). Which frames arrive is
+/// the source's business: a range is <see cref="FrameSource.FromReader"/>'s or <see cref="FrameSource.FromData"/>'s, resampling is
+/// <see cref="SampledFrameSource.AtRate"/>; frame <c>k</c> of the arrays is the source's <c>k</c>-th frame.
 /// </para>
 /// <para>
-/// Of the options, the sink uses <see cref="NumpyExportOptions.Nodes"/>, <see cref="NumpyExportOptions.TranslationMode"/>,
-/// <see cref="NumpyExportOptions.QuaternionOrder"/> and <see cref="NumpyExportOptions.Compression"/>: which frames arrive is the
-/// source's business (<see cref="NumpyExportOptions.Fps"/> is not used). When <see cref="IFrameSink.Begin"/> is told the frame count, the
-/// <c>.npy</c> (and the archive's <c>positions</c>) stream straight out; otherwise their rows wait in temporary files
-/// (<see cref="NpzStreamedArray"/>). The output is written forward only, then flushed, not closed.
+/// <b><c>.npy</c></b> (<see cref="NumpyWriteOptions.Archive"/> false): float64
+/// <c>[frames, nodes, 3]</c>, C order; node <c>k</c> is the k-th selected node in HIERARCHY order (every joint and End Site
+/// by default, as the text and CSV outputs list them), <c>x, y, z</c> in the file's length unit, world axes as the file has them.
+/// </para>
+/// <para>
+/// <b><c>.npz</c></b> (<see cref="NumpyWriteOptions.Archive"/> true), entries in this order:
+/// <c>names</c> (<c>&lt;U<i>n</i></c> [nodes], <see cref="BvhJoint.UniqueName"/>: End Sites <c>Parent_End</c>);
+/// <c>parents</c> (int64 [nodes], the index in <c>names</c> of the nearest selected ancestor, -1 for none, as the JSON output);
+/// <c>offsets</c> (float64 [nodes, 3], each node's OFFSET from its BVH parent);
+/// <c>rotation_nodes</c> (int64 [joints], the index in <c>names</c> of each joint of <c>local_rotations</c>: the selected nodes that are not End Sites);
+/// <c>frame_time</c> (float64 scalar, seconds per frame written); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"wxyz"</c> or <c>"xyzw"</c>);
+/// <c>positions</c> (float64 [frames, nodes, 3], as the <c>.npy</c>);
+/// <c>local_rotations</c> (float64 [frames, joints, 4], unit quaternions as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>
+/// gives them: the <c>R</c> of <c>M = T * R</c>, relative to the joint's BVH parent, in <see cref="NumpyWriteOptions.QuaternionOrder"/>).
+/// </para>
+/// <para>
+/// Memory stays bounded whatever the take's length. The <c>.npy</c> header needs the frame count first: it is the declared
+/// count (clamped by the range), which a strict reader guarantees (a file that ends early is an error). A lenient reader's file
+/// may end early: then the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>; see
+/// <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count. In the archive, where each array is one
+/// contiguous entry, <c>local_rotations</c> always waits in such a file while <c>positions</c> streams (both wait when the count is unsure).
+/// </para>
+/// <para>
+/// Memory stays bounded whatever the take's length. When <see cref="IFrameSink.Begin"/> is told the frame count (a strict reader's
+/// declared count, clamped by the range), the <c>.npy</c> (and the archive's <c>positions</c>) stream straight out; otherwise (a
+/// lenient reader's file may end early) their rows wait in temporary files in the system's temporary folder (<c>TMPDIR</c>; see
+/// <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count. In the archive, where each array is one
+/// contiguous entry, <c>local_rotations</c> always waits in such a file. The output is written forward only (a pipe will do), then
+/// flushed, not closed; <see cref="Dispose"/> removes the temporary files.
 /// </para>
 /// </remarks>
-public sealed class NumpyFrameSink : IFrameSink
+public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
 {
     private readonly Stream _destination;
-    private readonly NumpyExportOptions _options;
-    private readonly SampledFrameSource? _poses;
+    private readonly NumpyWriteOptions _options;
+    private SampledFrameSource? _poses;
     private ForwardKinematics? _kinematics;
     private int[] _nodes = [];
     private int[] _joints = [];
@@ -38,18 +65,15 @@ public sealed class NumpyFrameSink : IFrameSink
     private bool _begun;
 
     /// <summary>Creates the sink.</summary>
-    /// <param name="destination">The stream written to; it is left open.</param>
-    /// <param name="archive">Whether to write the <c>.npz</c> archive rather than the positions' <c>.npy</c>.</param>
-    /// <param name="options">Nodes, translation mode, quaternion order, compression (see the remarks); the defaults when null.</param>
-    /// <param name="poses">The <see cref="SampledFrameSource"/> that feeds the sink, whose poses are written; null to evaluate each frame's values.</param>
+    /// <param name="destination">The stream written to, forward only; it is left open (the sink only borrows it).</param>
+    /// <param name="options">Array or archive, nodes, translation mode, quaternion order, compression; the positions' <c>.npy</c> of every node when null.</param>
     /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
-    public NumpyFrameSink(Stream destination, bool archive, NumpyExportOptions? options = null, SampledFrameSource? poses = null)
+    public NumpyFrameSink(Stream destination, NumpyWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
         _destination = destination;
-        Archive = archive;
-        _options = options ?? new NumpyExportOptions();
-        _poses = poses;
+        _options = options ?? new NumpyWriteOptions();
+        Archive = _options.Archive;
     }
 
     /// <summary>Whether the sink writes the <c>.npz</c> archive (else the positions' <c>.npy</c>).</summary>
@@ -58,9 +82,11 @@ public sealed class NumpyFrameSink : IFrameSink
     /// <summary>The frames written so far.</summary>
     public int FramesWritten { get; private set; }
 
+    void ISampledPoseSink.UsePoses(SampledFrameSource poses) => _poses = poses;
+
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
-    /// <exception cref="ArgumentException">The options select nodes of another skeleton, or the sink's <see cref="SampledFrameSource"/> is of another skeleton.</exception>
+    /// <exception cref="ArgumentException">The options select nodes of another skeleton, or the sampled source that feeds the sink is of another skeleton.</exception>
     /// <exception cref="InvalidOperationException">The sink has begun already.</exception>
     /// <exception cref="IOException">The output or a temporary file cannot be written.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)

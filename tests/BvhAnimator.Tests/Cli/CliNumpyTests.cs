@@ -46,7 +46,7 @@ public sealed class CliNumpyTests
         using var expected = new MemoryStream();
         using (var source = SampledFrameSource.AtRate(new PoseSampler(BvhParser.ParseFile(path)) { Interpolation = InterpolationMode.Nearest }, 24, 3, 40))
         {
-            NumpyExport.WriteArchive(source, expected);
+            FrameWriter.Write(source, expected, new NumpyWriteOptions { Archive = true });
         }
 
         Assert.Equal(expected.ToArray(), result.StdoutBytes);

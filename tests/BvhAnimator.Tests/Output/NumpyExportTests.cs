@@ -4,7 +4,7 @@ using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 
-/// <summary><see cref="NumpyExport"/>: every element of the .npy and .npz outputs against forward kinematics, on every file.</summary>
+/// <summary>The NumPy outputs (<see cref="NumpyWriteOptions"/>, <see cref="NumpyFrameSink"/>): every element of the .npy and .npz outputs against forward kinematics, on every file.</summary>
 public sealed class NumpyExportTests
 {
     private static string ShortFile => Short(TestBvh.Arm());
@@ -30,27 +30,27 @@ public sealed class NumpyExportTests
         using var reader = BvhReader.Open(path);
         var nodes = NodeSelection.Parse(reader.Skeleton, "Hips,Chest3,*Wrist*,Head_End"); // of the reader's skeleton; the same indices as data's
         Assert.Equal(7, nodes.Indices.Count); // Hips, Chest3, both wrists and their End Sites, Head_End
-        var options = new NumpyExportOptions { Nodes = nodes, QuaternionOrder = QuaternionOrder.Wxyz };
+        var options = new NumpyWriteOptions { Nodes = nodes, QuaternionOrder = QuaternionOrder.Wxyz };
         var output = new MemoryStream();
         using var source = FrameSource.FromReader(reader, 100, 350);
-        Assert.Equal(250, NumpyExport.WriteArchive(source, output, options));
+        Assert.Equal(250, NumpyWrites.Write(source, output, options, archive: true));
         NumpyChecks.Archive(data, NpyReader.ReadArchive(output.ToArray()), nodes, 100, 350, QuaternionOrder.Wxyz, path);
     }
 
     [Fact]
     public void Write_LenientFileEndingEarly_HeaderHasTheFramesRead()
     {
-        var options = new NumpyExportOptions();
+        var options = new NumpyWriteOptions();
         using var npy = new MemoryStream();
         using (var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh", new BvhParseOptions { Lenient = true }))
         {
-            Assert.Equal(3, NumpyExport.WritePositions(reader, npy, options));
+            Assert.Equal(3, NumpyWrites.Npy(reader, npy, options));
         }
 
         using var npz = new MemoryStream();
         using (var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh", new BvhParseOptions { Lenient = true }))
         {
-            Assert.Equal(3, NumpyExport.WriteArchive(reader, npz, options));
+            Assert.Equal(3, NumpyWrites.Npz(reader, npz, options));
         }
 
         BvhData data = BvhParser.ParseText(ShortFile, "short.bvh", new BvhParseOptions { Lenient = true });
@@ -63,7 +63,7 @@ public sealed class NumpyExportTests
     public void Write_StrictFileEndingEarly_ThrowsBvhFormatException()
     {
         using var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(ShortFile)), "short.bvh");
-        BvhFormatException e = Assert.Throws<BvhFormatException>(() => NumpyExport.WritePositions(reader, new MemoryStream()));
+        BvhFormatException e = Assert.Throws<BvhFormatException>(() => NumpyWrites.Npy(reader, new MemoryStream()));
         Assert.Contains("declares 5", e.Message, StringComparison.Ordinal);
     }
 
@@ -72,7 +72,7 @@ public sealed class NumpyExportTests
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var output = new MemoryStream();
-        int frames = NumpyExport.WriteArchive(data, output, new NumpyExportOptions { Fps = 25, Interpolation = InterpolationMode.Slerp });
+        int frames = NumpyWrites.Write(SampledFrameSource.AtRate(new PoseSampler(data) { Interpolation = InterpolationMode.Slerp }, 25), output, null, archive: true);
         Assert.Equal(BvhEdit.ResampledFrameCount(data, 25), frames);
         Dictionary<string, NpyArray> npz = NpyReader.ReadArchive(output.ToArray());
         Assert.Equal(1.0 / 25, npz["frame_time"].Doubles().Single());
@@ -109,17 +109,10 @@ public sealed class NumpyExportTests
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var stored = new MemoryStream();
         var deflated = new MemoryStream();
-        NumpyExport.WriteArchive(data, stored);
-        NumpyExport.WriteArchive(data, deflated, new NumpyExportOptions { Compression = CompressionLevel.Optimal });
+        NumpyWrites.Npz(data, stored);
+        NumpyWrites.Npz(data, deflated, new NumpyWriteOptions { Compression = CompressionLevel.Optimal });
         Assert.True(deflated.Length < stored.Length, $"deflated {deflated.Length} bytes, stored {stored.Length}");
         NumpyChecks.Archive(data, NpyReader.ReadArchive(deflated.ToArray()), NodeSelection.All(data.Skeleton), 0, data.FrameCount, QuaternionOrder.Wxyz, "deflated");
-    }
-
-    [Fact]
-    public void WritePositions_ReaderWithFps_ThrowsArgumentException()
-    {
-        using var reader = BvhReader.Open(TestPaths.DataFile("opencollar_kneel.bvh"));
-        Assert.Throws<ArgumentException>(() => NumpyExport.WritePositions(reader, new MemoryStream(), new NumpyExportOptions { Fps = 30 }));
     }
 
     [Fact]
@@ -127,8 +120,8 @@ public sealed class NumpyExportTests
     {
         string[] before = SpillFiles();
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
-        NumpyExport.WriteArchive(data, new MemoryStream());
-        Assert.Throws<BvhOverflowException>(() => NumpyExport.WriteArchive(BvhParser.ParseText(Short(TestBvh.Arm("Chest", (0, 1e308, 0), (0, 1e308, 0))), "huge.bvh", new BvhParseOptions { Lenient = true }), new MemoryStream()));
+        NumpyWrites.Npz(data, new MemoryStream());
+        Assert.Throws<BvhOverflowException>(() => NumpyWrites.Npz(BvhParser.ParseText(Short(TestBvh.Arm("Chest", (0, 1e308, 0), (0, 1e308, 0))), "huge.bvh", new BvhParseOptions { Lenient = true }), new MemoryStream()));
         Assert.Equal(before, SpillFiles());
     }
 
@@ -141,7 +134,7 @@ public sealed class NumpyExportTests
         using (var reader = BvhReader.Open(path))
         {
             var npy = new MemoryStream();
-            Assert.Equal(data.FrameCount, NumpyExport.WritePositions(reader, npy));
+            Assert.Equal(data.FrameCount, NumpyWrites.Npy(reader, npy));
             NumpyChecks.Positions(data, NpyReader.Read(npy.ToArray()), all, 0, data.FrameCount, path);
         }
 
@@ -149,7 +142,7 @@ public sealed class NumpyExportTests
         {
             using var reader = BvhReader.Open(path);
             var npz = new MemoryStream();
-            Assert.Equal(data.FrameCount, NumpyExport.WriteArchive(reader, npz, new NumpyExportOptions { QuaternionOrder = order }));
+            Assert.Equal(data.FrameCount, NumpyWrites.Npz(reader, npz, new NumpyWriteOptions { QuaternionOrder = order }));
             NumpyChecks.Archive(data, NpyReader.ReadArchive(npz.ToArray()), all, 0, data.FrameCount, order, $"{path} ({order})");
         }
     }

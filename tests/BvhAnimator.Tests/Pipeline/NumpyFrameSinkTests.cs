@@ -4,7 +4,7 @@ using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 
-/// <summary><see cref="NumpyFrameSink"/> fed by a <see cref="FrameSource"/>: the bytes of <see cref="NumpyExport"/>, an overflow named once by the driver.</summary>
+/// <summary><see cref="NumpyFrameSink"/> fed by a <see cref="FrameSource"/>: the bytes of the whole-take export, <see cref="NumpyWriteOptions"/> through <see cref="FrameWriter"/>, an overflow named once by the driver.</summary>
 public sealed class NumpyFrameSinkTests
 {
     private static string Walk => TestBvh.WalkingArm().ToString();
@@ -15,14 +15,14 @@ public sealed class NumpyFrameSinkTests
     public void Run_EditedSource_EqualsNumpyExportOfTheEditedTake(bool archive)
     {
         BvhData data = BvhParser.ParseText(Walk, "walk.bvh");
-        var options = new NumpyExportOptions { QuaternionOrder = QuaternionOrder.Wxyz, Compression = CompressionLevel.Fastest };
+        var options = new NumpyWriteOptions { QuaternionOrder = QuaternionOrder.Wxyz, Compression = CompressionLevel.Fastest };
         var expected = new MemoryStream();
         BvhData scaled = BvhEdit.Scale(data, 2.5);
-        _ = archive ? NumpyExport.WriteArchive(scaled, expected, options) : NumpyExport.WritePositions(scaled, expected, options);
+        _ = archive ? NumpyWrites.Npz(scaled, expected, options) : NumpyWrites.Npy(scaled, expected, options);
 
         using FrameSource source = FrameSource.FromData(data, 0).Scale(2.5);
         var output = new MemoryStream();
-        using var sink = new NumpyFrameSink(output, archive, options);
+        using var sink = new NumpyFrameSink(output, new NumpyWriteOptions { Archive = archive, QuaternionOrder = options.QuaternionOrder, Compression = options.Compression });
 
         Assert.Equal(4, FramePipeline.Run(source, sink));
         Assert.Equal(4, sink.FramesWritten);
@@ -32,19 +32,43 @@ public sealed class NumpyFrameSinkTests
     [Theory]
     [InlineData(false)]
     [InlineData(true)]
-    public void WriteArchiveAndPositions_SampledSource_EqualTheWholeTakeWithFps(bool archive)
+    public void FrameWriterWriteFile_NumpyWriteOptions_WritesWhatTheSinkWrites(bool archive)
     {
         BvhData data = BvhParser.ParseText(Walk, "walk.bvh");
-        var options = new NumpyExportOptions { Fps = 24.0, Interpolation = InterpolationMode.Slerp };
         var expected = new MemoryStream();
-        _ = archive ? NumpyExport.WriteArchive(data, expected, options) : NumpyExport.WritePositions(data, expected, options);
+        using (var source = FrameSource.FromData(data))
+        using (var sink = new NumpyFrameSink(expected, new NumpyWriteOptions { Archive = archive }))
+        {
+            Assert.Equal(4, FramePipeline.Run(source, sink));
+        }
 
-        using var source = SampledFrameSource.AtRate(new PoseSampler(data), 24.0);
-        var output = new MemoryStream();
-        int written = archive ? NumpyExport.WriteArchive(source, output, options) : NumpyExport.WritePositions(source, output, options);
+        string folder = Directory.CreateTempSubdirectory("bvhanimator-npz-").FullName;
+        try
+        {
+            string path = Path.Combine(folder, archive ? "walk.npz" : "walk.npy");
+            Assert.Equal(4, FrameWriter.WriteFile(FrameSource.FromData(data), path, new NumpyWriteOptions { Archive = archive }));
+            byte[] written = File.ReadAllBytes(path);
+            if (archive)
+            {
+                // The zip's local headers may differ with the stream (a file seeks back, a memory stream too): compare the arrays.
+                Dictionary<string, NpyArray> expectedArrays = NpyReader.ReadArchive(expected.ToArray());
+                Dictionary<string, NpyArray> arrays = NpyReader.ReadArchive(written);
+                Assert.Equal(expectedArrays.Keys, arrays.Keys);
+                Assert.All(expectedArrays, entry => Assert.Equal(entry.Value.Data, arrays[entry.Key].Data));
+                Assert.Equal([4, data.Joints.Count, 3], arrays["positions"].Shape);
+            }
+            else
+            {
+                Assert.Equal(expected.ToArray(), written);
+                Assert.Equal([4, data.Joints.Count, 3], NpyReader.Read(written).Shape);
+            }
 
-        Assert.Equal(5, written);
-        Assert.Equal(expected.ToArray(), output.ToArray());
+            Assert.Throws<ArgumentException>(() => FrameWriter.WriteToString(FrameSource.FromData(data), new NumpyWriteOptions { Archive = archive }));
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
     }
 
     [Theory]
@@ -55,13 +79,13 @@ public sealed class NumpyFrameSinkTests
         string shortFile = Walk.Replace("Frames: 4", "Frames: 9", StringComparison.Ordinal);
         BvhData data = BvhParser.ParseText(shortFile, "walk.bvh", new BvhParseOptions { Lenient = true });
         var expected = new MemoryStream();
-        _ = archive ? NumpyExport.WriteArchive(data, expected) : NumpyExport.WritePositions(data, expected);
+        _ = archive ? NumpyWrites.Npz(data, expected) : NumpyWrites.Npy(data, expected);
 
         using var reader = BvhReader.Create(new MemoryStream(System.Text.Encoding.UTF8.GetBytes(shortFile)), "walk.bvh", new BvhParseOptions { Lenient = true });
         using var source = FrameSource.FromReader(reader);
         Assert.Null(source.FrameCount); // the rows wait in temporary files
         var output = new MemoryStream();
-        using var sink = new NumpyFrameSink(output, archive);
+        using var sink = new NumpyFrameSink(output, new NumpyWriteOptions { Archive = archive });
 
         Assert.Equal(4, FramePipeline.Run(source, sink));
         Assert.Equal(expected.ToArray(), output.ToArray());
@@ -76,7 +100,7 @@ public sealed class NumpyFrameSinkTests
             .Replace("OFFSET 0 5 0", "OFFSET 1.7e308 5 0", StringComparison.Ordinal);
         BvhData data = BvhParser.ParseText(overflowing, "walk.bvh");
         using var source = FrameSource.FromData(data, 1);
-        using var sink = new NumpyFrameSink(new MemoryStream(), archive);
+        using var sink = new NumpyFrameSink(new MemoryStream(), new NumpyWriteOptions { Archive = archive });
 
         BvhOverflowException e = Assert.Throws<BvhOverflowException>(() => FramePipeline.Run(source, sink));
 
