@@ -48,27 +48,10 @@ internal static class PositionsCommand
         NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, start, end, fps: null) is NumpyExportOptions numpy)
-        {
-            try
-            {
-                using var source = FrameSource.FromReader(reader, start, end, job.Progress);
-                job.Frames = WriteNumpy(args, source, target.Stream, numpy);
-            }
-            finally
-            {
-                job.Progress?.Clear();
-                job.Warn(reader.Warnings);
-            }
-
-            target.Commit();
-            return;
-        }
-
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, reader.Skeleton, reader.FrameTime, reader.SourceName, args.Int("--precision"), nodes);
         try
         {
-            PositionExport.Write(reader, writer, OptionValues.Translation(args), start, end, job.Threads, job.Progress);
+            using var source = FrameSource.FromReader(reader, start, end, job.Progress);
+            job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), job.Threads);
         }
         finally
         {
@@ -76,7 +59,6 @@ internal static class PositionsCommand
             job.Warn(reader.Warnings);
         }
 
-        job.Frames = Math.Max(0, Math.Min(end, reader.FramesRead) - start);
         target.Commit();
     }
 
@@ -101,37 +83,31 @@ internal static class PositionsCommand
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
         using var source = SampledFrameSource.AtRate(sampler, fps, start, end);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
-        if (NumpyOptions(args, nodes, start, end, fps) is NumpyExportOptions numpy)
-        {
-            job.Frames = WriteNumpy(args, source, target.Stream, numpy);
-            target.Commit();
-            return;
-        }
-
-        var writer = BvhPositionWriter.Create(OptionValues.Format(args), target.Stream, data.Skeleton, source.FrameTime, data.SourceName, args.Int("--precision"), nodes);
-        job.Frames = FramePipeline.Run(source, new SampledPositionSink(writer, source), threads: 1);
+        job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), threads: 1);
         target.Commit();
     }
 
-    /// <summary>The source's frames as --format npz (poses and skeleton) or npy (positions).</summary>
-    private static int WriteNumpy(ParsedArgs args, FrameSource source, Stream destination, NumpyExportOptions numpy) =>
-        args.Choice("--format") == "npz" ? NumpyExport.WriteArchive(source, destination, numpy) : NumpyExport.WritePositions(source, destination, numpy);
+    /// <summary>The library's options for the text formats (text, csv, wide csv, json).</summary>
+    public static PositionWriteOptions TextOptions(ParsedArgs args, NodeSelection? nodes) => new()
+    {
+        Format = OptionValues.Format(args),
+        Precision = args.Int("--precision"),
+        Nodes = nodes,
+        TranslationMode = OptionValues.Translation(args),
+    };
 
     /// <summary>The --format word when it is binary (npy, npz), else null.</summary>
     private static string? BinaryFormat(ParsedArgs args) => NumpyOutput.IsNumpy(args.Choice("--format")) ? args.Choice("--format") : null;
 
-    /// <summary>The library's options for --format npy and npz, or null for the text formats.</summary>
-    private static NumpyExportOptions? NumpyOptions(ParsedArgs args, NodeSelection? nodes, int start, int end, double? fps) =>
+    /// <summary>The library's options for the --format given: NumPy's for npy and npz (binary), else the text formats'.</summary>
+    private static IFrameOutput Output(ParsedArgs args, NodeSelection? nodes) =>
         NumpyOutput.IsNumpy(args.Choice("--format"))
-            ? new NumpyExportOptions
+            ? new NumpyWriteOptions
             {
+                Archive = args.Choice("--format") == "npz",
                 TranslationMode = OptionValues.Translation(args),
                 Nodes = nodes,
-                QuaternionOrder = args.Choice("--quaternion-order") == "wxyz" ? QuaternionOrder.Wxyz : QuaternionOrder.Xyzw,
-                Start = start,
-                End = end,
-                Fps = fps,
-                Interpolation = OptionValues.Interpolation(args),
+                QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,
             }
-            : null;
+            : TextOptions(args, nodes);
 }

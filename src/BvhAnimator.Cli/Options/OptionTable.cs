@@ -42,20 +42,11 @@ internal static class OptionTable
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
         new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Channels, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
-        new("--precision", "-p", OptionKind.Int, "N", "decimals per number", [Positions, Sample, Matrices, Rotations]) { Range = OptionRanges.Precision, Default = "6" },
+        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert]) { Range = OptionRanges.Precision, Default = "6" },
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
-        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w)", [Positions, Rotations])
-        {
-            Choices = ["wxyz", "xyzw"],
-            Default = "wxyz",
-            Variants = new Dictionary<string, OptionVariant>(StringComparer.Ordinal)
-            {
-                [Positions] = new(["xyzw", "wxyz"], "xyzw", "with npz: the component order of local_rotations, scalar last (xyzw, as SciPy) or first (wxyz)"),
-                [Rotations] = new(["wxyz", "xyzw"], "wxyz", "scalar first (w,x,y,z) or last (x,y,z,w)"),
-            },
-        },
+        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w, as SciPy); for positions, of local_rotations with -f npz", [Positions, Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table)", [Positions, Convert]) { Range = OptionRanges.Fps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
@@ -69,7 +60,6 @@ internal static class OptionTable
         new("--hierarchy", null, OptionKind.Text, "FILE.bvh", "with a channel table (.csv) as input: the BVH file whose hierarchy and frame time it goes with", [Convert]),
         new("--bin", null, OptionKind.Flag, "", "with -o OUT.gltf: the buffer in OUT.bin beside it, not embedded as base64", [Convert]),
         new("--no-mesh", null, OptionKind.Flag, "", "glTF without the bone mesh skinned to the joints (nodes and animation only)", [Convert]),
-        new("--decimals", null, OptionKind.Int, "N", "decimals written", [Convert]) { Range = OptionRanges.Precision, Default = "6" },
         new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Range = new(int.MinValue, int.MaxValue), Default = "0" },
         new("--view", null, OptionKind.Choice, "", "the camera; front looks along -Z, Y up", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },
         new("--yaw", null, OptionKind.Number, "D", "camera degrees about +Y; with --pitch, in place of --view", [Render]) { Range = new(-3600, 3600) },

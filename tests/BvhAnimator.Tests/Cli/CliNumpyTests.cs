@@ -44,7 +44,11 @@ public sealed class CliNumpyTests
         CliResult result = CliRunner.Run(path, "-f", "npz", "--fps", "24", "--interpolate", "nearest", "--frames", "3:40");
         Assert.True(result.ExitCode == 0, result.Stderr);
         using var expected = new MemoryStream();
-        NumpyExport.WriteArchive(BvhParser.ParseFile(path), expected, new NumpyExportOptions { Fps = 24, Interpolation = InterpolationMode.Nearest, Start = 3, End = 40 });
+        using (var source = SampledFrameSource.AtRate(new PoseSampler(BvhParser.ParseFile(path)) { Interpolation = InterpolationMode.Nearest }, 24, 3, 40))
+        {
+            FrameWriter.Write(source, expected, new NumpyWriteOptions { Archive = true });
+        }
+
         Assert.Equal(expected.ToArray(), result.StdoutBytes);
         Assert.Equal([37, 24, 3], NpyReader.ReadArchive(result.StdoutBytes)["positions"].Shape);
     }
@@ -94,7 +98,7 @@ public sealed class CliNumpyTests
             Assert.True(result.ExitCode == 0, result.Stderr);
             Assert.Equal(["dme_cmu_rest_1frame.npz", "opencollar_kneel.npz"], Directory.EnumerateFiles(folder).Select(Path.GetFileName).Order(StringComparer.Ordinal));
             BvhData data = BvhParser.ParseFile(b);
-            NumpyChecks.Archive(data, NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, "dme_cmu_rest_1frame.npz"))), NodeSelection.All(data.Skeleton), 0, 1, QuaternionOrder.Xyzw, b);
+            NumpyChecks.Archive(data, NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, "dme_cmu_rest_1frame.npz"))), NodeSelection.All(data.Skeleton), 0, 1, QuaternionOrder.Wxyz, b);
         }
         finally
         {
