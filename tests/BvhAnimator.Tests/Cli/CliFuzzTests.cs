@@ -12,7 +12,7 @@ namespace BvhAnimator.Tests;
 /// exception escape, print no stack trace or exception name, and write a bounded output.
 /// </summary>
 /// <remarks>
-/// Deterministic (fixed seed). 20,000 runs by default; <c>BVHANIMATOR_CLI_FUZZ_ITERATIONS</c> and
+/// Deterministic (fixed seed). 2,000 runs by default (<c>.ci/run</c> sets 20,000); <c>BVHANIMATOR_CLI_FUZZ_ITERATIONS</c> and
 /// <c>BVHANIMATOR_CLI_FUZZ_SEED</c> change them. Runs go through <see cref="CliApp.Run"/> in-process
 /// (as <see cref="CliRunner"/> does) with a standard output capped at 4 MiB (some 16 times the largest legitimate output here), so an endless write ends in a
 /// "runaway output" failure. What the cap cannot stop in-process (an endless write into an <c>-o</c> file,
@@ -40,7 +40,7 @@ public sealed class CliFuzzTests(ITestOutputHelper output) : IDisposable
     [Fact]
     public void Run_RandomArgumentVectors_ExitCleanlyWithBoundedOutput()
     {
-        int iterations = EnvInt("BVHANIMATOR_CLI_FUZZ_ITERATIONS", 20_000);
+        int iterations = EnvInt("BVHANIMATOR_CLI_FUZZ_ITERATIONS", 2_000);
         int seed = EnvInt("BVHANIMATOR_CLI_FUZZ_SEED", 20261216);
         var generator = new CliFuzzArguments(_files, new Random(seed));
         var failures = new Dictionary<string, FuzzFailure>(StringComparer.Ordinal);

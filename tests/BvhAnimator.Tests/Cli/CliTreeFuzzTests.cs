@@ -19,7 +19,7 @@ namespace BvhAnimator.Tests;
 /// </summary>
 /// <remarks>
 /// Deterministic: <c>BVHANIMATOR_CLI_TREE_FUZZ_SEED</c> (default 19) and <c>BVHANIMATOR_CLI_TREE_FUZZ_ITERATIONS</c>
-/// (draws, default 12) say which; <c>BVHANIMATOR_CLI_TREE_FUZZ_JOBS</c> runs that many batches at once
+/// (draws, default 4; <c>.ci/run</c> sets 12) say which; <c>BVHANIMATOR_CLI_TREE_FUZZ_JOBS</c> runs that many batches at once
 /// (default 1); <c>BVHANIMATOR_CLI</c> names a native executable to run instead of <c>dotnet BvhAnimator.Cli.dll</c>
 /// (a Native AOT build starts in milliseconds). Each bash process runs a batch of 100 draws' runs.
 /// </remarks>
@@ -44,7 +44,7 @@ public sealed class CliTreeFuzzTests(ITestOutputHelper output) : IDisposable
     public void Run_RandomTrees_EndCleanlyAndWriteOnlyTheirOutputs()
     {
         int seed = EnvInt("BVHANIMATOR_CLI_TREE_FUZZ_SEED", 19);
-        int draws = EnvInt("BVHANIMATOR_CLI_TREE_FUZZ_ITERATIONS", 12);
+        int draws = EnvInt("BVHANIMATOR_CLI_TREE_FUZZ_ITERATIONS", 4);
         int jobs = Math.Max(1, EnvInt("BVHANIMATOR_CLI_TREE_FUZZ_JOBS", 1));
         File.SetUnixFileMode(_dir, (UnixFileMode)0b111_101_101);
         string cli = Cli();

@@ -8,14 +8,22 @@ namespace BvhAnimator.Tests;
 
 /// <summary>
 /// <see cref="FixedFormatter"/> gives the bytes of the runtime's <c>"F" + decimals</c> (invariant culture),
-/// except that a value that rounds to zero has no minus sign, on tens of millions of values: random ones of
+/// except that a value that rounds to zero has no minus sign, on millions of values: random ones of
 /// every magnitude, mocap-like ones, every kind of rounding tie and their neighbours, and the boundaries of
 /// its fast path.
 /// </summary>
+/// <remarks>
+/// The random tests (every magnitude, mocap-like, binary and decimal ties) check <c>BVHANIMATOR_FORMATTER_SCALE</c>
+/// times their default count (default 1); <c>.ci/run</c> sets 10, tens of millions of values. Each value depends on
+/// its index alone (fixed seeds per chunk), so a default run checks the first values of a CI run.
+/// </remarks>
 public sealed class FixedFormatterTests(ITestOutputHelper output)
 {
     private const int ChunkSize = 1 << 16;
     private const int MaxReported = 20;
+
+    private static readonly int s_scale =
+        int.TryParse(Environment.GetEnvironmentVariable("BVHANIMATOR_FORMATTER_SCALE"), NumberStyles.None, CultureInfo.InvariantCulture, out int scale) && scale > 0 ? scale : 1;
 
     private static readonly string[] s_formats = [.. Enumerable.Range(0, 16).Select(d => "F" + d.ToString(CultureInfo.InvariantCulture))];
 
@@ -50,7 +58,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     public void Format_RandomDoublesOfEveryMagnitude_MatchRuntime()
     {
         // 10^-20 to 10^20, every decimals 0 to 15 equally often, both signs.
-        Check(16 * 400_000, static (random, index) =>
+        Check(s_scale * 16 * 40_000L, static (random, index) =>
         {
             double magnitude = Math.Pow(10.0, (random.NextDouble() * 40.0) - 20.0);
             return (RandomSign(random, magnitude), (int)(index % 16));
@@ -72,7 +80,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     public void Format_MocapLikeValues_MatchRuntime()
     {
         // Positions in cm or m, up to 5000 either way, with 0 to 9 decimals.
-        Check(10 * 400_000, static (random, index) =>
+        Check(s_scale * 10 * 40_000L, static (random, index) =>
         {
             double scale = (index / 10 % 4) switch
             {
@@ -91,7 +99,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
         // (k + 0.5) / 10^d is exactly representable only as m / 2^(d + 1) with m odd: x.5 at 0 decimals,
         // x.25 and x.75 at 1, x.125 at 2, x.0625 at 3, ... Each comes with its two neighbours. m has up to
         // about 55 - log2(5^d) bits, so that the scaled tie m * 5^d / 2 reaches a little past 2^52.
-        Check(16 * 3 * 50_000, static (random, index) =>
+        Check(s_scale * 16 * 3 * 5_000L, static (random, index) =>
         {
             int decimals = (int)(index / 3 % 16);
             long odd = (RandomBits(random, Math.Min(52, 55 - (decimals * 7 / 3))) << 1) | 1;
@@ -105,7 +113,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     {
         // The doubles nearest to decimal ties like 0.000005, 1.5, 2.5 or 1234.56785 (most of them not ties in
         // binary), and their neighbours up to 3 ulps away.
-        Check(16 * 7 * 40_000, static (random, index) =>
+        Check(s_scale * 16 * 7 * 4_000L, static (random, index) =>
         {
             int decimals = (int)(index / 7 % 16);
             long k = RandomBits(random, 52);

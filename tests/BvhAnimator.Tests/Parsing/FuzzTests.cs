@@ -12,7 +12,7 @@ namespace BvhAnimator.Tests;
 /// <see cref="BvhFormatException"/>, never another exception, and never hang.
 /// </summary>
 /// <remarks>
-/// Deterministic (fixed seed). 20,000 inputs by default; set <c>BVHANIMATOR_FUZZ_ITERATIONS</c>
+/// Deterministic (fixed seed). 2,000 inputs by default (<c>.ci/run</c> sets 20,000); set <c>BVHANIMATOR_FUZZ_ITERATIONS</c>
 /// (for example to 1000000) for a longer run, and <c>BVHANIMATOR_FUZZ_SEED</c> to vary the seed.
 /// The time bound only catches a runaway input (a loop or a quadratic blow-up): it is far above what a
 /// loaded 2-core machine takes on the slowest input (tens of milliseconds), and the slowest time is
@@ -37,7 +37,7 @@ public sealed class FuzzTests(ITestOutputHelper output)
     [Fact]
     public void Parse_MutatedRealFiles_ParseOrRaiseFormatException()
     {
-        int iterations = EnvInt("BVHANIMATOR_FUZZ_ITERATIONS", 20_000);
+        int iterations = EnvInt("BVHANIMATOR_FUZZ_ITERATIONS", 2_000);
         int seed = EnvInt("BVHANIMATOR_FUZZ_SEED", 20261213);
         byte[][] seeds = [.. Seeds()];
         Assert.NotEmpty(seeds);
