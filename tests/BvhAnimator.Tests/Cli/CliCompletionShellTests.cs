@@ -50,13 +50,18 @@ public sealed partial class CliCompletionShellTests : IDisposable
         Assert.Equal(s_cases.Select(c => c.Expected), Type("zsh -f -i", "autoload -U compinit && compinit -u && source ./complete.zsh"));
     }
 
-    /// <summary>Types each case into <paramref name="shell"/> after <paramref name="setup"/>; returns the arguments the function printed.</summary>
+    /// <summary>
+    /// Types each case into <paramref name="shell"/> after <paramref name="setup"/>; returns the arguments the function printed.
+    /// Each line is typed once the shell has answered the one before (READY, or the case's printed argument), not after a
+    /// fixed wait; the typing gives up 25 s in, after the shell's timeout.
+    /// </summary>
     private string[] Type(string shell, string setup)
     {
-        string keys = string.Concat(s_cases.Select(c => $"printf '%s\\t' {Quote("bvhanimator " + c.Typed)}; sleep 0.6; printf '\\n'; sleep 0.2; "));
+        string wait = "w() { while [ \"$(grep -c \"$1\" tty.out)\" -lt \"$2\" ] && [ $SECONDS -lt 25 ]; do sleep 0.05; done; }; ";
+        string keys = string.Concat(s_cases.Select((c, i) => $"printf '%s\\t\\n' {Quote("bvhanimator " + c.Typed)}; w '^\\[' {i + 1}; "));
         string function = "bvhanimator() { printf '[%s]\\n' \"$@\"; }";
-        string script = $"cd {Quote(_dir)} && {{ sleep 0.5; printf '%s\\n' {Quote(setup)} {Quote(function)}; sleep 0.8; {keys}printf 'exit\\n'; }}"
-            + $" | env -i PATH=\"$PATH\" HOME={Quote(_dir)} TERM=dumb timeout -k 5 20 script -qec {Quote(shell)} /dev/null";
+        string script = $"cd {Quote(_dir)} && : > tty.out && {wait}{{ sleep 0.5; printf '%s\\n' {Quote(setup)} {Quote(function)} 'echo RE\"\"ADY'; w '^READY' 1; {keys}printf 'exit\\n'; }}"
+            + $" | env -i PATH=\"$PATH\" HOME={Quote(_dir)} TERM=dumb timeout -k 5 20 script -qec {Quote(shell)} /dev/null > tty.out; code=$?; cat tty.out; exit $code";
         (int code, string stdout, string stderr) = CliProcess.Bash(script);
         Assert.True(code == 0, $"exit {code}: {stderr}\n{stdout}");
         return [.. stdout.ReplaceLineEndings("\n").Split('\n').Select(l => PrintedArgument().Match(l)).Where(m => m.Success).Select(m => m.Groups[1].Value.TrimEnd('/'))];
