@@ -13,9 +13,10 @@ namespace BvhAnimator.Tests;
 /// its fast path.
 /// </summary>
 /// <remarks>
-/// The random tests (every magnitude, mocap-like, binary and decimal ties) check <c>BVHANIMATOR_FORMATTER_SCALE</c>
-/// times their default count (default 1); <c>.ci/run</c> sets 10, tens of millions of values. Each value depends on
-/// its index alone (fixed seeds per chunk), so a default run checks the first values of a CI run.
+/// The random tests (every magnitude, mocap-like, binary and decimal ties) and the small ties check
+/// <c>BVHANIMATOR_FORMATTER_SCALE</c> times their default count (default 1); <c>.ci/run</c> sets 10, tens of millions
+/// of values. Each value depends on its index alone (fixed seeds per chunk), so a default run checks the first values
+/// of a CI run.
 /// </remarks>
 public sealed class FixedFormatterTests(ITestOutputHelper output)
 {
@@ -125,9 +126,9 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     [Fact]
     public void Format_SmallDecimalTies_MatchRuntime()
     {
-        // Ties with few digits, the ones mocap files and times meet: every k + 0.5 below 50 000 at 0 to 15
-        // decimals, with neighbours up to 2 ulps away.
-        Check(16 * 5 * 50_000, static (_, index) =>
+        // Ties with few digits, the ones mocap files and times meet: every k + 0.5 below 5 000 times the scale
+        // (50 000 in CI) at 0 to 15 decimals, with neighbours up to 2 ulps away.
+        Check(s_scale * 16 * 5 * 5_000L, static (_, index) =>
         {
             int decimals = (int)(index % 16);
             long k = index / 80;
