@@ -113,19 +113,27 @@ internal static class Report
     private static string Ratio(PairedGroup group, Variant variant, bool cpu) =>
         group.Ratio(variant, cpu) is double r ? Inv($"{r:F2}x") : variant.Baseline is null ? "" : NotAvailable;
 
-    /// <summary>Core count, CPU model, OS and .NET version for the header.</summary>
+    /// <summary>Core count, CPU model with its family, model and stepping (machines that print the same name differ), load, OS and .NET version for the header.</summary>
     public static string Machine()
     {
         string cpu = "";
+        string load = "";
         try
         {
-            cpu = File.ReadLines("/proc/cpuinfo").FirstOrDefault(l => l.StartsWith("model name", StringComparison.Ordinal))?.Split(':', 2)[1].Trim() ?? "";
+            // The first processor's block: "model name", "cpu family", "model" and "stepping".
+            string[] block = [.. File.ReadLines("/proc/cpuinfo").TakeWhile(l => l.Length > 0)];
+            string Field(string name) => block.FirstOrDefault(l => l.Split(':', 2)[0].Trim() == name)?.Split(':', 2)[1].Trim() ?? "?";
+            cpu = Inv($"{Field("model name")} (cpu family {Field("cpu family")}, model {Field("model")}, stepping {Field("stepping")})");
+            load = "; load average " + File.ReadAllText("/proc/loadavg").Split(' ')[0];
         }
         catch (IOException)
         {
         }
+        catch (UnauthorizedAccessException)
+        {
+        }
 
-        return Inv($"Machine: {Environment.ProcessorCount} cores{(cpu.Length > 0 ? ", " + cpu : "")}; {RuntimeInformation.OSDescription}; {RuntimeInformation.FrameworkDescription}");
+        return Inv($"Machine: {Environment.ProcessorCount} cores{(cpu.Length > 0 ? ", " + cpu : "")}{load}; {RuntimeInformation.OSDescription}; {RuntimeInformation.FrameworkDescription}; {DateTime.UtcNow:yyyy-MM-dd}");
     }
 
     /// <summary>A time-stamped progress line on standard error.</summary>
