@@ -34,6 +34,7 @@ internal static class OutputPlan
             throw new UsageException("-o needs a file name, not an empty string"); // as OutputTarget.Open says, but before any output is derived from it
         }
 
+        CheckRootMotion(args, inputs, outputs, folder);
         string? report = args.Text("--report");
         string? binary = BinaryFormat(args);
         bool toStdout = false;
@@ -115,6 +116,62 @@ internal static class OutputPlan
         if (bins.FirstOrDefault(b => Same(report, b)) is string bin)
         {
             throw new UsageException($"--report '{report}' is the glTF buffer '{bin}' of this run; write the report to another file");
+        }
+    }
+
+    /// <summary>
+    /// <c>--root-motion FILE.csv</c> is one more output of the run: one input's, never an input, the output, the report or
+    /// standard output when the output goes there.
+    /// </summary>
+    private static void CheckRootMotion(ParsedArgs args, IReadOnlyList<string> inputs, IReadOnlyList<string?> outputs, string? folder)
+    {
+        if (args.Text("--root-motion") is not string path)
+        {
+            return;
+        }
+
+        if (path.Length == 0)
+        {
+            throw new UsageException("--root-motion needs a file name, not an empty string");
+        }
+
+        if (folder is not null || inputs.Count > 1)
+        {
+            throw new UsageException("--root-motion writes one table, for one input: give one input file");
+        }
+
+        bool toStdout = outputs.Any(o => o is null or "-" || Same(o, "/dev/stdout"));
+        if (path == "-" || Same(path, "/dev/stdout"))
+        {
+            if (toStdout)
+            {
+                throw new UsageException("--root-motion - writes to standard output, where the output goes too: give --root-motion FILE.csv, or -o FILE");
+            }
+
+            return;
+        }
+
+        if (Directory.Exists(path))
+        {
+            throw new UsageException($"--root-motion '{path}' is a folder; give a file name: --root-motion FILE.csv");
+        }
+
+        foreach (string input in inputs.Append(args.Text("--hierarchy") ?? "-").Where(i => i != "-"))
+        {
+            if (Same(path, input))
+            {
+                throw new UsageException($"--root-motion '{path}' is the input '{input}'; write the root motion to another file");
+            }
+        }
+
+        if (outputs.FirstOrDefault(o => o is not (null or "-") && Same(path, o)) is string output)
+        {
+            throw new UsageException($"--root-motion '{path}' is the output '{output}' of this run; write the root motion to another file");
+        }
+
+        if (args.Text("--report") is string report && report != "-" && Same(path, report))
+        {
+            throw new UsageException($"--root-motion '{path}' is the --report file; write the root motion to another file");
         }
     }
 

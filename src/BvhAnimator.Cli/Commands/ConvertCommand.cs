@@ -21,8 +21,9 @@ internal static class ConvertCommand
         if (gltf is GltfFormat format)
         {
             using BvhReader? reader = StreamsBvh(args) ? CliApp.Open(job.Input, job.Stdin, args.Lenient) : null;
-            using Edited frames = Edit(Source(args, job, reader), args, bvhOutput: false);
+            using Edited frames = Edit(Source(args, job, reader), args, bvhOutput: false, job);
             job.Frames = GltfOutput.Write(frames.Source, frames.Frames, frames.FrameTime, frames.Mode, args, format, job, beforeWriting: () => Warn(job, reader));
+            frames.RootMotion?.Commit();
             return;
         }
 
@@ -34,12 +35,13 @@ internal static class ConvertCommand
         {
             bool load = target?.IsInPlace ?? false;
             using (BvhReader? reader = StreamsBvh(args) && !load ? CliApp.Open(job.Input, job.Stdin, args.Lenient) : null)
-            using (Edited frames = Edit(Source(args, job, reader), args, bvhOutput: true))
+            using (Edited frames = Edit(Source(args, job, reader), args, bvhOutput: true, job))
             {
                 target ??= OutputTarget.Open(job.Output, job.Stdout, input: null);
                 using var sink = new BvhFrameSink(target.Stream, new BvhWriteOptions { Precision = args.Int("--precision") });
                 job.Frames = FramePipeline.Run(frames.Source, new FinitePosesSink(sink, frames.Mode, frames.First), threads: 1);
                 Warn(job, reader);
+                frames.RootMotion?.Commit();
             }
 
             target.Commit();
@@ -151,7 +153,7 @@ internal static class ConvertCommand
     /// Applies convert's edits to the input's frames in their fixed order (rate, axes, rotation order, scale, translation), each a
     /// <see cref="FrameSource"/> wrapping the one before; the result carries its translation convention.
     /// </summary>
-    private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput)
+    private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput, FileJob job)
     {
         Edited edited = input;
         try
@@ -172,6 +174,19 @@ internal static class ConvertCommand
             }
 
             BvhTranslationMode mode = OptionValues.Translation(args);
+
+            // In place (after remove/keep and mirror, before rename): the root's path is measured first for --root-motion.
+            if (args.Text("--root-motion") is string rootMotion)
+            {
+                var tap = new RootMotionTap(edited.Source, rootMotion, OptionValues.Up(args), mode, job, args.Int("--precision"));
+                edited = edited.With(tap) with { RootMotion = tap };
+            }
+
+            if (args.Has("--in-place"))
+            {
+                edited = edited.With(edited.Source.InPlace(OptionValues.Up(args), mode));
+            }
+
             if (OptionValues.Axes(args) is Matrix4d b)
             {
                 edited = edited.With(edited.Source.ChangeBasis(b, mode));
@@ -209,6 +224,9 @@ internal static class ConvertCommand
         public double FrameTime { get; init; } = Source.FrameTime;
 
         public BvhTranslationMode Mode { get; init; }
+
+        /// <summary>The <c>--root-motion</c> table, committed once the output is written.</summary>
+        public RootMotionTap? RootMotion { get; init; }
 
         public Edited With(FrameSource edited) => this with { Source = edited };
 

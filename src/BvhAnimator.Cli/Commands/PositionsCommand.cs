@@ -45,12 +45,12 @@ internal static class PositionsCommand
 
         using BvhReader reader = CliApp.Open(job.Input, job.Stdin, args.Lenient);
         (int start, int end) = args.Frames.Resolve(reader.DeclaredFrameCount);
-        NodeSelection? nodes = OptionValues.Nodes(args, reader.Skeleton);
         job.Progress?.SetTotal(reader.DeclaredFrameCount);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         try
         {
-            using var source = FrameSource.FromReader(reader, start, end, job.Progress);
+            using FrameSource source = RootRelative(args, FrameSource.FromReader(reader, start, end, job.Progress));
+            NodeSelection? nodes = OptionValues.Nodes(args, source.Skeleton);
             job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), job.Threads);
         }
         finally
@@ -78,13 +78,33 @@ internal static class PositionsCommand
             throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{job.Input}', more than {int.MaxValue}"));
         }
 
-        NodeSelection? nodes = OptionValues.Nodes(args, data.Skeleton);
         (int start, int end) = args.Frames.Resolve((int)frames);
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
-        using var source = SampledFrameSource.AtRate(sampler, fps, start, end);
+        using FrameSource source = RootRelative(args, SampledFrameSource.AtRate(sampler, fps, start, end));
+        NodeSelection? nodes = OptionValues.Nodes(args, source.Skeleton);
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input, BinaryFormat(args));
         job.Frames = FrameWriter.Write(source, target.Stream, Output(args, nodes), threads: 1);
         target.Commit();
+    }
+
+    /// <summary><c>--root-relative</c>: the source moved so that the first root is at the origin in every frame (every node's world
+    /// position minus the root's); otherwise the source itself.</summary>
+    private static FrameSource RootRelative(ParsedArgs args, FrameSource source)
+    {
+        if (!args.Has("--root-relative"))
+        {
+            return source;
+        }
+
+        try
+        {
+            return source.RootRelative(OptionValues.Translation(args));
+        }
+        catch
+        {
+            source.Dispose();
+            throw;
+        }
     }
 
     /// <summary>The library's options for the text formats (text, csv, wide csv, json).</summary>

@@ -42,6 +42,8 @@ internal static class OptionValues
 
     public static BvhTranslationMode Translation(ParsedArgs args) => Translation(args.Choice("--translation"));
 
+    public static UpAxis Up(ParsedArgs args) => args.Choice("--up") == "z" ? UpAxis.Z : UpAxis.Y;
+
     public static InterpolationMode Interpolation(ParsedArgs args) => args.Choice("--interpolate") == "nearest" ? InterpolationMode.Nearest : InterpolationMode.Slerp;
 
     public static PlaybackEnd End(ParsedArgs args) => args.Choice("--end") switch

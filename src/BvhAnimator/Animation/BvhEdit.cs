@@ -136,6 +136,31 @@ public static class BvhEdit
         return new ScaleEdit(data.Skeleton, factor).ApplyToTake(data);
     }
 
+    /// <summary>Puts a take in place: the first root's world position along the two horizontal axes is exactly 0 in every frame,
+    /// its height and every rotation kept, every node moved with it; see <see cref="FrameSource.InPlace"/>.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="up">Which axis is up.</param>
+    /// <param name="translationMode">How the take's position channels combine with OFFSETs.</param>
+    /// <returns>The edited take; roots gain the horizontal position channels they need.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="up"/> or <paramref name="translationMode"/> is not defined.</exception>
+    public static BvhData InPlace(BvhData data, UpAxis up = UpAxis.Y, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RootTranslationEdit.Create(data.Skeleton, RootTranslationEdit.Horizontal(up), translationMode).ApplyToTake(data);
+    }
+
+    /// <summary>Moves a take so that its first root is at the origin in every frame (every node's world position minus the root's);
+    /// see <see cref="FrameSource.RootRelative"/>.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="translationMode">How the take's position channels combine with OFFSETs.</param>
+    /// <returns>The edited take; roots gain the position channels they need.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
+    public static BvhData RootRelative(BvhData data, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RootTranslationEdit.Create(data.Skeleton, [true, true, true], translationMode).ApplyToTake(data);
+    }
+
     /// <summary>Rewrites position channels from one translation convention to the other, keeping world positions.</summary>
     /// <param name="data">The take.</param>
     /// <param name="from">The convention the data is in.</param>

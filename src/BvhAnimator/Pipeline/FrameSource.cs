@@ -169,6 +169,31 @@ public abstract class FrameSource : IDisposable
     public FrameSource ConvertTranslation(BvhTranslationMode from, BvhTranslationMode to) =>
         new EditedFrameSource(Unstarted(), new TranslationEdit(Skeleton, from, to));
 
+    /// <summary>
+    /// This source with the take put in place: the first root's world position along the two horizontal axes is exactly 0 in
+    /// every frame, its height and every rotation kept (the heading is not removed), every node moved with it, as
+    /// <see cref="BvhEdit.InPlace"/>. A take with several roots moves them all by the first root's path.
+    /// </summary>
+    /// <param name="up">Which axis is up: the other two are zeroed.</param>
+    /// <param name="translationMode">How this source's position channels combine with OFFSETs; the result follows the same.</param>
+    /// <returns>A source of the edited frames; roots gain the horizontal position channels they need. It owns this one.</returns>
+    /// <remarks><see cref="RootMotion"/> measures what is removed (and the heading) from the frames before this edit.</remarks>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="up"/> or <paramref name="translationMode"/> is not defined.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource InPlace(UpAxis up = UpAxis.Y, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RootTranslationEdit.Create(Skeleton, RootTranslationEdit.Horizontal(up), translationMode));
+
+    /// <summary>
+    /// This source moved so that the first root is at the origin in every frame: every node's world position becomes its position
+    /// minus the first root's (world axes; rotations kept), as <see cref="BvhEdit.RootRelative"/> and <c>positions --root-relative</c>.
+    /// </summary>
+    /// <param name="translationMode">How this source's position channels combine with OFFSETs; the result follows the same.</param>
+    /// <returns>A source of the edited frames; roots gain the position channels they need. It owns this one.</returns>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="translationMode"/> is not defined.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource RootRelative(BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RootTranslationEdit.Create(Skeleton, [true, true, true], translationMode));
+
     /// <summary>Releases the source and any source it wraps.</summary>
     public void Dispose()
     {
