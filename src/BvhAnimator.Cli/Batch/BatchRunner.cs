@@ -144,7 +144,20 @@ internal static class BatchRunner
             throw new UsageException("-o needs a folder name, not an empty string");
         }
 
-        return File.Exists(folder) ? throw new UsageException($"-o '{folder}' is a file; several inputs, a folder or a shard need a folder") : folder;
+        if (File.Exists(folder))
+        {
+            throw new UsageException($"-o '{folder}' is a file; several inputs, a folder or a shard need a folder");
+        }
+
+        // A name with an output's extension (take.glb, all.bvh) that is not an existing folder is a file meant: never make a folder of it.
+        if (!Directory.Exists(folder) && Path.GetExtension(folder).ToLowerInvariant() is ".bvh" or ".glb" or ".gltf" or ".csv" or ".json" or ".npy" or ".npz" or ".svg" or ".html" or ".txt")
+        {
+            throw new UsageException(
+                $"-o '{folder}' names a file, but {(count == 1 ? "a folder input has" : $"there are {count} inputs, with")} one output each: give -o FOLDER"
+                + (args.Command == OptionTable.Convert ? ", or join BVH takes into one file with 'bvhanimator concat A.bvh B.bvh -o OUT.bvh'" : ""));
+        }
+
+        return folder;
     }
 
     /// <summary>Each input's output below <paramref name="folder"/>; two inputs that would write the same file are a usage error, before any work.</summary>
