@@ -2,7 +2,7 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
-/// <summary>Edits that make a new <see cref="BvhData"/> with the same motion in another form: range, rate, rotation order, scale, translation convention, axes.</summary>
+/// <summary>Edits that make a new <see cref="BvhData"/> with the same motion in another form: range, rate, rotation order, scale, translation convention, axes, fewer or renamed joints.</summary>
 /// <remarks>
 /// Every edit keeps world positions (after the stated change of scale or axes): the tests check
 /// them through <see cref="ForwardKinematics"/>. The input is never modified. Angles are degrees.
@@ -169,6 +169,109 @@ public static class BvhEdit
     {
         ArgumentNullException.ThrowIfNull(data);
         return RebuildEdit.ChangeBasis(data.Skeleton, basis, translationMode).ApplyToTake(data);
+    }
+
+    /// <summary>
+    /// Removes the joints whose names match <paramref name="patterns"/>, each folded into its children so that every kept
+    /// node's world position is unchanged in every frame.
+    /// </summary>
+    /// <param name="data">The take.</param>
+    /// <param name="patterns">Comma-separated joint names with <c>*</c> and <c>?</c>, any case (as <see cref="NodeSelection.Parse"/>), for example <c>*Thumb*,*Index*</c>; they match joints, never End Sites.</param>
+    /// <param name="translationMode">The convention the take's position channels follow; the result keeps it.</param>
+    /// <returns>
+    /// The take without those joints. A kept joint whose parent is removed gets, as OFFSET, the sum of its own and those of the
+    /// removed joints above it (up to its nearest kept ancestor, which becomes its parent; none makes it a root), and as local
+    /// transform theirs times its own: it gains all three position channels when one of those removed joints has a channel, and
+    /// three rotation channels when one has a rotation channel (in its own order, else that of the nearest of them with three,
+    /// else XYZ), positions first. A removed joint's End Sites go with it; a kept joint left without children gets one End Site
+    /// at its first removed child's OFFSET. Other nodes keep their OFFSETs, channels and values.
+    /// </returns>
+    /// <exception cref="ArgumentException">A pattern is empty, or every joint would be removed.</exception>
+    /// <exception cref="KeyNotFoundException">A pattern matches no joint; the message suggests the closest names.</exception>
+    public static BvhData RemoveJoints(BvhData data, string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Match(data.Skeleton, patterns), translationMode, nameof(patterns)).ApplyToTake(data);
+    }
+
+    /// <summary>Removes <paramref name="joints"/>, as <see cref="RemoveJoints(BvhData, string, BvhTranslationMode)"/> does.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="joints">Joints of the take's skeleton (not End Sites).</param>
+    /// <param name="translationMode">The convention the take's position channels follow; the result keeps it.</param>
+    /// <returns>The take without those joints, every kept node's world position unchanged.</returns>
+    /// <exception cref="ArgumentException">A joint is not one of the skeleton's, or is an End Site; or every joint would be removed.</exception>
+    public static BvhData RemoveJoints(BvhData data, IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Of(data.Skeleton, joints, nameof(joints)), translationMode, nameof(joints)).ApplyToTake(data);
+    }
+
+    /// <summary>
+    /// Keeps only the joints whose names match <paramref name="patterns"/>: removes every other one, as
+    /// <see cref="RemoveJoints(BvhData, string, BvhTranslationMode)"/> does. Their ancestors are removed too unless they
+    /// match (a kept joint without a kept ancestor becomes a root): name the root to keep one hierarchy.
+    /// </summary>
+    /// <param name="data">The take.</param>
+    /// <param name="patterns">Comma-separated joint names with <c>*</c> and <c>?</c>, any case; they match joints, never End Sites.</param>
+    /// <param name="translationMode">The convention the take's position channels follow; the result keeps it.</param>
+    /// <returns>The take with only those joints (and the End Sites they keep or gain), every kept node's world position unchanged.</returns>
+    /// <exception cref="ArgumentException">A pattern is empty.</exception>
+    /// <exception cref="KeyNotFoundException">A pattern matches no joint; the message suggests the closest names.</exception>
+    public static BvhData KeepJoints(BvhData data, string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Complement(data.Skeleton, JointSets.Match(data.Skeleton, patterns)), translationMode, nameof(patterns)).ApplyToTake(data);
+    }
+
+    /// <summary>Keeps only <paramref name="joints"/>, as <see cref="KeepJoints(BvhData, string, BvhTranslationMode)"/> does.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="joints">Joints of the take's skeleton (not End Sites), at least one.</param>
+    /// <param name="translationMode">The convention the take's position channels follow; the result keeps it.</param>
+    /// <returns>The take with only those joints, every kept node's world position unchanged.</returns>
+    /// <exception cref="ArgumentException">A joint is not one of the skeleton's, or is an End Site; or none is given.</exception>
+    public static BvhData KeepJoints(BvhData data, IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Complement(data.Skeleton, JointSets.Of(data.Skeleton, joints, nameof(joints))), translationMode, nameof(joints)).ApplyToTake(data);
+    }
+
+    /// <summary>Renames joints; their End Sites become <c>NEW_End</c>. OFFSETs, channels and motion are unchanged.</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="renames">
+    /// Pairs of (old, new): the old name is a joint's name or <see cref="BvhJoint.UniqueName"/> (<c>Leg~2</c>), exactly (case
+    /// counts), never an End Site's; each joint at most once. Swaps (<c>A=B</c>, <c>B=A</c>) work.
+    /// </param>
+    /// <returns>The renamed take.</returns>
+    /// <exception cref="KeyNotFoundException">An old name is no joint's; the message suggests the closest names.</exception>
+    /// <exception cref="ArgumentException">
+    /// A joint is renamed twice, a new name cannot be written in a BVH file (empty, a line break, white space at an end), or a
+    /// renamed node would have the same final name as another node, renamed or not (names already repeated in the input and
+    /// left alone are not refused).
+    /// </exception>
+    public static BvhData RenameJoints(BvhData data, IEnumerable<KeyValuePair<string, string>> renames)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return RenameEdit.Create(data.Skeleton, renames, nameof(renames)).ApplyToTake(data);
+    }
+
+    /// <summary>
+    /// Reads a rename table: a header line <c>old,new</c> (any case), then one <c>OLD,NEW</c> pair a line (spaces around a name
+    /// dropped, blank lines skipped), checked against <paramref name="skeleton"/> as <see cref="RenameJoints"/> checks them.
+    /// </summary>
+    /// <param name="reader">The table's text.</param>
+    /// <param name="sourceName">The name errors give, usually the file's.</param>
+    /// <param name="skeleton">The skeleton whose joints the old names name.</param>
+    /// <returns>The pairs in file order, for <see cref="RenameJoints"/> or <see cref="FrameSource.RenameJoints"/>.</returns>
+    /// <exception cref="BvhFormatException">
+    /// The header is missing, a line is not two names and one comma, an old name is unknown or repeated, or a new name
+    /// cannot be written or collides: the message gives the line and the column of the name.
+    /// </exception>
+    public static IReadOnlyList<KeyValuePair<string, string>> ReadJointRenames(TextReader reader, string sourceName, BvhSkeleton skeleton)
+    {
+        ArgumentNullException.ThrowIfNull(reader);
+        ArgumentNullException.ThrowIfNull(sourceName);
+        ArgumentNullException.ThrowIfNull(skeleton);
+        return JointRenameFile.Read(reader, sourceName, skeleton);
     }
 
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>

@@ -15,7 +15,7 @@ namespace BvhAnimator;
 /// <para>
 /// Sources are made from a <see cref="BvhReader"/> (<see cref="FromReader"/>, streaming in constant memory), from a
 /// <see cref="BvhData"/> (<see cref="FromData"/>), and from another source: <see cref="Resample"/> and the per-frame edits
-/// (<see cref="ChangeBasis"/>, <see cref="ChangeRotationOrder"/>, <see cref="Scale"/>, <see cref="ConvertTranslation"/>), which
+/// (<see cref="ChangeBasis"/>, <see cref="ChangeRotationOrder"/>, <see cref="Scale"/>, <see cref="ConvertTranslation"/>, <see cref="RemoveJoints(string, BvhTranslationMode)"/>, <see cref="KeepJoints(string, BvhTranslationMode)"/>, <see cref="RenameJoints"/>), which
 /// give the very values <see cref="BvhEdit"/>'s functions of the same names give for a whole take. A source that wraps
 /// another owns it: disposing it disposes the inner one.
 /// </para>
@@ -168,6 +168,53 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="InvalidOperationException">This source has started.</exception>
     public FrameSource ConvertTranslation(BvhTranslationMode from, BvhTranslationMode to) =>
         new EditedFrameSource(Unstarted(), new TranslationEdit(Skeleton, from, to));
+
+    /// <summary>This source without the joints whose names match <paramref name="patterns"/>, each folded into its children, as <see cref="BvhEdit.RemoveJoints(BvhData, string, BvhTranslationMode)"/>.</summary>
+    /// <param name="patterns">Comma-separated joint names with <c>*</c> and <c>?</c>, any case (as <see cref="NodeSelection.Parse"/>); they match joints, never End Sites.</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result keeps it.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException">A pattern is empty, or every joint would be removed.</exception>
+    /// <exception cref="KeyNotFoundException">A pattern matches no joint.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource RemoveJoints(string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Match(Skeleton, patterns), translationMode, nameof(patterns)));
+
+    /// <summary>This source without <paramref name="joints"/>, each folded into its children, as <see cref="BvhEdit.RemoveJoints(BvhData, IEnumerable{BvhJoint}, BvhTranslationMode)"/>.</summary>
+    /// <param name="joints">Joints of <see cref="Skeleton"/> (not End Sites).</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result keeps it.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException">A joint is not one of this skeleton's, or is an End Site; or every joint would be removed.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource RemoveJoints(IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Of(Skeleton, joints, nameof(joints)), translationMode, nameof(joints)));
+
+    /// <summary>This source with only the joints whose names match <paramref name="patterns"/>: every other joint removed, as <see cref="RemoveJoints(string, BvhTranslationMode)"/> does.</summary>
+    /// <param name="patterns">Comma-separated joint names with <c>*</c> and <c>?</c>, any case; they match joints, never End Sites. Ancestors are not kept unless they match.</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result keeps it.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException">A pattern is empty.</exception>
+    /// <exception cref="KeyNotFoundException">A pattern matches no joint.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource KeepJoints(string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Complement(Skeleton, JointSets.Match(Skeleton, patterns)), translationMode, nameof(patterns)));
+
+    /// <summary>This source with only <paramref name="joints"/>: every other joint removed, as <see cref="RemoveJoints(IEnumerable{BvhJoint}, BvhTranslationMode)"/> does.</summary>
+    /// <param name="joints">Joints of <see cref="Skeleton"/> (not End Sites), at least one.</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result keeps it.</param>
+    /// <returns>A source of the edited frames, on the edited skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException">A joint is not one of this skeleton's, or is an End Site; or none is given.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource KeepJoints(IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Complement(Skeleton, JointSets.Of(Skeleton, joints, nameof(joints))), translationMode, nameof(joints)));
+
+    /// <summary>This source with joints renamed, as <see cref="BvhEdit.RenameJoints"/>.</summary>
+    /// <param name="renames">Pairs of (a joint's name or <see cref="BvhJoint.UniqueName"/>, exactly; its new name).</param>
+    /// <returns>A source of the same frames on the renamed skeleton; it owns this one.</returns>
+    /// <exception cref="KeyNotFoundException">An old name is no joint's (End Sites are named after their joint).</exception>
+    /// <exception cref="ArgumentException">A joint is renamed twice, a new name cannot be written in a BVH file, or two nodes would have the same name.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource RenameJoints(IEnumerable<KeyValuePair<string, string>> renames) =>
+        new EditedFrameSource(Unstarted(), RenameEdit.Create(Skeleton, renames, nameof(renames)));
 
     /// <summary>Releases the source and any source it wraps.</summary>
     public void Dispose()
