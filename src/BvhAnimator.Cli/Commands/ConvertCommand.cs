@@ -13,6 +13,7 @@ internal static class ConvertCommand
         PositionsCommand.Validate(args);
         ValidateTables(args);
         GltfOutput.Validate(args);
+        JointEditOptions.Validate(args);
     }
 
     public static void Run(ParsedArgs args, FileJob job)
@@ -169,6 +170,15 @@ internal static class ConvertCommand
                 edited = frames > int.MaxValue
                     ? edited with { Frames = frames, FrameTime = 1.0 / rate }
                     : new(input.Source.Resample(rate, OptionValues.Interpolation(args)), 0, frames);
+            }
+
+            // remove/keep: after fps, before mirror (issue 22's order); globs name the input's joints
+            edited = edited.With(JointEditOptions.RemoveOrKeep(edited.Source, args, OptionValues.Translation(args)));
+
+            // rename: after mirror and in-place, before axes; the pairs name (and are checked on) the input's joints
+            if (JointEditOptions.Renames(args, input.Source.Skeleton) is { } renames)
+            {
+                edited = edited.With(JointEditOptions.Rename(edited.Source, renames));
             }
 
             BvhTranslationMode mode = OptionValues.Translation(args);
