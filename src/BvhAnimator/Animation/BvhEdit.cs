@@ -191,7 +191,7 @@ public static class BvhEdit
     public static BvhData RemoveJoints(BvhData data, string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Match(data.Skeleton, patterns), translationMode, nameof(patterns)).ApplyToTake(data);
+        return RemoveJointsEdit.Create(data.Skeleton, () => JointSets.Match(data.Skeleton, patterns), translationMode, nameof(patterns)).ApplyToTake(data);
     }
 
     /// <summary>Removes <paramref name="joints"/>, as <see cref="RemoveJoints(BvhData, string, BvhTranslationMode)"/> does.</summary>
@@ -203,7 +203,7 @@ public static class BvhEdit
     public static BvhData RemoveJoints(BvhData data, IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Of(data.Skeleton, joints, nameof(joints)), translationMode, nameof(joints)).ApplyToTake(data);
+        return RemoveJointsEdit.Create(data.Skeleton, () => JointSets.Of(data.Skeleton, joints, nameof(joints)), translationMode, nameof(joints)).ApplyToTake(data);
     }
 
     /// <summary>
@@ -220,7 +220,7 @@ public static class BvhEdit
     public static BvhData KeepJoints(BvhData data, string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Complement(data.Skeleton, JointSets.Match(data.Skeleton, patterns)), translationMode, nameof(patterns)).ApplyToTake(data);
+        return RemoveJointsEdit.Create(data.Skeleton, () => JointSets.Complement(data.Skeleton, JointSets.Match(data.Skeleton, patterns)), translationMode, nameof(patterns)).ApplyToTake(data);
     }
 
     /// <summary>Keeps only <paramref name="joints"/>, as <see cref="KeepJoints(BvhData, string, BvhTranslationMode)"/> does.</summary>
@@ -232,7 +232,7 @@ public static class BvhEdit
     public static BvhData KeepJoints(BvhData data, IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
     {
         ArgumentNullException.ThrowIfNull(data);
-        return RemoveJointsEdit.Create(data.Skeleton, JointSets.Complement(data.Skeleton, JointSets.Of(data.Skeleton, joints, nameof(joints))), translationMode, nameof(joints)).ApplyToTake(data);
+        return RemoveJointsEdit.Create(data.Skeleton, () => JointSets.Complement(data.Skeleton, JointSets.Of(data.Skeleton, joints, nameof(joints))), translationMode, nameof(joints)).ApplyToTake(data);
     }
 
     /// <summary>Renames joints; their End Sites become <c>NEW_End</c>. OFFSETs, channels and motion are unchanged.</summary>

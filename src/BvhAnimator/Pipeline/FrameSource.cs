@@ -177,7 +177,7 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="KeyNotFoundException">A pattern matches no joint.</exception>
     /// <exception cref="InvalidOperationException">This source has started.</exception>
     public FrameSource RemoveJoints(string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
-        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Match(Skeleton, patterns), translationMode, nameof(patterns)));
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, () => JointSets.Match(Skeleton, patterns), translationMode, nameof(patterns)));
 
     /// <summary>This source without <paramref name="joints"/>, each folded into its children, as <see cref="BvhEdit.RemoveJoints(BvhData, IEnumerable{BvhJoint}, BvhTranslationMode)"/>.</summary>
     /// <param name="joints">Joints of <see cref="Skeleton"/> (not End Sites).</param>
@@ -186,7 +186,7 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="ArgumentException">A joint is not one of this skeleton's, or is an End Site; or every joint would be removed.</exception>
     /// <exception cref="InvalidOperationException">This source has started.</exception>
     public FrameSource RemoveJoints(IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
-        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Of(Skeleton, joints, nameof(joints)), translationMode, nameof(joints)));
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, () => JointSets.Of(Skeleton, joints, nameof(joints)), translationMode, nameof(joints)));
 
     /// <summary>This source with only the joints whose names match <paramref name="patterns"/>: every other joint removed, as <see cref="RemoveJoints(string, BvhTranslationMode)"/> does.</summary>
     /// <param name="patterns">Comma-separated joint names with <c>*</c> and <c>?</c>, any case; they match joints, never End Sites. Ancestors are not kept unless they match.</param>
@@ -196,7 +196,7 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="KeyNotFoundException">A pattern matches no joint.</exception>
     /// <exception cref="InvalidOperationException">This source has started.</exception>
     public FrameSource KeepJoints(string patterns, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
-        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Complement(Skeleton, JointSets.Match(Skeleton, patterns)), translationMode, nameof(patterns)));
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, () => JointSets.Complement(Skeleton, JointSets.Match(Skeleton, patterns)), translationMode, nameof(patterns)));
 
     /// <summary>This source with only <paramref name="joints"/>: every other joint removed, as <see cref="RemoveJoints(IEnumerable{BvhJoint}, BvhTranslationMode)"/> does.</summary>
     /// <param name="joints">Joints of <see cref="Skeleton"/> (not End Sites), at least one.</param>
@@ -205,7 +205,7 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="ArgumentException">A joint is not one of this skeleton's, or is an End Site; or none is given.</exception>
     /// <exception cref="InvalidOperationException">This source has started.</exception>
     public FrameSource KeepJoints(IEnumerable<BvhJoint> joints, BvhTranslationMode translationMode = BvhTranslationMode.Replace) =>
-        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, JointSets.Complement(Skeleton, JointSets.Of(Skeleton, joints, nameof(joints))), translationMode, nameof(joints)));
+        new EditedFrameSource(Unstarted(), RemoveJointsEdit.Create(Skeleton, () => JointSets.Complement(Skeleton, JointSets.Of(Skeleton, joints, nameof(joints))), translationMode, nameof(joints)));
 
     /// <summary>This source with joints renamed, as <see cref="BvhEdit.RenameJoints"/>.</summary>
     /// <param name="renames">Pairs of (a joint's name or <see cref="BvhJoint.UniqueName"/>, exactly; its new name).</param>

@@ -36,11 +36,16 @@ internal sealed class RemoveJointsEdit : FrameEdit
         _composed = new Matrix4d[input.Joints.Count];
     }
 
-    /// <summary>Removes the joints flagged in <paramref name="removed"/> (by index; End Sites are never flagged).</summary>
+    /// <summary>Removes the joints flagged in the flags that <paramref name="removedJoints"/> gives (by index; End Sites are never flagged).</summary>
     /// <exception cref="ArgumentException">Every joint would be removed.</exception>
-    public static RemoveJointsEdit Create(BvhSkeleton input, bool[] removed, BvhTranslationMode mode, string parameter)
+    /// <param name="input">The skeleton.</param>
+    /// <param name="removedJoints">Gives the flags, once <paramref name="mode"/> is checked.</param>
+    /// <param name="mode">The translation convention of the frames (and of the edited ones).</param>
+    /// <param name="parameter">The name of the argument that says which joints, for messages.</param>
+    public static RemoveJointsEdit Create(BvhSkeleton input, Func<bool[]> removedJoints, BvhTranslationMode mode, string parameter)
     {
         Guard.Defined(mode);
+        bool[] removed = removedJoints();
         if (input.Joints.All(j => j.IsEndSite || removed[j.Index]))
         {
             throw new ArgumentException("Every joint would be removed; keep at least one.", parameter);
@@ -123,7 +128,7 @@ internal sealed class RemoveJointsEdit : FrameEdit
 
             if (removed[i])
             {
-                offsets[i] = (parentRemoved ? offsets[parent!.Index] : Vector3d.Zero) + joint.Offset;
+                offsets[i] = Sum(parentRemoved ? offsets[parent!.Index] : Vector3d.Zero, joint.Offset);
                 channelsAbove[i] = (parentRemoved && channelsAbove[parent!.Index]) || joint.Channels.Count > 0;
                 rotationAbove[i] = (parentRemoved && rotationAbove[parent!.Index]) || joint.HasRotationChannels;
                 orderAbove[i] = joint.RotationOrder ?? (parentRemoved ? orderAbove[parent!.Index] : null);
@@ -147,7 +152,7 @@ internal sealed class RemoveJointsEdit : FrameEdit
             if (parentRemoved)
             {
                 int p = parent!.Index;
-                Vector3d offset = offsets[p] + joint.Offset;
+                Vector3d offset = Sum(offsets[p], joint.Offset);
                 BvhChannel[] positions = channelsAbove[p]
                     ? [BvhChannel.XPosition, BvhChannel.YPosition, BvhChannel.ZPosition]
                     : [.. joint.Channels.Where(c => c.IsPosition())];
@@ -201,6 +206,15 @@ internal sealed class RemoveJointsEdit : FrameEdit
         Fold[] folds = [.. folded.Select(f => new Fold(f.Source.Index, f.Copy.ChannelOffset, f.Offset, f.Positions, f.Order, f.RotationColumns, f.RemovedParent))];
         return new Plan(output, folds, [.. from], [.. to], [.. removedJoints], removedParent);
     }
+
+    /// <summary>
+    /// <c>a + b</c>, added as decimals where they fit: OFFSETs read from a file (8.486693 and 3.42205) then add up to the number
+    /// they print as (11.908743, not 11.908743000000001), within a few units in the last place of the double sum.
+    /// </summary>
+    private static Vector3d Sum(Vector3d a, Vector3d b) => new(Sum(a.X, b.X), Sum(a.Y, b.Y), Sum(a.Z, b.Z));
+
+    private static double Sum(double a, double b) =>
+        Math.Abs(a) < 1e15 && Math.Abs(b) < 1e15 ? (double)((decimal)a + (decimal)b) : a + b;
 
     /// <summary>What is computed for one folded joint: its input index, its first output column, its new OFFSET, the position channels it writes, its rebuilt order (or the input columns of the rotations it copies) and its removed parent.</summary>
     private sealed record Fold(int Joint, int Column, Vector3d Offset, BvhChannel[] Positions, EulerOrder? Order, int[] RotationColumns, int RemovedParent);
