@@ -7,7 +7,7 @@ namespace BvhAnimator.Tests;
 public sealed partial class DocsTests
 {
     /// <summary>How many example blocks the READMEs held when the root README was split into the five guides.</summary>
-    private const int ExampleBlockCount = 14;
+    private const int ExampleBlockCount = 15;
 
     public static TheoryData<string> ReadmePaths => [.. Readmes.Paths];
 

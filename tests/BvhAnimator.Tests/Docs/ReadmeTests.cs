@@ -8,7 +8,7 @@ public sealed partial class ReadmeTests
 {
     private const string CommandPrefix = "$ dotnet run --project src/BvhAnimator.Cli -- ";
 
-    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "channels"];
+    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "channels", "remove-joints"];
 
     /// <summary>The blocks whose command <see cref="Readme_CommandExample_PrintsWhatTheReadmeShows"/> runs.</summary>
     public static TheoryData<string> CommandBlocks => [.. s_commandBlocks];
