@@ -171,6 +171,65 @@ public static class BvhEdit
         return RebuildEdit.ChangeBasis(data.Skeleton, basis, translationMode).ApplyToTake(data);
     }
 
+    /// <summary>Joins takes of one hierarchy: their frames one after the other, unchanged (or resampled to <paramref name="fps"/>).</summary>
+    /// <param name="takes">The takes, in order: the same joint names, parents, End Sites and channels in file order. The result has the first's OFFSETs and name.</param>
+    /// <param name="fps">When given, every take is resampled to this rate first (<see cref="Resample"/>); otherwise their frame times must agree to 1e-9 relative.</param>
+    /// <param name="alignRoot">Whether each take starts where the one before ended, heading included (see <see cref="FrameSource.Concatenate(IEnumerable{FrameSource}, bool)"/>).</param>
+    /// <param name="interpolation">How <paramref name="fps"/> resamples.</param>
+    /// <returns>A take with as many frames as the takes have together.</returns>
+    /// <exception cref="ArgumentException">There is no take; a take's hierarchy is not the first's, or, without <paramref name="fps"/>, its frame time: the message names the take and the first difference (<see cref="FindDifference"/>).</exception>
+    public static BvhData Concatenate(IEnumerable<BvhData> takes, double? fps = null, bool alignRoot = false, InterpolationMode interpolation = InterpolationMode.Slerp)
+    {
+        ArgumentNullException.ThrowIfNull(takes);
+        BvhData[] all = [.. takes];
+        if (all.Length == 0)
+        {
+            throw new ArgumentException("Concatenation needs at least one take.", nameof(takes));
+        }
+
+        foreach (BvhData take in all)
+        {
+            ArgumentNullException.ThrowIfNull(take, nameof(takes));
+            TakeMatch.Check(all[0].Skeleton, all[0].SourceName, take.Skeleton, take.SourceName);
+        }
+
+        if (fps is double rate)
+        {
+            all = [.. all.Select(t => Resample(t, rate, interpolation))];
+        }
+
+        long values = all.Sum(t => (long)t.FrameCount * t.Skeleton.ChannelCount);
+        long frames = all.Sum(t => (long)t.FrameCount);
+        if (frames > int.MaxValue || values > Array.MaxLength)
+        {
+            throw new ArgumentException($"The takes have {frames} frames of {all[0].Skeleton.ChannelCount} channels together: more than one take holds.", nameof(takes));
+        }
+
+        using var joined = FrameSource.Concatenate(all.Select(t => FrameSource.FromData(t)), alignRoot);
+        int channels = joined.Skeleton.ChannelCount;
+        double[] motion = new double[values];
+        int f = 0;
+        while (joined.MoveNext())
+        {
+            joined.Values.CopyTo(motion.AsSpan(f++ * channels, channels));
+        }
+
+        return new BvhData(Clone(all[0].Skeleton, (j, _) => j.Offset, j => [.. j.Channels]), f, joined.FrameTime, motion, all[0].SourceName);
+    }
+
+    /// <summary>The first difference between two takes' hierarchies, in words, or null when they match: joint names, parents, End Sites and channels, node by node in file order (OFFSETs may differ).</summary>
+    /// <param name="first">The hierarchy compared with.</param>
+    /// <param name="other">The hierarchy checked; the words speak of it as "here".</param>
+    /// <param name="firstName">How the words name <paramref name="first"/>, usually its file.</param>
+    /// <returns>For example <c>the joint 'LeftArm' has the channels Zrotation Xrotation here, Zrotation Xrotation Yrotation in a.bvh</c>; null when they match.</returns>
+    public static string? FindDifference(BvhSkeleton first, BvhSkeleton other, string firstName)
+    {
+        ArgumentNullException.ThrowIfNull(first);
+        ArgumentNullException.ThrowIfNull(other);
+        ArgumentNullException.ThrowIfNull(firstName);
+        return TakeMatch.Difference(first, other, firstName);
+    }
+
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
     internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
     {

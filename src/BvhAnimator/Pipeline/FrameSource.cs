@@ -169,6 +169,30 @@ public abstract class FrameSource : IDisposable
     public FrameSource ConvertTranslation(BvhTranslationMode from, BvhTranslationMode to) =>
         new EditedFrameSource(Unstarted(), new TranslationEdit(Skeleton, from, to));
 
+    /// <summary>The frames of <paramref name="sources"/> one after the other, unchanged, as <see cref="BvhEdit.Concatenate"/>.</summary>
+    /// <param name="sources">Takes of one hierarchy (names, parents, End Sites and channels, in file order) and one frame time; the first's skeleton (its OFFSETs) is the result's.</param>
+    /// <returns>A source numbered from 0 across the takes; its <see cref="FrameCount"/> is the sum when every source knows its own. It owns the sources.</returns>
+    /// <exception cref="ArgumentException">There is no source, or a source's hierarchy or frame time (by more than 1e-9 relative) is not the first's: the message names the take and the first difference.</exception>
+    /// <exception cref="InvalidOperationException">A source has started.</exception>
+    public static FrameSource Concatenate(params FrameSource[] sources) => Concatenate(sources, alignRoot: false);
+
+    /// <summary>The frames of <paramref name="sources"/> one after the other, as <see cref="BvhEdit.Concatenate"/>; with <paramref name="alignRoot"/>, each take starts where the one before ended.</summary>
+    /// <param name="sources">Takes of one hierarchy and one frame time (see <see cref="Concatenate(FrameSource[])"/>); resample them first (<see cref="Resample"/>) to join takes of other rates.</param>
+    /// <param name="alignRoot">
+    /// Whether every frame of each take after the first is moved as one rigid body on the ground (Y up): turned about +Y by the
+    /// difference of headings, then shifted along x and z, so that its first frame's root stands where the previous take's last
+    /// frame (as given) left it, facing the same way; its height is kept. The heading is the angle about +Y of the first root's
+    /// local +Z projected on the ground. Position channels are read and written as <see cref="BvhTranslationMode.Replace"/>.
+    /// </param>
+    /// <returns>A source numbered from 0 across the takes; it owns the sources.</returns>
+    /// <exception cref="ArgumentException">There is no source, or a source's hierarchy or frame time is not the first's.</exception>
+    /// <exception cref="InvalidOperationException">A source has started.</exception>
+    public static FrameSource Concatenate(IEnumerable<FrameSource> sources, bool alignRoot)
+    {
+        ArgumentNullException.ThrowIfNull(sources);
+        return new ConcatenatedFrameSource([.. sources], alignRoot);
+    }
+
     /// <summary>Releases the source and any source it wraps.</summary>
     public void Dispose()
     {
