@@ -104,6 +104,11 @@ internal static class CliApp
             return ExitCode.Success;
         }
 
+        if (command.RunAll is not null)
+        {
+            return command.RunAll(parsed, stdin, stdout, stderr);
+        }
+
         return BatchRunner.Run(command, parsed, stdin, stdout, stderr);
     }
 

@@ -9,6 +9,9 @@ internal sealed record CommandSpec(string Name, string Summary)
     /// <summary>Runs the command on one input (null for completion, which reads no files).</summary>
     public Action<ParsedArgs, FileJob>? RunFile { get; init; }
 
+    /// <summary>Runs the command on all its inputs at once, for a command whose inputs make one output (concat); null for the others, which <see cref="BatchRunner"/> runs file by file.</summary>
+    public Func<ParsedArgs, Stream, Stream, TextWriter, ExitCode>? RunAll { get; init; }
+
     /// <summary>Checks what the table cannot (options that go together) before any work.</summary>
     public Action<ParsedArgs>? Validate { get; init; }
 

@@ -15,16 +15,17 @@ internal static class OptionTable
     public const string Convert = "convert";
     public const string Render = "render";
     public const string Completion = "completion";
+    public const string Concat = "concat";
 
     /// <summary>The commands that read BVH files.</summary>
     public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Channels, Convert, Render];
 
-    private static readonly string[] s_all = [.. FileCommands, Completion];
+    private static readonly string[] s_all = [.. FileCommands, Concat, Completion];
     private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
 
     public static readonly OptionSpec[] All =
     [
-        new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each", FileCommands),
+        new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each (concat: the one file)", [.. FileCommands, Concat]),
         new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render, Convert])
         {
             Choices = ["text", "csv", "json"],
@@ -42,14 +43,14 @@ internal static class OptionTable
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
         new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Channels, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
-        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert]) { Range = OptionRanges.Precision, Default = "6" },
+        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert, Concat]) { Range = OptionRanges.Precision, Default = "6" },
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
         new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w, as SciPy); for positions, of local_rotations with -f npz", [Positions, Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
-        new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table)", [Positions, Convert]) { Range = OptionRanges.Fps },
-        new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions and convert interpolate only with --fps", [Positions, Sample, Convert]) { Choices = ["slerp", "nearest"], Default = "slerp" },
+        new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table; concat resamples each take)", [Positions, Convert, Concat]) { Range = OptionRanges.Fps },
+        new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions, convert and concat interpolate only with --fps", [Positions, Sample, Convert, Concat]) { Choices = ["slerp", "nearest"], Default = "slerp" },
         new("--time", "-T", OptionKind.Times, "T[,T2...]", "playback times in seconds; repeatable", [Sample]),
         new("--speed", null, OptionKind.Number, "S", "playback speed: 2 is twice as fast", [Sample]) { Range = OptionRanges.Speed, Default = "1" },
         new("--end", null, OptionKind.Choice, "", "past the last frame: hold it, loop, or fail", [Sample]) { Choices = ["clamp", "loop", "error"], Default = "clamp" },
@@ -60,6 +61,7 @@ internal static class OptionTable
         new("--hierarchy", null, OptionKind.Text, "FILE.bvh", "with a channel table (.csv) as input: the BVH file whose hierarchy and frame time it goes with", [Convert]),
         new("--bin", null, OptionKind.Flag, "", "with -o OUT.gltf: the buffer in OUT.bin beside it, not embedded as base64", [Convert]),
         new("--no-mesh", null, OptionKind.Flag, "", "glTF without the bone mesh skinned to the joints (nodes and animation only)", [Convert]),
+        new("--align-root", null, OptionKind.Flag, "", "each take starts where the one before ended, heading included: turned about +Y and moved along x and z (height kept)", [Concat]),
         new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Range = new(int.MinValue, int.MaxValue), Default = "0" },
         new("--view", null, OptionKind.Choice, "", "the camera; front looks along -Z, Y up", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },
         new("--yaw", null, OptionKind.Number, "D", "camera degrees about +Y; with --pitch, in place of --view", [Render]) { Range = new(-3600, 3600) },
@@ -73,7 +75,7 @@ internal static class OptionTable
         new("--threads", "-j", OptionKind.Int, "N", "threads (files in parallel for many inputs); 0 = one per core, at most 4 per core used", FileCommands) { Range = OptionRanges.Threads, Default = "0" },
         new("--shard", null, OptionKind.Shard, "K/N", "only shard K of N (1-based) of the inputs, by a stable hash of each path below its folder", FileCommands),
         new("--report", null, OptionKind.Text, "FILE.json", "write a JSON report: per input its status, output, frames, warnings and error", FileCommands),
-        new("--quiet", "-q", OptionKind.Flag, "", "print errors only: no warnings, no summary", FileCommands),
+        new("--quiet", "-q", OptionKind.Flag, "", "print errors only: no warnings, no summary", [.. FileCommands, Concat]),
         new("--help", "-h", OptionKind.Flag, "", "this help", s_all),
     ];
 

@@ -182,7 +182,8 @@ public abstract class FrameSource : IDisposable
     /// Whether every frame of each take after the first is moved as one rigid body on the ground (Y up): turned about +Y by the
     /// difference of headings, then shifted along x and z, so that its first frame's root stands where the previous take's last
     /// frame (as given) left it, facing the same way; its height is kept. The heading is the angle about +Y of the first root's
-    /// local +Z projected on the ground. Position channels are read and written as <see cref="BvhTranslationMode.Replace"/>.
+    /// local +Z projected on the ground. Position channels are read and written as <see cref="BvhTranslationMode.Replace"/>; a root turns
+    /// when it has three rotation channels (or a Yrotation alone) and moves along the axes it has position channels for.
     /// </param>
     /// <returns>A source numbered from 0 across the takes; it owns the sources.</returns>
     /// <exception cref="ArgumentException">There is no source, or a source's hierarchy or frame time is not the first's.</exception>

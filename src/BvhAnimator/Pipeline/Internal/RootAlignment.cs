@@ -27,7 +27,7 @@ internal sealed class RootAlignment(BvhSkeleton skeleton)
     }
 
     /// <summary>Writes <paramref name="frame"/> moved by <paramref name="move"/> into <paramref name="target"/>: every root's world transform becomes <c>move * transform</c>.</summary>
-    /// <remarks>A root turns only with three rotation channels and moves only along the axes it has position channels for.</remarks>
+    /// <remarks>A root turns only with three rotation channels, or a Yrotation alone; it moves only along the axes it has position channels for.</remarks>
     public void Apply(in Matrix4d move, ReadOnlySpan<double> frame, Span<double> target)
     {
         frame.CopyTo(target);
@@ -47,6 +47,10 @@ internal sealed class RootAlignment(BvhSkeleton skeleton)
                 else if (root.RotationOrder is not null)
                 {
                     target[column] = rotation++ switch { 0 => a, 1 => b, _ => c };
+                }
+                else if (channel == BvhChannel.YRotation && root.Channels.Count(c => c.IsRotation()) == 1)
+                {
+                    target[column] += Heading(move) * (180.0 / Math.PI); // a root that turns about Y only
                 }
             }
         }
