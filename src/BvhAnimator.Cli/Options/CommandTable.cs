@@ -12,6 +12,7 @@ internal static class CommandTable
         new(OptionTable.Rotations, "every joint's local or world rotation, every frame") { RunFile = RotationsCommand.Run, Validate = RotationsCommand.Validate },
         new(OptionTable.Channels, "the raw channel values, one row per frame (CSV that convert reads back)") { RunFile = ChannelsCommand.Run, Extension = _ => ".csv" },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale") { RunFile = ConvertCommand.Run, NeedsOutput = "convert needs -o OUT.bvh (or -o - for standard output)", Validate = ConvertCommand.Validate, Extension = GltfOutput.Extension },
+        new(OptionTable.Retarget, "copy a take's motion onto another skeleton (its hierarchy, offsets and channels)") { RunFile = RetargetCommand.Run, NeedsOutput = "retarget needs -o OUT.bvh (or -o - for standard output)", Validate = RetargetCommand.Validate, Extension = _ => ".bvh" },
         new(OptionTable.Concat, "join takes of one skeleton into one BVH file, one after the other") { RunAll = ConcatCommand.Run },
         new(OptionTable.Render, "a picture of a pose (.svg), or a page that plays the take (.html)") { RunFile = RenderCommand.Run, NeedsOutput = "render needs -o pose.svg or -o take.html", Extension = RenderCommand.Extension },
         new(OptionTable.Completion, "a shell completion script: bash, zsh or pwsh"),

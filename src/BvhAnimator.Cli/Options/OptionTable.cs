@@ -16,9 +16,10 @@ internal static class OptionTable
     public const string Render = "render";
     public const string Completion = "completion";
     public const string Concat = "concat";
+    public const string Retarget = "retarget";
 
     /// <summary>The commands that read BVH files.</summary>
-    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Channels, Convert, Render];
+    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Channels, Convert, Render, Retarget];
 
     private static readonly string[] s_all = [.. FileCommands, Concat, Completion];
     private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
@@ -43,7 +44,7 @@ internal static class OptionTable
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
         new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Channels, Convert]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
-        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert, Concat]) { Range = OptionRanges.Precision, Default = "6" },
+        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert, Concat, Retarget]) { Range = OptionRanges.Precision, Default = "6" },
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
@@ -62,6 +63,9 @@ internal static class OptionTable
         new("--bin", null, OptionKind.Flag, "", "with -o OUT.gltf: the buffer in OUT.bin beside it, not embedded as base64", [Convert]),
         new("--no-mesh", null, OptionKind.Flag, "", "glTF without the bone mesh skinned to the joints (nodes and animation only)", [Convert]),
         new("--align-root", null, OptionKind.Flag, "", "each take starts where the one before ended, heading included: turned about +Y and moved along x and z (height kept)", [Concat]),
+        new("--to", null, OptionKind.Text, "TARGET.bvh", "the BVH file whose skeleton (hierarchy, offsets, channels) the motion is put on; its motion is not read", [Retarget]),
+        new("--map", null, OptionKind.Text, "FILE.csv", "joint pairs matched first: a header line source,target, then one pair a line (then exact names, then names in any case)", [Retarget]),
+        new("--up", null, OptionKind.Choice, "", "the up axis the rest hip heights are measured along (they scale the root's translation)", [Retarget]) { Choices = ["y", "z"], Default = "y" },
         new("--frame", null, OptionKind.Int, "N", "the pose drawn in an SVG, 0-based; negative from the end", [Render]) { Range = new(int.MinValue, int.MaxValue), Default = "0" },
         new("--view", null, OptionKind.Choice, "", "the camera; front looks along -Z, Y up", [Render]) { Choices = ["front", "side", "top", "three-quarter"], Default = "front" },
         new("--yaw", null, OptionKind.Number, "D", "camera degrees about +Y; with --pitch, in place of --view", [Render]) { Range = new(-3600, 3600) },

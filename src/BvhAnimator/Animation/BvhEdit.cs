@@ -230,6 +230,18 @@ public static class BvhEdit
         return TakeMatch.Difference(first, other, firstName);
     }
 
+    /// <summary>Copies a take's motion onto another skeleton (see <see cref="BvhRetargeter"/>, which also tells the matches, the root's scale and the warnings).</summary>
+    /// <param name="data">The take.</param>
+    /// <param name="target">The skeleton the motion is put on: its hierarchy, OFFSETs and channel layout.</param>
+    /// <param name="options">The joint map and the up axis the hip heights are measured along; the defaults when null.</param>
+    /// <returns>The take on <paramref name="target"/>: the same frames, frame time and name.</returns>
+    /// <exception cref="ArgumentException">A map pair names no joint of its skeleton, or a target joint twice.</exception>
+    public static BvhData Retarget(BvhData data, BvhSkeleton target, RetargetOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return new BvhRetargeter(data.Skeleton, target, options).Retarget(data);
+    }
+
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
     internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
     {

@@ -194,6 +194,15 @@ public abstract class FrameSource : IDisposable
         return new ConcatenatedFrameSource([.. sources], alignRoot);
     }
 
+    /// <summary>This source's motion on another skeleton, frame by frame, as <see cref="BvhEdit.Retarget"/> (see <see cref="BvhRetargeter"/>).</summary>
+    /// <param name="target">The skeleton the motion is put on: its hierarchy, OFFSETs and channel layout.</param>
+    /// <param name="options">The joint map and the up axis the hip heights are measured along; the defaults when null.</param>
+    /// <returns>A source of the retargeted frames, on <paramref name="target"/>; it owns this one.</returns>
+    /// <exception cref="ArgumentException">A map pair names no joint of its skeleton, or a target joint twice.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource Retarget(BvhSkeleton target, RetargetOptions? options = null) =>
+        new BvhRetargeter(Skeleton, target, options).Retarget(Unstarted());
+
     /// <summary>Releases the source and any source it wraps.</summary>
     public void Dispose()
     {
