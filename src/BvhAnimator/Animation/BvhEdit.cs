@@ -181,6 +181,7 @@ public static class BvhEdit
     public static BvhData Concatenate(IEnumerable<BvhData> takes, double? fps = null, bool alignRoot = false, InterpolationMode interpolation = InterpolationMode.Slerp)
     {
         ArgumentNullException.ThrowIfNull(takes);
+        Guard.Defined(interpolation);
         BvhData[] all = [.. takes];
         if (all.Length == 0)
         {

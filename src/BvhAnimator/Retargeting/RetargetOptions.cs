@@ -21,6 +21,8 @@ public sealed class RetargetOptions
     public static IReadOnlyList<(string Source, string Target)> ReadMapFile(string path, BvhSkeleton source, BvhSkeleton target)
     {
         ArgumentNullException.ThrowIfNull(path);
+        ArgumentNullException.ThrowIfNull(source);
+        ArgumentNullException.ThrowIfNull(target);
         using var reader = new StreamReader(path);
         return ReadMap(reader, path, source, target);
     }
