@@ -51,7 +51,7 @@ internal static class RetargetCommand
         IReadOnlyList<(string Source, string Target)> pairs = map is null ? [] : CliApp.WithFileErrors(map, () => map == "-"
             ? RetargetOptions.ReadMap(new StreamReader(job.Stdin), "<stdin>", reader.Skeleton, target)
             : RetargetOptions.ReadMapFile(map, reader.Skeleton, target));
-        var retargeter = new BvhRetargeter(reader.Skeleton, target, new RetargetOptions { Map = pairs, Up = args.Choice("--up") == "z" ? Vector3d.UnitZ : Vector3d.UnitY });
+        var retargeter = new BvhRetargeter(reader.Skeleton, target, new RetargetOptions { Map = pairs, Up = OptionValues.Up(args) });
         Warn(job, job.Input, retargeter.SourceHipHeight, args);
         Warn(job, to, retargeter.TargetHipHeight, args);
         using var output = OutputTarget.Open(job.Output, job.Stdout, input: job.Input);

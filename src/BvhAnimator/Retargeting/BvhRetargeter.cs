@@ -32,19 +32,18 @@ public sealed class BvhRetargeter
     /// <param name="source">The skeleton of the motion.</param>
     /// <param name="target">The skeleton the motion is put on; the result's frames are of it.</param>
     /// <param name="options">The joint map and the up axis; the defaults (no map, +Y up) when null.</param>
-    /// <exception cref="ArgumentException">A map pair names no joint of its skeleton, or a target joint twice; <see cref="RetargetOptions.Up"/> is zero or not finite.</exception>
+    /// <exception cref="ArgumentException">A map pair names no joint of its skeleton, or a target joint twice; <see cref="RetargetOptions.Up"/> is not defined.</exception>
     public BvhRetargeter(BvhSkeleton source, BvhSkeleton target, RetargetOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(source);
         ArgumentNullException.ThrowIfNull(target);
         options ??= new RetargetOptions();
-        Vector3d up = options.Up;
-        if (!double.IsFinite(up.LengthSquared) || up.LengthSquared == 0.0)
+        Vector3d up = options.Up switch
         {
-            throw new ArgumentException("The up axis must be a finite, non-zero direction.", nameof(options));
-        }
-
-        up = up.Normalized();
+            UpAxis.Y => Vector3d.UnitY,
+            UpAxis.Z => Vector3d.UnitZ,
+            _ => throw new ArgumentException("Unknown up axis.", nameof(options)),
+        };
         Source = source;
         Target = target;
         _match = Match(source, target, options.Map);

@@ -9,8 +9,8 @@ public sealed class RetargetOptions
     /// </summary>
     public IReadOnlyList<(string Source, string Target)> Map { get; init; } = [];
 
-    /// <summary>The up axis the rest hip heights are measured along: <see cref="Vector3d.UnitY"/> (the default) or <see cref="Vector3d.UnitZ"/>, or any non-zero direction.</summary>
-    public Vector3d Up { get; init; } = Vector3d.UnitY;
+    /// <summary>The up axis the rest hip heights are measured along (<see cref="UpAxis.Y"/> by default), as for <see cref="FrameSource.InPlace"/>.</summary>
+    public UpAxis Up { get; init; } = UpAxis.Y;
 
     /// <summary>Reads a joint map: a header line <c>source,target</c>, then one pair a line (blank lines are skipped; names are trimmed and hold no comma).</summary>
     /// <param name="path">The CSV file.</param>

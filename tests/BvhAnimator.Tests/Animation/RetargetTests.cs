@@ -115,7 +115,7 @@ public sealed class RetargetTests
 
         Assert.Equal((0.0, 3.0, 1.0), (retargeter.SourceHipHeight, retargeter.TargetHipHeight, retargeter.RootScale));
         Assert.Contains("source skeleton's rest hip height is zero", Assert.Single(retargeter.Warnings), StringComparison.Ordinal);
-        Assert.Equal(1.0, new BvhRetargeter(tall, flat, new RetargetOptions { Up = Vector3d.UnitZ }).RootScale);
+        Assert.Equal(1.0, new BvhRetargeter(tall, flat, new RetargetOptions { Up = UpAxis.Z }).RootScale);
     }
 
     [Theory]
