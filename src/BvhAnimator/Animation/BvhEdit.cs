@@ -2,9 +2,9 @@ using BvhAnimator.Internal;
 
 namespace BvhAnimator;
 
-/// <summary>Edits that make a new <see cref="BvhData"/> with the same motion in another form: range, rate, rotation order, scale, translation convention, axes.</summary>
+/// <summary>Edits that make a new <see cref="BvhData"/> with the same motion in another form: range, rate, mirror image, rotation order, scale, translation convention, axes.</summary>
 /// <remarks>
-/// Every edit keeps world positions (after the stated change of scale or axes): the tests check
+/// Every edit keeps world positions (after the stated change of scale or axes, or the mirror image): the tests check
 /// them through <see cref="ForwardKinematics"/>. The input is never modified. Angles are degrees.
 /// </remarks>
 public static class BvhEdit
@@ -170,6 +170,43 @@ public static class BvhEdit
         ArgumentNullException.ThrowIfNull(data);
         return RebuildEdit.ChangeBasis(data.Skeleton, basis, translationMode).ApplyToTake(data);
     }
+
+    /// <summary>
+    /// The mirror image of the take, across the plane through the origin normal to <paramref name="axis"/>: every node's world
+    /// position becomes the reflection of its partner's (<see cref="MirrorPairs"/>), its world rotation <c>S * R_partner * S</c>
+    /// (<c>S</c> the reflection, so the result is a proper rotation), and every OFFSET the reflection of its partner's, so an
+    /// asymmetric rig mirrors exactly too.
+    /// </summary>
+    /// <param name="data">The take.</param>
+    /// <param name="axis">The mirror's normal: <see cref="MirrorAxis.X"/> (the default) swaps left and right in a Y-up take.</param>
+    /// <param name="pairs">The partners, of <paramref name="data"/>'s skeleton; by default <see cref="MirrorPairs.Find"/>'s.</param>
+    /// <param name="translationMode">The convention the input's position channels follow; the output follows it too.</param>
+    /// <returns>
+    /// The same names, hierarchy and channels, except that a joint gains the position channels its partner has and it lacks
+    /// (before its own). Where both partners list the same rotation axes, the angles are the partner's, negated about the two
+    /// axes other than <paramref name="axis"/>; otherwise they are re-extracted in the joint's own order (equivalent angles).
+    /// Mirroring twice gives back the original world positions and rotations.
+    /// </returns>
+    /// <remarks>
+    /// World positions are exact where each joint's partner hangs under its parent's partner (or both are roots), as in every
+    /// rig the name rules pair. Elsewhere the rotation is still mirrored, but a joint without position channels keeps its
+    /// OFFSET's place under its parent; a joint with one or two rotation channels, listed in another order than its
+    /// partner's, takes its partner's angle about each of its axes.
+    /// </remarks>
+    /// <exception cref="ArgumentException"><paramref name="pairs"/> are another skeleton's.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="axis"/> or <paramref name="translationMode"/> is not defined.</exception>
+    /// <exception cref="BvhOverflowException">A mirrored OFFSET is not finite.</exception>
+    public static BvhData Mirror(BvhData data, MirrorAxis axis = MirrorAxis.X, MirrorPairs? pairs = null, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        ArgumentNullException.ThrowIfNull(data);
+        return MirrorEdit.Create(PairsOf(data.Skeleton, pairs), axis, translationMode).ApplyToTake(data);
+    }
+
+    /// <summary>The pairs given, checked to be <paramref name="skeleton"/>'s, or the ones its names give.</summary>
+    internal static MirrorPairs PairsOf(BvhSkeleton skeleton, MirrorPairs? pairs) =>
+        pairs is null ? MirrorPairs.Find(skeleton)
+        : ReferenceEquals(pairs.Skeleton, skeleton) ? pairs
+        : throw new ArgumentException("The mirror pairs are another skeleton's: find them with MirrorPairs.Find(skeleton).", nameof(pairs));
 
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
     internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)

@@ -15,7 +15,7 @@ namespace BvhAnimator;
 /// <para>
 /// Sources are made from a <see cref="BvhReader"/> (<see cref="FromReader"/>, streaming in constant memory), from a
 /// <see cref="BvhData"/> (<see cref="FromData"/>), and from another source: <see cref="Resample"/> and the per-frame edits
-/// (<see cref="ChangeBasis"/>, <see cref="ChangeRotationOrder"/>, <see cref="Scale"/>, <see cref="ConvertTranslation"/>), which
+/// (<see cref="Mirror"/>, <see cref="ChangeBasis"/>, <see cref="ChangeRotationOrder"/>, <see cref="Scale"/>, <see cref="ConvertTranslation"/>), which
 /// give the very values <see cref="BvhEdit"/>'s functions of the same names give for a whole take. A source that wraps
 /// another owns it: disposing it disposes the inner one.
 /// </para>
@@ -134,6 +134,21 @@ public abstract class FrameSource : IDisposable
     /// <exception cref="BvhOverflowException">The last frame's time is not finite; the message names this source and that frame (counted from this source's first).</exception>
     public FrameSource Resample(double fps, InterpolationMode interpolation = InterpolationMode.Slerp) =>
         Named(() => new ResampledFrameSource(Unstarted(), fps, interpolation));
+
+    /// <summary>This source's mirror image, frame by frame, as <see cref="BvhEdit.Mirror"/>: each node at the reflection of its partner's world position.</summary>
+    /// <param name="axis">The normal of the mirror, a plane through the origin: <see cref="MirrorAxis.X"/> swaps left and right in a Y-up take.</param>
+    /// <param name="pairs">The partners, of this source's <see cref="Skeleton"/>; by default <see cref="MirrorPairs.Find"/>'s.</param>
+    /// <param name="translationMode">The convention this source's position channels follow; the result follows it too.</param>
+    /// <returns>A source of the mirrored frames, on the mirrored skeleton; it owns this one.</returns>
+    /// <exception cref="ArgumentException"><paramref name="pairs"/> are another skeleton's.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="axis"/> or <paramref name="translationMode"/> is not defined.</exception>
+    /// <exception cref="BvhOverflowException">A mirrored OFFSET is not finite; the message names this source and the joint.</exception>
+    /// <exception cref="InvalidOperationException">This source has started.</exception>
+    public FrameSource Mirror(MirrorAxis axis = MirrorAxis.X, MirrorPairs? pairs = null, BvhTranslationMode translationMode = BvhTranslationMode.Replace)
+    {
+        MirrorPairs partners = BvhEdit.PairsOf(Skeleton, pairs);
+        return Named(() => new EditedFrameSource(Unstarted(), MirrorEdit.Create(partners, axis, translationMode)));
+    }
 
     /// <summary>This source in another coordinate frame, frame by frame, as <see cref="BvhEdit.ChangeBasis"/>.</summary>
     /// <param name="basis">The change of basis: orthonormal, without translation (for example <see cref="BvhEdit.YUpToZUp"/>).</param>
