@@ -12,6 +12,7 @@ internal static class ConvertCommand
     {
         PositionsCommand.Validate(args);
         ValidateTables(args);
+        ValidateMirror(args);
         GltfOutput.Validate(args);
     }
 
@@ -139,6 +140,17 @@ internal static class ConvertCommand
         }
     }
 
+    /// <summary>--mirror-axis and --mirror-pairs go with --mirror; the pairs' syntax is checked before any work (their names, per input).</summary>
+    private static void ValidateMirror(ParsedArgs args)
+    {
+        if (!args.Flag("--mirror") && (args.Has("--mirror-axis") || args.Has("--mirror-pairs")))
+        {
+            throw new UsageException($"{(args.Has("--mirror-axis") ? "--mirror-axis" : "--mirror-pairs")} goes with --mirror");
+        }
+
+        OptionValues.MirrorOverrides(args);
+    }
+
     /// <summary>The hierarchy and frame time of <paramref name="hierarchy"/>, the BVH file a channel table was written from (only its header is read).</summary>
     private static (BvhSkeleton Skeleton, double FrameTime) ReadHierarchy(FileJob job, string hierarchy)
     {
@@ -148,7 +160,7 @@ internal static class ConvertCommand
     }
 
     /// <summary>
-    /// Applies convert's edits to the input's frames in their fixed order (rate, axes, rotation order, scale, translation), each a
+    /// Applies convert's edits to the input's frames in their fixed order (rate, mirror, axes, rotation order, scale, translation), each a
     /// <see cref="FrameSource"/> wrapping the one before; the result carries its translation convention.
     /// </summary>
     private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput)
@@ -172,6 +184,14 @@ internal static class ConvertCommand
             }
 
             BvhTranslationMode mode = OptionValues.Translation(args);
+
+            // mirror: after remove/keep, before in-place; the partners by the input's names, and the translation convention kept
+            if (args.Flag("--mirror"))
+            {
+                FrameSource source = edited.Source;
+                edited = edited.With(source.Mirror(OptionValues.MirrorAxis(args), OptionValues.Mirror(args, source.Skeleton), mode));
+            }
+
             if (OptionValues.Axes(args) is Matrix4d b)
             {
                 edited = edited.With(edited.Source.ChangeBasis(b, mode));

@@ -9,12 +9,23 @@ internal static class InfoCommand
 {
     public static string Extension(ParsedArgs args) => args.Choice("--format") == "json" ? ".json" : ".txt";
 
+    /// <summary>--mirror-pairs changes the pairs the JSON lists (the text has none); its syntax is checked before any work.</summary>
+    public static void Validate(ParsedArgs args)
+    {
+        if (args.Has("--mirror-pairs") && args.Choice("--format") != "json")
+        {
+            throw new UsageException("--mirror-pairs goes with --format json, whose \"mirrorPairs\" it changes");
+        }
+
+        OptionValues.MirrorOverrides(args);
+    }
+
     public static void Run(ParsedArgs args, FileJob job)
     {
         BvhData data = CliApp.Load(job.Input, job.Stdin, args.Lenient);
         job.Warn(data.Warnings);
         job.Frames = data.FrameCount;
-        byte[] bytes = args.Choice("--format") == "json" ? Json(data) : Encoding.UTF8.GetBytes(Describe(data));
+        byte[] bytes = args.Choice("--format") == "json" ? Json(data, OptionValues.Mirror(args, data.Skeleton)) : Encoding.UTF8.GetBytes(Describe(data));
         using var target = OutputTarget.Open(job.Output, job.Stdout, job.Input);
         target.Stream.Write(bytes);
         target.Commit();
@@ -22,9 +33,10 @@ internal static class InfoCommand
 
     /// <summary>
     /// <c>{"source", "frames", "frameTime", "joints": [{"name", "parent" (index, -1 for a root), "offset": [x, y, z],
-    /// "channels": [names], "endSite"}], "warnings": [texts]}</c>, indented, numbers in the invariant round-trip form.
+    /// "channels": [names], "endSite"}], "mirrorPairs": [[left, right], ...] (the joints --mirror swaps, by unique name),
+    /// "warnings": [texts]}</c>, indented, numbers in the invariant round-trip form.
     /// </summary>
-    public static byte[] Json(BvhData data)
+    public static byte[] Json(BvhData data, MirrorPairs mirror)
     {
         var buffer = new MemoryStream();
         using (var json = new Utf8JsonWriter(buffer, new JsonWriterOptions { Indented = true }))
@@ -53,6 +65,16 @@ internal static class InfoCommand
                 json.WriteEndArray();
                 json.WriteBoolean("endSite", joint.IsEndSite);
                 json.WriteEndObject();
+            }
+
+            json.WriteEndArray();
+            json.WriteStartArray("mirrorPairs");
+            foreach ((BvhJoint first, BvhJoint second) in mirror.Pairs)
+            {
+                json.WriteStartArray();
+                json.WriteStringValue(first.UniqueName);
+                json.WriteStringValue(second.UniqueName);
+                json.WriteEndArray();
             }
 
             json.WriteEndArray();

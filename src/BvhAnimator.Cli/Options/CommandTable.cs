@@ -6,7 +6,7 @@ internal static class CommandTable
     public static readonly CommandSpec[] All =
     [
         new(OptionTable.Positions, "every joint's world position, every frame (the default command)") { RunFile = PositionsCommand.Run, Validate = PositionsCommand.Validate },
-        new(OptionTable.Info, "the hierarchy, frame count, frame time, duration") { RunFile = InfoCommand.Run, Extension = InfoCommand.Extension },
+        new(OptionTable.Info, "the hierarchy, frame count, frame time, duration") { RunFile = InfoCommand.Run, Validate = InfoCommand.Validate, Extension = InfoCommand.Extension },
         new(OptionTable.Sample, "positions at any time, between frames too") { RunFile = SampleCommand.Run, Validate = SampleCommand.Validate },
         new(OptionTable.Matrices, "every joint's world 4x4 matrix, every frame") { RunFile = MatricesCommand.Run },
         new(OptionTable.Rotations, "every joint's local or world rotation, every frame") { RunFile = RotationsCommand.Run, Validate = RotationsCommand.Validate },

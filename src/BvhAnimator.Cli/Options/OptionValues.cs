@@ -66,6 +66,52 @@ internal static class OptionValues
         _ => null,
     };
 
+    /// <summary>The mirror's normal of --mirror-axis (x by default).</summary>
+    public static MirrorAxis MirrorAxis(ParsedArgs args) => args.Choice("--mirror-axis") switch
+    {
+        "y" => BvhAnimator.MirrorAxis.Y,
+        "z" => BvhAnimator.MirrorAxis.Z,
+        _ => BvhAnimator.MirrorAxis.X,
+    };
+
+    /// <summary>The name pairs of --mirror-pairs <c>A=B,C=D</c> (each name trimmed), empty without it.</summary>
+    /// <exception cref="UsageException">An item is not two non-empty names joined by one '='.</exception>
+    public static List<(string First, string Second)> MirrorOverrides(ParsedArgs args)
+    {
+        if (args.Text("--mirror-pairs") is not string list)
+        {
+            return [];
+        }
+
+        var pairs = new List<(string First, string Second)>();
+        foreach (string item in list.Split(','))
+        {
+            string[] names = item.Split('=');
+            if (names.Length != 2 || names[0].Trim().Length == 0 || names[1].Trim().Length == 0)
+            {
+                throw new UsageException($"--mirror-pairs takes A=B,... (two joint names per pair), not {BvhText.Quote(item)}");
+            }
+
+            pairs.Add((names[0].Trim(), names[1].Trim()));
+        }
+
+        return pairs;
+    }
+
+    /// <summary>The mirror partners of <paramref name="skeleton"/>: its names' pairs, then --mirror-pairs.</summary>
+    /// <exception cref="UsageException">--mirror-pairs names joints the skeleton does not have (all named), or a joint twice.</exception>
+    public static MirrorPairs Mirror(ParsedArgs args, BvhSkeleton skeleton)
+    {
+        try
+        {
+            return MirrorPairs.Find(skeleton, MirrorOverrides(args));
+        }
+        catch (Exception e) when (e is KeyNotFoundException or ArgumentException)
+        {
+            throw new UsageException($"--mirror-pairs: {e.Message}");
+        }
+    }
+
     /// <summary>The extension of a position-like output in a folder.</summary>
     public static string Extension(string? format) => format switch
     {

@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Text.RegularExpressions;
 using BvhAnimator.Cli;
 
 namespace BvhAnimator.Tests;
@@ -97,7 +98,8 @@ public sealed class CliOptionTableTests
 
             foreach (OptionSpec option in OptionTable.All.Where(o => !o.Commands.Contains(command.Name)))
             {
-                Assert.All(option.Commands, c => Assert.DoesNotContain("\n  " + option.Synopsis(c), help, StringComparison.Ordinal));
+                // The whole synopsis, up to the padding or the line's end: --mirror is not --mirror-pairs.
+                Assert.All(option.Commands, c => Assert.DoesNotMatch("\n  " + Regex.Escape(option.Synopsis(c)) + "[ \n]", help));
             }
 
             string examples = help[help.IndexOf("Examples:\n", StringComparison.Ordinal)..];
