@@ -167,6 +167,7 @@ public sealed class LibraryContractTests
         _ when type == typeof(RotationWriter) => new RotationWriter(new MemoryStream(), Data().Skeleton, 0.1, "x"),
         _ when type == typeof(GltfStreamWriter) => new GltfStreamWriter(Data().Skeleton, 0.1, "x"),
         _ when type == typeof(BvhResampler) => new BvhResampler(Data().Skeleton, 2, 0.1, 30.0),
+        _ when type == typeof(MirrorPairs) => MirrorPairs.Find(Data().Skeleton),
         _ => Sample(type) ?? throw new InvalidOperationException($"no instance of {type.Name}"),
     };
 
@@ -225,6 +226,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(NpzStreamedArray) => new NpzWriter(new MemoryStream()).AddStreamedArray("x", [1]),
             _ when type == typeof(Action<NpyWriter>) => new Action<NpyWriter>(_ => { }),
             _ when type == typeof(NodeSelection) => null, // every node: a selection must be of the writer's own skeleton, and each sample skeleton is new
+            _ when type == typeof(MirrorPairs) => null, // the skeleton's own pairs: pairs must be of the edit's skeleton, and each sample skeleton is new
             _ when type == typeof(BvhReader) => Instance(type),
             _ when type == typeof(FrameSource) => FrameSource.FromData(Data()),
             _ when type == typeof(PoseSampler) => new PoseSampler(Data()),
