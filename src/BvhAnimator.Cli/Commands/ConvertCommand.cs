@@ -12,6 +12,7 @@ internal static class ConvertCommand
     {
         PositionsCommand.Validate(args);
         ValidateTables(args);
+        ValidateMirror(args);
         GltfOutput.Validate(args);
         JointEditOptions.Validate(args);
     }
@@ -51,6 +52,17 @@ internal static class ConvertCommand
         {
             target?.Dispose();
         }
+    }
+
+    /// <summary>--mirror-axis and --mirror-pairs go with --mirror; the pairs' syntax is checked before any work (their names, per input).</summary>
+    private static void ValidateMirror(ParsedArgs args)
+    {
+        if (!args.Flag("--mirror") && (args.Has("--mirror-axis") || args.Has("--mirror-pairs")))
+        {
+            throw new UsageException($"{(args.Has("--mirror-axis") ? "--mirror-axis" : "--mirror-pairs")} goes with --mirror");
+        }
+
+        OptionValues.MirrorOverrides(args);
     }
 
     /// <summary>Whether the input is a BVH file read as a stream: not a channel table, and not a lenient one resampled (a lenient reader may end early, and resampling needs the frame count first: that one loads the take).</summary>
@@ -151,7 +163,7 @@ internal static class ConvertCommand
     }
 
     /// <summary>
-    /// Applies convert's edits to the input's frames in their fixed order (rate, axes, rotation order, scale, translation), each a
+    /// Applies convert's edits to the input's frames in their fixed order (rate, mirror, axes, rotation order, scale, translation), each a
     /// <see cref="FrameSource"/> wrapping the one before; the result carries its translation convention.
     /// </summary>
     private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput, FileJob job)
@@ -177,13 +189,14 @@ internal static class ConvertCommand
             // remove/keep: after fps, before mirror (issue 22's order); globs name the input's joints
             edited = edited.With(JointEditOptions.RemoveOrKeep(edited.Source, args, OptionValues.Translation(args)));
 
-            // rename: after mirror and in-place, before axes; the pairs name (and are checked on) the input's joints
-            if (JointEditOptions.Renames(args, input.Source.Skeleton) is { } renames)
-            {
-                edited = edited.With(JointEditOptions.Rename(edited.Source, renames));
-            }
-
             BvhTranslationMode mode = OptionValues.Translation(args);
+
+            // mirror: after remove/keep, before in-place; the partners by the input's names, and the translation convention kept
+            if (args.Flag("--mirror"))
+            {
+                FrameSource source = edited.Source;
+                edited = edited.With(source.Mirror(OptionValues.MirrorAxis(args), OptionValues.Mirror(args, source.Skeleton), mode));
+            }
 
             // In place (after remove/keep and mirror, before rename): the root's path is measured first for --root-motion.
             if (args.Text("--root-motion") is string rootMotion)
@@ -195,6 +208,12 @@ internal static class ConvertCommand
             if (args.Has("--in-place"))
             {
                 edited = edited.With(edited.Source.InPlace(OptionValues.Up(args), mode));
+            }
+
+            // rename: after mirror and in-place, before axes; the pairs name (and are checked on) the input's joints
+            if (JointEditOptions.Renames(args, input.Source.Skeleton) is { } renames)
+            {
+                edited = edited.With(JointEditOptions.Rename(edited.Source, renames));
             }
 
             if (OptionValues.Axes(args) is Matrix4d b)
