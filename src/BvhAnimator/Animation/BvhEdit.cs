@@ -409,7 +409,7 @@ public static class BvhEdit
     }
 
     /// <summary>Copies a hierarchy with new OFFSETs and channels, iteratively (no recursion on depth); an OFFSET that overflows throws <see cref="BvhOverflowException"/>.</summary>
-    internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels)
+    internal static BvhSkeleton Clone(BvhSkeleton skeleton, Func<BvhJoint, int, Vector3d> offset, Func<BvhJoint, BvhChannel[]> channels, Func<BvhJoint, string>? name = null)
     {
         var copies = new BvhJoint[skeleton.Joints.Count];
         var roots = new List<BvhJoint>();
@@ -427,7 +427,7 @@ public static class BvhEdit
                 continue;
             }
 
-            var copy = new BvhJoint(joint.Name, newOffset, channels(joint));
+            var copy = new BvhJoint(name?.Invoke(joint) ?? joint.Name, newOffset, channels(joint));
             copies[joint.Index] = copy;
             if (joint.Parent is null)
             {

@@ -85,33 +85,7 @@ public sealed class NodeSelection
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(patterns);
-        bool[] selected = new bool[skeleton.Joints.Count];
-        foreach (string raw in patterns.Split(','))
-        {
-            string pattern = raw.Trim();
-            if (pattern.Length == 0)
-            {
-                throw new ArgumentException($"an empty joint name in {BvhText.Quote(patterns)}", nameof(patterns));
-            }
-
-            bool any = false;
-            foreach (BvhJoint joint in skeleton.Joints)
-            {
-                if (Glob.Matches(pattern, joint.UniqueName))
-                {
-                    selected[joint.Index] = true;
-                    any = true;
-                }
-            }
-
-            if (!any)
-            {
-                // The indexer's message names the pattern and suggests the closest names.
-                _ = skeleton[pattern];
-                throw new KeyNotFoundException($"no joint {BvhText.Quote(pattern)}");
-            }
-        }
-
+        bool[] selected = Glob.Select(skeleton, patterns, endSites: true);
         return new NodeSelection(skeleton, [.. Enumerable.Range(0, selected.Length).Where(i => selected[i])]);
     }
 }

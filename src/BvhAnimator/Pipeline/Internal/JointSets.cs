@@ -9,42 +9,7 @@ internal static class JointSets
     /// </summary>
     /// <exception cref="ArgumentException">A pattern is empty.</exception>
     /// <exception cref="KeyNotFoundException">A pattern matches no joint; the message names it and suggests the closest names.</exception>
-    public static bool[] Match(BvhSkeleton skeleton, string patterns)
-    {
-        ArgumentNullException.ThrowIfNull(patterns);
-        bool[] selected = new bool[skeleton.Joints.Count];
-        foreach (string raw in patterns.Split(','))
-        {
-            string pattern = raw.Trim();
-            if (pattern.Length == 0)
-            {
-                throw new ArgumentException($"an empty joint name in {BvhText.Quote(patterns)}", nameof(patterns));
-            }
-
-            bool any = false;
-            foreach (BvhJoint joint in skeleton.Joints)
-            {
-                if (!joint.IsEndSite && Glob.Matches(pattern, joint.UniqueName))
-                {
-                    selected[joint.Index] = true;
-                    any = true;
-                }
-            }
-
-            if (!any)
-            {
-                if (skeleton.Joints.Any(j => j.IsEndSite && Glob.Matches(pattern, j.UniqueName)))
-                {
-                    throw new KeyNotFoundException($"{BvhText.Quote(pattern)} matches only End Sites; an End Site goes with its joint, name the joint");
-                }
-
-                _ = skeleton[pattern]; // the indexer's message names the pattern and suggests the closest names
-                throw new KeyNotFoundException($"no joint {BvhText.Quote(pattern)}");
-            }
-        }
-
-        return selected;
-    }
+    public static bool[] Match(BvhSkeleton skeleton, string patterns) => Glob.Select(skeleton, patterns, endSites: false);
 
     /// <summary>The given joints of <paramref name="skeleton"/>, by <see cref="BvhJoint.Index"/>.</summary>
     /// <exception cref="ArgumentException">A joint is null, an End Site, or not a node of this skeleton.</exception>

@@ -112,30 +112,6 @@ internal sealed class RenameEdit(BvhSkeleton input, string[] names) : FrameEdit(
         return names;
     }
 
-    private static BvhSkeleton Renamed(BvhSkeleton input, string[] names)
-    {
-        var copies = new BvhJoint[input.Joints.Count];
-        var roots = new List<BvhJoint>();
-        foreach (BvhJoint joint in input.Joints)
-        {
-            if (joint.IsEndSite)
-            {
-                copies[joint.Index] = copies[joint.Parent!.Index].AddEndSite(joint.Offset);
-                continue;
-            }
-
-            var copy = new BvhJoint(names[joint.Index], joint.Offset, joint.Channels);
-            copies[joint.Index] = copy;
-            if (joint.Parent is null)
-            {
-                roots.Add(copy);
-            }
-            else
-            {
-                copies[joint.Parent.Index].AddChild(copy);
-            }
-        }
-
-        return new BvhSkeleton(roots);
-    }
+    private static BvhSkeleton Renamed(BvhSkeleton input, string[] names) =>
+        BvhEdit.Clone(input, (j, _) => j.Offset, j => [.. j.Channels], j => names[j.Index]);
 }
