@@ -280,7 +280,7 @@ internal sealed class CliFuzzArguments
     {
         OptionKind.Flag => null,
         OptionKind.Text when option.Name == "--joints" => "joints",
-        OptionKind.Text => "output", // -o and --report: both confined to the fuzz's output folder
+        OptionKind.Text => "output", // -o, --report, --root-motion: confined to the fuzz's output folder; the files other text options read are made up
         OptionKind.Choice => $"choice:{command}:{option.Name}",
         OptionKind.Int => "int",
         OptionKind.Number => option.Name == "--fps" ? "fps" : "number",
@@ -341,23 +341,22 @@ internal sealed class CliFuzzArguments
         return [.. args];
     }
 
-    /// <summary>Every <c>-o</c> value, whatever it is (a number, an option name that took its place), becomes a path in the output folder.</summary>
+    /// <summary>The options whose value is a file the run writes: each is confined to the fuzz's output folder.</summary>
+    private static readonly string[] s_outputOptions = ["-o", "--output", "--report", "--root-motion"];
+
+    /// <summary>Every value of an option that writes a file (<c>-o</c>, <c>--report</c>, <c>--root-motion</c>), whatever it is (a number, an option name that took its place), becomes a path in the output folder.</summary>
     private void Confine(List<string> args)
     {
         for (int i = 0; i < args.Count; i++)
         {
-            if (args[i] is "-o" or "--output" or "--report" && i + 1 < args.Count)
+            if (s_outputOptions.Contains(args[i]) && i + 1 < args.Count)
             {
                 args[i + 1] = Inside(args[i + 1]);
                 i++;
             }
-            else if (args[i].StartsWith("--output=", StringComparison.Ordinal))
+            else if (s_outputOptions.FirstOrDefault(o => o.StartsWith("--", StringComparison.Ordinal) && args[i].StartsWith(o + "=", StringComparison.Ordinal)) is string option)
             {
-                args[i] = "--output=" + Inside(args[i]["--output=".Length..]);
-            }
-            else if (args[i].StartsWith("--report=", StringComparison.Ordinal))
-            {
-                args[i] = "--report=" + Inside(args[i]["--report=".Length..]);
+                args[i] = option + "=" + Inside(args[i][(option.Length + 1)..]);
             }
         }
     }
