@@ -27,20 +27,15 @@ public sealed class RootMotionTests
     public void RootRelative_EveryDataFile_IsEachPositionMinusTheRootsAndTheRootAtTheOrigin(string file)
     {
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile(file));
-        BvhData relative = BvhEdit.RootRelative(data);
-        var before = new ForwardKinematics(data.Skeleton);
-        var after = new ForwardKinematics(relative.Skeleton);
         int root = data.Skeleton.Root.Index;
-        for (int f = 0; f < data.FrameCount; f++)
+        ForEachFrame(data, BvhEdit.RootRelative(data), (f, m, n) =>
         {
-            Vector3d[] p = before.ComputePositions(data.GetFrame(f));
-            Vector3d[] q = after.ComputePositions(relative.GetFrame(f));
-            Assert.Equal(Vector3d.Zero, q[root]);
-            for (int i = 0; i < p.Length; i++)
+            Assert.Equal(Vector3d.Zero, n[root].Translation);
+            for (int i = 0; i < m.Length; i++)
             {
-                Approx.Equal(p[i] - p[root], q[i], Tol, $"{file} frame {f} node {i}");
+                Approx.Equal(m[i].Translation - m[root].Translation, n[i].Translation, Tol, $"{file} frame {f} node {i}");
             }
-        }
+        });
     }
 
     [Fact]
@@ -144,14 +139,9 @@ public sealed class RootMotionTests
 
     private static void CheckInPlace(BvhData data)
     {
-        BvhData edited = BvhEdit.InPlace(data);
-        var before = new ForwardKinematics(data.Skeleton);
-        var after = new ForwardKinematics(edited.Skeleton);
         int root = data.Skeleton.Root.Index;
-        for (int f = 0; f < data.FrameCount; f++)
+        ForEachFrame(data, BvhEdit.InPlace(data), (f, m, n) =>
         {
-            Matrix4d[] m = before.ComputeWorldMatrices(data.GetFrame(f));
-            Matrix4d[] n = after.ComputeWorldMatrices(edited.GetFrame(f));
             Vector3d r = n[root].Translation;
             Assert.True(r.X == 0.0 && r.Z == 0.0, $"{data.SourceName} frame {f}: the root is at {r}");
             Vector3d shift = new(m[root].Translation.X, 0.0, m[root].Translation.Z);
@@ -160,6 +150,17 @@ public sealed class RootMotionTests
                 Approx.Equal(m[i].Translation - shift, n[i].Translation, Tol * Math.Max(1.0, shift.Length), $"{data.SourceName} frame {f} node {i}: position");
                 Approx.Equal(Matrix4d.CreateTranslation(-m[i].Translation) * m[i], Matrix4d.CreateTranslation(-n[i].Translation) * n[i], Tol, $"{data.SourceName} frame {f} node {i}: rotation");
             }
+        });
+    }
+
+    /// <summary>Calls <paramref name="check"/> with each frame's world matrices before and after an edit.</summary>
+    private static void ForEachFrame(BvhData data, BvhData edited, Action<int, Matrix4d[], Matrix4d[]> check)
+    {
+        var before = new ForwardKinematics(data.Skeleton);
+        var after = new ForwardKinematics(edited.Skeleton);
+        for (int f = 0; f < data.FrameCount; f++)
+        {
+            check(f, before.ComputeWorldMatrices(data.GetFrame(f)), after.ComputeWorldMatrices(edited.GetFrame(f)));
         }
     }
 }

@@ -105,22 +105,7 @@ public sealed class ParallelExportTests
     [InlineData(MatrixFormat.Json, false)]
     public void Run_WorldMatricesOnTwoThreads_EqualsOneThread(MatrixFormat format, bool formatsApart)
     {
-        string text = Take(-1, "", "\n");
-        byte[] Matrices(int threads)
-        {
-            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
-            using var output = new MemoryStream();
-            using var source = FrameSource.FromReader(reader);
-            using var sink = new WorldMatrixFrameSink(output, new WorldMatrixWriteOptions { Format = format, Precision = 5 });
-            Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
-            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
-            return output.ToArray();
-        }
-
-        byte[] sequential = Matrices(1);
-        Assert.True(sequential.Length > Frames * 100);
-        Assert.Equal(sequential, Matrices(2));
-        Assert.Equal(sequential, Matrices(3));
+        AssertThreadsWriteTheSame(stream => new WorldMatrixFrameSink(stream, new WorldMatrixWriteOptions { Format = format, Precision = 5 }), formatsApart, minimumBytes: Frames * 100);
     }
 
     [Theory]
@@ -130,23 +115,29 @@ public sealed class ParallelExportTests
     [InlineData(RotationFormat.Json, RotationSpace.Both, false)]
     public void Run_RotationsOnTwoThreads_EqualsOneThread(RotationFormat format, RotationSpace space, bool formatsApart)
     {
-        string text = Take(-1, "", "\n");
         var options = new RotationWriteOptions { Format = format, Space = space, Representation = RotationRepresentation.Euler, Precision = 5 };
-        byte[] Rotations(int threads)
+        AssertThreadsWriteTheSame(stream => new RotationFrameSink(stream, options), formatsApart, minimumBytes: Frames * 50);
+    }
+
+    /// <summary>The sink made by <paramref name="sink"/> writes the same bytes on 1, 2 and 3 threads, and formats frames apart or not as expected.</summary>
+    private static void AssertThreadsWriteTheSame(Func<Stream, IFrameSink> sink, bool formatsApart, int minimumBytes)
+    {
+        string text = Take(-1, "", "\n");
+        byte[] Written(int threads)
         {
             using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
             using var output = new MemoryStream();
             using var source = FrameSource.FromReader(reader);
-            using var sink = new RotationFrameSink(output, options);
-            Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
-            Assert.Equal(formatsApart, ((IParallelFrameSink)sink).CanFormatFramesApart);
+            using IFrameSink made = sink(output);
+            Assert.Equal(Frames, FramePipeline.Run(source, made, threads));
+            Assert.Equal(formatsApart, ((IParallelFrameSink)made).CanFormatFramesApart);
             return output.ToArray();
         }
 
-        byte[] sequential = Rotations(1);
-        Assert.True(sequential.Length > Frames * 50);
-        Assert.Equal(sequential, Rotations(2));
-        Assert.Equal(sequential, Rotations(3));
+        byte[] sequential = Written(1);
+        Assert.True(sequential.Length > minimumBytes);
+        Assert.Equal(sequential, Written(2));
+        Assert.Equal(sequential, Written(3));
     }
 
     /// <summary>A take of <see cref="Frames"/> frames; frame <paramref name="damaged"/> (0-based) is <paramref name="line"/> instead.</summary>
