@@ -19,6 +19,7 @@ public sealed class GltfFrameSink : IFrameSink
 {
     private readonly Action<GltfStreamWriter> _complete;
     private readonly GltfWriteOptions? _options;
+    private readonly string? _animationName;
     private GltfStreamWriter? _writer;
     private ForwardKinematics? _kinematics;
     private int[] _translated = [];
@@ -27,7 +28,7 @@ public sealed class GltfFrameSink : IFrameSink
     /// <param name="destination">A writable stream, written forward only by <see cref="Complete"/>, then flushed; it is not closed (the sink only borrows it).</param>
     /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
     /// <exception cref="ArgumentNullException"><paramref name="destination"/> is null.</exception>
-    /// <exception cref="ArgumentException">The stream is not writable, or the format is <see cref="GltfFormat.SeparateBuffer"/> (use <see cref="GltfWriter.WriteFile"/>, or a writer and a completion that writes both streams).</exception>
+    /// <exception cref="ArgumentException">The stream is not writable, or the format is <see cref="GltfFormat.SeparateBuffer"/> (use <see cref="GltfWriter.WriteFile(BvhData, string, GltfWriteOptions?)"/>, or a writer and a completion that writes both streams).</exception>
     public GltfFrameSink(Stream destination, GltfWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
@@ -67,18 +68,42 @@ public sealed class GltfFrameSink : IFrameSink
         _complete = complete;
     }
 
+    /// <summary>
+    /// Creates the sink for one take of several in one glTF: <see cref="Begin"/> begins an animation named
+    /// <paramref name="animationName"/> (<see cref="GltfStreamWriter.BeginAnimation"/>, with the source's frame time and
+    /// skeleton), the frames go to it, and <see cref="Complete"/> writes nothing: the caller completes the writer after the
+    /// last take. <see cref="GltfWriter.Write(IEnumerable{FrameSource}, Stream, GltfWriteOptions?)"/> runs one per take.
+    /// </summary>
+    /// <param name="writer">The writer, made for the first take's skeleton; it belongs to the caller, who completes and disposes it.</param>
+    /// <param name="animationName">The animation's name (made unique with <c>~2</c>, <c>~3</c>...).</param>
+    /// <exception cref="ArgumentNullException">An argument is null.</exception>
+    /// <exception cref="ArgumentException">The name is empty.</exception>
+    public GltfFrameSink(GltfStreamWriter writer, string animationName)
+    {
+        ArgumentNullException.ThrowIfNull(writer);
+        ArgumentException.ThrowIfNullOrEmpty(animationName);
+        _writer = writer;
+        _animationName = animationName;
+        _complete = _ => { };
+    }
+
     /// <summary>The writer the frames go to: the one given, or the one the sink made when it began.</summary>
     /// <exception cref="InvalidOperationException">The sink makes its writer and has not begun.</exception>
     public GltfStreamWriter Writer => _writer ?? throw new InvalidOperationException("Begin was not called.");
 
     /// <inheritdoc/>
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
-    /// <exception cref="ArgumentException">The skeleton has another channel count than the writer's, or the frame time is not the writer's.</exception>
+    /// <exception cref="ArgumentException">The skeleton has another channel count than the writer's, or the frame time is not the writer's; for one take of several, the skeleton's names, hierarchy or channels are not the writer's.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
     {
         ArgumentNullException.ThrowIfNull(skeleton);
         ArgumentNullException.ThrowIfNull(sourceName);
         _writer ??= new GltfStreamWriter(skeleton, frameTime, sourceName, _options);
+        if (_animationName is not null)
+        {
+            _writer.BeginAnimation(_animationName, frameTime, ReferenceEquals(skeleton, _writer.Skeleton) ? null : skeleton);
+        }
+
         if (skeleton.ChannelCount != Writer.Skeleton.ChannelCount)
         {
             throw new ArgumentException($"The source's frames hold {skeleton.ChannelCount} channel values and the writer's {Writer.Skeleton.ChannelCount}: make the writer for the source's skeleton.", nameof(skeleton));

@@ -30,9 +30,9 @@ public sealed class GltfStreamWriter : IDisposable
     private const uint BinChunk = 0x004E4942;
     private static readonly GltfWriteOptions s_defaultOptions = new();
 
-    private readonly GltfKeys _keys;
+    private readonly GltfKeyStore _store = new();
+    private readonly List<GltfClip> _clips = [];
     private readonly string _sourceName;
-    private readonly double _frameTime;
     private readonly long _meshBytes;
     private bool _completed;
     private bool _disposed;
@@ -55,18 +55,10 @@ public sealed class GltfStreamWriter : IDisposable
 
         Options = options ?? s_defaultOptions;
         Skeleton = skeleton;
-        _frameTime = frameTime;
         _sourceName = sourceName;
-        foreach (BvhJoint joint in skeleton.Joints)
-        {
-            if (!IsFloat(joint.Offset))
-            {
-                throw new ArgumentException($"{sourceName}: joint '{BvhText.EscapeControls(joint.UniqueName)}': an OFFSET does not fit glTF's float32 (its magnitude exceeds 3.4e38)");
-            }
-        }
-
-        _meshBytes = new GltfPlan(skeleton, 0, frameTime, sourceName, Options).BufferLength;
-        _keys = new GltfKeys(skeleton, Options.TranslationMode, frameTime, sourceName, _meshBytes);
+        CheckOffsets(skeleton, sourceName);
+        _meshBytes = new GltfPlan(skeleton, [], sourceName, Options).BufferLength;
+        _clips.Add(new GltfClip(Options.AnimationName ?? GltfJson.SourceStem(sourceName), frameTime, skeleton, new GltfKeys(skeleton, Options.TranslationMode, frameTime, sourceName, _meshBytes, _store)));
     }
 
     /// <summary>The hierarchy written.</summary>
@@ -75,15 +67,23 @@ public sealed class GltfStreamWriter : IDisposable
     /// <summary>The container and content.</summary>
     public GltfWriteOptions Options { get; }
 
-    /// <summary>Seconds per frame: frame <c>f</c> taken (0-based, in the order taken) has key time <c>f * FrameTime</c>.</summary>
-    public double FrameTime => _frameTime;
+    /// <summary>The current animation's seconds per frame: its frame <c>f</c> (0-based, in the order taken) has key time <c>f * FrameTime</c>.</summary>
+    public double FrameTime => Current.FrameTime;
 
-    /// <summary>The frames taken so far.</summary>
-    public int FrameCount => _keys.FrameCount;
+    /// <summary>The frames the current animation has taken so far.</summary>
+    public int FrameCount => Current.Keys.FrameCount;
 
-    /// <summary>The most frames this skeleton's glTF can hold: its buffer's lengths are 32-bit (about 4 GiB, less the bone mesh).</summary>
+    /// <summary>The current animation's name: <see cref="GltfWriteOptions.AnimationName"/> or the source's for the first, else the one <see cref="BeginAnimation"/> gave.</summary>
+    public string AnimationName => Current.Name;
+
+    /// <summary>The animations begun: 1, plus one per <see cref="BeginAnimation"/> that followed frames (one begun without frames is replaced by the next).</summary>
+    public int AnimationCount => _clips.Count;
+
+    /// <summary>The most frames the current animation can still take: the buffer's lengths are 32-bit (about 4 GiB, less the bone mesh and the animations before it).</summary>
     /// <remarks>Check a take's frame count against it before its frames are read; <see cref="WriteFrame"/> refuses frame <c>MaxFrames</c>.</remarks>
-    public int MaxFrames => _keys.MaxFrames;
+    public int MaxFrames => Current.Keys.MaxFrames;
+
+    private GltfClip Current => _clips[^1];
 
     /// <summary>
     /// The length in bytes of the buffer a <c>Complete</c> overload would write now, for the frames taken so far: the
@@ -91,7 +91,7 @@ public sealed class GltfStreamWriter : IDisposable
     /// channels): glTF allows no empty buffer, so the file then has none (no <c>buffers</c>, no GLB BIN chunk), nothing is
     /// written to <see cref="Complete(Stream, Stream, string)"/>'s buffer stream and <see cref="CompleteFile"/> writes no <c>.bin</c>.
     /// </summary>
-    public long BufferLength => _meshBytes + (_keys.FrameCount > 0 && _keys.FloatsPerFrame > 0 ? 4L * _keys.FrameCount * (1L + _keys.FloatsPerFrame) : 0L);
+    public long BufferLength => Plan().BufferLength;
 
     /// <summary>Takes the next frame's channel values, frame <see cref="FrameCount"/>.</summary>
     /// <param name="channels">The frame's values, <see cref="BvhSkeleton.ChannelCount"/> of them in CHANNELS order (as <see cref="BvhData.GetFrame(int)"/> and <see cref="BvhReader.ReadFrame(Span{double})"/> give them).</param>
@@ -109,7 +109,72 @@ public sealed class GltfStreamWriter : IDisposable
             throw new ArgumentException($"A frame holds {Skeleton.ChannelCount} channel values, not {channels.Length}.", nameof(channels));
         }
 
-        _keys.Add(channels);
+        Current.Keys.Add(channels);
+    }
+
+    /// <summary>
+    /// Ends the current animation and begins another, for another take of the same skeleton: the frames written next are
+    /// its frames 0, 1, 2... at key times <c>f * frameTime</c>. One file then holds one animation per take (an engine
+    /// imports them as clips of one rig).
+    /// </summary>
+    /// <remarks>
+    /// <para>
+    /// The nodes stay the writer's <see cref="Skeleton"/>. The take's skeleton must have its names, hierarchy and channels;
+    /// its OFFSETs may differ: then every animation also sets the translation of each node whose OFFSET differs (and that
+    /// has no position channels) to its own take's, one key at 0 s, so that each animation poses the nodes exactly as its
+    /// take does whichever played before.
+    /// </para>
+    /// <para>
+    /// A name already given gets <c>~2</c>, <c>~3</c>... (<c>walk</c>, <c>walk~2</c>). When the current animation has no
+    /// frames, it is replaced: so a caller may begin an animation before every take, the first included. An animation
+    /// with no frames is not written (glTF has no empty animation).
+    /// </para>
+    /// </remarks>
+    /// <param name="name">The animation's name, for example the take's file name without folder and extension.</param>
+    /// <param name="frameTime">Its seconds per frame, finite and not negative (0 only for a single frame).</param>
+    /// <param name="skeleton">The take's skeleton: <see cref="Skeleton"/>'s names, hierarchy and channels, its own OFFSETs; null for <see cref="Skeleton"/> itself.</param>
+    /// <returns>The name given: <paramref name="name"/>, or with <c>~N</c> when that name is taken.</returns>
+    /// <exception cref="ArgumentNullException"><paramref name="name"/> is null.</exception>
+    /// <exception cref="ArgumentException">The name is empty; the frame time is negative or not finite; the skeleton's names, hierarchy or channels differ (the message says where), or an OFFSET does not fit float32.</exception>
+    /// <exception cref="InvalidOperationException">The writer has completed.</exception>
+    public string BeginAnimation(string name, double frameTime, BvhSkeleton? skeleton = null)
+    {
+        ArgumentException.ThrowIfNullOrEmpty(name);
+        ThrowIfDone();
+        if (!double.IsFinite(frameTime) || frameTime < 0.0)
+        {
+            throw new ArgumentException("The frame time must be a finite, non-negative number of seconds.", nameof(frameTime));
+        }
+
+        skeleton ??= Skeleton;
+        if (!ReferenceEquals(skeleton, Skeleton))
+        {
+            if (TakeMatch.Difference(Skeleton, skeleton, "the writer's skeleton") is string difference)
+            {
+                throw new ArgumentException($"The take's skeleton does not match the writer's: {difference}.", nameof(skeleton));
+            }
+
+            CheckOffsets(skeleton, name);
+        }
+
+        if (Current.Keys.FrameCount == 0)
+        {
+            _clips.RemoveAt(_clips.Count - 1);
+        }
+        else
+        {
+            Current.Keys.Seal();
+        }
+
+        string unique = name;
+        for (int n = 2; _clips.Any(c => c.Name == unique); n++)
+        {
+            unique = FormattableString.Invariant($"{name}~{n}");
+        }
+
+        long used = _meshBytes + _clips.Sum(c => 4L * c.Keys.FrameCount * (1L + c.Keys.FloatsPerFrame));
+        _clips.Add(new GltfClip(unique, frameTime, skeleton, new GltfKeys(skeleton, Options.TranslationMode, frameTime, unique, used, _store)));
+        return unique;
     }
 
     /// <summary>Writes the glTF, binary (<c>.glb</c>) or with an embedded buffer (<c>.gltf</c>) as <see cref="GltfWriteOptions.Format"/> says, then flushes the stream; it is not closed.</summary>
@@ -167,9 +232,9 @@ public sealed class GltfStreamWriter : IDisposable
 
         _completed = true;
         GltfPlan plan = Plan();
-        GltfJson.Write(json, plan, Options, bufferUri);
+        GltfJson.Write(json, plan, bufferUri);
         json.Flush();
-        GltfBody.Write(buffer, plan, _frameTime, _keys);
+        GltfBody.Write(buffer, plan);
         buffer.Flush();
     }
 
@@ -219,10 +284,21 @@ public sealed class GltfStreamWriter : IDisposable
     public void Dispose()
     {
         _disposed = true;
-        _keys.Dispose();
+        _store.Dispose();
     }
 
-    private GltfPlan Plan() => new(Skeleton, _keys.FrameCount, _frameTime, _sourceName, Options);
+    private GltfPlan Plan() => new(Skeleton, _clips, _sourceName, Options);
+
+    private static void CheckOffsets(BvhSkeleton skeleton, string sourceName)
+    {
+        foreach (BvhJoint joint in skeleton.Joints)
+        {
+            if (!IsFloat(joint.Offset))
+            {
+                throw new ArgumentException($"{sourceName}: joint '{BvhText.EscapeControls(joint.UniqueName)}': an OFFSET does not fit glTF's float32 (its magnitude exceeds 3.4e38)");
+            }
+        }
+    }
 
     private void ThrowIfDone()
     {
@@ -239,7 +315,7 @@ public sealed class GltfStreamWriter : IDisposable
     {
         // The JSON is written twice, to nowhere for its length (the header needs it) and then to the output: a large
         // skeleton's JSON (30 MB for 60,000 joints) is never held.
-        long jsonBytes = GltfJson.Length(plan, Options);
+        long jsonBytes = GltfJson.Length(plan);
         long jsonLength = (jsonBytes + 3) & ~3L;
         long total = 12 + 8 + jsonLength + (plan.BufferLength > 0 ? 8 + plan.BufferLength : 0);
         if (total > uint.MaxValue)
@@ -254,7 +330,7 @@ public sealed class GltfStreamWriter : IDisposable
         BinaryPrimitives.WriteUInt32LittleEndian(header[12..], (uint)jsonLength);
         BinaryPrimitives.WriteUInt32LittleEndian(header[16..], JsonChunk);
         output.Write(header);
-        GltfJson.Write(output, plan, Options, uri: null);
+        GltfJson.Write(output, plan, uri: null);
         for (long i = jsonBytes; i < jsonLength; i++)
         {
             output.WriteByte((byte)' ');
@@ -268,15 +344,15 @@ public sealed class GltfStreamWriter : IDisposable
         BinaryPrimitives.WriteUInt32LittleEndian(header, (uint)plan.BufferLength);
         BinaryPrimitives.WriteUInt32LittleEndian(header[4..], BinChunk);
         output.Write(header[..8]);
-        GltfBody.Write(output, plan, _frameTime, _keys);
+        GltfBody.Write(output, plan);
     }
 
     private void WriteEmbedded(Stream output, GltfPlan plan) =>
-        GltfJson.Write(output, plan, Options, uri: null, embed: stream =>
+        GltfJson.Write(output, plan, uri: null, embed: stream =>
         {
             stream.Write("data:application/octet-stream;base64,"u8);
             var base64 = new Base64WriteStream(stream);
-            GltfBody.Write(base64, plan, _frameTime, _keys);
+            GltfBody.Write(base64, plan);
             base64.Complete();
         });
 }

@@ -43,6 +43,6 @@ public sealed class GltfWriteOptions : IFrameOutput
     /// <summary>Creates a <see cref="GltfFrameSink"/> writing a binary or embedded-buffer glTF to <paramref name="destination"/> with these options, so that <see cref="FrameWriter"/> writes any source as glTF.</summary>
     /// <param name="destination">The stream written to, once the last frame is in; flushed, never closed.</param>
     /// <returns>A new sink.</returns>
-    /// <exception cref="ArgumentException">The format is <see cref="GltfFormat.SeparateBuffer"/>, which needs a second stream (<see cref="GltfWriter.WriteFile"/> writes it).</exception>
+    /// <exception cref="ArgumentException">The format is <see cref="GltfFormat.SeparateBuffer"/>, which needs a second stream (<see cref="GltfWriter.WriteFile(BvhData, string, GltfWriteOptions?)"/> writes it).</exception>
     public IFrameSink CreateSink(Stream destination) => new GltfFrameSink(destination, this);
 }

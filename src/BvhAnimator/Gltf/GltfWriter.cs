@@ -1,3 +1,5 @@
+using BvhAnimator.Internal;
+
 namespace BvhAnimator.Gltf;
 
 /// <summary>Writes a take as glTF 2.0: a node per joint and End Site, one animation, and a bone mesh skinned to the joints.</summary>
@@ -112,6 +114,101 @@ public static class GltfWriter
     {
         ArgumentException.ThrowIfNullOrEmpty(path);
         Write(data, options, writer => writer.CompleteFile(path));
+    }
+
+    /// <summary>
+    /// Writes several takes of one skeleton as one binary (<c>.glb</c>) or embedded-buffer (<c>.gltf</c>) glTF: the first
+    /// take's nodes and bone mesh, and one animation per take, named after its source (its file name without folder and
+    /// extension, <c>~2</c>, <c>~3</c>... for a name already given), so that an engine imports one rig with many clips.
+    /// </summary>
+    /// <remarks>
+    /// <para>
+    /// Each take's frames are streamed into its animation as it comes from the sequence, at key times
+    /// <c>f * FrameTime</c> of its own frame time (rates may differ); the file is written after the last. Every take must
+    /// have the first's names, hierarchy and channels (<see cref="BvhEdit.FindDifference"/>). Its OFFSETs may differ: a
+    /// node whose OFFSET differs then gets a one-key translation in every animation, so that each animation evaluates to
+    /// its own take's <see cref="ForwardKinematics.ComputePositions(ReadOnlySpan{double}, Span{Vector3d})"/> (to float32)
+    /// whichever played before. A take without frames makes no animation. <see cref="GltfWriteOptions.AnimationName"/> is
+    /// not used.
+    /// </para>
+    /// <para>
+    /// The sources belong to the caller. A sequence that opens each file as it is asked for, and disposes it when the next
+    /// is asked for, holds one file open at a time:
+    /// <c>IEnumerable&lt;FrameSource&gt; Takes(string[] paths) { foreach (string p in paths) { using var reader = BvhReader.OpenFile(p); yield return FrameSource.FromReader(reader); } }</c>.
+    /// </para>
+    /// </remarks>
+    /// <param name="takes">The takes, in the order of their animations; at least one.</param>
+    /// <param name="destination">A writable stream, written from its current position, forward only, after the last take.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null. Not <see cref="GltfFormat.SeparateBuffer"/>.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="takes"/>, a take or <paramref name="destination"/> is null.</exception>
+    /// <exception cref="ArgumentException">
+    /// There is no take; a take's names, hierarchy or channels differ from the first's (the message names the take, the
+    /// first and the difference); the stream is not writable or the format is <see cref="GltfFormat.SeparateBuffer"/>;
+    /// the takes do not fit one glTF (as for <see cref="Write(BvhData, Stream, GltfWriteOptions?)"/>). Nothing has been written then.
+    /// </exception>
+    /// <exception cref="IOException">The stream fails.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite. Nothing has been written then.</exception>
+    public static void Write(IEnumerable<FrameSource> takes, Stream destination, GltfWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(takes);
+        ArgumentNullException.ThrowIfNull(destination);
+        if (!destination.CanWrite)
+        {
+            throw new ArgumentException("The stream is not writable.", nameof(destination));
+        }
+
+        if (options?.Format == GltfFormat.SeparateBuffer)
+        {
+            throw new ArgumentException("A separate buffer needs a second stream: use WriteFile.", nameof(options));
+        }
+
+        Write(takes, options, writer => writer.Complete(destination));
+    }
+
+    /// <summary>
+    /// Writes several takes of one skeleton as one glTF file, atomically, as <see cref="Write(IEnumerable{FrameSource}, Stream, GltfWriteOptions?)"/>
+    /// lays it out; with <see cref="GltfFormat.SeparateBuffer"/> the buffer goes to <c>Path.ChangeExtension(path, ".bin")</c>.
+    /// </summary>
+    /// <param name="takes">The takes, in the order of their animations; at least one.</param>
+    /// <param name="path">The file; an existing one is replaced. Its folder must exist.</param>
+    /// <param name="options">The container and content; binary, replace, with a bone mesh when null.</param>
+    /// <exception cref="ArgumentNullException"><paramref name="takes"/>, a take or <paramref name="path"/> is null.</exception>
+    /// <exception cref="ArgumentException">The path is empty; there is no take; a take's hierarchy differs from the first's; the takes do not fit one glTF.</exception>
+    /// <exception cref="IOException">The file cannot be written or replaced.</exception>
+    /// <exception cref="UnauthorizedAccessException">The file or its folder may not be written.</exception>
+    /// <exception cref="BvhOverflowException">A local translation is not finite. Nothing has been written then.</exception>
+    public static void WriteFile(IEnumerable<FrameSource> takes, string path, GltfWriteOptions? options = null)
+    {
+        ArgumentNullException.ThrowIfNull(takes);
+        ArgumentException.ThrowIfNullOrEmpty(path);
+        Write(takes, options, writer => writer.CompleteFile(path));
+    }
+
+    private static void Write(IEnumerable<FrameSource> takes, GltfWriteOptions? options, Action<GltfStreamWriter> complete)
+    {
+        GltfStreamWriter? writer = null;
+        FrameSource? first = null;
+        try
+        {
+            foreach (FrameSource take in takes)
+            {
+                ArgumentNullException.ThrowIfNull(take, nameof(takes));
+                first ??= take;
+                writer ??= new GltfStreamWriter(take.Skeleton, take.FrameTime, take.SourceName, options);
+                if (!ReferenceEquals(take, first) && BvhEdit.FindDifference(first.Skeleton, take.Skeleton, first.SourceName) is string difference)
+                {
+                    throw new ArgumentException($"{take.SourceName}: does not match {first.SourceName}: {difference}", nameof(takes));
+                }
+
+                FramePipeline.Run(take, new GltfFrameSink(writer, GltfJson.SourceStem(take.SourceName)), threads: 1);
+            }
+
+            complete(writer ?? throw new ArgumentException("There are no takes: one glTF of several takes needs at least one.", nameof(takes)));
+        }
+        finally
+        {
+            writer?.Dispose();
+        }
     }
 
     /// <summary>Writes every frame of <paramref name="data"/> through a <see cref="GltfFrameSink"/>, then the file through <paramref name="complete"/>.</summary>

@@ -6,7 +6,8 @@ namespace BvhAnimator.Tests;
 /// <summary>
 /// A minimal glTF 2.0 reader for the tests, independent of the writer: parses a GLB or a .gltf (data URI or side
 /// file), reads float accessors, samples the animation (LINEAR: lerp of translations, slerp of rotations) and
-/// evaluates every node's world transform in double precision from the float32 data.
+/// evaluates every node's world transform in double precision from the float32 data. One animation is read: the first,
+/// or the one asked for.
 /// </summary>
 internal sealed class GltfTestReader
 {
@@ -14,7 +15,7 @@ internal sealed class GltfTestReader
     private readonly int[] _parents;
     private readonly List<(int Node, string Path, float[] Times, float[] Values)> _channels = [];
 
-    private GltfTestReader(JsonElement root, byte[] buffer)
+    private GltfTestReader(JsonElement root, byte[] buffer, int animationIndex)
     {
         Root = root;
         _buffer = buffer;
@@ -43,7 +44,8 @@ internal sealed class GltfTestReader
 
         if (root.TryGetProperty("animations", out JsonElement animations))
         {
-            JsonElement animation = animations[0];
+            AnimationNames = [.. animations.EnumerateArray().Select(a => a.GetProperty("name").GetString()!)];
+            JsonElement animation = animations[animationIndex];
             JsonElement samplers = animation.GetProperty("samplers");
             foreach (JsonElement channel in animation.GetProperty("channels").EnumerateArray())
             {
@@ -55,6 +57,9 @@ internal sealed class GltfTestReader
             }
         }
     }
+
+    /// <summary>Every animation's name, in order.</summary>
+    public string[] AnimationNames { get; } = [];
 
     /// <summary>The JSON document.</summary>
     public JsonElement Root { get; }
@@ -76,10 +81,10 @@ internal sealed class GltfTestReader
     public IReadOnlyList<(int Node, string Path, float[] Times, float[] Values)> Channels => _channels;
 
     /// <summary>Reads a .glb or a .gltf file (its buffer from a data URI or a file beside it).</summary>
-    public static GltfTestReader Load(string path) => Parse(File.ReadAllBytes(path), Path.GetDirectoryName(Path.GetFullPath(path))!);
+    public static GltfTestReader Load(string path, int animation = 0) => Parse(File.ReadAllBytes(path), Path.GetDirectoryName(Path.GetFullPath(path))!, animation);
 
     /// <summary>Parses GLB or JSON glTF bytes; a side buffer's URI is resolved in <paramref name="folder"/>.</summary>
-    public static GltfTestReader Parse(byte[] bytes, string? folder = null)
+    public static GltfTestReader Parse(byte[] bytes, string? folder = null, int animation = 0)
     {
         if (bytes.Length >= 12 && BinaryPrimitives.ReadUInt32LittleEndian(bytes) == 0x46546C67)
         {
@@ -92,20 +97,20 @@ internal sealed class GltfTestReader
             if (bytes.Length == bin)
             {
                 Assert.False(JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement.TryGetProperty("buffers", out _), "a buffer without a BIN chunk");
-                return new GltfTestReader(JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement, []);
+                return new GltfTestReader(JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement, [], animation);
             }
 
             int binLength = (int)BinaryPrimitives.ReadUInt32LittleEndian(bytes.AsSpan(bin));
             Assert.Equal(0x004E4942u, BinaryPrimitives.ReadUInt32LittleEndian(bytes.AsSpan(bin + 4)));
             Assert.Equal(bytes.Length, bin + 8 + binLength);
             JsonElement json = JsonDocument.Parse(bytes.AsMemory(20, jsonLength)).RootElement;
-            return new GltfTestReader(json, bytes.AsSpan(bin + 8, binLength).ToArray());
+            return new GltfTestReader(json, bytes.AsSpan(bin + 8, binLength).ToArray(), animation);
         }
 
         JsonElement root = JsonDocument.Parse(bytes).RootElement;
         if (!root.TryGetProperty("buffers", out _))
         {
-            return new GltfTestReader(root, []);
+            return new GltfTestReader(root, [], animation);
         }
 
         string uri = root.GetProperty("buffers")[0].GetProperty("uri").GetString()!;
@@ -114,7 +119,7 @@ internal sealed class GltfTestReader
             ? Convert.FromBase64String(uri[prefix.Length..])
             : File.ReadAllBytes(Path.Combine(folder ?? throw new InvalidOperationException("a side buffer needs a folder"), Uri.UnescapeDataString(uri)));
         Assert.Equal(root.GetProperty("buffers")[0].GetProperty("byteLength").GetInt64(), buffer.Length);
-        return new GltfTestReader(root, buffer);
+        return new GltfTestReader(root, buffer, animation);
     }
 
     /// <summary>An accessor of floats (or unsigned shorts, widened), all its components in order.</summary>

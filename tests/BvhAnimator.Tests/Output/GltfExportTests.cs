@@ -342,10 +342,10 @@ public sealed class GltfExportTests
     {
         BvhData pirouette = BvhParser.ParseFile(TestPaths.DataFile("threejs_pirouette.bvh"));
         long keyBytes = pirouette.Skeleton.Joints.Sum(j => (j.HasRotationChannels ? 16L : 0L) + (j.HasPositionChannels ? 12L : 0L));
-        int repeats = (int)((3 * GltfKeys.MemoryLimit / (keyBytes * pirouette.FrameCount)) + 1);
+        int repeats = (int)((3 * GltfKeyStore.MemoryLimit / (keyBytes * pirouette.FrameCount)) + 1);
         double[] motion = [.. Enumerable.Repeat(pirouette.Motion.ToArray(), repeats).SelectMany(m => m)];
         var data = new BvhData(pirouette.Skeleton, pirouette.FrameCount * repeats, pirouette.FrameTime, motion, "long.bvh");
-        Assert.True(keyBytes * data.FrameCount > 2 * GltfKeys.MemoryLimit, "the keys must outgrow the blocks kept in memory");
+        Assert.True(keyBytes * data.FrameCount > 2 * GltfKeyStore.MemoryLimit, "the keys must outgrow the blocks kept in memory");
 
         GltfTestReader gltf = CheckPositions(data, BvhTranslationMode.Replace);
 

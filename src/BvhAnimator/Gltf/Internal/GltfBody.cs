@@ -5,7 +5,7 @@ namespace BvhAnimator.Internal;
 
 /// <summary>
 /// Writes the glTF buffer a <see cref="GltfPlan"/> lays out, front to back, without holding it: the meshes, the
-/// frame times, then each target's keys over all frames as <see cref="GltfKeys"/> gives them back.
+/// frame times, then per animation its times, each target's keys over all frames as <see cref="GltfKeys"/> gives them back, and its constant translations.
 /// </summary>
 internal sealed class GltfBody
 {
@@ -16,8 +16,8 @@ internal sealed class GltfBody
 
     private GltfBody(Stream output) => _output = output;
 
-    /// <summary>Writes the whole buffer, <see cref="GltfPlan.BufferLength"/> bytes, for the frames <paramref name="keys"/> holds.</summary>
-    public static void Write(Stream output, GltfPlan plan, double frameTime, GltfKeys keys)
+    /// <summary>Writes the whole buffer, <see cref="GltfPlan.BufferLength"/> bytes, for the frames each animation's keys hold.</summary>
+    public static void Write(Stream output, GltfPlan plan)
     {
         var body = new GltfBody(output);
         foreach (GltfSkinnedMesh mesh in plan.Meshes)
@@ -25,14 +25,27 @@ internal sealed class GltfBody
             body.WriteMesh(mesh.Mesh);
         }
 
-        if (plan.TimeInput >= 0)
+        if (plan.ConstantTime >= 0)
         {
-            for (int f = 0; f < keys.FrameCount; f++)
+            body.Float(0f);
+        }
+
+        foreach (GltfPlan.Animation animation in plan.Animations)
+        {
+            GltfClip clip = animation.Clip;
+            for (int f = 0; f < clip.Keys.FrameCount; f++)
             {
-                body.Float((float)(f * frameTime));
+                body.Float((float)(f * clip.FrameTime));
             }
 
-            keys.WriteTo(body);
+            clip.Keys.WriteTo(body);
+            foreach (int node in plan.Constants)
+            {
+                Vector3d offset = clip.Skeleton.Joints[node].Offset;
+                body.Float((float)offset.X);
+                body.Float((float)offset.Y);
+                body.Float((float)offset.Z);
+            }
         }
 
         body.Flush();

@@ -1,5 +1,4 @@
 using System.Text.Json;
-using BvhAnimator.Gltf;
 
 namespace BvhAnimator.Internal;
 
@@ -7,10 +6,10 @@ namespace BvhAnimator.Internal;
 internal static class GltfJson
 {
     /// <summary>The length in bytes of the document <see cref="Write"/> writes for a GLB (no URI), found by writing it to nowhere.</summary>
-    public static long Length(GltfPlan plan, GltfWriteOptions options)
+    public static long Length(GltfPlan plan)
     {
         var counter = new CountingStream();
-        Write(counter, plan, options, uri: null);
+        Write(counter, plan, uri: null);
         return counter.Count;
     }
 
@@ -24,7 +23,7 @@ internal static class GltfJson
     /// glTF forbids empty arrays and a buffer of 0 bytes: a plan without blocks (no bone mesh, no animation) has no
     /// <c>accessors</c>, <c>bufferViews</c> nor <c>buffers</c>, and then no URI is written.
     /// </remarks>
-    public static void Write(Stream output, GltfPlan plan, GltfWriteOptions options, string? uri, Action<Stream>? embed = null)
+    public static void Write(Stream output, GltfPlan plan, string? uri, Action<Stream>? embed = null)
     {
         using var json = new Utf8JsonWriter(output, new JsonWriterOptions { Indented = false, SkipValidation = false });
         json.WriteStartObject();
@@ -36,7 +35,7 @@ internal static class GltfJson
         WriteScene(json, plan);
         WriteNodes(json, plan);
         WriteMeshes(json, plan);
-        WriteAnimation(json, plan, options);
+        WriteAnimations(json, plan);
         WriteAccessors(json, plan);
         if (plan.BufferLength > 0)
         {
@@ -192,45 +191,72 @@ internal static class GltfJson
         json.WriteEndArray();
     }
 
-    /// <summary>One animation: per animated node a LINEAR rotation sampler and/or translation sampler, all on the frame times.</summary>
-    private static void WriteAnimation(Utf8JsonWriter json, GltfPlan plan, GltfWriteOptions options)
+    /// <summary>
+    /// One animation per take with frames: per animated node a LINEAR rotation sampler and/or translation sampler on its
+    /// frame times, then per constant node a translation sampler of one key (the take's OFFSET) at 0 s.
+    /// </summary>
+    private static void WriteAnimations(Utf8JsonWriter json, GltfPlan plan)
     {
-        if (plan.TimeInput < 0)
+        if (plan.Animations.Count == 0)
         {
             return;
         }
 
         json.WriteStartArray("animations");
+        foreach (GltfPlan.Animation animation in plan.Animations)
+        {
+            json.WriteStartObject();
+            json.WriteString("name", animation.Clip.Name);
+            json.WriteStartArray("samplers");
+            foreach (int output in animation.TargetOutputs)
+            {
+                WriteSampler(json, animation.TimeInput, output);
+            }
+
+            foreach (int output in animation.ConstantOutputs)
+            {
+                WriteSampler(json, plan.ConstantTime, output);
+            }
+
+            json.WriteEndArray();
+            json.WriteStartArray("channels");
+            for (int s = 0; s < plan.Targets.Length; s++)
+            {
+                WriteChannel(json, s, plan.Targets[s].Node, plan.Targets[s].Path);
+            }
+
+            for (int c = 0; c < plan.Constants.Length; c++)
+            {
+                WriteChannel(json, plan.Targets.Length + c, plan.Constants[c], "translation");
+            }
+
+            json.WriteEndArray();
+            json.WriteEndObject();
+        }
+
+        json.WriteEndArray();
+    }
+
+    private static void WriteSampler(Utf8JsonWriter json, int input, int output)
+    {
         json.WriteStartObject();
-        json.WriteString("name", options.AnimationName ?? SourceStem(plan.SourceName));
-        json.WriteStartArray("samplers");
-        foreach (int output in plan.TargetOutputs)
-        {
-            json.WriteStartObject();
-            json.WriteNumber("input", plan.TimeInput);
-            json.WriteString("interpolation", "LINEAR");
-            json.WriteNumber("output", output);
-            json.WriteEndObject();
-            Drain(json);
-        }
-
-        json.WriteEndArray();
-        json.WriteStartArray("channels");
-        for (int s = 0; s < plan.Targets.Length; s++)
-        {
-            json.WriteStartObject();
-            json.WriteNumber("sampler", s);
-            json.WriteStartObject("target");
-            json.WriteNumber("node", plan.Targets[s].Node);
-            json.WriteString("path", plan.Targets[s].Path);
-            json.WriteEndObject();
-            json.WriteEndObject();
-            Drain(json);
-        }
-
-        json.WriteEndArray();
+        json.WriteNumber("input", input);
+        json.WriteString("interpolation", "LINEAR");
+        json.WriteNumber("output", output);
         json.WriteEndObject();
-        json.WriteEndArray();
+        Drain(json);
+    }
+
+    private static void WriteChannel(Utf8JsonWriter json, int sampler, int node, string path)
+    {
+        json.WriteStartObject();
+        json.WriteNumber("sampler", sampler);
+        json.WriteStartObject("target");
+        json.WriteNumber("node", node);
+        json.WriteString("path", path);
+        json.WriteEndObject();
+        json.WriteEndObject();
+        Drain(json);
     }
 
     /// <summary>The accessors, and one buffer view per accessor at the same index.</summary>

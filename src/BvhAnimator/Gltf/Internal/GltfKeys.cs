@@ -1,30 +1,26 @@
-using System.Buffers.Binary;
-using System.Runtime.InteropServices;
-
 namespace BvhAnimator.Internal;
 
 /// <summary>
-/// Every animated joint's glTF keys, taken one frame at a time and given back output by output (each output's keys over
+/// One animation's glTF keys, taken one frame at a time and given back output by output (each output's keys over
 /// all frames, contiguous, as the buffer lays them out), in bounded memory whatever the length of the take.
 /// </summary>
 /// <remarks>
 /// <para>
 /// Frames are gathered in blocks of <see cref="FramesPerBlock"/>; within a block each output's keys are contiguous, so an
-/// output over the whole take is its segment of every block in turn. The first blocks stay in memory (up to
-/// <see cref="MemoryLimit"/> bytes, so short takes never touch the disk); later ones go to a <see cref="SpillFile"/>.
+/// output over the whole take is its segment of every block in turn. Full blocks go to the writer's
+/// <see cref="GltfKeyStore"/> (memory first, then a temporary file); <see cref="Seal"/> stores the last, partial one
+/// trimmed to its frames, so that an animation that is over holds no block of its own.
 /// </para>
 /// <para>
-/// A joint's local rotation and translation depend only on its own channels. Rotations are made sign-continuous: a key
-/// whose dot product with the joint's previous key is negative is negated (the same rotation), so that LINEAR (slerp)
-/// interpolation takes the short way. Each key is checked as it comes: a translation beyond float32, or a frame whose
-/// float32 time is not after the previous one's, is refused before anything is written.
+/// A joint's local rotation and translation depend only on its own channels (and, for a translation, its OFFSET in the
+/// animation's own skeleton). Rotations are made sign-continuous: a key whose dot product with the joint's previous key
+/// is negative is negated (the same rotation), so that LINEAR (slerp) interpolation takes the short way. Each key is
+/// checked as it comes: a translation beyond float32, or a frame whose float32 time is not after the previous one's, is
+/// refused before anything is written.
 /// </para>
 /// </remarks>
-internal sealed class GltfKeys : IDisposable
+internal sealed class GltfKeys
 {
-    /// <summary>The bytes of blocks kept in memory before the rest go to a temporary file.</summary>
-    public const long MemoryLimit = 8L << 20;
-
     private const int BlockBytes = 1 << 20;
 
     private readonly ForwardKinematics _kinematics;
@@ -35,14 +31,20 @@ internal sealed class GltfKeys : IDisposable
     private readonly int[] _start;
     private readonly Quaterniond[] _previous;
     private readonly long _fixedBytes;
-    private readonly List<float[]> _memory = [];
-    private SpillFile? _spill;
-    private int _spilledBlocks;
+    private readonly GltfKeyStore _store;
+    private readonly List<Block> _blocks = [];
     private float[] _current;
     private int _inCurrent;
 
-    public GltfKeys(BvhSkeleton skeleton, BvhTranslationMode mode, double frameTime, string sourceName, long fixedBytes)
+    /// <param name="skeleton">The animation's skeleton: the writer's layout, its own OFFSETs.</param>
+    /// <param name="mode">How position channels combine with OFFSETs.</param>
+    /// <param name="frameTime">Seconds per frame.</param>
+    /// <param name="sourceName">The take's name, for messages.</param>
+    /// <param name="fixedBytes">The buffer's bytes before this animation's (the meshes, the animations before it).</param>
+    /// <param name="store">Where full blocks are kept.</param>
+    public GltfKeys(BvhSkeleton skeleton, BvhTranslationMode mode, double frameTime, string sourceName, long fixedBytes, GltfKeyStore store)
     {
+        _store = store;
         _skeleton = skeleton;
         _kinematics = new ForwardKinematics(skeleton, mode);
         _frameTime = frameTime;
@@ -83,6 +85,11 @@ internal sealed class GltfKeys : IDisposable
     /// <exception cref="ArgumentException">The frame's time or a translation does not fit glTF, or the buffer would grow too long.</exception>
     public void Add(ReadOnlySpan<double> frame)
     {
+        if (IsSealed)
+        {
+            throw new InvalidOperationException("The animation is over.");
+        }
+
         int f = FrameCount;
         if (!float.IsFinite((float)(f * _frameTime)))
         {
@@ -137,65 +144,80 @@ internal sealed class GltfKeys : IDisposable
         }
     }
 
-    /// <summary>Writes each output's keys over all frames, output after output, to <paramref name="body"/>.</summary>
-    public void WriteTo(GltfBody body)
+    /// <summary>Whether <see cref="Seal"/> has been called: the animation takes no more frames.</summary>
+    public bool IsSealed { get; private set; }
+
+    /// <summary>Ends the animation: its last, partial block goes to the store trimmed to its frames.</summary>
+    public void Seal()
     {
-        int fullBlocks = _memory.Count + _spilledBlocks;
-        float[] read = _spilledBlocks > 0 ? new float[FramesPerBlock * _outputs.Max(o => o.Width)] : [];
-        for (int k = 0; k < _outputs.Length; k++)
+        if (IsSealed)
         {
-            int width = _outputs[k].Width;
-            int segment = FramesPerBlock * width;
-            for (int b = 0; b < fullBlocks; b++)
+            return;
+        }
+
+        IsSealed = true;
+        if (_inCurrent > 0)
+        {
+            float[] tail = new float[FloatsPerFrame * _inCurrent];
+            for (int k = 0; k < _outputs.Length; k++)
             {
-                if (b < _memory.Count)
-                {
-                    body.Floats(_memory[b].AsSpan(_start[k] * FramesPerBlock, segment));
-                    continue;
-                }
-
-                long blockStart = (long)(b - _memory.Count) * FramesPerBlock * FloatsPerFrame * 4;
-                Span<float> keys = read.AsSpan(0, segment);
-                _spill!.Read(blockStart + (4L * _start[k] * FramesPerBlock), MemoryMarshal.AsBytes(keys));
-                if (!BitConverter.IsLittleEndian)
-                {
-                    ReverseEndianness(keys);
-                }
-
-                body.Floats(keys);
+                int width = _outputs[k].Width;
+                _current.AsSpan(_start[k] * FramesPerBlock, _inCurrent * width).CopyTo(tail.AsSpan(_start[k] * _inCurrent));
             }
 
-            body.Floats(_current.AsSpan(_start[k] * FramesPerBlock, _inCurrent * width));
-        }
-    }
-
-    public void Dispose() => _spill?.Dispose();
-
-    private void Store()
-    {
-        if ((_memory.Count + 1L) * _current.Length * 4 <= MemoryLimit)
-        {
-            _memory.Add(_current);
-            _current = new float[_current.Length];
-        }
-        else
-        {
-            _spill ??= new SpillFile();
-            if (!BitConverter.IsLittleEndian)
-            {
-                ReverseEndianness(_current);
-            }
-
-            _spill.Write(MemoryMarshal.AsBytes(_current.AsSpan()));
-            _spilledBlocks++;
+            Keep(tail, _inCurrent, _inCurrent);
         }
 
+        _current = [];
         _inCurrent = 0;
     }
 
-    private static void ReverseEndianness(Span<float> values)
+    /// <summary>Writes each output's keys over all frames, output after output, to <paramref name="body"/>.</summary>
+    public void WriteTo(GltfBody body)
     {
-        Span<int> bits = MemoryMarshal.Cast<float, int>(values);
-        BinaryPrimitives.ReverseEndianness(bits, bits);
+        float[] read = _blocks.Any(b => b.Keys is null) ? new float[FramesPerBlock * _outputs.Max(o => o.Width)] : [];
+        for (int k = 0; k < _outputs.Length; k++)
+        {
+            int width = _outputs[k].Width;
+            foreach (Block block in _blocks)
+            {
+                int at = _start[k] * block.Capacity;
+                int count = block.Frames * width;
+                if (block.Keys is float[] keys)
+                {
+                    body.Floats(keys.AsSpan(at, count));
+                    continue;
+                }
+
+                Span<float> spilled = read.AsSpan(0, count);
+                _store.Read(block.Offset + (4L * at), spilled);
+                body.Floats(spilled);
+            }
+
+            if (_inCurrent > 0)
+            {
+                body.Floats(_current.AsSpan(_start[k] * FramesPerBlock, _inCurrent * width));
+            }
+        }
     }
+
+    private void Store()
+    {
+        Keep(_current, FramesPerBlock, FramesPerBlock);
+        _inCurrent = 0;
+    }
+
+    /// <summary>Hands a block to the store; one kept in memory is the store's now, so a new current block is made.</summary>
+    private void Keep(float[] keys, int capacity, int frames)
+    {
+        float[]? kept = _store.Keep(keys, capacity * FloatsPerFrame, out long offset);
+        _blocks.Add(new Block(kept, offset, capacity, frames));
+        if (kept is not null && !IsSealed)
+        {
+            _current = new float[_current.Length];
+        }
+    }
+
+    /// <summary>A stored block: its floats in memory, or at a byte offset of the store's file; each output's segment is <c>Capacity * width</c> floats long, the first <c>Frames</c> keys of it used.</summary>
+    private readonly record struct Block(float[]? Keys, long Offset, int Capacity, int Frames);
 }

@@ -4,9 +4,15 @@ namespace BvhAnimator.Internal;
 
 /// <summary>
 /// The layout of the one buffer, computed before anything is written: first the bone meshes and inverse bind
-/// matrices (small, held here), then the frame times, then per <see cref="GltfTarget"/> (each animated joint in
-/// HIERARCHY order, its rotation output, <c>VEC4</c> x, y, z, w, then its translation output, <c>VEC3</c>) its keys, contiguous.
+/// matrices (small, held here), then, when takes' OFFSETs differ, the one key time of the constant translations, then per
+/// animation its frame times, per <see cref="GltfTarget"/> (each animated joint in HIERARCHY order, its rotation output,
+/// <c>VEC4</c> x, y, z, w, then its translation output, <c>VEC3</c>) its keys, contiguous, and its constant translations.
 /// </summary>
+/// <remarks>
+/// A node whose OFFSET differs, in float32, between the writer's skeleton and an animation's (a take of other proportions
+/// merged in) and that has no position channels gets a <c>translation</c> channel in every animation, one key of that
+/// animation's OFFSET: so each animation poses the nodes as its own take does, whichever animation played before.
+/// </remarks>
 internal sealed class GltfPlan
 {
     public const int Float = 5126;
@@ -19,7 +25,11 @@ internal sealed class GltfPlan
     private readonly List<GltfBlock> _blocks = [];
     private long _length;
 
-    public GltfPlan(BvhSkeleton skeleton, int frames, double frameTime, string sourceName, GltfWriteOptions options)
+    /// <param name="skeleton">The writer's skeleton: the nodes.</param>
+    /// <param name="clips">The animations begun; those without frames are left out.</param>
+    /// <param name="sourceName">The source's name, for the scene's name.</param>
+    /// <param name="options">The content.</param>
+    public GltfPlan(BvhSkeleton skeleton, IReadOnlyList<GltfClip> clips, string sourceName, GltfWriteOptions options)
     {
         Skeleton = skeleton;
         SourceName = sourceName;
@@ -29,33 +39,47 @@ internal sealed class GltfPlan
         }
 
         Targets = [.. TargetsOf(skeleton)];
-        TargetOutputs = new int[Targets.Length];
-        TimeInput = -1;
-        if (frames == 0 || Targets.Length == 0)
+        GltfClip[] played = Targets.Length == 0 ? [] : [.. clips.Where(c => c.Keys.FrameCount > 0)];
+        Constants = [.. skeleton.Joints.Where(j => !j.HasPositionChannels && played.Any(c => !SameInFloat(c.Skeleton.Joints[j.Index].Offset, j.Offset))).Select(j => j.Index)];
+        ConstantTime = Constants.Length > 0 ? Add(4, null, Float, 1, "SCALAR", [0.0], [0.0]) : -1;
+        foreach (GltfClip clip in played)
         {
-            return;
-        }
+            int frames = clip.Keys.FrameCount;
+            double last = (float)((frames - 1) * clip.FrameTime);
+            int time = Add(4L * frames, null, Float, frames, "SCALAR", [0.0], [last]);
+            int[] outputs = new int[Targets.Length];
+            for (int k = 0; k < Targets.Length; k++)
+            {
+                outputs[k] = Add(4L * Targets[k].Width * frames, null, Float, frames, Targets[k].IsRotation ? "VEC4" : "VEC3", null, null);
+            }
 
-        double first = (float)0.0;
-        double last = (float)((frames - 1) * frameTime);
-        TimeInput = Add(4L * frames, null, Float, frames, "SCALAR", [first], [last]);
-        for (int k = 0; k < Targets.Length; k++)
-        {
-            TargetOutputs[k] = Add(4L * Targets[k].Width * frames, null, Float, frames, Targets[k].IsRotation ? "VEC4" : "VEC3", null, null);
+            int[] constants = new int[Constants.Length];
+            for (int k = 0; k < Constants.Length; k++)
+            {
+                constants[k] = Add(12, null, Float, 1, "VEC3", null, null);
+            }
+
+            Animations.Add(new Animation(clip, time, outputs, constants));
         }
     }
 
     /// <summary>The hierarchy: node <c>i</c> is joint <c>i</c>.</summary>
     public BvhSkeleton Skeleton { get; }
 
-    /// <summary>The source's name, for the scene and animation names.</summary>
+    /// <summary>The source's name, for the scene's name.</summary>
     public string SourceName { get; }
 
-    /// <summary>What is animated, in the buffer's order.</summary>
+    /// <summary>What is animated from the frames, in the buffer's order.</summary>
     public GltfTarget[] Targets { get; }
 
-    /// <summary>Per target, the accessor of its keys (when <see cref="TimeInput"/> is not -1).</summary>
-    public int[] TargetOutputs { get; }
+    /// <summary>The nodes whose translation every animation sets to its own take's OFFSET (OFFSETs differ between takes).</summary>
+    public int[] Constants { get; }
+
+    /// <summary>The accessor of the constant translations' one key time (0 s), or -1 when there are none.</summary>
+    public int ConstantTime { get; }
+
+    /// <summary>The animations written, in the order begun.</summary>
+    public List<Animation> Animations { get; } = [];
 
     /// <summary>Every accessor, by index (each has the buffer view of the same index).</summary>
     public IReadOnlyList<GltfBlock> Blocks => _blocks;
@@ -65,9 +89,6 @@ internal sealed class GltfPlan
 
     /// <summary>The buffer's length in bytes, a multiple of 4.</summary>
     public long BufferLength => _length;
-
-    /// <summary>The frame times' accessor, or -1 when there is no animation.</summary>
-    public int TimeInput { get; }
 
     /// <summary>What a skeleton animates, in HIERARCHY order: each joint's rotation (when it has rotation channels), then its translation (when it has position channels).</summary>
     public static IEnumerable<GltfTarget> TargetsOf(BvhSkeleton skeleton)
@@ -85,9 +106,6 @@ internal sealed class GltfPlan
             }
         }
     }
-
-    /// <summary>Where the streamed part (frame times and keys) starts: the mesh data is before it.</summary>
-    public long AnimationStart => TimeInput >= 0 ? _blocks[TimeInput].Offset : _length;
 
     private void AddMeshes(BvhSkeleton skeleton, double? radius)
     {
@@ -124,4 +142,13 @@ internal sealed class GltfPlan
 
         return _blocks.Count - 1;
     }
+
+    private static bool SameInFloat(Vector3d a, Vector3d b) => (float)a.X == (float)b.X && (float)a.Y == (float)b.Y && (float)a.Z == (float)b.Z;
+
+    /// <summary>One animation's accessors.</summary>
+    /// <param name="Clip">The take.</param>
+    /// <param name="TimeInput">Its frame times.</param>
+    /// <param name="TargetOutputs">Per <see cref="Targets"/> entry, the accessor of its keys.</param>
+    /// <param name="ConstantOutputs">Per <see cref="Constants"/> entry, the accessor of its one key.</param>
+    internal sealed record Animation(GltfClip Clip, int TimeInput, int[] TargetOutputs, int[] ConstantOutputs);
 }
