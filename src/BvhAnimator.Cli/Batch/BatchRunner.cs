@@ -21,6 +21,11 @@ internal static class BatchRunner
         }
 
         command.Validate?.Invoke(args);
+        if (args.Command == OptionTable.Convert && args.Flag("--merge"))
+        {
+            return ConvertMerge.Run(args, stdin, stdout, stderr);
+        }
+
         int threads = OptionRanges.EffectiveThreads(args.Int("--threads"));
         bool many = args.Inputs.Count > 1 || args.Shard is not null || args.Inputs.Any(i => i != "-" && Directory.Exists(i));
         return many ? RunMany(command, args, threads, stderr, stdout) : RunOne(command, args, threads, stdin, stdout, stderr);
@@ -144,9 +149,12 @@ internal static class BatchRunner
             throw new UsageException("-o needs a folder name, not an empty string");
         }
 
+        string oneFile = args.Command == OptionTable.Convert
+            ? "; or make one file: --merge puts every input in one glTF as its own animation (-o NAME.glb --merge), and 'bvhanimator concat A.bvh B.bvh -o OUT.bvh' joins BVH takes into one"
+            : "";
         if (File.Exists(folder))
         {
-            throw new UsageException($"-o '{folder}' is a file; several inputs, a folder or a shard need a folder");
+            throw new UsageException($"-o '{folder}' is a file; several inputs, a folder or a shard need a folder{oneFile}");
         }
 
         // A name with an output's extension (take.glb, all.bvh) that is not an existing folder is a file meant: never make a folder of it.
@@ -154,7 +162,7 @@ internal static class BatchRunner
         {
             throw new UsageException(
                 $"-o '{folder}' names a file, but {(count == 1 ? "a folder input has" : $"there are {count} inputs, with")} one output each: give -o FOLDER"
-                + (args.Command == OptionTable.Convert ? ", or join BVH takes into one file with 'bvhanimator concat A.bvh B.bvh -o OUT.bvh'" : ""));
+                + oneFile);
         }
 
         return folder;

@@ -14,6 +14,7 @@ internal static class ConvertCommand
         ValidateTables(args);
         ValidateMirror(args);
         GltfOutput.Validate(args);
+        ConvertMerge.Validate(args);
         JointEditOptions.Validate(args);
     }
 
@@ -66,9 +67,9 @@ internal static class ConvertCommand
     }
 
     /// <summary>Whether the input is a BVH file read as a stream: not a channel table, and not a lenient one resampled (a lenient reader may end early, and resampling needs the frame count first: that one loads the take).</summary>
-    private static bool StreamsBvh(ParsedArgs args) => args.Text("--hierarchy") is null && !(args.Lenient && args.Has("--fps"));
+    internal static bool StreamsBvh(ParsedArgs args) => args.Text("--hierarchy") is null && !(args.Lenient && args.Has("--fps"));
 
-    private static void Warn(FileJob job, BvhReader? reader)
+    internal static void Warn(FileJob job, BvhReader? reader)
     {
         if (reader is not null)
         {
@@ -80,7 +81,7 @@ internal static class ConvertCommand
     /// The input's frames in the range asked for: the reader's, streamed; else a channel table's, streamed unless a range or
     /// rate needs its frame count; else the loaded take.
     /// </summary>
-    private static Edited Source(ParsedArgs args, FileJob job, BvhReader? reader)
+    internal static Edited Source(ParsedArgs args, FileJob job, BvhReader? reader)
     {
         if (reader is not null)
         {
@@ -166,7 +167,7 @@ internal static class ConvertCommand
     /// Applies convert's edits to the input's frames in their fixed order (rate, mirror, axes, rotation order, scale, translation), each a
     /// <see cref="FrameSource"/> wrapping the one before; the result carries its translation convention.
     /// </summary>
-    private static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput, FileJob job)
+    internal static Edited Edit(Edited input, ParsedArgs args, bool bvhOutput, FileJob job)
     {
         Edited edited = input;
         try
@@ -248,7 +249,7 @@ internal static class ConvertCommand
     }
 
     /// <summary>The frames convert writes: the source (which owns the ones it wraps), the input's number of its first frame, how many it will give when that is known, its frame time for the glTF check, and the translation convention.</summary>
-    private sealed record Edited(FrameSource Source, int First, long? Frames) : IDisposable
+    internal sealed record Edited(FrameSource Source, int First, long? Frames) : IDisposable
     {
         public double FrameTime { get; init; } = Source.FrameTime;
 

@@ -71,6 +71,7 @@ internal static class OptionTable
         new("--rename", null, OptionKind.Text, "OLD=NEW,...|FILE.csv", "rename joints (the input's names, exactly); FILE.csv: a header line old,new, then one pair a line; unknown names and two nodes with one name are refused", [Convert]),
         new("--hierarchy", null, OptionKind.Text, "FILE.bvh", "with a channel table (.csv) as input: the BVH file whose hierarchy and frame time it goes with", [Convert]),
         new("--bin", null, OptionKind.Flag, "", "with -o OUT.gltf: the buffer in OUT.bin beside it, not embedded as base64", [Convert]),
+        new("--merge", null, OptionKind.Flag, "", "with several inputs (or folders) and -o NAME.glb|NAME.gltf: one glTF on the first input's skeleton, one animation per input named after its file (~2 for a repeated name), each input edited as convert edits one; names, hierarchy and channels must match", [Convert]),
         new("--no-mesh", null, OptionKind.Flag, "", "glTF without the bone mesh skinned to the joints (nodes and animation only)", [Convert]),
         new("--align-root", null, OptionKind.Flag, "", "each take starts where the one before ended, heading included: turned about +Y and moved along x and z (height kept)", [Concat]),
         new("--to", null, OptionKind.Text, "TARGET.bvh", "the BVH file whose skeleton (hierarchy, offsets, channels) the motion is put on; its motion is not read", [Retarget]),

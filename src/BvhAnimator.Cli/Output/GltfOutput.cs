@@ -84,34 +84,65 @@ internal static class GltfOutput
     /// <returns>The frames written.</returns>
     public static int Write(FrameSource source, long? frames, double frameTime, BvhTranslationMode mode, ParsedArgs args, GltfFormat format, FileJob job, Action beforeWriting)
     {
-        var options = new GltfWriteOptions { Format = format, TranslationMode = mode, BoneMesh = !args.Flag("--no-mesh") };
-        GltfStreamWriter? made = null;
-        Refused(source.SourceName, () => made = new GltfStreamWriter(source.Skeleton, frameTime, source.SourceName, options));
-        using GltfStreamWriter writer = made!;
-        if (frames > writer.MaxFrames)
-        {
-            string atRate = args.Number("--fps") is double rate ? string.Create(CultureInfo.InvariantCulture, $" at {rate:R} fps") : "";
-            throw new CliErrorException($"{source.SourceName}: error: {frames} frames{atRate} do not fit one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
-        }
-
+        using GltfStreamWriter writer = CreateWriter(source, frameTime, mode, args, format);
+        CheckFits(writer, frames, args, source.SourceName);
         var sink = new GltfFrameSink(writer, written =>
         {
             beforeWriting();
-            Complete(written, job);
+            Complete(written, job.Output!, job.Stdout, job.Input);
         });
         int count = 0;
         Refused(source.SourceName, () => count = FramePipeline.Run(source, sink, threads: 1));
         return count;
     }
 
-    /// <summary>Writes the glTF (and with <c>--bin</c> its <c>.bin</c>), each through a temporary file renamed only when all is written.</summary>
-    private static void Complete(GltfStreamWriter writer, FileJob job)
+    /// <summary>The writer for <paramref name="source"/>'s skeleton (after its edits) and frame time, with the options the command line asks for.</summary>
+    public static GltfStreamWriter CreateWriter(FrameSource source, double frameTime, BvhTranslationMode mode, ParsedArgs args, GltfFormat format)
     {
-        string output = job.Output!;
+        var options = new GltfWriteOptions { Format = format, TranslationMode = mode, BoneMesh = !args.Flag("--no-mesh") };
+        GltfStreamWriter? made = null;
+        Refused(source.SourceName, () => made = new GltfStreamWriter(source.Skeleton, frameTime, source.SourceName, options));
+        return made!;
+    }
+
+    /// <summary>
+    /// Adds <paramref name="source"/>'s frames to <paramref name="writer"/> as one more animation named <paramref name="name"/>
+    /// (<c>convert --merge</c>): refused at once when <paramref name="frames"/> (when known) do not fit what is left of the glTF.
+    /// </summary>
+    /// <returns>The frames added.</returns>
+    public static int Append(GltfStreamWriter writer, FrameSource source, long? frames, ParsedArgs args, string name)
+    {
+        int count = 0;
+        Refused(source.SourceName, () =>
+        {
+            writer.BeginAnimation(name, source.FrameTime, source.Skeleton);
+            CheckFits(writer, frames, args, source.SourceName);
+            count = FramePipeline.Run(source, new GltfFrameSink(writer, complete: _ => { }), threads: 1); // the file is written after the last input
+
+        });
+        return count;
+    }
+
+    private static void CheckFits(GltfStreamWriter writer, long? frames, ParsedArgs args, string sourceName)
+    {
+        if (frames > writer.MaxFrames)
+        {
+            string atRate = args.Number("--fps") is double rate ? string.Create(CultureInfo.InvariantCulture, $" at {rate:R} fps") : "";
+            throw new CliErrorException($"{sourceName}: error: {frames} frames{atRate} do not fit {(writer.AnimationCount > 1 ? "what is left of " : "")}one glTF of this skeleton (at most {writer.MaxFrames}: its buffer's lengths are 32-bit); export fewer frames (--frames) or a lower rate (--fps)");
+        }
+    }
+
+    /// <summary>Writes the glTF (and with <c>--bin</c> its <c>.bin</c>), each through a temporary file renamed only when all is written.</summary>
+    /// <param name="writer">The frames' keys.</param>
+    /// <param name="output">The <c>-o</c> value.</param>
+    /// <param name="stdout">Standard output.</param>
+    /// <param name="input">The input, which the output may not be, and which messages name; for several inputs read to their end already, the first.</param>
+    public static void Complete(GltfStreamWriter writer, string output, Stream stdout, string input)
+    {
         if (writer.Options.Format != GltfFormat.SeparateBuffer)
         {
-            using var target = OutputTarget.Open(output, job.Stdout, job.Input, writer.Options.Format == GltfFormat.Binary ? "glb" : null);
-            Refused(job.Input, () => writer.Complete(target.Stream));
+            using var target = OutputTarget.Open(output, stdout, input, writer.Options.Format == GltfFormat.Binary ? "glb" : null);
+            Refused(input, () => writer.Complete(target.Stream));
             target.Commit();
             return;
         }
@@ -120,15 +151,15 @@ internal static class GltfOutput
         if (writer.BufferLength == 0)
         {
             // Nothing to buffer (no frames or no channels, and no bone mesh): the .gltf names no buffer, so no .bin is written.
-            using var alone = OutputTarget.Open(output, job.Stdout, job.Input);
-            Refused(job.Input, () => writer.Complete(alone.Stream, Stream.Null, Path.GetFileName(binPath)));
+            using var alone = OutputTarget.Open(output, stdout, input);
+            Refused(input, () => writer.Complete(alone.Stream, Stream.Null, Path.GetFileName(binPath)));
             alone.Commit();
             return;
         }
 
-        using var bin = OutputTarget.Open(binPath, job.Stdout, job.Input);
-        using var json = OutputTarget.Open(output, job.Stdout, job.Input);
-        Refused(job.Input, () => writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath)));
+        using var bin = OutputTarget.Open(binPath, stdout, input);
+        using var json = OutputTarget.Open(output, stdout, input);
+        Refused(input, () => writer.Complete(json.Stream, bin.Stream, Path.GetFileName(binPath)));
         bin.Commit();
         json.Commit();
     }

@@ -134,7 +134,7 @@ public static class GltfWriter
     /// <para>
     /// The sources belong to the caller. A sequence that opens each file as it is asked for, and disposes it when the next
     /// is asked for, holds one file open at a time:
-    /// <c>IEnumerable&lt;FrameSource&gt; Takes(string[] paths) { foreach (string p in paths) { using var reader = BvhReader.OpenFile(p); yield return FrameSource.FromReader(reader); } }</c>.
+    /// <c>IEnumerable&lt;FrameSource&gt; Takes(string[] paths) { foreach (string p in paths) { using var reader = BvhReader.Open(p); yield return FrameSource.FromReader(reader); } }</c>.
     /// </para>
     /// </remarks>
     /// <param name="takes">The takes, in the order of their animations; at least one.</param>

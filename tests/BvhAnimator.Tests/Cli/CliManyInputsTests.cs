@@ -1,6 +1,6 @@
 namespace BvhAnimator.Tests;
 
-/// <summary>Several inputs with <c>-o NAME.ext</c> that is not a folder: a usage error pointing to what joins takes, never a folder named like a file.</summary>
+/// <summary>Several inputs with <c>-o NAME.ext</c> that is not a folder: a usage error pointing to what makes one file of them (--merge, concat), never a folder named like a file.</summary>
 public sealed class CliManyInputsTests : IDisposable
 {
     private readonly string _dir = Directory.CreateTempSubdirectory("bvhanimator-many-").FullName;
@@ -21,6 +21,7 @@ public sealed class CliManyInputsTests : IDisposable
         Assert.Equal(2, result.ExitCode);
         Assert.Contains("give -o FOLDER", result.Stderr, StringComparison.Ordinal);
         Assert.Equal(command == "convert", result.Stderr.Contains("bvhanimator concat", StringComparison.Ordinal));
+        Assert.Equal(command == "convert", result.Stderr.Contains("-o NAME.glb --merge", StringComparison.Ordinal));
         Assert.False(Directory.Exists(output) || File.Exists(output), $"{name} was made");
     }
 
