@@ -157,5 +157,10 @@ public sealed class SampledFrameSource : FrameSource
     /// <exception cref="InvalidOperationException">There is no current frame.</exception>
     public void ComputeLocalRotations(Span<Quaterniond> rotations) => _sampler.SampleLocalRotations(Current(), rotations);
 
+    /// <summary>Computes every node's local translation of the current frame, as <see cref="PoseSampler.SampleLocalTranslations(double, Span{Vector3d})"/> at <see cref="SampleTime"/>.</summary>
+    /// <param name="translations">Receives <see cref="PoseSampler.NodeCount"/> vectors, by <see cref="BvhJoint.Index"/>.</param>
+    /// <exception cref="InvalidOperationException">There is no current frame.</exception>
+    public void ComputeLocalTranslations(Span<Vector3d> translations) => _sampler.SampleLocalTranslations(Current(), translations);
+
     private double Current() => _current ? SampleTime : throw new InvalidOperationException("There is no current frame: call MoveNext first.");
 }

@@ -4,7 +4,7 @@ namespace BvhAnimator.Numpy;
 
 /// <summary>The element type of a NumPy array that <see cref="NpyWriter"/> writes: its <c>descr</c> and its size in bytes.</summary>
 /// <remarks>
-/// <c>default(NpyDataType)</c> is <see cref="Float64"/>. Every type is little-endian whatever the machine: <c>&lt;f8</c> (float64), <c>&lt;i8</c> (int64), and
+/// <c>default(NpyDataType)</c> is <see cref="Float64"/>. Every type is little-endian whatever the machine: <c>&lt;f8</c> (float64), <c>&lt;i8</c> (int64), <c>|u1</c> (uint8), and
 /// <c>&lt;U<i>n</i></c>, a fixed-length unicode string of <i>n</i> UTF-32 code units (4 bytes each), shorter strings padded with zeros.
 /// </remarks>
 public readonly struct NpyDataType : IEquatable<NpyDataType>
@@ -25,10 +25,13 @@ public readonly struct NpyDataType : IEquatable<NpyDataType>
     /// <summary>Signed 64-bit integers, <c>&lt;i8</c>.</summary>
     public static NpyDataType Int64 { get; } = new(NpyElementKind.Int64, 8, "<i8");
 
+    /// <summary>Unsigned bytes, <c>|u1</c> (0 or 1 for a flag).</summary>
+    public static NpyDataType UInt8 { get; } = new(NpyElementKind.UInt8, 1, "|u1");
+
     /// <summary>What the elements are.</summary>
     public NpyElementKind Kind { get; }
 
-    /// <summary>Bytes per element: 8 for numbers, 4 per character for strings.</summary>
+    /// <summary>Bytes per element: 8 for float64 and int64, 1 for uint8, 4 per character for strings.</summary>
     public int ItemSize => _itemSize == 0 ? 8 : _itemSize; // default(NpyDataType) is Float64
 
     /// <summary>The type as the header's <c>descr</c> writes it, for example <c>&lt;f8</c> or <c>&lt;U12</c>.</summary>

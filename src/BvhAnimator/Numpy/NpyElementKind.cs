@@ -11,4 +11,7 @@ public enum NpyElementKind
 
     /// <summary>Fixed-length UTF-32 strings, <c>&lt;U<i>n</i></c>.</summary>
     Unicode,
+
+    /// <summary>Unsigned bytes, <c>|u1</c> (flags such as <c>is_end_site</c> and foot contacts).</summary>
+    UInt8,
 }

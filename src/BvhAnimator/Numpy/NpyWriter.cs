@@ -81,6 +81,15 @@ public sealed class NpyWriter
     /// <exception cref="InvalidOperationException">The type is not <see cref="NpyDataType.Int64"/>, or the shape holds fewer elements.</exception>
     public void Write(ReadOnlySpan<long> values) => WriteLittleEndian(NpyElementKind.Int64, values);
 
+    /// <summary>Writes uint8 elements, in C order.</summary>
+    /// <param name="values">The next elements.</param>
+    /// <exception cref="InvalidOperationException">The type is not <see cref="NpyDataType.UInt8"/>, or the shape holds fewer elements.</exception>
+    public void Write(ReadOnlySpan<byte> values)
+    {
+        Reserve(NpyElementKind.UInt8, values.Length);
+        WriteBytes(values);
+    }
+
     /// <summary>Writes one string element, padded with zeros to the type's length.</summary>
     /// <param name="value">The string; as UTF-32, at most the type's length in characters (a pair of UTF-16 surrogates is one).</param>
     /// <exception cref="ArgumentNullException"><paramref name="value"/> is null.</exception>

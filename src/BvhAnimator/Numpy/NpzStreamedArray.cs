@@ -5,7 +5,7 @@ using BvhAnimator.Internal;
 namespace BvhAnimator.Numpy;
 
 /// <summary>
-/// A float64 or int64 array of an <see cref="NpzWriter"/> that grows along its first axis, one row at a time, and is
+/// A float64, int64 or uint8 array of an <see cref="NpzWriter"/> that grows along its first axis, one row at a time, and is
 /// written as an entry when the writer completes, with the number of rows it then holds.
 /// </summary>
 /// <remarks>
@@ -41,7 +41,7 @@ public sealed class NpzStreamedArray : IDisposable
     /// <summary>The array's name in the archive (the entry is <c>Name.npy</c>).</summary>
     public string Name { get; }
 
-    /// <summary>The element type: <see cref="NpyDataType.Float64"/> or <see cref="NpyDataType.Int64"/>.</summary>
+    /// <summary>The element type: <see cref="NpyDataType.Float64"/>, <see cref="NpyDataType.Int64"/> or <see cref="NpyDataType.UInt8"/>.</summary>
     public NpyDataType DataType { get; }
 
     /// <summary>The shape of one row (the array's shape without its first axis).</summary>
@@ -77,6 +77,19 @@ public sealed class NpzStreamedArray : IDisposable
         Append(row);
     }
 
+    /// <summary>Appends one row of a uint8 array, in C order.</summary>
+    /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
+    /// <exception cref="InvalidOperationException">The array holds other elements.</exception>
+    /// <exception cref="ArgumentException">The row has another length.</exception>
+    /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
+    /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
+    public void WriteRow(ReadOnlySpan<byte> row)
+    {
+        CheckRow(NpyElementKind.UInt8, row.Length, nameof(row));
+        _rows.Write(row);
+        Rows++;
+    }
+
     /// <summary>Appends a checked row of 8-byte elements, little-endian.</summary>
     private void Append(ReadOnlySpan<long> row)
     {
@@ -98,12 +111,12 @@ public sealed class NpzStreamedArray : IDisposable
         Rows++;
     }
 
-    /// <exception cref="ArgumentException">The type is not float64 or int64.</exception>
+    /// <exception cref="ArgumentException">The type is not float64, int64 or uint8.</exception>
     internal static void CheckDataType(NpyDataType dataType)
     {
-        if (dataType.Kind is not (NpyElementKind.Float64 or NpyElementKind.Int64))
+        if (dataType.Kind is not (NpyElementKind.Float64 or NpyElementKind.Int64 or NpyElementKind.UInt8))
         {
-            throw new ArgumentException($"A streamed array holds float64 or int64 elements, not {dataType.Descr}.", nameof(dataType));
+            throw new ArgumentException($"A streamed array holds float64, int64 or uint8 elements, not {dataType.Descr}.", nameof(dataType));
         }
     }
 

@@ -108,6 +108,19 @@ public sealed class NpzWriter : IDisposable
         writer.Complete();
     }
 
+    /// <summary>Writes a uint8 array (flags: 0 or 1).</summary>
+    /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
+    /// <param name="values">Its elements in C order, as many as the shape holds.</param>
+    /// <param name="shape">The shape; empty for a scalar.</param>
+    /// <exception cref="InvalidOperationException">The element count does not match the shape.</exception>
+    public void WriteUInt8(string name, ReadOnlySpan<byte> values, ReadOnlySpan<long> shape)
+    {
+        using Stream entry = OpenEntry(name);
+        var writer = NpyWriter.Create(entry, NpyDataType.UInt8, shape);
+        writer.Write(values);
+        writer.Complete();
+    }
+
     /// <summary>Writes a float64 scalar (shape <c>()</c>; <c>float(np.load(path)[name])</c> reads it).</summary>
     /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
     /// <param name="value">The value.</param>
@@ -143,9 +156,9 @@ public sealed class NpzWriter : IDisposable
     /// <exception cref="IOException">The temporary file cannot be created.</exception>
     public NpzStreamedArray AddStreamedArray(string name, ReadOnlySpan<long> rowShape) => AddStreamedArray(name, NpyDataType.Float64, rowShape);
 
-    /// <summary>Adds a float64 or int64 array that grows by rows; it is written by <see cref="Complete"/>, with the rows it then holds.</summary>
+    /// <summary>Adds a float64, int64 or uint8 array that grows by rows; it is written by <see cref="Complete"/>, with the rows it then holds.</summary>
     /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
-    /// <param name="dataType">The element type: <see cref="NpyDataType.Float64"/> or <see cref="NpyDataType.Int64"/>.</param>
+    /// <param name="dataType">The element type: <see cref="NpyDataType.Float64"/>, <see cref="NpyDataType.Int64"/> or <see cref="NpyDataType.UInt8"/>.</param>
     /// <param name="rowShape">One row's shape: the array is <c>[rows, rowShape...]</c>; empty for one element per row (<c>[rows]</c>).</param>
     /// <returns>The array, to <see cref="NpzStreamedArray.WriteRow(ReadOnlySpan{double})"/> (or the int64 overload) into; this writer disposes it.</returns>
     /// <exception cref="ArgumentException"><paramref name="dataType"/> is a string type, or the name is empty, holds '/' or '\', or was used before.</exception>

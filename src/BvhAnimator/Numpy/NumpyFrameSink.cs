@@ -19,15 +19,22 @@ namespace BvhAnimator.Numpy;
 /// by default, as the text and CSV outputs list them), <c>x, y, z</c> in the file's length unit, world axes as the file has them.
 /// </para>
 /// <para>
-/// <b><c>.npz</c></b> (<see cref="NumpyWriteOptions.Archive"/> true), entries in this order:
-/// <c>names</c> (<c>&lt;U<i>n</i></c> [nodes], <see cref="BvhJoint.UniqueName"/>: End Sites <c>Parent_End</c>);
-/// <c>parents</c> (int64 [nodes], the index in <c>names</c> of the nearest selected ancestor, -1 for none, as the JSON output);
-/// <c>offsets</c> (float64 [nodes, 3], each node's OFFSET from its BVH parent);
-/// <c>rotation_nodes</c> (int64 [joints], the index in <c>names</c> of each joint of <c>local_rotations</c>: the selected nodes that are not End Sites);
-/// <c>frame_time</c> (float64 scalar, seconds per frame written); <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"wxyz"</c> or <c>"xyzw"</c>);
-/// <c>positions</c> (float64 [frames, nodes, 3], as the <c>.npy</c>);
-/// <c>local_rotations</c> (float64 [frames, joints, 4], unit quaternions as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>
-/// gives them: the <c>R</c> of <c>M = T * R</c>, relative to the joint's BVH parent, in <see cref="NumpyWriteOptions.QuaternionOrder"/>).
+/// <b><c>.npz</c></b> (<see cref="NumpyWriteOptions.Archive"/> true): the take's complete skeleton and its poses. Over the N
+/// selected nodes (joints and End Sites, HIERARCHY order): <c>names</c> (<c>&lt;U<i>n</i></c> [N], <see cref="BvhJoint.UniqueName"/>:
+/// End Sites <c>Parent_End</c>); <c>parents</c> (int64 [N], the index in <c>names</c> of the nearest selected ancestor, -1 for none,
+/// as the JSON output); <c>offsets</c> (float64 [N, 3], each node's OFFSET from its BVH parent); <c>is_end_site</c> (uint8 [N], 1
+/// for an End Site, so a joint named <c>L_Wrist_End</c> is told apart). Over the J selected joints: <c>rotation_nodes</c> (int64 [J],
+/// each one's index in <c>names</c>); <c>rotation_orders</c> (<c>&lt;U3</c> [J], the axes of its rotation channels in CHANNELS
+/// order, such as <c>ZXY</c>, empty without). Then <c>frame_time</c> (float64 scalar, seconds per frame written);
+/// <c>quaternion_order</c> (<c>&lt;U4</c> scalar, <c>"wxyz"</c> or <c>"xyzw"</c>); <c>times</c> (float64 [F], each frame's time in seconds);
+/// <c>positions</c> (float64 [F, N, 3], as the <c>.npy</c>); <c>local_rotations</c> (float64 [F, J, 4], unit quaternions as
+/// <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them: the <c>R</c> of
+/// <c>M = T * R</c>, relative to the joint's BVH parent, in <see cref="NumpyWriteOptions.QuaternionOrder"/>); and
+/// <c>local_translations</c> (float64 [F, J, 3], the <c>T</c>: the OFFSET, or the position channels as
+/// <see cref="NumpyWriteOptions.TranslationMode"/> applies them, as
+/// <see cref="ForwardKinematics.ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/>). Without a node selection,
+/// <c>positions</c> rebuild from these alone: a joint's world transform is its parent's times <c>T * R</c>, an End Site's its
+/// parent's times its OFFSET. Values are float64, indices int64, flags uint8.
 /// </para>
 /// <para>
 /// Memory stays bounded whatever the take's length. The <c>.npy</c> header needs the frame count first: it is the declared
@@ -62,6 +69,8 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
     private NpyWriter? _positionArray;
     private NpzStreamedArray? _positionRows;
     private NpzStreamedArray? _rotationRows;
+    private NpzTakeRows? _takeRows;
+    private Vector3d[] _translations = [];
     private bool _begun;
 
     /// <summary>Creates the sink.</summary>
@@ -106,7 +115,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         _begun = true;
         NodeSelection selection = BvhPositionWriter.Selection(skeleton, _options.Nodes);
         _nodes = selection.IndexArray;
-        _joints = [.. _nodes.Where(i => !skeleton.Joints[i].IsEndSite)];
+        _joints = NpzSkeleton.Joints(skeleton, selection);
         _kinematics = _poses is null ? new ForwardKinematics(skeleton, _options.TranslationMode) : null;
         _positions = new Vector3d[skeleton.Joints.Count];
         _positionRow = new double[_nodes.Length * 3];
@@ -126,9 +135,11 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         }
 
         _rotations = new Quaterniond[skeleton.Joints.Count];
+        _translations = new Vector3d[skeleton.Joints.Count];
         _rotationRow = new double[_joints.Length * 4];
         _npz = new NpzWriter(_destination, _options.Compression);
-        WriteSkeleton(_npz, skeleton, selection, _joints, frameTime, _options.QuaternionOrder);
+        NpzSkeleton.Write(_npz, skeleton, selection, frameTime);
+        _npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(_options.QuaternionOrder == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
         if (frameCount is null)
         {
             _positionRows = _npz.AddStreamedArray("positions", [_nodes.Length, 3]);
@@ -140,6 +151,8 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
             _rotationRows = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
             (_entry, _positionArray) = _npz.OpenArray("positions", NpyDataType.Float64, positionsShape);
         }
+
+        _takeRows = new NpzTakeRows(_npz, _joints);
     }
 
     /// <inheritdoc/>
@@ -160,6 +173,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
             if (Archive)
             {
                 _poses.ComputeLocalRotations(_rotations);
+                _poses.ComputeLocalTranslations(_translations);
             }
         }
         else
@@ -168,6 +182,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
             if (Archive)
             {
                 _kinematics.ComputeLocalRotations(values, _rotations);
+                _kinematics.ComputeLocalTranslations(values, _translations);
             }
         }
 
@@ -185,6 +200,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         {
             RotationRow(_options.QuaternionOrder == QuaternionOrder.Wxyz);
             _rotationRows!.WriteRow(_rotationRow);
+            _takeRows!.Write(time, _translations);
         }
 
         FramesWritten++;
@@ -226,21 +242,6 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         {
             _positionRows?.Dispose();
         }
-    }
-
-    /// <summary>The arrays that do not grow with the frames.</summary>
-    private static void WriteSkeleton(NpzWriter npz, BvhSkeleton skeleton, NodeSelection selection, int[] joints, double frameTime, QuaternionOrder order)
-    {
-        IReadOnlyList<BvhJoint> all = skeleton.Joints;
-        int[] nodes = selection.IndexArray;
-        npz.WriteStrings("names", [.. nodes.Select(i => all[i].UniqueName)]);
-        npz.WriteInt64("parents", [.. selection.ParentArray.Select(p => (long)p)], [nodes.Length]);
-        double[] offsets = [.. nodes.SelectMany(i => new[] { all[i].Offset.X, all[i].Offset.Y, all[i].Offset.Z })];
-        npz.WriteFloat64("offsets", offsets, [nodes.Length, 3]);
-        long[] rotationNodes = [.. joints.Select(j => (long)Array.IndexOf(nodes, j))];
-        npz.WriteInt64("rotation_nodes", rotationNodes, [joints.Length]);
-        npz.WriteScalar("frame_time", frameTime);
-        npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(order == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
     }
 
     private void PositionRow()

@@ -193,7 +193,12 @@ public sealed class CliNumpyTests
             return;
         }
 
-        double[] values = ours.Descr == "<f8" ? ours.Doubles() : [.. ours.Int64s().Select(v => (double)v)];
+        double[] values = ours.Descr switch
+        {
+            "<f8" => ours.Doubles(),
+            "|u1" => [.. ours.Bytes().Select(v => (double)v)],
+            _ => [.. ours.Int64s().Select(v => (double)v)],
+        };
         double sum = values.Sum();
         Approx.Equal(sum, theirs.GetProperty("sum").GetDouble(), 1e-9 * Math.Max(1.0, values.Sum(Math.Abs)), what + " sum");
         if (theirs.TryGetProperty("first", out JsonElement first))

@@ -36,6 +36,12 @@ internal sealed record NpyArray(int MajorVersion, string Descr, bool FortranOrde
     }
 
     /// <summary>The elements of a <c>&lt;U<i>n</i></c> array, trailing NULs dropped as NumPy drops them.</summary>
+    public byte[] Bytes()
+    {
+        Assert.Equal("|u1", Descr);
+        return Data;
+    }
+
     public string[] Strings()
     {
         Assert.StartsWith("<U", Descr, StringComparison.Ordinal);
@@ -71,7 +77,7 @@ internal static partial class NpyReader
         long[] shape = [.. match.Groups["shape"].Value.Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries).Select(d => long.Parse(d, CultureInfo.InvariantCulture))];
         string descr = match.Groups["descr"].Value;
         var array = new NpyArray(major, descr, match.Groups["fortran"].Value == "True", shape, bytes[(int)dataStart..]);
-        long itemSize = descr.StartsWith("<U", StringComparison.Ordinal) ? 4 * long.Parse(descr[2..], CultureInfo.InvariantCulture) : 8;
+        long itemSize = descr.StartsWith("<U", StringComparison.Ordinal) ? 4 * long.Parse(descr[2..], CultureInfo.InvariantCulture) : descr == "|u1" ? 1 : 8;
         Assert.True(array.ElementCount * itemSize == array.Data.Length, $"shape ({string.Join(", ", shape)}) of {descr} needs {array.ElementCount * itemSize} bytes of data; there are {array.Data.Length}");
         return array;
     }
@@ -93,6 +99,6 @@ internal static partial class NpyReader
         return arrays;
     }
 
-    [GeneratedRegex(@"^\{'descr': '(?<descr><f8|<i8|<U[1-9][0-9]*)', 'fortran_order': (?<fortran>True|False), 'shape': \((?<shape>[0-9, ]*)\), \} *\n$")]
+    [GeneratedRegex(@"^\{'descr': '(?<descr><f8|<i8|\|u1|<U[1-9][0-9]*)', 'fortran_order': (?<fortran>True|False), 'shape': \((?<shape>[0-9, ]*)\), \} *\n$")]
     private static partial Regex HeaderPattern();
 }
