@@ -10,12 +10,16 @@ internal sealed class Benchmark(Options options)
     public int Run()
     {
         string root = FindRepositoryRoot();
-        string source = File.Exists(options.Source) ? Path.GetFullPath(options.Source) : Path.GetFullPath(Path.Combine(root, options.Source));
+        string[] sources = [.. options.Sources.Select(s => File.Exists(s) ? Path.GetFullPath(s) : Path.GetFullPath(Path.Combine(root, s)))];
+        string source = sources[0];
         string work = Path.GetFullPath(options.Work);
         Directory.CreateDirectory(work);
         InputGenerator generator = new(source);
         List<Input> inputs = [.. options.Frames.Append(Groups.StartupFrames).Distinct().Order().Select(n => MakeInput(generator, work, n))];
         Input folderInput = inputs.FirstOrDefault(i => i.Frames == Groups.FolderFrames) ?? MakeInput(generator, work, Groups.FolderFrames);
+        Input outputsInput = inputs.FirstOrDefault(i => i.Frames == Groups.ShapeFrames) ?? MakeInput(generator, work, Groups.ShapeFrames);
+        List<(string Shape, Input Input)> shapes = [.. sources.Skip(1).Select(s => (Path.GetFileNameWithoutExtension(s), MakeInput(new InputGenerator(s), work, Groups.ShapeFrames)))];
+        string shape = Path.GetFileNameWithoutExtension(source);
 
         // Inputs and the native binary are shared by runs; the AOT build, the outputs and the folder are this run's.
         DeleteAbandonedScratch(work);
@@ -26,15 +30,21 @@ internal sealed class Benchmark(Options options)
             var programs = Programs.Prepare(options, root, work, scratch);
             ChildRunner.Prepare(); // after the builds, whose lingering build servers must not become ours
             int nodes = InProcessBenchmarks.NodeCount(inputs[0].Path);
-            Groups groups = new(programs, new ChildRunner(scratch), scratch, nodes);
+            Groups groups = new(programs, new ChildRunner(scratch), scratch, nodes, InProcessBenchmarks.JointCount(inputs[0].Path));
             Progress("warming up the in-process passes");
             InProcessBenchmarks.WarmUp(inputs[0].Path, inputs[0].Frames);
             foreach (Input input in inputs)
             {
-                Measure(groups.Process(input), options.RunsFor(input.Frames));
+                Measure(groups.Process(input, shape), options.RunsFor(input.Frames));
                 Measure(groups.InProcess(input), options.RunsFor(input.Frames));
             }
 
+            foreach ((string name, Input input) in shapes)
+            {
+                Measure(groups.Shape(input, name), options.RunsFor(input.Frames));
+            }
+
+            Measure(groups.Outputs(outputsInput, shape), options.RunsFor(outputsInput.Frames));
             Measure(groups.Folder(folderInput), options.RunsFor(Groups.FolderFrames * Groups.FolderFiles));
             AddNotes();
             WriteReport(source, work, programs, nodes);
@@ -96,7 +106,7 @@ internal sealed class Benchmark(Options options)
             + (startup.Find("jit-wide2") is Variant jit && startup.Find("empty") is Variant empty
                 ? Inv($"; the JIT CLI takes {(Stats.Median(jit.Wall) - Stats.Median(empty.Wall)) * 1000:F0} ms more than the empty app.") : "."));
 
-        PairedGroup folder = _groups[^1];
+        PairedGroup folder = _groups.Last(g => g.Kind == GroupKind.Folder);
         foreach (Variant variant in folder.Variants.Where(v => v.Baseline is not null))
         {
             string speedup = folder.Ratio(variant, cpu: false) is double r ? Inv($"{1 / r:F2}x") : "n/a";
@@ -110,6 +120,7 @@ internal sealed class Benchmark(Options options)
         [
             Machine(),
             Inv($"Source: {source} ({nodes} positions per frame); inputs in {work}"),
+            Inv($"Other input shapes ({Groups.ShapeFrames:N0} frames each): {(options.Sources.Length > 1 ? string.Join(", ", options.Sources.Skip(1)) : "none")}"),
             options.Runs is int r ? Inv($"Rounds: {r} per measurement") : "Rounds: 5 per measurement (3 for 100,000 frames and more)",
             Inv($"CLI (JIT): dotnet {programs.Cli}"),
             Inv($"CLI (AOT): {programs.AotNote}"),

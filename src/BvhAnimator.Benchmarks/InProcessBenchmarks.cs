@@ -14,6 +14,13 @@ internal static class InProcessBenchmarks
         return new ForwardKinematics(reader.Skeleton).NodeCount;
     }
 
+    /// <summary>The joints (nodes that are not End Sites) of the file's skeleton.</summary>
+    public static int JointCount(string path)
+    {
+        using var reader = BvhReader.Open(path);
+        return reader.Skeleton.Joints.Count(j => !j.IsEndSite);
+    }
+
     /// <summary>Runs both passes on <paramref name="path"/> for at least a second, then lets background tier-1 compilation finish.</summary>
     public static void WarmUp(string path, int frames)
     {

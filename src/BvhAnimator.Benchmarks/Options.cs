@@ -7,7 +7,9 @@ internal sealed class Options
 {
     public const string Usage = """
         usage: dotnet run -c Release --project src/BvhAnimator.Benchmarks -- [options]
-          --source PATH     BVH whose MOTION lines are repeated (default data/bvh/threejs_pirouette.bvh)
+          --source LIST     BVH files whose MOTION lines are repeated, comma-separated (default data/bvh/threejs_pirouette.bvh):
+                            the first gets every measurement; each further one (another input shape) its 100,000 frames
+                            against the native reference, csv wide on 2 threads and on 1
           --frames LIST     input sizes (default 1000,10000,100000); 1,000 frames (start-up) is always measured
           --runs N          rounds per measurement, the median reported (default 5; 3 for 100,000+ frames)
           --work DIR        inputs and outputs (default a folder under the temp folder)
@@ -18,7 +20,9 @@ internal sealed class Options
           --native PATH     a built native_reference binary instead of building it with rustc
         """;
 
-    public string Source { get; private set; } = "data/bvh/threejs_pirouette.bvh";
+    public string Source => Sources[0];
+
+    public string[] Sources { get; private set; } = ["data/bvh/threejs_pirouette.bvh"];
 
     public int[] Frames { get; private set; } = [1000, 10000, 100000];
 
@@ -44,7 +48,7 @@ internal sealed class Options
             string Value() => i + 1 < args.Length ? args[++i] : throw new ArgumentException($"{args[i]} needs a value");
             switch (args[i])
             {
-                case "--source": options.Source = Value(); break;
+                case "--source": options.Sources = Value().Split(',', StringSplitOptions.RemoveEmptyEntries | StringSplitOptions.TrimEntries); break;
                 case "--frames": options.Frames = [.. Value().Split(',').Select(PositiveInt)]; break;
                 case "--runs": options.Runs = PositiveInt(Value()); break;
                 case "--work": options.Work = Value(); break;

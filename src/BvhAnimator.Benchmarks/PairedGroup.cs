@@ -21,6 +21,9 @@ internal sealed class PairedGroup(GroupKind kind, string title, int frames, long
 
     public List<string> Notes { get; } = [];
 
+    /// <summary>The input shape (the source file's name) this group measures.</summary>
+    public string Shape { get; init; } = "";
+
     public Variant? Find(string key) => Variants.FirstOrDefault(v => v.Key == key && v.Measured);
 
     public void Run(int runs)

@@ -7,26 +7,24 @@ namespace BvhAnimator.Benchmarks;
 /// <summary>The issue's targets, each with the measured value of each CLI build and whether it is met.</summary>
 internal static class Targets
 {
-    private const int Large = 100_000, Huge = 1_000_000;
+    private const int Large = 100_000;
 
-    private static readonly (string Prefix, string Name)[] s_builds = [("jit", "CLI (JIT)"), ("aot", "CLI (AOT)")];
-
+    /// <summary>The targets table: every target of the speed issue, per input shape, for the installed tool's build (Native AOT; the JIT's when there is none).</summary>
     public static string Render(IReadOnlyList<PairedGroup> groups)
     {
+        bool aot = groups.Any(g => g.Variants.Any(v => v.Key.StartsWith("aot-", StringComparison.Ordinal) && v.Measured));
+        (string prefix, string name) = aot ? ("aot", "CLI (AOT)") : ("jit", "CLI (JIT)");
         StringBuilder text = new();
         text.AppendLine().AppendLine("## Targets").AppendLine()
-            .AppendLine("The 1,000-frame target is the Native AOT build's; the others are the CLI's. Both builds are shown for every target; a ratio is the median of the per-round ratios.").AppendLine()
+            .AppendLine(Inv($"Measured with {name}, the installed tool's build{(aot ? "" : " (no AOT build: the JIT's instead)")}, on the machine above; a ratio is the median of the per-round ratios. A target is met only on this machine.")).AppendLine()
             .AppendLine("| Target | Build | Goal | Measured | Met |")
             .AppendLine("|---|---|--:|--:|---|");
-        foreach ((string prefix, string name) in s_builds)
+        foreach ((string target, string goal, Result result) in Measure(groups, prefix))
         {
-            foreach ((string target, string goal, Result result) in Measure(groups, prefix))
-            {
-                string measured = result.Value is not double v ? Inv($"n/a ({result.Missing})")
-                    : result.Unit == "x" ? Inv($"{v:F2}x") : Inv($"{v:F1}{result.Unit}");
-                string met = result.Value is double m ? Meets(m, goal) ? "met" : "**not met**" : "n/a";
-                text.AppendLine(Inv($"| {target} | {name} | {goal} | {measured} | {met} |"));
-            }
+            string measured = result.Value is not double v ? Inv($"n/a ({result.Missing})")
+                : result.Unit == "x" ? Inv($"{v:F2}x") : Inv($"{v:F1}{result.Unit}");
+            string met = result.Value is double m ? Meets(m, goal) ? "met" : "**not met**" : "n/a";
+            text.AppendLine(Inv($"| {target} | {name} | {goal} | {measured} | {met} |"));
         }
 
         return text.ToString();
@@ -34,14 +32,26 @@ internal static class Targets
 
     private static IEnumerable<(string Target, string Goal, Result Result)> Measure(IReadOnlyList<PairedGroup> groups, string build)
     {
-        PairedGroup? large = Process(groups, Large), huge = Process(groups, Huge), small = Process(groups, Groups.StartupFrames);
-        yield return ("100,000 frames, csv wide, 2 threads: wall / native wall", "≤ 0.70", Ratio(large, Large, $"{build}-wide2", cpu: false));
-        yield return ("100,000 frames, csv wide, --threads 1: CPU / native CPU", "≤ 1.00", Ratio(large, Large, $"{build}-wide1", cpu: true));
-        yield return ("100,000 frames, csv long, 2 threads: wall / native wall", "≤ 1.20", Ratio(large, Large, $"{build}-long2", cpu: false));
-        yield return ("1,000 frames, csv wide, 2 threads: wall / native wall", "≤ 1.50", Ratio(small, Groups.StartupFrames, $"{build}-wide2", cpu: false));
-        yield return ("peak memory, 100,000 frames (largest of the CLI rows)", "≤ 64", Peak(large, Large, build));
-        yield return ("peak memory, 1,000,000 frames (largest of the CLI rows)", "≤ 64", Peak(huge, Huge, build));
-        yield return ("speed-up, 2 threads over 1 (100,000 frames, csv wide, wall)", "≥ 1.80", Speedup(large, build));
+        PairedGroup? large = Process(groups, Large), small = Process(groups, Groups.StartupFrames);
+        foreach (PairedGroup shape in groups.Where(g => (g.Kind == GroupKind.Process && g.Frames == Large) || g.Kind == GroupKind.Shape))
+        {
+            yield return (Inv($"{shape.Shape}: per core, --threads 1: CPU / native CPU"), "≤ 0.90", Ratio(shape, Large, $"{build}-wide1", cpu: true));
+            yield return (Inv($"{shape.Shape}: two cores, 2 threads: wall / native wall"), "≤ 0.55", Ratio(shape, Large, $"{build}-wide2", cpu: false));
+        }
+
+        yield return (Inv($"{large?.Shape ?? "first shape"}: 2 threads over 1 (csv wide, wall)"), "≥ 1.90", Speedup(large, build));
+        yield return ("start-up: 1,000 frames, csv wide: wall / native wall", "≤ 1.25", Ratio(small, Groups.StartupFrames, $"{build}-wide2", cpu: false));
+        PairedGroup? outputs = groups.FirstOrDefault(g => g.Kind == GroupKind.Outputs);
+        foreach ((string key, string name, _, _, _, int perNode, _) in Groups.OutputRows.Skip(1))
+        {
+            yield return perNode == 0
+                ? (Inv($"{outputs?.Shape}: {name}: wall / positions csv wide wall"), "≤ 1.50", Ratio(outputs, Large, $"{build}-{key}", cpu: false))
+                : (Inv($"{outputs?.Shape}: {name}: wall per number written / positions csv wide's"), "≤ 1.00", PerValue(outputs, $"{build}-{key}", $"{build}-{Groups.OutputRows[0].Key}"));
+        }
+
+        PairedGroup? folder = groups.FirstOrDefault(g => g.Kind == GroupKind.Folder);
+        yield return (Inv($"folder of {Groups.FolderFiles:N0} files of {Groups.FolderFrames:N0} frames: default threads over -j 1 (wall)"), "≥ 1.80", Over(folder, $"{build}-{Groups.FolderRows[0].Key}", $"{build}-{Groups.FolderRows[1].Key}"));
+        yield return ("peak memory, every CLI row of every table", "≤ 64", Peak(groups, build));
     }
 
     private static PairedGroup? Process(IReadOnlyList<PairedGroup> groups, int frames) =>
@@ -49,7 +59,8 @@ internal static class Targets
 
     private static Result Ratio(PairedGroup? group, int frames, string key, bool cpu)
     {
-        if (Missing(group, frames, [key, "native"]) is string why)
+        string baseline = group?.Variants.FirstOrDefault(v => v.Key == key)?.Baseline ?? "native";
+        if (Missing(group, frames, [key, baseline]) is string why)
         {
             return new Result(null, "", why);
         }
@@ -58,29 +69,39 @@ internal static class Targets
         return new Result(ratio, "x", ratio is null ? "CPU time is measured on Linux only" : "");
     }
 
-    private static Result Peak(PairedGroup? group, int frames, string build)
+    /// <summary>The largest peak memory of the build's rows, in every group.</summary>
+    private static Result Peak(IReadOnlyList<PairedGroup> groups, string build)
     {
-        string[] keys = [.. Groups.CliRows.Select(r => $"{build}-{r.Key}")];
-        if (Missing(group, frames, keys) is string why)
-        {
-            return new Result(null, "", why);
-        }
-
-        long?[] peaks = [.. keys.Select(k => group!.Find(k)!.PeakBytes)];
-        return peaks.All(p => p is not null)
-            ? new Result(peaks.Max()!.Value / 1048576.0, " MiB", "")
+        long?[] peaks = [.. groups.SelectMany(g => g.Variants).Where(v => v.Key.StartsWith(build + "-", StringComparison.Ordinal) && v.Measured).Select(v => v.PeakBytes)];
+        return peaks.Length == 0 ? new Result(null, "", "no CLI row measured")
+            : peaks.All(p => p is not null) ? new Result(peaks.Max()!.Value / 1048576.0, " MiB", "")
             : new Result(null, "", "peak memory is measured on Linux only");
     }
 
     /// <summary>Median over the rounds of wall(--threads 1) / wall(2 threads).</summary>
-    private static Result Speedup(PairedGroup? group, string build)
+    private static Result Speedup(PairedGroup? group, string build) => Over(group, $"{build}-wide1", $"{build}-wide2");
+
+    /// <summary>Median over the rounds of wall(<paramref name="slow"/>) / wall(<paramref name="fast"/>).</summary>
+    private static Result Over(PairedGroup? group, string slow, string fast)
     {
-        if (Missing(group, Large, [$"{build}-wide1", $"{build}-wide2"]) is string why)
+        if (Missing(group, group?.Frames ?? 0, [slow, fast]) is string why)
         {
             return new Result(null, "", why);
         }
 
-        return new Result(Stats.PairedRatio(group!.Find($"{build}-wide1")!.Wall, group.Find($"{build}-wide2")!.Wall), "x", "");
+        return new Result(Stats.PairedRatio(group!.Find(slow)!.Wall, group.Find(fast)!.Wall), "x", "");
+    }
+
+    /// <summary>Wall per number written of <paramref name="key"/> over <paramref name="yardstick"/>'s: the wall ratio times the yardstick's numbers over the row's.</summary>
+    private static Result PerValue(PairedGroup? group, string key, string yardstick)
+    {
+        if (Missing(group, Large, [key, yardstick]) is string why)
+        {
+            return new Result(null, "", why);
+        }
+
+        Variant row = group!.Find(key)!, baseline = group.Find(yardstick)!;
+        return new Result(Stats.PairedRatio(row.Wall, baseline.Wall) * baseline.ValuesPerFrame / row.ValuesPerFrame, "x", "");
     }
 
     /// <summary>Why a value cannot be given, or null when the group and every row it needs were measured.</summary>

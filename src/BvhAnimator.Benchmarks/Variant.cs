@@ -22,6 +22,9 @@ internal sealed class Variant(string key, string name, Func<Sample> run)
     /// <summary>False for a row that does not read the group's input (the empty app): no input throughput.</summary>
     public bool ReadsInput { get; init; } = true;
 
+    /// <summary>Numbers written per frame (coordinates, quaternion or matrix components), for the per-value comparison of text outputs; 0 when not compared.</summary>
+    public long ValuesPerFrame { get; init; }
+
     /// <summary>Positions per frame, for joint-frames per second (0: not computed).</summary>
     public int Nodes { get; init; }
 
