@@ -209,7 +209,7 @@ internal static class OutputPlan
 
     /// <summary>The --format word of a command's binary output (npy, npz), else null (glTF's is told by each output).</summary>
     private static string? BinaryFormat(ParsedArgs args) =>
-        args.Command is OptionTable.Positions or OptionTable.Rotations && args.Choice("--format") is "npy" or "npz" ? args.Choice("--format") : null;
+        args.Command is OptionTable.Positions or OptionTable.Rotations or OptionTable.Features && args.Choice("--format") is "npy" or "npz" ? args.Choice("--format") : null;
 
     /// <summary>
     /// Binary output to an existing device that is a terminal (<c>/dev/tty</c>, <c>/dev/stdout</c> on one), whatever its name,

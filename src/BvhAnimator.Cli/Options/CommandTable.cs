@@ -10,6 +10,7 @@ internal static class CommandTable
         new(OptionTable.Sample, "positions at any time, between frames too") { RunFile = SampleCommand.Run, Validate = SampleCommand.Validate },
         new(OptionTable.Matrices, "every joint's world 4x4 matrix, every frame") { RunFile = MatricesCommand.Run },
         new(OptionTable.Rotations, "every joint's local or world rotation, every frame") { RunFile = RotationsCommand.Run, Validate = RotationsCommand.Validate },
+        new(OptionTable.Features, "training features: positions, velocities, accelerations, foot contacts, root trajectory (npz or csv)") { RunFile = FeaturesCommand.Run, Validate = FeaturesCommand.Validate },
         new(OptionTable.Channels, "the raw channel values, one row per frame (CSV that convert reads back)") { RunFile = ChannelsCommand.Run, Extension = _ => ".csv" },
         new(OptionTable.Convert, "rewrite: frames, frame rate, axes, rotation order, scale") { RunFile = ConvertCommand.Run, NeedsOutput = "convert needs -o OUT.bvh (or -o - for standard output)", Validate = ConvertCommand.Validate, Extension = GltfOutput.Extension },
         new(OptionTable.Retarget, "copy a take's motion onto another skeleton (its hierarchy, offsets and channels)") { RunFile = RetargetCommand.Run, NeedsOutput = "retarget needs -o OUT.bvh (or -o - for standard output)", Validate = RetargetCommand.Validate, Extension = _ => ".bvh" },

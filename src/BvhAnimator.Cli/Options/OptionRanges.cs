@@ -20,6 +20,9 @@ internal static class OptionRanges
     /// <summary>Playback speeds.</summary>
     public static readonly NumberRange Speed = new(1e-6, 1e6);
 
+    /// <summary>Contact thresholds of features: <c>--contact-height</c> (file units) and <c>--contact-speed</c> (file units per second).</summary>
+    public static readonly NumberRange Threshold = new(0, 1e12);
+
     /// <summary>The size of a <c>--scale</c> factor (either sign).</summary>
     public static readonly NumberRange ScaleSize = new(1e-6, 1e6);
 

@@ -17,17 +17,18 @@ internal static class OptionTable
     public const string Completion = "completion";
     public const string Concat = "concat";
     public const string Retarget = "retarget";
+    public const string Features = "features";
 
     /// <summary>The commands that read BVH files.</summary>
-    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Channels, Convert, Render, Retarget];
+    public static readonly string[] FileCommands = [Positions, Info, Sample, Matrices, Rotations, Channels, Convert, Render, Retarget, Features];
 
     private static readonly string[] s_all = [.. FileCommands, Concat, Completion];
-    private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render];
+    private static readonly string[] s_poses = [Positions, Sample, Matrices, Convert, Render, Features];
 
     public static readonly OptionSpec[] All =
     [
         new("--output", "-o", OptionKind.Text, "FILE|DIR", "write to FILE ('-': standard output), replaced only when the run succeeds; with several inputs, a folder (created if missing) for one output each (concat: the one file)", [.. FileCommands, Concat]),
-        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render, Convert])
+        new("--format", "-f", OptionKind.Choice, "", "output format", [Positions, Info, Sample, Matrices, Rotations, Render, Convert, Features])
         {
             Choices = ["text", "csv", "json"],
             Default = "text",
@@ -38,17 +39,18 @@ internal static class OptionTable
                 [Rotations] = new(["text", "csv", "json", "npz"], "text", "text: a block per frame; csv: frame,time,joint,space, then the --as columns; json: one document; npz: NumPy arrays (local_rotations and/or world_rotations, frames, names, parents, frame_time, components)"),
                 [Render] = new(["svg", "html"], null, "svg: one pose; html: a page that plays the take; by default from the -o name, svg for a folder"),
                 [Convert] = new(["bvh", "glb", "gltf"], null, "bvh; glb: binary glTF 2.0; gltf: glTF JSON, buffer embedded (or beside it with --bin); by default from the -o name, bvh for a folder or -"),
+                [Features] = new(["npz", "csv"], "npz", "npz: NumPy arrays (positions, root_relative_positions, velocities, accelerations, contacts, root_trajectory, the skeleton, edges, mirror_pairs); csv: frame,time,node,x,y,z,rel_x,...,contact"),
                 [Positions] = new(["text", "csv", "json", "npy", "npz"], "text", "text: a block per frame; csv: frame,time,joint,x,y,z; json: one document; npy: NumPy float64 [frames, nodes, 3]; npz: NumPy arrays (positions, local_rotations, names, parents, offsets, frame_time)"),
             },
         },
         new("--layout", null, OptionKind.Choice, "", "with csv: long, one row per joint per frame; wide, one row per frame", [Positions]) { Choices = ["long", "wide"], Default = "long" },
-        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Channels, Convert]),
+        new("--frames", null, OptionKind.Frames, "A:B", "frames A to B-1 (0-based); also A:, :B, N; negatives count from the end", [Positions, Matrices, Rotations, Channels, Convert, Features]),
         new("--translation", "-t", OptionKind.Choice, "", "how position channels combine with OFFSET; for convert, the input's convention", s_poses) { Choices = ["replace", "add"], Default = "replace" },
-        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert, Concat, Retarget]) { Range = OptionRanges.Precision, Default = "6" },
+        new("--precision", "-p", OptionKind.Int, "N", "digits after the decimal point per number", [Positions, Sample, Matrices, Rotations, Convert, Concat, Retarget, Features]) { Range = OptionRanges.Precision, Default = "6" },
         new("--joints", null, OptionKind.Text, "LIST", "only these nodes, in HIERARCHY order: comma-separated names, any case, * and ? wildcards; End Sites are PARENT_End", [Positions, Sample, Matrices, Rotations]),
         new("--space", null, OptionKind.Choice, "", "local: each joint's R, relative to its parent; world: parent world * local; both: a local then a world row per joint", [Rotations]) { Choices = ["local", "world", "both"], Default = "local" },
         new("--as", null, OptionKind.Choice, "", "rotations as unit quaternions (w >= 0), Euler angles in degrees (rx,ry,rz by axis, with their order) or 3x3 matrices row by row", [Rotations]) { Choices = ["quaternion", "euler", "matrix"], Default = "quaternion" },
-        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w, as SciPy); for positions, of local_rotations with -f npz", [Positions, Rotations]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
+        new("--quaternion-order", null, OptionKind.Choice, "", "quaternion components: scalar first (w,x,y,z) or last (x,y,z,w, as SciPy); for positions and features, of local_rotations with -f npz", [Positions, Rotations, Features]) { Choices = ["wxyz", "xyzw"], Default = "wxyz" },
         new("--euler-order", null, OptionKind.Choice, "", "with --as euler: one order for every joint, R = R_first * R_second * R_third; by default each joint's CHANNELS order", [Rotations]) { Choices = ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"] },
         new("--fps", null, OptionKind.Number, "N", "resample to N frames per second (positions loads the whole file; convert streams, except with --lenient or a channel table; concat resamples each take)", [Positions, Convert, Concat]) { Range = OptionRanges.Fps },
         new("--interpolate", null, OptionKind.Choice, "", "poses between frames: quaternion SLERP, or the nearest frame; positions, convert and concat interpolate only with --fps", [Positions, Sample, Convert, Concat]) { Choices = ["slerp", "nearest"], Default = "slerp" },
@@ -63,9 +65,12 @@ internal static class OptionTable
         new("--scale", null, OptionKind.Scale, "S", "multiply every length by S", [Convert]),
         new("--to-translation", null, OptionKind.Choice, "", "rewrite position channels to the other convention", [Convert]) { Choices = ["replace", "add"] },
         new("--in-place", null, OptionKind.Flag, "", "put the take in place: the root's horizontal world position is 0 in every frame; height, rotations and heading kept", [Convert]),
-        new("--up", null, OptionKind.Choice, "", "the up axis: for convert --in-place and --root-motion (the other two are horizontal), for retarget the axis the rest hip heights are measured along", [Convert, Retarget]) { Choices = ["y", "z"], Default = "y" },
+        new("--up", null, OptionKind.Choice, "", "the up axis: for convert --in-place and --root-motion (the other two are horizontal), for retarget the axis the rest hip heights are measured along, for features the axis of heights (contacts) and of root_trajectory's ground", [Convert, Retarget, Features]) { Choices = ["y", "z"], Default = "y" },
         new("--root-motion", null, OptionKind.Text, "FILE.csv", "write the root's path per frame: frame,time, the two horizontal coordinates --in-place removes, heading in degrees (unwrapped)", [Convert]),
         new("--root-relative", null, OptionKind.Flag, "", "each node's world position minus the root's, per frame (world axes)", [Positions]),
+        new("--feet", null, OptionKind.Text, "GLOBS", "the nodes whose contacts features writes, names as --joints (End Sites as PARENT_End, e.g. LeftToe_End); by default on each side the lowest rest End Site of a joint named *toe*, *foot* or *ankle*", [Features]),
+        new("--contact-height", null, OptionKind.Number, "N", "a foot is in contact only below this height along --up, in file units; by default 0.05 x the rest height (the rest pose's extent along --up)", [Features]) { Range = OptionRanges.Threshold },
+        new("--contact-speed", null, OptionKind.Number, "N", "a foot is in contact only below this speed, in file units per second; by default 0.25 x the rest height per second", [Features]) { Range = OptionRanges.Threshold },
         new("--remove-joints", null, OptionKind.Text, "LIST", "remove these joints (names as --joints; End Sites go with their joint), each folded into its children: every kept node's world position is unchanged", [Convert]),
         new("--keep-joints", null, OptionKind.Text, "LIST", "keep only these joints (names as --joints; ancestors only if listed) and remove the rest as --remove-joints does", [Convert]),
         new("--rename", null, OptionKind.Text, "OLD=NEW,...|FILE.csv", "rename joints (the input's names, exactly); FILE.csv: a header line old,new, then one pair a line; unknown names and two nodes with one name are refused", [Convert]),
