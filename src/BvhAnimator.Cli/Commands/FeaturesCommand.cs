@@ -10,7 +10,7 @@ internal static class FeaturesCommand
     {
         if (args.Has("--quaternion-order") && args.Choice("--format") != "npz")
         {
-            throw new UsageException("--quaternion-order goes with --format npz (the only output with rotations)");
+            throw new UsageException("--quaternion-order goes with --format npz: the features CSV has no rotations");
         }
 
         NumpyOutput.Validate(args);

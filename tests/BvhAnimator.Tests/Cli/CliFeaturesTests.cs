@@ -90,10 +90,10 @@ public sealed class CliFeaturesTests : IDisposable
     }
 
     [Theory]
-    [InlineData("--feet", "Tail", "--feet")]
-    [InlineData("--contact-height", "-1", "--contact-height")]
-    [InlineData("--precision", "3", "--precision")]
-    [InlineData("--quaternion-order", "xyzw", "--quaternion-order")]
+    [InlineData("--feet", "Tail", "--feet: no joint 'Tail'")]
+    [InlineData("--contact-height", "-1", "--contact-height takes a number from 0 to")]
+    [InlineData("--precision", "3", "--precision goes with text, csv and json: --format npz")]
+    [InlineData("--quaternion-order", "xyzw", "--quaternion-order goes with --format npz: the features CSV has no rotations")]
     public void Features_BadOptions_UsageError(string option, string value, string named)
     {
         string[] format = option == "--quaternion-order" ? ["-f", "csv"] : [];
