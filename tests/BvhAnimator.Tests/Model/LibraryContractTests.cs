@@ -1,6 +1,7 @@
 using System.Reflection;
 using System.Text;
 using BvhAnimator.ChannelTables;
+using BvhAnimator.Features;
 using BvhAnimator.Gltf;
 using BvhAnimator.Internal;
 using BvhAnimator.Numpy;
@@ -221,6 +222,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(HtmlRenderOptions) => new HtmlRenderOptions(),
             _ when type == typeof(GltfWriteOptions) => new GltfWriteOptions(),
             _ when type == typeof(NumpyWriteOptions) => new NumpyWriteOptions(),
+            _ when type == typeof(FeaturesWriteOptions) => new FeaturesWriteOptions(),
             _ when type == typeof(NpyWriter) => NpyWriter.Create(new MemoryStream(), NpyDataType.Unicode(1), [1]),
             _ when type == typeof(NpzWriter) => new NpzWriter(new MemoryStream()),
             _ when type == typeof(NpzStreamedArray) => new NpzWriter(new MemoryStream()).AddStreamedArray("x", [1]),
@@ -232,6 +234,7 @@ public sealed class LibraryContractTests
             _ when type == typeof(PoseSampler) => new PoseSampler(Data()),
             _ when type == typeof(SampledFrameSource) => SampledFrameSource.AtRate(new PoseSampler(Data()), 30.0),
             _ when type == typeof(NumpyFrameSink) => new NumpyFrameSink(new MemoryStream()),
+            _ when type == typeof(FeaturesFrameSink) => new FeaturesFrameSink(new MemoryStream()),
             _ when type == typeof(WorldMatrixWriter) => new WorldMatrixWriter(new MemoryStream(), Data().Skeleton, 0.1, "x", MatrixFormat.Csv),
             _ when type == typeof(ChannelTableWriter) => new ChannelTableWriter(new MemoryStream(), Data().Skeleton, 0.1),
             _ when type == typeof(WorldMatrixFrameSink) => new WorldMatrixFrameSink(new MemoryStream(), new WorldMatrixWriteOptions()),
