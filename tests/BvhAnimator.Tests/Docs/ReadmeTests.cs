@@ -18,6 +18,7 @@ public sealed partial class ReadmeTests
     [
         .. s_commandBlocks,
         "library", "library-output", "numpy-python", "numpy-output", "rotations-numpy-python", "rotations-numpy-output",
+        "ml-python", "ml-output",
     ];
 
     [Theory]
@@ -71,6 +72,10 @@ public sealed partial class ReadmeTests
     [NumpyFact]
     public void Readme_RotationsNumpySnippet_PrintsWhatTheReadmeShows() =>
         RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- rotations data/bvh/opencollar_kneel.bvh --as euler --space both --frames 10: -f npz -o kneel-rotations.npz", "rotations-numpy");
+
+    [NumpyFact]
+    public void Readme_MachineLearningSnippet_PrintsWhatTheReadmeShows() =>
+        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- features data/bvh/opencollar_kneel.bvh data/bvh/opencollar_foot-top.bvh -o feats", "ml");
 
     [Fact]
     public void Readme_TestCommand_IsWhatCiRuns()
