@@ -51,6 +51,8 @@ internal static class RotationsCommand
         {
             "euler" => RotationRepresentation.Euler,
             "matrix" => RotationRepresentation.Matrix,
+            "6d" => RotationRepresentation.SixD,
+            "axis-angle" => RotationRepresentation.AxisAngle,
             _ => RotationRepresentation.Quaternion,
         },
         QuaternionOrder = args.Choice("--quaternion-order") == "xyzw" ? QuaternionOrder.Xyzw : QuaternionOrder.Wxyz,

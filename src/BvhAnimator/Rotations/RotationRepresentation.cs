@@ -11,4 +11,18 @@ public enum RotationRepresentation
 
     /// <summary>The 3x3 rotation matrix, row by row (<c>r11, r12, ..., r33</c>), for column vectors <c>p' = R * p</c>.</summary>
     Matrix,
+
+    /// <summary>
+    /// The 6D representation of Zhou et al. 2019: the first two columns of the 3x3 rotation matrix (the one <see cref="Matrix"/>
+    /// writes), column by column: <c>r00, r10, r20, r01, r11, r21</c> (<c>rRC</c> is row <c>R</c>, column <c>C</c>, 0-based).
+    /// The third column is their cross product.
+    /// </summary>
+    SixD,
+
+    /// <summary>
+    /// The rotation vector <c>ax, ay, az</c>: the unit axis times the angle in radians, the angle in [0, π] (the quaternion with
+    /// <c>w &gt;= 0</c>: angle <c>2 * atan2(|v|, w)</c>, axis <c>v / |v|</c>); the identity is <c>0, 0, 0</c>. At exactly π
+    /// (<c>w = 0</c>, where the axis and its opposite are the same rotation) the axis's first non-zero component is positive.
+    /// </summary>
+    AxisAngle,
 }

@@ -17,7 +17,7 @@ public sealed class RotationWriteOptions : IFrameOutput
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined space.</exception>
     public RotationSpace Space { get; init => field = Guard.Defined(value); } = RotationSpace.Local;
 
-    /// <summary>Quaternions (the default), Euler angles in degrees, or 3x3 matrices.</summary>
+    /// <summary>Quaternions (the default), Euler angles in degrees, 3x3 matrices, 6D (the matrix's first two columns) or axis-angle (radians).</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined representation.</exception>
     public RotationRepresentation Representation { get; init => field = Guard.Defined(value); } = RotationRepresentation.Quaternion;
 
@@ -35,11 +35,11 @@ public sealed class RotationWriteOptions : IFrameOutput
     /// <exception cref="ArgumentOutOfRangeException">The value is not a defined order.</exception>
     public EulerOrder? EulerOrder { get; init => field = value is BvhAnimator.EulerOrder order ? Guard.Defined(order) : null; }
 
-    /// <summary>Decimals per number written (quaternion components, degrees, matrix elements), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
+    /// <summary>Decimals per number written (quaternion components, degrees, matrix elements, radians), 0 to <see cref="MotionWriteOptions.MaxPrecision"/>; 6 by default. Times, in seconds, get at least 6. <see cref="RotationFormat.Npz"/> writes float64s unrounded, so ignores it.</summary>
     /// <exception cref="ArgumentOutOfRangeException">The value is negative or above <see cref="MotionWriteOptions.MaxPrecision"/>.</exception>
     public int Precision { get; init => field = Guard.Precision(value); } = 6;
 
-    /// <summary>The joints written, of the skeleton the sink begins with, in HIERARCHY order; every joint when null (the default). End Sites, which have no rotation, are left out of any selection.</summary>
+    /// <summary>The joints written, of the skeleton the sink begins with, in HIERARCHY order; every joint when null (the default). End Sites, which have no rotation, are left out of any selection's rotations; the <see cref="RotationFormat.Npz"/> archive's skeleton (<c>names</c>, <c>parents</c>, <c>offsets</c>, <c>is_end_site</c>) keeps them: every node when null.</summary>
     /// <remarks>Checked when the sink begins: a selection of another skeleton, or of End Sites only, is an <see cref="ArgumentException"/> there.</remarks>
     public NodeSelection? Nodes { get; init; }
 

@@ -20,7 +20,7 @@ public sealed class CliRotationsNpzTests
             var data = new TheoryData<string, string>();
             foreach (string file in Directory.GetFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Select(p => Path.GetFileName(p)).Order(StringComparer.Ordinal))
             {
-                foreach (string representation in (string[])["quaternion", "euler", "matrix"])
+                foreach (string representation in (string[])["quaternion", "euler", "matrix", "6d", "axis-angle"])
                 {
                     data.Add(file, representation);
                 }
@@ -50,6 +50,8 @@ public sealed class CliRotationsNpzTests
     [InlineData("opencollar_kneel.bvh", "matrix", "local", "--joints", "*Shin,hip,*Hand*")]
     [InlineData("opencollar_kneel.bvh", "matrix", "world")]
     [InlineData("perfume_A_test.bvh", "matrix", "both", "--frames", "100:400")]
+    [InlineData("opencollar_kneel.bvh", "6d", "both", "--joints", "*Shin,hip,*Hand*")]
+    [InlineData("pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh", "axis-angle", "both", "--frames", "500:")]
     public void Rotations_Npz_HoldsTheNumbersTheCsvRounds(string file, string representation, string space, params string[] options)
     {
         string path = TestPaths.DataFile(file);
@@ -58,7 +60,8 @@ public sealed class CliRotationsNpzTests
         Assert.True(npz.ExitCode == 0, npz.Stderr);
         Assert.True(csv.ExitCode == 0, csv.Stderr);
         Dictionary<string, NpyArray> arrays = NpyReader.ReadArchive(npz.StdoutBytes);
-        string[] names = arrays["names"].Strings();
+        string[] nodeNames = arrays["names"].Strings();
+        string[] names = [.. arrays["rotation_nodes"].Int64s().Select(n => nodeNames[n])]; // the rows: joints only
         long[] frames = arrays["frames"].Int64s();
         string[] spaces = space == "both" ? ["local", "world"] : [space];
         Dictionary<string, double[]> values = spaces.ToDictionary(s => s, s => arrays[s + "_rotations"].Doubles());
@@ -108,20 +111,28 @@ public sealed class CliRotationsNpzTests
     }
 
     [Fact]
-    public void Rotations_NpzWithJoints_ParentsAreTheNearestWrittenAncestorsAsInJson()
+    public void Rotations_NpzWithJoints_SkeletonKeepsTheSelectedEndSitesAndRowsAreTheJointsOfJson()
     {
         const string joints = "rFoot,*Shin,chest,hip,*Hand,lHand_End";
         CliResult result = CliRunner.Run("rotations", s_kneel, "-f", "npz", "--joints", joints, "--space", "world");
         Assert.True(result.ExitCode == 0, result.Stderr);
         Dictionary<string, NpyArray> npz = NpyReader.ReadArchive(result.StdoutBytes);
 
-        // HIERARCHY order, End Sites left out; chest's nearest written ancestor is hip (abdomen is not written), the hands'
-        // is chest (the collars, shoulders and forearms are not), rFoot's is rShin.
-        Assert.Equal(["hip", "chest", "lHand", "rHand", "lShin", "rShin", "rFoot"], npz["names"].Strings());
-        Assert.Equal([-1, 0, 1, 1, 0, 0, 5], npz["parents"].Int64s());
+        // HIERARCHY order, the selected End Site kept in the skeleton; chest's nearest written ancestor is hip (abdomen is
+        // not written), the hands' is chest (the collars, shoulders and forearms are not), rFoot's is rShin.
+        Assert.Equal(["hip", "chest", "lHand", "lHand_End", "rHand", "lShin", "rShin", "rFoot"], npz["names"].Strings());
+        Assert.Equal([-1, 0, 1, 2, 1, 0, 0, 6], npz["parents"].Int64s());
+        Assert.Equal([0, 0, 0, 1, 0, 0, 0, 0], npz["is_end_site"].Bytes());
+        Assert.Equal([0, 1, 2, 4, 5, 6, 7], npz["rotation_nodes"].Int64s());
+        Assert.Equal([89, 7, 4], npz["world_rotations"].Shape); // 89 frames, 7 joints, quaternions
+
+        // The rows are the JSON's joints, with its parents (among joints) read through rotation_nodes.
         using var json = JsonDocument.Parse(CliRunner.Run("rotations", s_kneel, "-f", "json", "--joints", joints).StdoutBytes);
-        Assert.Equal(json.RootElement.GetProperty("parents").EnumerateArray().Select(p => p.GetInt64()), npz["parents"].Int64s());
-        Assert.Equal(json.RootElement.GetProperty("joints").EnumerateArray().Select(p => p.GetString()), npz["names"].Strings());
+        string[] names = npz["names"].Strings();
+        long[] rows = npz["rotation_nodes"].Int64s();
+        long[] parents = npz["parents"].Int64s();
+        Assert.Equal(json.RootElement.GetProperty("joints").EnumerateArray().Select(p => p.GetString()), rows.Select(n => names[n]));
+        Assert.Equal(json.RootElement.GetProperty("parents").EnumerateArray().Select(p => p.GetInt64()), rows.Select(n => parents[n] < 0 ? -1L : Array.IndexOf(rows, parents[n])));
         RotationNpzChecks.Check(BvhParser.ParseFile(s_kneel), npz, new RotationNpzExpectation("quaternion", "world") { Joints = joints }, joints);
     }
 
@@ -199,11 +210,13 @@ public sealed class CliRotationsNpzTests
                 import numpy as np
                 with np.load(sys.argv[1]) as z:
                     out = {"arrays": {k: {"shape": list(z[k].shape), "dtype": z[k].dtype.str} for k in z.files}}
-                    local, world, parents = z["local_rotations"], z["world_rotations"], z["parents"]
+                    local, world, parents, rows = z["local_rotations"], z["world_rotations"], z["parents"], z["rotation_nodes"]
+                    row = {int(n): k for k, n in enumerate(rows)}
                     composed = world.copy()
-                    for k, p in enumerate(parents):
+                    for k, n in enumerate(rows):
+                        p = parents[n]
                         if p >= 0:
-                            composed[:, k] = world[:, p] @ local[:, k]
+                            composed[:, k] = world[:, row[int(p)]] @ local[:, k]
                     out["parent_world_times_local"] = float(np.abs(composed - world).max())
                     out["orthonormal"] = float(np.abs(world @ np.swapaxes(world, -1, -2) - np.eye(3)).max())
                     out["value"] = world[3, 2].tolist()
@@ -230,7 +243,7 @@ public sealed class CliRotationsNpzTests
 
             // world_rotations[3, 2] is frame 8's chest: the rotation block of ComputeWorldMatrices, row by row.
             BvhData data = BvhParser.ParseFile(s_kneel);
-            Assert.Equal("chest", ours["names"].Strings()[2]);
+            Assert.Equal("chest", ours["names"].Strings()[ours["rotation_nodes"].Int64s()[2]]);
             Matrix4d chest = new ForwardKinematics(data.Skeleton).ComputeWorldMatrices(data.GetFrame(8))[data.Skeleton["chest"].Index];
             double[][] rows = [.. root.GetProperty("value").EnumerateArray().Select(r => r.EnumerateArray().Select(v => v.GetDouble()).ToArray())];
             for (int e = 0; e < 9; e++)

@@ -99,7 +99,7 @@ public sealed class CliRotationsTests
     [InlineData("selects only End Sites, which have no rotation", "--joints", "*_End")]
     [InlineData("--joints: no joint 'Hipz'", "--joints", "Hipz")]
     [InlineData("'-t' is an option of", "-t", "add")]
-    [InlineData("--as", "--as", "axis-angle")]
+    [InlineData("--as", "--as", "rodrigues")]
     [InlineData("--space", "--space", "global")]
     [InlineData("--euler-order", "--as", "euler", "--euler-order", "ABC")]
     public void Rotations_BadUsage_ExitsTwoNamingTheProblem(string message, params string[] options)

@@ -6,8 +6,8 @@ namespace BvhAnimator.Tests;
 /// <summary>The docs, one per audience: every README exists, the root one stays short, their links lead somewhere, and no example block goes untested.</summary>
 public sealed partial class DocsTests
 {
-    /// <summary>How many example blocks the READMEs held when the root README was split into the five guides.</summary>
-    private const int ExampleBlockCount = 16;
+    /// <summary>How many example blocks the READMEs hold: 16 when the root README was split into the five guides, then the rotations guide's 6d and axis-angle examples.</summary>
+    private const int ExampleBlockCount = 18;
 
     public static TheoryData<string> ReadmePaths => [.. Readmes.Paths];
 

@@ -8,7 +8,7 @@ public sealed partial class ReadmeTests
 {
     private const string CommandPrefix = "$ dotnet run --project src/BvhAnimator.Cli -- ";
 
-    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "channels", "root-relative", "remove-joints"];
+    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "rotations-6d", "rotations-axis-angle", "channels", "root-relative", "remove-joints"];
 
     /// <summary>The blocks whose command <see cref="Readme_CommandExample_PrintsWhatTheReadmeShows"/> runs.</summary>
     public static TheoryData<string> CommandBlocks => [.. s_commandBlocks];

@@ -79,9 +79,10 @@ internal static class NumpyChecks
 
     /// <summary>
     /// Rebuilds every position from the archive alone, in plain code: a joint's world transform is its parent's times
-    /// <c>T(local_translations) * R(local_rotations)</c>, an End Site's its parent's times <c>T(offsets)</c>; to 1e-9.
+    /// <c>T(local_translations) * R(local_rotations)</c>, an End Site's its parent's times <c>T(offsets)</c>; to 1e-9 of the
+    /// archive's <c>positions</c>, or of <paramref name="expected"/> ([F, N, 3] flattened) for an archive without them (rotations).
     /// </summary>
-    public static void Rebuild(Dictionary<string, NpyArray> npz, QuaternionOrder order, string what)
+    public static void Rebuild(Dictionary<string, NpyArray> npz, QuaternionOrder order, string what, double[]? expected = null)
     {
         long[] parents = npz["parents"].Int64s();
         byte[] endSites = npz["is_end_site"].Bytes();
@@ -89,10 +90,11 @@ internal static class NumpyChecks
         long[] rotationNodes = npz["rotation_nodes"].Int64s();
         double[] rotations = npz["local_rotations"].Doubles();
         double[] translations = npz["local_translations"].Doubles();
-        double[] positions = npz["positions"].Doubles();
+        double[] positions = expected ?? npz["positions"].Doubles();
         int n = parents.Length;
         int j = rotationNodes.Length;
-        int frames = (int)npz["positions"].Shape[0];
+        int frames = (int)npz["local_translations"].Shape[0];
+        Assert.Equal(frames * n * 3, positions.Length);
         int[] row = new int[n];
         Array.Fill(row, -1);
         for (int k = 0; k < j; k++)

@@ -10,7 +10,7 @@ internal sealed record RotationNpzExpectation(string Representation, string Spac
 
     public EulerOrder? EulerOrder { get; init; }
 
-    /// <summary>The selected nodes (End Sites among them are left out), or null for every joint.</summary>
+    /// <summary>The selected nodes (End Sites among them are left out of the rotations, kept in the skeleton), or null for every node.</summary>
     public string? Joints { get; init; }
 
     public int Start { get; init; }
@@ -19,25 +19,35 @@ internal sealed record RotationNpzExpectation(string Representation, string Spac
 
     public string[] Spaces => Space == "both" ? ["local", "world"] : [Space];
 
-    public int ComponentCount => Representation switch { "quaternion" => 4, "euler" => 3, _ => 9 };
+    public int ComponentCount => Representation switch { "quaternion" => 4, "euler" or "axis-angle" => 3, "6d" => 6, _ => 9 };
 
-    /// <summary>The entries in archive order.</summary>
+    /// <summary>The entries in archive order: the complete skeleton, what the rotations are, the frames, the rotations, the times and local translations.</summary>
     public string[] Keys =>
     [
-        "names", "parents", "frame_time", "representation", "components",
+        "names", "parents", "offsets", "is_end_site", "rotation_nodes", "rotation_orders", "frame_time", "representation", "components",
         .. Representation switch { "euler" => ["euler_orders"], "quaternion" => ["quaternion_order"], _ => Array.Empty<string>() },
-        "frames", .. Spaces.Select(s => s + "_rotations"),
+        "frames", .. Spaces.Select(s => s + "_rotations"), "times", "local_translations",
     ];
+
+    /// <summary>The word of a library representation in the archive and JSON: as the CLI's <c>--as</c> names it.</summary>
+    public static string Word(RotationRepresentation representation) => representation switch
+    {
+        RotationRepresentation.SixD => "6d",
+        RotationRepresentation.AxisAngle => "axis-angle",
+        _ => representation.ToString().ToLowerInvariant(),
+    };
 
     public string[] Components => Representation switch
     {
         "quaternion" => QuaternionOrder == QuaternionOrder.Wxyz ? ["qw", "qx", "qy", "qz"] : ["qx", "qy", "qz", "qw"],
         "euler" => ["rx", "ry", "rz"],
+        "6d" => ["r00", "r10", "r20", "r01", "r11", "r21"],
+        "axis-angle" => ["ax", "ay", "az"],
         _ => ["r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"],
     };
 }
 
-/// <summary>Checks every entry of a <c>rotations</c> <c>.npz</c>: names, dtypes, shapes, and each rotation against forward kinematics.</summary>
+/// <summary>Checks every entry of a <c>rotations</c> <c>.npz</c>: the complete skeleton, dtypes, shapes, each rotation against forward kinematics, the times and local translations, and (every node, local quaternions) the positions rebuilt from the archive alone.</summary>
 internal static class RotationNpzChecks
 {
     private const double Tolerance = 1e-9;
@@ -45,14 +55,24 @@ internal static class RotationNpzChecks
     public static void Check(BvhData data, Dictionary<string, NpyArray> npz, RotationNpzExpectation expected, string what)
     {
         Assert.Equal(expected.Keys, npz.Keys);
-        BvhJoint[] joints = [.. (expected.Joints is string list ? NodeSelection.Parse(data.Skeleton, list).Indices.Select(i => data.Skeleton.Joints[i]) : data.Skeleton.Joints).Where(j => !j.IsEndSite)];
+        BvhJoint[] nodes = [.. expected.Joints is string list ? NodeSelection.Parse(data.Skeleton, list).Indices.Select(i => data.Skeleton.Joints[i]) : data.Skeleton.Joints];
+        BvhJoint[] joints = [.. nodes.Where(j => !j.IsEndSite)];
         int frames = Math.Min(expected.End, data.FrameCount) - expected.Start;
 
-        Assert.Equal([joints.Length], npz["names"].Shape);
-        Assert.Equal(joints.Select(j => j.UniqueName), npz["names"].Strings());
+        // The complete skeleton over every selected node, End Sites too; the per-joint rows name their nodes.
+        Assert.Equal([nodes.Length], npz["names"].Shape);
+        Assert.Equal(nodes.Select(j => j.UniqueName), npz["names"].Strings());
         Assert.Equal("<i8", npz["parents"].Descr);
-        Assert.Equal([joints.Length], npz["parents"].Shape);
-        Assert.Equal(joints.Select(j => (long)NearestWrittenAncestor(j, joints)), npz["parents"].Int64s());
+        Assert.Equal([nodes.Length], npz["parents"].Shape);
+        Assert.Equal(nodes.Select(j => (long)NearestWrittenAncestor(j, nodes)), npz["parents"].Int64s());
+        Assert.Equal([nodes.Length, 3], npz["offsets"].Shape);
+        Assert.Equal(nodes.SelectMany(j => new[] { j.Offset.X, j.Offset.Y, j.Offset.Z }), npz["offsets"].Doubles());
+        Assert.Equal([nodes.Length], npz["is_end_site"].Shape);
+        Assert.Equal(nodes.Select(j => j.IsEndSite ? (byte)1 : (byte)0), npz["is_end_site"].Bytes());
+        Assert.Equal([joints.Length], npz["rotation_nodes"].Shape);
+        Assert.Equal(joints.Select(j => (long)Array.IndexOf(nodes, j)), npz["rotation_nodes"].Int64s());
+        Assert.Equal("<U3", npz["rotation_orders"].Descr);
+        Assert.Equal(joints.Select(j => string.Concat(j.Channels.Select(c => c.ToString()).Where(c => c.EndsWith("Rotation", StringComparison.Ordinal)).Select(c => c[0]))), npz["rotation_orders"].Strings());
         Assert.Equal("<f8", npz["frame_time"].Descr);
         Assert.Empty(npz["frame_time"].Shape);
         Assert.Equal(data.FrameTime, npz["frame_time"].Doubles().Single());
@@ -82,6 +102,7 @@ internal static class RotationNpzChecks
         {
             NpyArray array = npz[space + "_rotations"];
             long[] shape = expected.Representation == "matrix" ? [frames, joints.Length, 3, 3] : [frames, joints.Length, expected.ComponentCount];
+            Assert.Equal("<f8", array.Descr);
             Assert.Equal(shape, array.Shape);
             Assert.False(array.FortranOrder);
             double[] values = array.Doubles();
@@ -106,6 +127,16 @@ internal static class RotationNpzChecks
                         case "euler":
                             CheckEuler(matrix, row, orders[k], at);
                             break;
+                        case "6d":
+                            for (int e = 0; e < 6; e++)
+                            {
+                                Approx.Equal(matrix[e % 3, e / 3], row[e], Tolerance, $"{at} 6d element {e}: matrix [{e % 3}, {e / 3}]");
+                            }
+
+                            break;
+                        case "axis-angle":
+                            CheckAxisAngle(rotations[joint.Index], row, at);
+                            break;
                         default:
                             for (int e = 0; e < 9; e++)
                             {
@@ -117,6 +148,64 @@ internal static class RotationNpzChecks
                 }
             }
         }
+
+        CheckTakeRows(data, npz, joints, expected.Start, frames, what);
+        if (expected.Joints is null && expected.Representation == "quaternion" && expected.Spaces.Contains("local"))
+        {
+            NumpyChecks.Rebuild(npz, expected.QuaternionOrder, what + " (rotations archive)", Positions(data, nodes, expected.Start, frames));
+        }
+    }
+
+    /// <summary><c>times</c> [F] (frame times in seconds) and <c>local_translations</c> [F, J, 3] (each joint's T of <c>M = T * R</c>), against forward kinematics.</summary>
+    private static void CheckTakeRows(BvhData data, Dictionary<string, NpyArray> npz, BvhJoint[] joints, int start, int frames, string what)
+    {
+        Assert.Equal([frames], npz["times"].Shape);
+        Assert.Equal([frames, joints.Length, 3], npz["local_translations"].Shape);
+        double[] times = npz["times"].Doubles();
+        double[] values = npz["local_translations"].Doubles();
+        var kinematics = new ForwardKinematics(data.Skeleton);
+        for (int f = 0; f < frames; f++)
+        {
+            Assert.Equal((start + f) * data.FrameTime, times[f], 1e-12);
+            Vector3d[] translations = kinematics.ComputeLocalTranslations(data.GetFrame(start + f));
+            for (int k = 0; k < joints.Length; k++)
+            {
+                var written = new Vector3d(values[3 * ((f * joints.Length) + k)], values[(3 * ((f * joints.Length) + k)) + 1], values[(3 * ((f * joints.Length) + k)) + 2]);
+                Approx.Equal(translations[joints[k].Index], written, 0.0, string.Create(CultureInfo.InvariantCulture, $"{what}: local_translations[{f}, {k}] ('{joints[k].UniqueName}')"));
+            }
+        }
+    }
+
+    /// <summary>Every node's world position per frame, <c>[F, N, 3]</c> flattened, by forward kinematics.</summary>
+    private static double[] Positions(BvhData data, BvhJoint[] nodes, int start, int frames)
+    {
+        var kinematics = new ForwardKinematics(data.Skeleton);
+        var positions = new List<double>(frames * nodes.Length * 3);
+        for (int f = 0; f < frames; f++)
+        {
+            Vector3d[] p = kinematics.ComputePositions(data.GetFrame(start + f));
+            positions.AddRange(nodes.SelectMany(n => new[] { p[n.Index].X, p[n.Index].Y, p[n.Index].Z }));
+        }
+
+        return [.. positions];
+    }
+
+    /// <summary>
+    /// An axis-angle row: the angle (its length) in [0, π], and the exp map back to a quaternion,
+    /// <c>(cos(θ/2), sin(θ/2) * axis)</c>, is the rotation (up to the sign of <c>q</c>) to 1e-12.
+    /// </summary>
+    public static void CheckAxisAngle(Quaterniond q, ReadOnlySpan<double> row, string at)
+    {
+        double angle = Math.Sqrt((row[0] * row[0]) + (row[1] * row[1]) + (row[2] * row[2]));
+        Assert.True(angle is >= 0.0 and <= Math.PI, $"{at}: angle {angle} outside [0, pi]");
+        double half = Math.Sin(angle / 2) / (angle == 0.0 ? 1.0 : angle);
+        var back = new Quaterniond(row[0] * half, row[1] * half, row[2] * half, Math.Cos(angle / 2));
+        double sign = Quaterniond.Dot(q, back) < 0.0 ? -1.0 : 1.0;
+        double length = Math.Sqrt(Quaterniond.Dot(q, q));
+        Approx.Equal(sign * q.W / length, back.W, 1e-12, at + " exp map w");
+        Approx.Equal(sign * q.X / length, back.X, 1e-12, at + " exp map x");
+        Approx.Equal(sign * q.Y / length, back.Y, 1e-12, at + " exp map y");
+        Approx.Equal(sign * q.Z / length, back.Z, 1e-12, at + " exp map z");
     }
 
     /// <summary>The index among <paramref name="written"/> of the joint's nearest ancestor in it, or -1.</summary>

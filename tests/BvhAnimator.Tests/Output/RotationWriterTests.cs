@@ -229,7 +229,7 @@ public sealed class RotationWriterTests
     {
         BvhData data = BvhParser.ParseText(TwoJoints);
         var writer = new RotationWriter(new MemoryStream(), data.Skeleton, 0.1, "x");
-        Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new Quaterniond[2]));
+        Assert.Throws<ArgumentException>(() => writer.WriteFrame(0, 0.0, new Quaterniond[2], []));
     }
 
     [Fact]
@@ -264,11 +264,12 @@ public sealed class RotationWriterTests
         BvhData data = BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh"));
         var kinematics = new ForwardKinematics(data.Skeleton);
         Quaterniond[] local = kinematics.ComputeLocalRotations(data.GetFrame(12));
+        Vector3d[] translations = kinematics.ComputeLocalTranslations(data.GetFrame(12));
         using var output = new MemoryStream();
         using var writer = new RotationWriter(output, data.Skeleton, data.FrameTime, "kneel", new RotationWriteOptions { Format = RotationFormat.Npz, Space = RotationSpace.Both, Representation = RotationRepresentation.Euler });
         for (int frame = 0; frame < 100; frame++)
         {
-            writer.WriteFrame(frame, frame * data.FrameTime, local); // warm up: buffers, lazily made objects
+            writer.WriteFrame(frame, frame * data.FrameTime, local, translations); // warm up: buffers, lazily made objects
         }
 
         long head = output.Length;
@@ -276,12 +277,12 @@ public sealed class RotationWriterTests
         long before = GC.GetAllocatedBytesForCurrentThread();
         for (int frame = 100; frame < 100 + frames; frame++)
         {
-            writer.WriteFrame(frame, frame * data.FrameTime, local);
+            writer.WriteFrame(frame, frame * data.FrameTime, local, translations);
         }
 
         long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
 
-        // Each frame's rows are 8 + 2 * 19 * 3 * 8 = 920 bytes; keeping them (in a list, a memory stream, the archive's
+        // Each frame's rows are 8 + 2 * 19 * 3 * 8 + 8 + 19 * 3 * 8 = 1384 bytes; keeping them (in a list, a memory stream, the archive's
         // buffers) would allocate at least that per frame. They go to temporary files: no output, and no allocation per frame.
         Assert.Equal(head, output.Length);
         Assert.True(allocated < frames, $"{allocated} bytes allocated over {frames} frames");

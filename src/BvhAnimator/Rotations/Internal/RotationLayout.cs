@@ -12,6 +12,8 @@ internal sealed class RotationLayout
     private static readonly string[] s_xyzw = ["qx", "qy", "qz", "qw"];
     private static readonly string[] s_euler = ["rx", "ry", "rz"];
     private static readonly string[] s_matrix = ["r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"];
+    private static readonly string[] s_sixD = ["r00", "r10", "r20", "r01", "r11", "r21"];
+    private static readonly string[] s_axisAngle = ["ax", "ay", "az"];
 
     /// <summary>
     /// Below this an extracted Euler angle (in (-180, 180]) would be printed as -180 at the output's precision, outside the
@@ -41,6 +43,8 @@ internal sealed class RotationLayout
         {
             RotationRepresentation.Quaternion => QuaternionOrder == QuaternionOrder.Wxyz ? s_wxyz : s_xyzw,
             RotationRepresentation.Euler => s_euler,
+            RotationRepresentation.SixD => s_sixD,
+            RotationRepresentation.AxisAngle => s_axisAngle,
             _ => s_matrix,
         };
     }
@@ -52,16 +56,24 @@ internal sealed class RotationLayout
 
     public QuaternionOrder QuaternionOrder { get; }
 
+    /// <summary>The representation's word in the outputs (JSON, npz), as the CLI's <c>--as</c> names it: <c>quaternion</c>, <c>euler</c>, <c>matrix</c>, <c>6d</c> or <c>axis-angle</c>.</summary>
+    public string RepresentationName => Representation switch
+    {
+        RotationRepresentation.SixD => "6d",
+        RotationRepresentation.AxisAngle => "axis-angle",
+        _ => Representation.ToString().ToLowerInvariant(),
+    };
+
     /// <summary>The spaces written for each joint, in order: local before world.</summary>
     public RotationSpace[] Spaces { get; }
 
     /// <summary>Each written joint's Euler order (used by <see cref="RotationRepresentation.Euler"/>).</summary>
     public EulerOrder[] Orders { get; }
 
-    /// <summary>The column names of one rotation: <c>qw,qx,qy,qz</c>, <c>rx,ry,rz</c> or <c>r11..r33</c>.</summary>
+    /// <summary>The column names of one rotation: <c>qw,qx,qy,qz</c>, <c>rx,ry,rz</c>, <c>r11..r33</c>, <c>r00,r10,r20,r01,r11,r21</c> or <c>ax,ay,az</c>.</summary>
     public string[] ComponentNames { get; }
 
-    /// <summary>The numbers per rotation: 4, 3 or 9.</summary>
+    /// <summary>The numbers per rotation: 4, 3, 9, 6 or 3.</summary>
     public int ComponentCount => ComponentNames.Length;
 
     /// <summary>Whether world rotations are written, so must be composed.</summary>
@@ -98,7 +110,8 @@ internal sealed class RotationLayout
     /// <summary>Writes the <see cref="ComponentCount"/> numbers of rotation <paramref name="q"/> of written joint <paramref name="k"/>.</summary>
     /// <remarks>
     /// Quaternions are written with <c>w &gt;= 0</c> (<c>q</c> and <c>-q</c> are the same rotation); Euler angles by axis
-    /// (X, Y, Z), in degrees, extracted in the joint's order; matrices row by row.
+    /// (X, Y, Z), in degrees, extracted in the joint's order; matrices row by row; 6D as the matrix's first two columns;
+    /// axis-angle as <see cref="AxisAngle"/>.
     /// </remarks>
     public void Fill(Quaterniond q, int k, Span<double> destination)
     {
@@ -123,6 +136,15 @@ internal sealed class RotationLayout
                 destination[order.Axis(1)] = second;
                 destination[order.Axis(2)] = IntoPrintedRange(third);
                 break;
+            case RotationRepresentation.SixD:
+                Matrix4d r = q.ToMatrix(); // the matrix of RotationRepresentation.Matrix, taken column by column
+                (destination[0], destination[1], destination[2]) = (r[0, 0], r[1, 0], r[2, 0]);
+                (destination[3], destination[4], destination[5]) = (r[0, 1], r[1, 1], r[2, 1]);
+                break;
+            case RotationRepresentation.AxisAngle:
+                Vector3d v = AxisAngle(q);
+                (destination[0], destination[1], destination[2]) = (v.X, v.Y, v.Z);
+                break;
             default:
                 Matrix4d m = q.ToMatrix();
                 for (int e = 0; e < 9; e++)
@@ -133,6 +155,32 @@ internal sealed class RotationLayout
                 break;
         }
     }
+
+    /// <summary>
+    /// The rotation vector of <paramref name="q"/> (any length but zero): unit axis times angle in radians, the angle in
+    /// [0, π]. The quaternion is first made <c>w &gt;= 0</c>; at <c>w = 0</c> (exactly π) the sign that makes the axis's first
+    /// non-zero component positive. Then angle <c>2 * atan2(|v|, w)</c>, axis <c>v / |v|</c>, both independent of the
+    /// quaternion's length; below <c>|v| = 1e-100</c> the small-angle limit <c>2 * v / w</c>; the identity gives zero.
+    /// </summary>
+    public static Vector3d AxisAngle(Quaterniond q)
+    {
+        if (q.W < 0.0 || (q.W == 0.0 && FirstNonZero(q.X, q.Y, q.Z) < 0.0))
+        {
+            q = -q;
+        }
+
+        var v = new Vector3d(q.X, q.Y, q.Z);
+        double s = v.Length;
+        if (s == 0.0)
+        {
+            return Vector3d.Zero;
+        }
+
+        double scale = s < 1e-100 ? 2.0 / q.W : 2.0 * Math.Atan2(s, q.W) / s;
+        return v * scale;
+    }
+
+    private static double FirstNonZero(double x, double y, double z) => x != 0.0 ? x : y != 0.0 ? y : z;
 
     /// <summary>An angle in (-180, 180] that would print as -180 (rounded at the precision written) becomes 180: round first, then
     /// bring the value into the range.</summary>

@@ -6,7 +6,7 @@ using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Internal;
 
-/// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles or 3x3 matrices, in text, CSV, JSON or a NumPy <c>.npz</c>.</summary>
+/// <summary>Writes every joint's local and/or world rotation per frame, as quaternions, Euler angles, 3x3 matrices, 6D or axis-angle, in text, CSV, JSON or a NumPy <c>.npz</c>.</summary>
 /// <remarks>
 /// The public layout is <see cref="RotationFrameSink"/>'s (its remarks). Call <see cref="WriteFrame"/> for each frame in order, then
 /// <see cref="Complete"/>; <see cref="Dispose"/> discards an unfinished <c>.npz</c>'s temporary files (the other formats hold none).
@@ -30,6 +30,7 @@ internal sealed class RotationWriter : IDisposable
     private readonly NpzWriter? _npz;
     private readonly NpzStreamedArray? _frameRows;
     private readonly NpzStreamedArray[] _rotationRows = [];
+    private readonly NpzTakeRows? _takeRows;
     private readonly double[] _row = [];
 
     /// <summary>Creates the writer and writes what comes before the first frame.</summary>
@@ -38,7 +39,7 @@ internal sealed class RotationWriter : IDisposable
     /// <param name="frameTime">Seconds per frame (written by JSON and Npz).</param>
     /// <param name="sourceName">The source's name (written by JSON).</param>
     /// <param name="options">Format, space, representation, orders and decimals; text, local quaternions <c>wxyz</c> and 6 decimals when null.</param>
-    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; <see cref="RotationWriteOptions.Nodes"/> (every joint) when null. End Sites in it are left out.</param>
+    /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; <see cref="RotationWriteOptions.Nodes"/> (every node) when null. End Sites in it are left out of the rotations; the npz's skeleton keeps them.</param>
     /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton, or only End Sites.</exception>
     /// <exception cref="IOException">Npz: a temporary file cannot be created.</exception>
     public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null)
@@ -49,7 +50,8 @@ internal sealed class RotationWriter : IDisposable
         options ??= s_defaultOptions;
         _output = output;
         _kinematics = new ForwardKinematics(skeleton);
-        _layout = new RotationLayout(BvhPositionWriter.Selection(skeleton, nodes ?? options.Nodes), options);
+        NodeSelection selection = BvhPositionWriter.Selection(skeleton, nodes ?? options.Nodes);
+        _layout = new RotationLayout(selection, options);
         _format = options.Format;
         _precision = options.Precision;
         Skeleton = skeleton;
@@ -72,7 +74,7 @@ internal sealed class RotationWriter : IDisposable
             _npz = new NpzWriter(output);
             try
             {
-                WriteNpzHead(_npz, frameTime);
+                WriteNpzHead(_npz, selection, frameTime);
                 _frameRows = _npz.AddStreamedArray("frames", NpyDataType.Int64, []);
                 long[] rowShape = _layout.Representation switch
                 {
@@ -80,6 +82,7 @@ internal sealed class RotationWriter : IDisposable
                     _ => [_joints.Length, _layout.ComponentCount],
                 };
                 _rotationRows = [.. _layout.Spaces.Select(space => _npz.AddStreamedArray(RotationLayout.SpaceName(space) + "_rotations", rowShape))];
+                _takeRows = new NpzTakeRows(_npz, _joints);
             }
             catch
             {
@@ -103,16 +106,25 @@ internal sealed class RotationWriter : IDisposable
     /// <summary>The joints written, in HIERARCHY order: the selection (every node by default) without End Sites.</summary>
     public NodeSelection Joints => _layout.Selection;
 
+    /// <summary>Whether <see cref="WriteFrame"/> needs the local translations: the npz's <c>local_translations</c> does.</summary>
+    public bool NeedsTranslations => _npz is not null;
+
     /// <summary>Writes one frame's rotations.</summary>
     /// <param name="frame">The 0-based frame number.</param>
-    /// <param name="time">The frame's time in seconds (not written by <see cref="RotationFormat.Npz"/>, but checked all the same).</param>
+    /// <param name="time">The frame's time in seconds (the npz's <c>times</c>).</param>
     /// <param name="localRotations">Every node's local rotation, by <see cref="BvhJoint.Index"/>, as <see cref="ForwardKinematics.ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/> gives them; world rotations are composed from them.</param>
-    /// <exception cref="ArgumentException"><paramref name="localRotations"/> holds fewer rotations than the skeleton has nodes.</exception>
+    /// <param name="localTranslations">When <see cref="NeedsTranslations"/>, every node's local translation, as <see cref="ForwardKinematics.ComputeLocalTranslations(ReadOnlySpan{double}, Span{Vector3d})"/> gives them (the npz's <c>local_translations</c>); otherwise not read.</param>
+    /// <exception cref="ArgumentException"><paramref name="localRotations"/> (or the translations needed) holds fewer values than the skeleton has nodes.</exception>
     /// <exception cref="BvhOverflowException">The time is not finite.</exception>
     /// <exception cref="IOException">Npz: a temporary file cannot be written (a full disk).</exception>
-    public void WriteFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations)
+    public void WriteFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations, ReadOnlySpan<Vector3d> localTranslations)
     {
         _kinematics.CheckBuffer(localRotations.Length, nameof(localRotations));
+        if (NeedsTranslations)
+        {
+            _kinematics.CheckBuffer(localTranslations.Length, nameof(localTranslations));
+        }
+
         BvhOverflowException.CheckTime(time, frame);
         ComposeWorld(localRotations, _world);
 
@@ -122,7 +134,7 @@ internal sealed class RotationWriter : IDisposable
         }
         else if (_npz is not null)
         {
-            WriteNpzFrame(frame, localRotations);
+            WriteNpzFrame(frame, time, localRotations, localTranslations);
         }
         else if (_format == RotationFormat.Csv)
         {
@@ -236,7 +248,7 @@ internal sealed class RotationWriter : IDisposable
 
     private void WriteJsonHead(Utf8JsonWriter json)
     {
-        json.WriteString("representation", _layout.Representation.ToString().ToLowerInvariant());
+        json.WriteString("representation", _layout.RepresentationName);
         json.WriteStartArray("components");
         foreach (string component in _layout.ComponentNames)
         {
@@ -263,13 +275,11 @@ internal sealed class RotationWriter : IDisposable
         }
     }
 
-    /// <summary>The arrays that do not grow with the frames.</summary>
-    private void WriteNpzHead(NpzWriter npz, double frameTime)
+    /// <summary>The arrays that do not grow with the frames: the complete skeleton of the selection (End Sites too), then what the rotations are.</summary>
+    private void WriteNpzHead(NpzWriter npz, NodeSelection selection, double frameTime)
     {
-        npz.WriteStrings("names", [.. _joints.Select(i => Skeleton.Joints[i].UniqueName)]);
-        npz.WriteInt64("parents", [.. _layout.Selection.ParentArray.Select(p => (long)p)], [_joints.Length]);
-        npz.WriteScalar("frame_time", frameTime);
-        WriteNpzString(npz, "representation", _layout.Representation.ToString().ToLowerInvariant());
+        NpzSkeleton.Write(npz, Skeleton, selection, frameTime);
+        WriteNpzString(npz, "representation", _layout.RepresentationName);
         npz.WriteStrings("components", _layout.ComponentNames);
         if (IsEuler)
         {
@@ -284,8 +294,8 @@ internal sealed class RotationWriter : IDisposable
     private static void WriteNpzString(NpzWriter npz, string name, string value) =>
         npz.WriteArray(name, NpyDataType.Unicode(value.Length), [], writer => writer.Write(value));
 
-    /// <summary>One row of each growing array: the frame number, then per space every joint's components (the numbers the CSV rounds).</summary>
-    private void WriteNpzFrame(int frame, ReadOnlySpan<Quaterniond> local)
+    /// <summary>One row of each growing array: the frame number, per space every joint's components (the numbers the CSV rounds), the time and the local translations.</summary>
+    private void WriteNpzFrame(int frame, double time, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Vector3d> translations)
     {
         _frameRows!.WriteRow([(long)frame]);
         int count = _layout.ComponentCount;
@@ -299,6 +309,8 @@ internal sealed class RotationWriter : IDisposable
 
             _rotationRows[s].WriteRow(_row);
         }
+
+        _takeRows!.Write(time, translations);
     }
 
     private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<Quaterniond> local)
