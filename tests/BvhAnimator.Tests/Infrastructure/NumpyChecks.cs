@@ -124,7 +124,11 @@ internal static class NumpyChecks
                 world[i] = parents[i] < 0 ? local : world[parents[i]] * local;
                 Vector3d p = world[i].TransformPoint(Vector3d.Zero);
                 var stored = new Vector3d(positions[3 * ((f * n) + i)], positions[(3 * ((f * n) + i)) + 1], positions[(3 * ((f * n) + i)) + 2]);
-                Approx.Equal(stored, p, 1e-9 * Math.Max(1, stored.Length), string.Create(CultureInfo.InvariantCulture, $"{what}: positions rebuilt from the archive, frame {f}, node {i}"));
+                double tolerance = 1e-9 * Math.Max(1, stored.Length);
+                if (!(Math.Abs(stored.X - p.X) <= tolerance && Math.Abs(stored.Y - p.Y) <= tolerance && Math.Abs(stored.Z - p.Z) <= tolerance))
+                {
+                    Approx.Equal(stored, p, tolerance, string.Create(CultureInfo.InvariantCulture, $"{what}: positions rebuilt from the archive, frame {f}, node {i}"));
+                }
             }
         }
     }

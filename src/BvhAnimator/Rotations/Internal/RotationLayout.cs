@@ -157,30 +157,49 @@ internal sealed class RotationLayout
     }
 
     /// <summary>
+    /// Within this of π (in half-angle terms: <c>|w| &lt;= NearPi * |q|</c>, an angle within about <c>2 * NearPi</c> radians of π)
+    /// the axis-angle's sign is chosen, not taken from the quaternion: <c>cos(90°)</c> is 6.1e-17, not 0, so channel values of
+    /// 180 and -180 come as quaternions of opposite sign, and both give the same vector.
+    /// </summary>
+    internal const double NearPi = 1e-15;
+
+    /// <summary>
     /// The rotation vector of <paramref name="q"/> (any length but zero): unit axis times angle in radians, the angle in
-    /// [0, π]. The quaternion is first made <c>w &gt;= 0</c>; at <c>w = 0</c> (exactly π) the sign that makes the axis's first
-    /// non-zero component positive. Then angle <c>2 * atan2(|v|, w)</c>, axis <c>v / |v|</c>, both independent of the
-    /// quaternion's length; below <c>|v| = 1e-100</c> the small-angle limit <c>2 * v / w</c>; the identity gives zero.
+    /// [0, π]. The quaternion is made <c>w &gt;= 0</c>; then angle <c>2 * atan2(|v|, w)</c> and axis <c>v / |v|</c>, both
+    /// independent of the quaternion's length (below <c>|v| = 1e-100</c> the small-angle limit <c>2 * v / w</c>; the identity
+    /// gives zero). Near π (<see cref="NearPi"/>), where an axis and its opposite are about the same rotation, the axis whose
+    /// largest component (the first of equals) is positive: the rotation then moves by at most <c>2 * NearPi</c> radians.
     /// </summary>
     public static Vector3d AxisAngle(Quaterniond q)
     {
-        if (q.W < 0.0 || (q.W == 0.0 && FirstNonZero(q.X, q.Y, q.Z) < 0.0))
-        {
-            q = -q;
-        }
-
-        var v = new Vector3d(q.X, q.Y, q.Z);
+        double w = Math.Abs(q.W);
+        Vector3d v = q.W < 0.0 ? new Vector3d(-q.X, -q.Y, -q.Z) : new Vector3d(q.X, q.Y, q.Z);
         double s = v.Length;
         if (s == 0.0)
         {
             return Vector3d.Zero;
         }
 
-        double scale = s < 1e-100 ? 2.0 / q.W : 2.0 * Math.Atan2(s, q.W) / s;
+        if (w <= NearPi * Math.Sqrt((w * w) + (s * s)) && Largest(v) < 0.0)
+        {
+            v = -v;
+        }
+
+        double scale = s < 1e-100 ? 2.0 / w : 2.0 * Math.Atan2(s, w) / s;
         return v * scale;
     }
 
-    private static double FirstNonZero(double x, double y, double z) => x != 0.0 ? x : y != 0.0 ? y : z;
+    /// <summary>The component of largest magnitude, the first of equals.</summary>
+    private static double Largest(Vector3d v)
+    {
+        double largest = v.X;
+        if (Math.Abs(v.Y) > Math.Abs(largest))
+        {
+            largest = v.Y;
+        }
+
+        return Math.Abs(v.Z) > Math.Abs(largest) ? v.Z : largest;
+    }
 
     /// <summary>An angle in (-180, 180] that would print as -180 (rounded at the precision written) becomes 180: round first, then
     /// bring the value into the range.</summary>
