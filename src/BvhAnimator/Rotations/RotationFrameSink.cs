@@ -25,7 +25,7 @@ namespace BvhAnimator.Rotations;
 /// [-90, 90], and in gimbal lock (middle angle ±90) the third is 0 and the first carries the rest. Matrices are row by row.
 /// 6D (<see cref="RotationRepresentation.SixD"/>) is the same matrix's first two columns, column by column. Axis-angle
 /// (<see cref="RotationRepresentation.AxisAngle"/>) is the unit axis times the angle in radians, the angle in [0, π], from the
-/// quaternion with <c>w &gt;= 0</c>; at π (within 2e-15 rad) the axis's largest component is positive.
+/// quaternion with <c>w &gt;= 0</c>; at π (within 2e-15 rad) the axis's largest component (the first of equals) is positive.
 /// </para>
 /// <para>
 /// CSV: header <c>frame,time,joint,space,</c> then <c>qw,qx,qy,qz</c> (or <c>qx,qy,qz,qw</c>), <c>order,rx,ry,rz</c>,

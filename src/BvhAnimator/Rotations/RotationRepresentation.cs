@@ -22,8 +22,8 @@ public enum RotationRepresentation
     /// <summary>
     /// The rotation vector <c>ax, ay, az</c>: the unit axis times the angle in radians, the angle in [0, π] (the quaternion with
     /// <c>w &gt;= 0</c>: angle <c>2 * atan2(|v|, w)</c>, axis <c>v / |v|</c>); the identity is <c>0, 0, 0</c>. At π, where the
-    /// axis and its opposite are the same rotation (and within 2e-15 rad of it, <c>|w| &lt;= 1e-15</c>, so that channel values of
-    /// 180 and -180 agree), the axis's largest component (the first of equals) is positive.
+    /// axis and its opposite are the same rotation (and within 2e-15 rad of it, <c>|w| &lt;= 1e-15</c>, where the sign of <c>w</c>
+    /// is rounding), the axis's largest component is positive (of components equal in size, the first).
     /// </summary>
     AxisAngle,
 }

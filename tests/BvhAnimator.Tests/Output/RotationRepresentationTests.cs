@@ -89,6 +89,32 @@ public sealed class RotationRepresentationTests
         }
     }
 
+    [Theory]
+    [InlineData(0, 0, 180)]
+    [InlineData(0, 0, -180)]
+    [InlineData(0, -180, 0)]
+    [InlineData(-165, 15, -90)] // w = 1.1e-16 and z the largest and negative: the sign of w is rounding
+    [InlineData(-165, -15, 90)]
+    [InlineData(-165, -90, 15)] // y and z equal in size but for rounding: the first of them is positive
+    [InlineData(-150, -90, 30)]
+    public void Write_AxisAngleOfTurnsByPi_IsPiTimesTheAxisWhoseLargestComponentIsPositive(double z, double x, double y)
+    {
+        // A turn by pi about n is R = 2 n n^T - I: n n^T = (R + I) / 2, from the matrix of the channels, not from a quaternion.
+        Matrix4d r = EulerAngles.ToMatrix(EulerOrder.ZXY, z, x, y);
+        int j = Enumerable.Range(0, 3).MaxBy(i => r[i, i]);
+        double[] n = [.. Enumerable.Range(0, 3).Select(i => (r[i, j] + (i == j ? 1 : 0)) / 2 / Math.Sqrt((r[j, j] + 1) / 2))];
+        double largest = n.Max(Math.Abs);
+        double pick = n.First(c => Math.Abs(c) >= largest - 1e-9);
+        double[] expected = [.. n.Select(c => Math.Sign(pick) * c * Math.PI)];
+
+        BvhData data = BvhParser.ParseText(TestBvh.OneBone(TestBvh.Zxy).Frame(z, x, y).ToString());
+        double[] written = Rotations(data, RotationRepresentation.AxisAngle, out _);
+        for (int c = 0; c < 6; c++)
+        {
+            Approx.Equal(expected[c % 3], written[c], 1e-12, $"Rz({z}) Rx({x}) Ry({y}): {(c < 3 ? "local" : "world")} component {"xyz"[c % 3]}");
+        }
+    }
+
     /// <summary>The local and world rotations of every joint, every frame, as the npz holds them: <c>[2, F, J, ...]</c> flattened, and that shape with the components last (a matrix's 9 as one).</summary>
     private static double[] Rotations(BvhData data, RotationRepresentation representation, out long[] shape)
     {

@@ -244,6 +244,8 @@ public sealed class RotationWriterTests
     [Theory]
     [InlineData(RotationRepresentation.Euler, RotationSpace.Both)]
     [InlineData(RotationRepresentation.Matrix, RotationSpace.World)]
+    [InlineData(RotationRepresentation.SixD, RotationSpace.Both)]
+    [InlineData(RotationRepresentation.AxisAngle, RotationSpace.Local)]
     public void Write_NpzReaderWithFrameRange_WritesThoseFramesNumberedAsInTheTake(RotationRepresentation representation, RotationSpace space)
     {
         var options = new RotationWriteOptions { Format = RotationFormat.Npz, Representation = representation, Space = space };
@@ -254,7 +256,7 @@ public sealed class RotationWriterTests
             Assert.Equal(20, FrameWriter.Write(source, output, options));
         }
 
-        var expected = new RotationNpzExpectation(representation.ToString().ToLowerInvariant(), space.ToString().ToLowerInvariant()) { Start = 30, End = 50 };
+        var expected = new RotationNpzExpectation(RotationNpzExpectation.Word(representation), space.ToString().ToLowerInvariant()) { Start = 30, End = 50 };
         RotationNpzChecks.Check(BvhParser.ParseFile(TestPaths.DataFile("opencollar_kneel.bvh")), NpyReader.ReadArchive(output.ToArray()), expected, "kneel 30:50");
     }
 

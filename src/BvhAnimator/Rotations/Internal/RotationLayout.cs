@@ -158,8 +158,9 @@ internal sealed class RotationLayout
 
     /// <summary>
     /// Within this of π (in half-angle terms: <c>|w| &lt;= NearPi * |q|</c>, an angle within about <c>2 * NearPi</c> radians of π)
-    /// the axis-angle's sign is chosen, not taken from the quaternion: <c>cos(90°)</c> is 6.1e-17, not 0, so channel values of
-    /// 180 and -180 come as quaternions of opposite sign, and both give the same vector.
+    /// the axis-angle's sign is chosen, not taken from the quaternion: rounding leaves <c>w</c> a few 1e-17 from 0 in composed
+    /// rotations that are turns by π (<c>Zrotation -165 Xrotation 15 Yrotation -90</c> gives <c>w = 1.1e-16</c>), and its sign
+    /// there is noise.
     /// </summary>
     internal const double NearPi = 1e-15;
 
@@ -168,7 +169,8 @@ internal sealed class RotationLayout
     /// [0, π]. The quaternion is made <c>w &gt;= 0</c>; then angle <c>2 * atan2(|v|, w)</c> and axis <c>v / |v|</c>, both
     /// independent of the quaternion's length (below <c>|v| = 1e-100</c> the small-angle limit <c>2 * v / w</c>; the identity
     /// gives zero). Near π (<see cref="NearPi"/>), where an axis and its opposite are about the same rotation, the axis whose
-    /// largest component (the first of equals) is positive: the rotation then moves by at most <c>2 * NearPi</c> radians.
+    /// largest component is positive (of components equal in size to 1e-9, the first): the rotation then moves by at most
+    /// <c>2 * NearPi</c> radians.
     /// </summary>
     public static Vector3d AxisAngle(Quaterniond q)
     {
@@ -189,16 +191,11 @@ internal sealed class RotationLayout
         return v * scale;
     }
 
-    /// <summary>The component of largest magnitude, the first of equals.</summary>
+    /// <summary>The component of largest magnitude; of components equal in magnitude to a relative 1e-9 (rounding), the first.</summary>
     private static double Largest(Vector3d v)
     {
-        double largest = v.X;
-        if (Math.Abs(v.Y) > Math.Abs(largest))
-        {
-            largest = v.Y;
-        }
-
-        return Math.Abs(v.Z) > Math.Abs(largest) ? v.Z : largest;
+        double floor = Math.Max(Math.Abs(v.X), Math.Max(Math.Abs(v.Y), Math.Abs(v.Z))) * (1.0 - 1e-9);
+        return Math.Abs(v.X) >= floor ? v.X : Math.Abs(v.Y) >= floor ? v.Y : v.Z;
     }
 
     /// <summary>An angle in (-180, 180] that would print as -180 (rounded at the precision written) becomes 180: round first, then
