@@ -1,13 +1,14 @@
 using System.Globalization;
 using System.Text.Json;
+using BvhAnimator.Features;
 using BvhAnimator.Numpy;
 using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Tests;
 
 /// <summary>
-/// Every file's positions rebuild from the rotations archive alone (in NumPy also from the positions archive's own skeleton and
-/// rotations), in NumPy and in plain code, to the positions archive's <c>positions</c>.
+/// Every file's positions rebuild from the rotations archive alone (in NumPy also from the positions and features archives' own
+/// skeleton and rotations), in NumPy and in plain code, to the positions archive's <c>positions</c>.
 /// </summary>
 public sealed class ArchiveRebuildTests
 {
@@ -52,12 +53,13 @@ public sealed class ArchiveRebuildTests
             return world_t
 
         out = {}
-        for name, positions_path, rotations_path in zip(sys.argv[1::3], sys.argv[2::3], sys.argv[3::3]):
-            with np.load(positions_path) as pz, np.load(rotations_path) as rz:
-                same = all(np.array_equal(pz[k], rz[k]) for k in ["names", "parents", "offsets", "is_end_site", "rotation_nodes", "rotation_orders", "frame_time", "times", "local_translations"])
+        for name, positions_path, rotations_path, features_path in zip(sys.argv[1::4], sys.argv[2::4], sys.argv[3::4], sys.argv[4::4]):
+            with np.load(positions_path) as pz, np.load(rotations_path) as rz, np.load(features_path) as fz:
+                keys = ["names", "parents", "offsets", "is_end_site", "rotation_nodes", "rotation_orders", "frame_time", "times", "local_translations"]
+                same = all(np.array_equal(pz[k], rz[k]) and np.array_equal(pz[k], fz[k]) for k in keys)
                 positions = pz["positions"]
                 scale = np.maximum(1.0, np.linalg.norm(positions, axis=-1))
-                miss = {k: float((np.linalg.norm(rebuild(z) - positions, axis=-1) / scale).max()) for k, z in (("rotations", rz), ("positions", pz))}
+                miss = {k: float((np.linalg.norm(rebuild(z) - positions, axis=-1) / scale).max()) for k, z in (("rotations", rz), ("positions", pz), ("features", fz))}
                 out[name] = {"same_skeleton": bool(same), "miss": miss, "shape": list(positions.shape), "rotations": str(rz["representation"])}
         print(json.dumps(out))
         """;
@@ -78,7 +80,7 @@ public sealed class ArchiveRebuildTests
     }
 
     [NumpyFact]
-    public void RotationsArchive_EveryFile_PositionsRebuildInNumpyFromItsSkeletonAndLocalPoses()
+    public void EveryArchive_EveryFile_PositionsRebuildInNumpyFromItsSkeletonAndLocalPoses()
     {
         string[] files = [.. ((IEnumerable<object[]>)ConcatenateTests.Files).Select(row => (string)row[0])];
         string folder = Directory.CreateTempSubdirectory("bvhanimator-rebuild-").FullName;
@@ -92,16 +94,19 @@ public sealed class ArchiveRebuildTests
                 string name = $"{i}:{Path.GetFileName(files[i])}"; // a file of data/bvh may be in ../shared too
                 string positionsArchive = Path.Combine(folder, $"{i}-positions.npz");
                 string rotationsArchive = Path.Combine(folder, $"{i}-rotations.npz");
+                string featuresArchive = Path.Combine(folder, $"{i}-features.npz");
                 FrameWriter.WriteFile(FrameSource.FromData(data), positionsArchive, new NumpyWriteOptions { Archive = true });
                 FrameWriter.WriteFile(FrameSource.FromData(data), rotationsArchive, new RotationWriteOptions { Format = RotationFormat.Npz, Representation = RotationRepresentation.Quaternion });
-                arguments.AddRange([name, positionsArchive, rotationsArchive]);
+                FrameWriter.WriteFile(FrameSource.FromData(data), featuresArchive, new FeaturesWriteOptions());
+                arguments.AddRange([name, positionsArchive, rotationsArchive, featuresArchive]);
             }
 
             using var report = JsonDocument.Parse(Numpy.Run(RebuildScript, [.. arguments]));
             Assert.Equal(files.Select((f, i) => $"{i}:{Path.GetFileName(f)}"), report.RootElement.EnumerateObject().Select(p => p.Name));
             foreach (JsonProperty file in report.RootElement.EnumerateObject())
             {
-                Assert.True(file.Value.GetProperty("same_skeleton").GetBoolean(), $"{file.Name}: the two archives' skeletons differ: {file.Value}");
+                Assert.True(file.Value.GetProperty("same_skeleton").GetBoolean(), $"{file.Name}: the archives' skeletons differ: {file.Value}");
+                Assert.Equal(3, file.Value.GetProperty("miss").EnumerateObject().Count());
                 Assert.Equal("quaternion", file.Value.GetProperty("rotations").GetString());
                 foreach (JsonProperty miss in file.Value.GetProperty("miss").EnumerateObject())
                 {
