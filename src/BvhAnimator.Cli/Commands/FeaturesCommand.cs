@@ -42,7 +42,7 @@ internal static class FeaturesCommand
             Precision = args.Int("--precision"),
         };
         return output => new FeaturesFrameSink(output, options);
-    }, binary: args.Choice("--format") == "csv" ? null : "npz");
+    }, job.Threads, binary: args.Choice("--format") == "csv" ? null : "npz");
 
     /// <summary>The nodes --feet names, or the default feet without it.</summary>
     /// <exception cref="UsageException">A pattern matches no node (the message suggests close names) or is empty.</exception>

@@ -92,7 +92,7 @@ internal static class GltfOutput
             Complete(written, job.Output!, job.Stdout, job.Input);
         });
         int count = 0;
-        Refused(source.SourceName, () => count = FramePipeline.Run(source, sink, threads: 1));
+        Refused(source.SourceName, () => count = FramePipeline.Run(source, sink, job.Threads));
         return count;
     }
 

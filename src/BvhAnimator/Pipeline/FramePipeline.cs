@@ -58,6 +58,8 @@ public static class FramePipeline
 
         int written = ParallelShape(source, sink, threads) is (ReaderFrameSource reader, IParallelFrameSink parallel, int workers)
             ? RunParallel(reader, parallel, workers)
+            : ParseAheadShape(source, threads) is (ReaderFrameSource ahead, int parsers)
+            ? RunParseAhead(ahead, sink, parsers)
             : RunSequential(source, sink);
         try
         {
@@ -106,6 +108,177 @@ public static class FramePipeline
         long work = (long)reader.ExpectedCount * reader.Skeleton.Joints.Count;
         int workers = threads != 0 ? threads : work < MinParallelWork ? 1 : Environment.ProcessorCount;
         return workers > 1 ? (reader, parallel, workers) : null;
+    }
+
+    /// <summary>
+    /// The reader and parser count when frames can be parsed ahead on worker threads for a sink that takes them one at a time
+    /// (binary outputs): a strict reader not started, whose frame lines can be cut apart, and enough work; null otherwise.
+    /// </summary>
+    private static (ReaderFrameSource, int)? ParseAheadShape(FrameSource source, int threads)
+    {
+        if (source is not ReaderFrameSource { Index: < 0 } reader || !reader.Reader.CanReadFrameLines)
+        {
+            return null;
+        }
+
+        long work = (long)reader.ExpectedCount * reader.Skeleton.Joints.Count;
+        int workers = threads != 0 ? threads : work < MinParallelWork ? 1 : Environment.ProcessorCount;
+        return workers > 1 ? (reader, workers - 1) : null;
+    }
+
+    /// <summary>
+    /// Parse-ahead: the calling thread cuts frame lines into blocks and gives every frame, in order, to the sink, while
+    /// <paramref name="parsers"/> worker threads parse the blocks ahead of it. The sink sees exactly the sequential path's calls;
+    /// a bad line is the same error after the same frames.
+    /// </summary>
+    private static int RunParseAhead(ReaderFrameSource source, IFrameSink sink, int parsers)
+    {
+        BvhReader reader = source.Reader;
+        int channels = reader.ChannelCount;
+        int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, channels * 16L), 1L, MaxFramesPerBlock);
+        int window = Math.Max(2, 2 * parsers);
+        var pending = new Queue<Task<ParsedBlock>>();
+        var free = new Stack<ParsedBlock>();
+        double[] skipped = new double[channels];
+        ExceptionDispatchInfo? readFailure = null;
+        int written = 0;
+        int frame = reader.FramesRead;
+        bool more = true;
+        try
+        {
+            while (more || pending.Count > 0)
+            {
+                if (more && pending.Count < window)
+                {
+                    ParsedBlock block = free.Count > 0 ? free.Pop() : new ParsedBlock(source, framesPerBlock);
+                    try
+                    {
+                        more = block.Fill(reader, skipped, source.Start, source.End, ref frame) && frame < source.End;
+                    }
+                    catch (BvhFormatException e)
+                    {
+                        readFailure = ExceptionDispatchInfo.Capture(e);
+                        more = false;
+                    }
+
+                    if (block.Count > 0)
+                    {
+                        pending.Enqueue(Task.Run(block.Parse));
+                    }
+                    else
+                    {
+                        free.Push(block);
+                    }
+
+                    source.Progress?.Report(reader.FramesRead);
+                    continue;
+                }
+
+                ParsedBlock done = pending.Dequeue().GetAwaiter().GetResult();
+                for (int i = 0; i < done.Parsed; i++)
+                {
+                    int index = done.FirstFrame + i;
+                    try
+                    {
+                        sink.WriteFrame(index, index * source.FrameTime, done.Values.AsSpan(i * channels, channels));
+                    }
+                    catch (BvhOverflowException e)
+                    {
+                        throw e.At(source.SourceName, index);
+                    }
+
+                    written++;
+                }
+
+                done.Failure?.Throw();
+                free.Push(done);
+            }
+        }
+        finally
+        {
+            foreach (Task<ParsedBlock> task in pending)
+            {
+                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
+            }
+        }
+
+        readFailure?.Throw();
+        source.Ended();
+        return written;
+    }
+
+    /// <summary>A run of consecutive frame lines, parsed into their values on another thread (parse-ahead).</summary>
+    private sealed class ParsedBlock(ReaderFrameSource source, int capacity)
+    {
+        private readonly BvhSkeleton _skeleton = source.Skeleton;
+        private readonly string _sourceName = source.SourceName;
+        private readonly int _channels = source.Reader.ChannelCount;
+
+        public double[] Values { get; } = new double[capacity * source.Reader.ChannelCount];
+
+        public FrameLines Lines { get; } = new();
+
+        public int FirstFrame { get; private set; }
+
+        public int Count { get; private set; }
+
+        /// <summary>The frames parsed: all of them, unless <see cref="Failure"/> says why not.</summary>
+        public int Parsed { get; private set; }
+
+        public ExceptionDispatchInfo? Failure { get; private set; }
+
+        /// <summary>Cuts up to <c>capacity</c> frame lines of <c>[start, end)</c> (frames before <paramref name="start"/> are parsed here, to be checked).</summary>
+        /// <returns>Whether the input may have more frames.</returns>
+        public bool Fill(BvhReader reader, double[] skipped, int start, int end, ref int frame)
+        {
+            Lines.Clear();
+            Count = 0;
+            FirstFrame = -1;
+            while (Count < capacity && frame < end && Lines.ByteCount < BlockBytes)
+            {
+                if (!(frame < start ? reader.ReadFrame(skipped) : reader.ReadFrameLine(Lines)))
+                {
+                    return false;
+                }
+
+                if (frame >= start)
+                {
+                    FirstFrame = Count == 0 ? frame : FirstFrame;
+                    Count++;
+                }
+
+                frame++;
+            }
+
+            return true;
+        }
+
+        public ParsedBlock Parse()
+        {
+            Parsed = 0;
+            Failure = null;
+            for (int i = 0; i < Count; i++)
+            {
+                try
+                {
+                    BvhReader.ParseFrameLine(_skeleton, _sourceName, Lines, i, FirstFrame + i, Values.AsSpan(i * _channels, _channels));
+                }
+                catch (BvhFormatException e)
+                {
+                    Failure = ExceptionDispatchInfo.Capture(e);
+                    break;
+                }
+                catch (BvhOverflowException e)
+                {
+                    Failure = ExceptionDispatchInfo.Capture(e.At(_sourceName, FirstFrame + i));
+                    break;
+                }
+
+                Parsed++;
+            }
+
+            return this;
+        }
     }
 
     // The block pipeline: frames parsed, evaluated and formatted on worker threads, written in frame order.

@@ -1,6 +1,9 @@
 using System.Globalization;
 using System.Text;
+using BvhAnimator.Features;
+using BvhAnimator.Gltf;
 using BvhAnimator.Internal;
+using BvhAnimator.Numpy;
 using BvhAnimator.Positions;
 using BvhAnimator.Rotations;
 
@@ -117,6 +120,112 @@ public sealed class ParallelExportTests
     {
         var options = new RotationWriteOptions { Format = format, Space = space, Representation = RotationRepresentation.Euler, Precision = 5 };
         AssertThreadsWriteTheSame(stream => new RotationFrameSink(stream, options), formatsApart, minimumBytes: Frames * 50);
+    }
+
+    /// <summary>Sinks that take frames one at a time (binary outputs) get them parsed ahead on worker threads: the same bytes on 1, 2 and 3 threads.</summary>
+    [Theory]
+    [InlineData("npy")]
+    [InlineData("npz")]
+    [InlineData("glb")]
+    [InlineData("features")]
+    [InlineData("rotations npz")]
+    public void Run_BinarySinksOnTwoThreads_EqualsOneThread(string output)
+    {
+        Func<Stream, IFrameSink> sink = output switch
+        {
+            "npy" => stream => new NumpyFrameSink(stream),
+            "npz" => stream => new NumpyFrameSink(stream, new NumpyWriteOptions { Archive = true }),
+            "glb" => stream => new GltfFrameSink(stream),
+            "features" => stream => new FeaturesFrameSink(stream, new FeaturesWriteOptions()),
+            _ => stream => new RotationFrameSink(stream, new RotationWriteOptions { Format = RotationFormat.Npz }),
+        };
+        string text = Take(-1, "", "\n");
+        byte[] Written(int threads)
+        {
+            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+            using var stream = new MemoryStream();
+            using var source = FrameSource.FromReader(reader, 10, Frames - 5);
+            using IFrameSink made = sink(stream);
+            Assert.Equal(Frames - 15, FramePipeline.Run(source, made, threads));
+            return stream.ToArray();
+        }
+
+        byte[] sequential = Written(1);
+        Assert.True(sequential.Length > Frames * 8);
+        Assert.Equal(sequential, Written(2));
+        Assert.Equal(sequential, Written(3));
+    }
+
+    /// <summary>Parsed ahead, a damaged line is the same error, after the same frames given to the sink, as on one thread.</summary>
+    [Theory]
+    [MemberData(nameof(DamagedLines))]
+    public void Run_DamagedFrameParsedAhead_FailsAsSequential(string what, int frame, string line)
+    {
+        string text = Take(frame, line, "\n");
+        (string Message, List<int> Frames) Run(int threads)
+        {
+            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+            using var source = FrameSource.FromReader(reader);
+            var sink = new RecordingSink();
+            Exception error = Assert.ThrowsAny<Exception>(() => FramePipeline.Run(source, sink, threads));
+            Assert.True(error is BvhFormatException or BvhOverflowException, $"{what}: unexpected {error.GetType().Name}: {error}");
+            return (error.Message, sink.Frames);
+        }
+
+        (string sequential, List<int> sequentialFrames) = Run(1);
+        (string parallel, List<int> parallelFrames) = Run(2);
+        Assert.Equal(sequential, parallel);
+        Assert.Equal(sequentialFrames, parallelFrames);
+        Assert.Equal(frame, parallelFrames.Count);
+    }
+
+    /// <summary>On two threads the reader runs ahead of a sink that takes frames one at a time (their lines parsed on a worker); on one it does not.</summary>
+    [Theory]
+    [InlineData(1, false)]
+    [InlineData(2, true)]
+    public void Run_SinkTakingFramesOneAtATime_ReaderRunsAheadOnTwoThreads(int threads, bool ahead)
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take(-1, "", "\n"))), "take.bvh");
+        using var source = FrameSource.FromReader(reader);
+        var sink = new RecordingSink { Reader = reader };
+
+        Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
+
+        Assert.Equal(ahead, sink.ReadWhenFirstGiven > 1);
+    }
+
+    /// <summary>A sink that takes frames one at a time (no block formatting) and records their numbers and first values.</summary>
+    private sealed class RecordingSink : IFrameSink
+    {
+        public List<int> Frames { get; } = [];
+
+        public BvhReader? Reader { get; init; }
+
+        /// <summary>The reader's frames read when the first frame came.</summary>
+        public int ReadWhenFirstGiven { get; private set; }
+
+        public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+        {
+        }
+
+        public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+        {
+            Assert.Equal(index * 0.0333333, time, 1e-12);
+            if (Frames.Count == 0 && Reader is not null)
+            {
+                ReadWhenFirstGiven = Reader.FramesRead;
+            }
+
+            Frames.Add(index);
+        }
+
+        public void Complete()
+        {
+        }
+
+        public void Dispose()
+        {
+        }
     }
 
     /// <summary>The sink made by <paramref name="sink"/> writes the same bytes on 1, 2 and 3 threads, and formats frames apart or not as expected.</summary>
