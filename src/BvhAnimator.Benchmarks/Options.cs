@@ -11,7 +11,7 @@ internal sealed class Options
                             the first gets every measurement; each further one (another input shape) its 100,000 frames
                             against the native reference, csv wide on 2 threads and on 1
           --frames LIST     input sizes (default 1000,10000,100000); 1,000 frames (start-up) is always measured
-          --runs N          rounds per measurement, the median reported (default 5; 3 for 100,000+ frames)
+          --runs N          rounds per measurement, the median reported (default 5; 3 for 100,000+ frames; at least 15 for 1,000)
           --work DIR        inputs and outputs (default a folder under the temp folder)
           --report FILE     also write the Markdown report to FILE
           --cli PATH        BvhAnimator.Cli.dll to use instead of building it
@@ -64,8 +64,8 @@ internal sealed class Options
         return options.NoAot && options.Aot is not null ? throw new ArgumentException("--aot and --no-aot exclude each other") : options;
     }
 
-    /// <summary>Rounds for an input of <paramref name="frames"/> frames.</summary>
-    public int RunsFor(int frames) => Runs ?? (frames >= 100_000 ? 3 : 5);
+    /// <summary>Rounds for an input of <paramref name="frames"/> frames: at least 15 for the start-up size, whose runs take some 25 ms and whose median needs more of them.</summary>
+    public int RunsFor(int frames) => frames <= 1000 ? Math.Max(15, Runs ?? 15) : Runs ?? (frames >= 100_000 ? 3 : 5);
 
     private static int PositiveInt(string text) =>
         int.TryParse(text.Replace("_", ""), NumberStyles.None, CultureInfo.InvariantCulture, out int n) && n > 0
