@@ -133,152 +133,26 @@ public static class FramePipeline
     /// </summary>
     private static int RunParseAhead(ReaderFrameSource source, IFrameSink sink, int parsers)
     {
-        BvhReader reader = source.Reader;
-        int channels = reader.ChannelCount;
+        int channels = source.Reader.ChannelCount;
         int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, channels * 16L), 1L, MaxFramesPerBlock);
-        int window = Math.Max(2, 2 * parsers);
-        var pending = new Queue<Task<ParsedBlock>>();
-        var free = new Stack<ParsedBlock>();
-        double[] skipped = new double[channels];
-        ExceptionDispatchInfo? readFailure = null;
-        int written = 0;
-        int frame = reader.FramesRead;
-        bool more = true;
-        try
+        return RunBlocks(source, framesPerBlock, Math.Max(2, 2 * parsers), () => new Block(source, formatter: null, framesPerBlock), done =>
         {
-            while (more || pending.Count > 0)
+            for (int i = 0; i < done.Done; i++)
             {
-                if (more && pending.Count < window)
-                {
-                    ParsedBlock block = free.Count > 0 ? free.Pop() : new ParsedBlock(source, framesPerBlock);
-                    try
-                    {
-                        more = block.Fill(reader, skipped, source.Start, source.End, ref frame) && frame < source.End;
-                    }
-                    catch (BvhFormatException e)
-                    {
-                        readFailure = ExceptionDispatchInfo.Capture(e);
-                        more = false;
-                    }
-
-                    if (block.Count > 0)
-                    {
-                        pending.Enqueue(Task.Run(block.Parse));
-                    }
-                    else
-                    {
-                        free.Push(block);
-                    }
-
-                    source.Progress?.Report(reader.FramesRead);
-                    continue;
-                }
-
-                ParsedBlock done = pending.Dequeue().GetAwaiter().GetResult();
-                for (int i = 0; i < done.Parsed; i++)
-                {
-                    int index = done.FirstFrame + i;
-                    try
-                    {
-                        sink.WriteFrame(index, index * source.FrameTime, done.Values.AsSpan(i * channels, channels));
-                    }
-                    catch (BvhOverflowException e)
-                    {
-                        throw e.At(source.SourceName, index);
-                    }
-
-                    written++;
-                }
-
-                done.Failure?.Throw();
-                free.Push(done);
-            }
-        }
-        finally
-        {
-            foreach (Task<ParsedBlock> task in pending)
-            {
-                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
-            }
-        }
-
-        readFailure?.Throw();
-        source.Ended();
-        return written;
-    }
-
-    /// <summary>A run of consecutive frame lines, parsed into their values on another thread (parse-ahead).</summary>
-    private sealed class ParsedBlock(ReaderFrameSource source, int capacity)
-    {
-        private readonly BvhSkeleton _skeleton = source.Skeleton;
-        private readonly string _sourceName = source.SourceName;
-        private readonly int _channels = source.Reader.ChannelCount;
-
-        public double[] Values { get; } = new double[capacity * source.Reader.ChannelCount];
-
-        public FrameLines Lines { get; } = new();
-
-        public int FirstFrame { get; private set; }
-
-        public int Count { get; private set; }
-
-        /// <summary>The frames parsed: all of them, unless <see cref="Failure"/> says why not.</summary>
-        public int Parsed { get; private set; }
-
-        public ExceptionDispatchInfo? Failure { get; private set; }
-
-        /// <summary>Cuts up to <c>capacity</c> frame lines of <c>[start, end)</c> (frames before <paramref name="start"/> are parsed here, to be checked).</summary>
-        /// <returns>Whether the input may have more frames.</returns>
-        public bool Fill(BvhReader reader, double[] skipped, int start, int end, ref int frame)
-        {
-            Lines.Clear();
-            Count = 0;
-            FirstFrame = -1;
-            while (Count < capacity && frame < end && Lines.ByteCount < BlockBytes)
-            {
-                if (!(frame < start ? reader.ReadFrame(skipped) : reader.ReadFrameLine(Lines)))
-                {
-                    return false;
-                }
-
-                if (frame >= start)
-                {
-                    FirstFrame = Count == 0 ? frame : FirstFrame;
-                    Count++;
-                }
-
-                frame++;
-            }
-
-            return true;
-        }
-
-        public ParsedBlock Parse()
-        {
-            Parsed = 0;
-            Failure = null;
-            for (int i = 0; i < Count; i++)
-            {
+                int index = done.FirstFrame + i;
                 try
                 {
-                    BvhReader.ParseFrameLine(_skeleton, _sourceName, Lines, i, FirstFrame + i, Values.AsSpan(i * _channels, _channels));
-                }
-                catch (BvhFormatException e)
-                {
-                    Failure = ExceptionDispatchInfo.Capture(e);
-                    break;
+                    sink.WriteFrame(index, index * source.FrameTime, done.Values.AsSpan(i * channels, channels));
                 }
                 catch (BvhOverflowException e)
                 {
-                    Failure = ExceptionDispatchInfo.Capture(e.At(_sourceName, FirstFrame + i));
-                    break;
+                    throw e.At(source.SourceName, index);
                 }
-
-                Parsed++;
             }
 
-            return this;
-        }
+            done.Failure?.Throw();
+            return done.Done;
+        });
     }
 
     // The block pipeline: frames parsed, evaluated and formatted on worker threads, written in frame order.
@@ -288,14 +162,27 @@ public static class FramePipeline
 
     private static int RunParallel(ReaderFrameSource source, IParallelFrameSink sink, int workers)
     {
+        (int framesPerBlock, int window) = BlockShape(source.Reader.ChannelCount, sink.FormattedFrameBytes, workers);
+        return RunBlocks(source, framesPerBlock, window, () => new Block(source, sink.CreateFormatter(), framesPerBlock), done =>
+        {
+            sink.WriteFormatted(done.Output.Written);
+            done.Failure?.Throw();
+            return done.Done;
+        });
+    }
+
+    /// <summary>
+    /// The one block loop of both parallel paths: the calling thread fills blocks with frame lines (a few per worker in flight),
+    /// workers run <see cref="Block.Work"/> on them, and the calling thread hands each finished block, in frame order, to
+    /// <paramref name="consume"/>, which returns its frames and throws the block's failure after them. A bad line met while
+    /// reading is thrown once the frames before it are consumed, as the sequential path does.
+    /// </summary>
+    private static int RunBlocks(ReaderFrameSource source, int framesPerBlock, int window, Func<Block> make, Func<Block, int> consume)
+    {
         BvhReader reader = source.Reader;
-        int start = source.Start;
-        int end = source.End;
-        int channels = reader.ChannelCount;
-        (int framesPerBlock, int window) = BlockShape(channels, sink.FormattedFrameBytes, workers);
         var pending = new Queue<Task<Block>>();
         var free = new Stack<Block>();
-        double[] skipped = new double[channels];
+        double[] skipped = new double[reader.ChannelCount];
         ExceptionDispatchInfo? readFailure = null;
         int written = 0;
         int frame = reader.FramesRead;
@@ -304,13 +191,13 @@ public static class FramePipeline
         {
             while (more || pending.Count > 0)
             {
-                // Keep a few blocks per worker in flight; write the oldest when the window is full or input is done.
+                // Keep a few blocks per worker in flight; consume the oldest when the window is full or input is done.
                 if (more && pending.Count < window)
                 {
-                    Block block = free.Count > 0 ? free.Pop() : new Block(source, sink.CreateFormatter(), framesPerBlock);
+                    Block block = free.Count > 0 ? free.Pop() : make();
                     try
                     {
-                        more = Fill(block, reader, skipped, framesPerBlock, start, end, ref frame) && frame < end;
+                        more = Fill(block, reader, skipped, framesPerBlock, source.Start, source.End, ref frame) && frame < source.End;
                     }
                     catch (BvhFormatException e)
                     {
@@ -321,7 +208,7 @@ public static class FramePipeline
 
                     if (block.Count > 0)
                     {
-                        pending.Enqueue(Task.Run(block.Format));
+                        pending.Enqueue(Task.Run(block.Work));
                     }
                     else
                     {
@@ -333,9 +220,7 @@ public static class FramePipeline
                 }
 
                 Block done = pending.Dequeue().GetAwaiter().GetResult();
-                sink.WriteFormatted(done.Output.Written);
-                written += done.Formatted;
-                done.Failure?.Throw();
+                written += consume(done);
                 free.Push(done);
             }
         }
@@ -400,8 +285,11 @@ public static class FramePipeline
         return (framesPerBlock, window);
     }
 
-    /// <summary>A run of consecutive frames with everything needed to parse, evaluate and format them on another thread.</summary>
-    private sealed class Block(ReaderFrameSource source, IFrameFormatter formatter, int capacity)
+    /// <summary>
+    /// A run of consecutive frames with everything needed to parse them, and to evaluate and format them when it has a formatter,
+    /// on another thread. Without a formatter (parse-ahead) it keeps every frame's values for the sink.
+    /// </summary>
+    private sealed class Block(ReaderFrameSource source, IFrameFormatter? formatter, int capacity)
     {
         private readonly BvhSkeleton _skeleton = source.Skeleton;
         private readonly string _sourceName = source.SourceName;
@@ -409,8 +297,8 @@ public static class FramePipeline
         private readonly bool _apart = source.Reader.CanReadFrameLines;
         private readonly int _channels = source.Reader.ChannelCount;
 
-        /// <summary>The frames' values, unless their lines are parsed here (<see cref="Lines"/>).</summary>
-        public double[] Values { get; } = new double[(source.Reader.CanReadFrameLines ? 1 : capacity) * source.Reader.ChannelCount];
+        /// <summary>The frames' values (one frame's, reused, when lines are parsed and formatted here; every frame's otherwise).</summary>
+        public double[] Values { get; } = new double[(source.Reader.CanReadFrameLines && formatter is not null ? 1 : capacity) * source.Reader.ChannelCount];
 
         /// <summary>The frames' lines, when they are parsed here.</summary>
         public FrameLines Lines { get; } = new();
@@ -421,10 +309,10 @@ public static class FramePipeline
 
         public int Count { get; set; }
 
-        /// <summary>The frames formatted into <see cref="Output"/>: all of them, unless <see cref="Failure"/> says why not.</summary>
-        public int Formatted { get; private set; }
+        /// <summary>The frames done (parsed, and formatted into <see cref="Output"/> when there is a formatter): all of them, unless <see cref="Failure"/> says why not.</summary>
+        public int Done { get; private set; }
 
-        /// <summary>The error at frame <c>FirstFrame + Formatted</c>, if any.</summary>
+        /// <summary>The error at frame <c>FirstFrame + Done</c>, if any.</summary>
         public ExceptionDispatchInfo? Failure { get; private set; }
 
         public void Clear()
@@ -434,23 +322,23 @@ public static class FramePipeline
             FirstFrame = -1;
         }
 
-        public Block Format()
+        public Block Work()
         {
             Output.Clear();
-            Formatted = 0;
+            Done = 0;
             Failure = null;
             for (int i = 0; i < Count; i++)
             {
                 int frame = FirstFrame + i;
                 try
                 {
-                    Span<double> values = _apart ? Values : Values.AsSpan(i * _channels, _channels);
+                    Span<double> values = _apart && formatter is not null ? Values : Values.AsSpan(i * _channels, _channels);
                     if (_apart)
                     {
                         BvhReader.ParseFrameLine(_skeleton, _sourceName, Lines, i, frame, values);
                     }
 
-                    formatter.Format(frame, frame * _frameTime, values, Output);
+                    formatter?.Format(frame, frame * _frameTime, values, Output);
                 }
                 catch (BvhOverflowException e)
                 {
@@ -463,7 +351,7 @@ public static class FramePipeline
                     break;
                 }
 
-                Formatted++;
+                Done++;
             }
 
             return this;
