@@ -47,17 +47,16 @@ internal static class NumpyChecks
         Assert.Equal(order == QuaternionOrder.Wxyz ? "wxyz" : "xyzw", npz["quaternion_order"].Strings().Single());
         Positions(data, npz["positions"], nodes, start, end, what);
         Rotations(data, npz["local_rotations"], joints, start, end, order, what);
-        Translations(data, npz, joints, start, end, what);
+        TakeRows(data, npz, joints, start, Math.Min(end, data.FrameCount) - start, what);
         if (nodes.IsAll)
         {
             Rebuild(npz, order, what);
         }
     }
 
-    /// <summary><c>times</c> [F] and <c>local_translations</c> [F, J, 3]: each frame's time and each joint's translation in its parent, as forward kinematics has them.</summary>
-    private static void Translations(BvhData data, Dictionary<string, NpyArray> npz, BvhJoint[] joints, int start, int end, string what)
+    /// <summary><c>times</c> [F] and <c>local_translations</c> [F, J, 3] of any archive (<c>NpzTakeRows</c>): each frame's time and each joint's translation in its parent, as forward kinematics has them.</summary>
+    public static void TakeRows(BvhData data, Dictionary<string, NpyArray> npz, BvhJoint[] joints, int start, int frames, string what)
     {
-        int frames = Math.Min(end, data.FrameCount) - start;
         Assert.Equal([frames], npz["times"].Shape);
         Assert.Equal([frames, joints.Length, 3], npz["local_translations"].Shape);
         double[] times = npz["times"].Doubles();

@@ -149,30 +149,10 @@ internal static class RotationNpzChecks
             }
         }
 
-        CheckTakeRows(data, npz, joints, expected.Start, frames, what);
+        NumpyChecks.TakeRows(data, npz, joints, expected.Start, frames, what);
         if (expected.Joints is null && expected.Representation == "quaternion" && expected.Spaces.Contains("local"))
         {
             NumpyChecks.Rebuild(npz, expected.QuaternionOrder, what + " (rotations archive)", Positions(data, nodes, expected.Start, frames));
-        }
-    }
-
-    /// <summary><c>times</c> [F] (frame times in seconds) and <c>local_translations</c> [F, J, 3] (each joint's T of <c>M = T * R</c>), against forward kinematics.</summary>
-    private static void CheckTakeRows(BvhData data, Dictionary<string, NpyArray> npz, BvhJoint[] joints, int start, int frames, string what)
-    {
-        Assert.Equal([frames], npz["times"].Shape);
-        Assert.Equal([frames, joints.Length, 3], npz["local_translations"].Shape);
-        double[] times = npz["times"].Doubles();
-        double[] values = npz["local_translations"].Doubles();
-        var kinematics = new ForwardKinematics(data.Skeleton);
-        for (int f = 0; f < frames; f++)
-        {
-            Assert.Equal((start + f) * data.FrameTime, times[f], 1e-12);
-            Vector3d[] translations = kinematics.ComputeLocalTranslations(data.GetFrame(start + f));
-            for (int k = 0; k < joints.Length; k++)
-            {
-                var written = new Vector3d(values[3 * ((f * joints.Length) + k)], values[(3 * ((f * joints.Length) + k)) + 1], values[(3 * ((f * joints.Length) + k)) + 2]);
-                Approx.Equal(translations[joints[k].Index], written, 0.0, string.Create(CultureInfo.InvariantCulture, $"{what}: local_translations[{f}, {k}] ('{joints[k].UniqueName}')"));
-            }
         }
     }
 
