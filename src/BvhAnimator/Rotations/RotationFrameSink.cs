@@ -118,12 +118,18 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     private sealed class Formatter(RotationWriter writer, ForwardKinematics kinematics) : IFrameFormatter
     {
         private readonly Quaterniond[] _local = new Quaterniond[kinematics.NodeCount];
+        private readonly Vector3d[] _translations = writer.NeedsTranslations ? new Vector3d[kinematics.NodeCount] : [];
         private readonly (Quaterniond[] World, double[] Values) _buffers = writer.CreateFormatBuffers();
 
         public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
         {
             kinematics.ComputeLocalRotations(values, _local);
-            writer.FormatFrame(index, time, _local, _buffers.World, _buffers.Values, output);
+            if (_translations.Length != 0)
+            {
+                kinematics.ComputeLocalTranslations(values, _translations);
+            }
+
+            writer.FormatFrame(index, time, _local, _translations, _buffers.World, _buffers.Values, output);
         }
     }
 }

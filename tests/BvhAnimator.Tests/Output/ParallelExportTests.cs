@@ -116,6 +116,8 @@ public sealed class ParallelExportTests
     [InlineData(RotationFormat.Csv, RotationSpace.World, true)]
     [InlineData(RotationFormat.Csv, RotationSpace.Local, true)]
     [InlineData(RotationFormat.Json, RotationSpace.Both, false)]
+    [InlineData(RotationFormat.Npz, RotationSpace.Both, true)]
+    [InlineData(RotationFormat.Npz, RotationSpace.Local, true)]
     public void Run_RotationsOnTwoThreads_EqualsOneThread(RotationFormat format, RotationSpace space, bool formatsApart)
     {
         var options = new RotationWriteOptions { Format = format, Space = space, Representation = RotationRepresentation.Euler, Precision = 5 };

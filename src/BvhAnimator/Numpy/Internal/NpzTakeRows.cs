@@ -26,6 +26,13 @@ internal sealed class NpzTakeRows
         _row = new double[joints.Length * 3];
     }
 
+    /// <summary>Appends one frame: its time and the joints' translations already laid out as a row (<c>x, y, z</c> per joint, in the order given).</summary>
+    public void WriteRow(double time, ReadOnlySpan<double> row)
+    {
+        _times.WriteRow([time]);
+        _translations.WriteRow(row);
+    }
+
     /// <summary>Appends one frame: its time and every node's local translation (by <see cref="BvhJoint.Index"/>).</summary>
     public void Write(double time, ReadOnlySpan<Vector3d> translations)
     {

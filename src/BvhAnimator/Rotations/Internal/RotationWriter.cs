@@ -1,4 +1,5 @@
 using System.Globalization;
+using System.Runtime.InteropServices;
 using System.Text;
 using System.Text.Json;
 using BvhAnimator.Numpy;
@@ -182,25 +183,30 @@ internal sealed class RotationWriter : IDisposable
         }
     }
 
-    /// <summary>Whether frames format apart, in any order and on several threads (<see cref="FormatFrame"/>): text and CSV do; JSON and npz do not.</summary>
-    internal bool CanFormatFramesApart => _json is null && _npz is null;
+    /// <summary>Whether frames format apart, in any order and on several threads (<see cref="FormatFrame"/>): text, CSV and npz do (npz as records of its rows, which <see cref="WriteFormatted"/> puts in its arrays); JSON does not.</summary>
+    internal bool CanFormatFramesApart => _json is null;
 
     /// <summary>An estimate of one text or CSV frame's bytes, to size the parallel pipeline's blocks.</summary>
-    internal long FormattedFrameBytes =>
+    internal long FormattedFrameBytes => _npz is not null ? 8L * NpzRecordLength :
         (long)_joints.Length * _layout.Spaces.Length * ((_names.Length == 0 ? 0 : _names.Max(n => (long)n.Length)) + (_layout.ComponentCount * (_precision + 24L)) + 64);
 
     /// <summary>Formats one text or CSV frame into <paramref name="sink"/> with the caller's own buffers: thread-safe, as the writer's own state is only read.</summary>
     /// <param name="frame">The 0-based frame number.</param>
     /// <param name="time">The frame's time in seconds.</param>
     /// <param name="localRotations">Every node's local rotation.</param>
+    /// <param name="localTranslations">Npz: every node's local translation (the archive's <c>local_translations</c>); otherwise not read.</param>
     /// <param name="world">Room for every node's world rotation.</param>
     /// <param name="values">Room for one rotation's components.</param>
     /// <param name="sink">Where the bytes go.</param>
-    internal void FormatFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations, Quaterniond[] world, double[] values, Utf8Buffer sink)
+    internal void FormatFrame(int frame, double time, ReadOnlySpan<Quaterniond> localRotations, ReadOnlySpan<Vector3d> localTranslations, Quaterniond[] world, double[] values, Utf8Buffer sink)
     {
         BvhOverflowException.CheckTime(time, frame);
         ComposeWorld(localRotations, world);
-        if (_format == RotationFormat.Csv)
+        if (_npz is not null)
+        {
+            FormatNpzRecord(frame, time, localRotations, localTranslations, world, values, sink);
+        }
+        else if (_format == RotationFormat.Csv)
         {
             WriteCsvFrame(sink, frame, time, localRotations, world, values);
         }
@@ -210,8 +216,55 @@ internal sealed class RotationWriter : IDisposable
         }
     }
 
-    /// <summary>Writes bytes <see cref="FormatFrame"/> made, in frame order.</summary>
-    internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer!.Append(bytes);
+    /// <summary>Writes bytes <see cref="FormatFrame"/> made, in frame order: text and CSV as they are; npz records into their arrays.</summary>
+    internal void WriteFormatted(ReadOnlySpan<byte> bytes)
+    {
+        if (_npz is null)
+        {
+            _buffer!.Append(bytes);
+            return;
+        }
+
+        // Records of native doubles made in this process: frame, time, each space's rotation row, the translations' row.
+        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes);
+        int rotationRow = _joints.Length * _layout.ComponentCount;
+        for (int r = 0; r + NpzRecordLength <= records.Length; r += NpzRecordLength)
+        {
+            ReadOnlySpan<double> record = records.Slice(r, NpzRecordLength);
+            _frameRows!.WriteRow([(long)record[0]]);
+            for (int s = 0; s < _rotationRows.Length; s++)
+            {
+                _rotationRows[s].WriteRow(record.Slice(2 + (s * rotationRow), rotationRow));
+            }
+
+            _takeRows!.WriteRow(record[1], record[(2 + (_rotationRows.Length * rotationRow))..]);
+        }
+    }
+
+    /// <summary>The doubles of one npz frame record: frame, time, every space's rotation row, the translations' row.</summary>
+    private int NpzRecordLength => 2 + (_joints.Length * ((_layout.Spaces.Length * _layout.ComponentCount) + 3));
+
+    /// <summary>One frame's npz rows as a record of doubles (<see cref="NpzRecordLength"/>), the same numbers <see cref="WriteNpzFrame"/> writes.</summary>
+    private void FormatNpzRecord(int frame, double time, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Vector3d> translations, ReadOnlySpan<Quaterniond> world, double[] values, Utf8Buffer sink)
+    {
+        Span<double> head = [frame, time];
+        sink.Append(MemoryMarshal.AsBytes(head));
+        foreach (RotationSpace space in _layout.Spaces)
+        {
+            for (int k = 0; k < _joints.Length; k++)
+            {
+                _layout.Fill(Rotation(space, local, world, _joints[k]), k, values);
+                sink.Append(MemoryMarshal.AsBytes(values.AsSpan()));
+            }
+        }
+
+        Span<double> t = stackalloc double[3];
+        foreach (int j in _joints)
+        {
+            (t[0], t[1], t[2]) = (translations[j].X, translations[j].Y, translations[j].Z);
+            sink.Append(MemoryMarshal.AsBytes(t));
+        }
+    }
 
     /// <summary>Buffers of the right size for <see cref="FormatFrame"/>: every node's world rotation, one rotation's components.</summary>
     internal (Quaterniond[] World, double[] Values) CreateFormatBuffers() => (new Quaterniond[_world.Length], new double[_values.Length]);
