@@ -1,3 +1,4 @@
+using System.Runtime.InteropServices;
 using BvhAnimator.Internal;
 using BvhAnimator.Rotations;
 
@@ -52,7 +53,7 @@ namespace BvhAnimator.Numpy;
 /// flushed, not closed; <see cref="Dispose"/> removes the temporary files.
 /// </para>
 /// </remarks>
-public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
+public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFrameSink
 {
     private readonly Stream _destination;
     private readonly NumpyWriteOptions _options;
@@ -64,6 +65,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
     private Quaterniond[] _rotations = [];
     private double[] _positionRow = [];
     private double[] _rotationRow = [];
+    private double[] _translationRow = [];
     private NpzWriter? _npz;
     private Stream? _entry;
     private NpyWriter? _positionArray;
@@ -137,6 +139,7 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         _rotations = new Quaterniond[skeleton.Joints.Count];
         _translations = new Vector3d[skeleton.Joints.Count];
         _rotationRow = new double[_joints.Length * 4];
+        _translationRow = new double[_joints.Length * 3];
         _npz = new NpzWriter(_destination, _options.Compression);
         NpzSkeleton.Write(_npz, skeleton, selection, frameTime);
         _npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(_options.QuaternionOrder == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
@@ -186,24 +189,14 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
             }
         }
 
-        PositionRow();
-        if (_positionArray is not null)
-        {
-            _positionArray.Write(_positionRow);
-        }
-        else
-        {
-            _positionRows!.WriteRow(_positionRow);
-        }
-
+        PositionRow(_nodes, _positions, _positionRow);
         if (Archive)
         {
-            RotationRow(_options.QuaternionOrder == QuaternionOrder.Wxyz);
-            _rotationRows!.WriteRow(_rotationRow);
-            _takeRows!.Write(time, _translations);
+            RotationRow(_joints, _rotations, _options.QuaternionOrder == QuaternionOrder.Wxyz, _rotationRow);
+            TranslationRow(_joints, _translations, _translationRow);
         }
 
-        FramesWritten++;
+        WriteRows(time, _positionRow, _rotationRow, _translationRow);
     }
 
     /// <inheritdoc/>
@@ -244,24 +237,103 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink
         }
     }
 
-    private void PositionRow()
+    bool IParallelFrameSink.CanFormatFramesApart => _begun && _poses is null;
+
+    long IParallelFrameSink.FormattedFrameBytes => 8L * RecordLength;
+
+    /// <summary>The doubles of one frame's record: the time, the positions' row, then (archive) the rotations' and translations' rows.</summary>
+    private int RecordLength => 1 + (3 * _nodes.Length) + (Archive ? 7 * _joints.Length : 0);
+
+    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Formatter(this);
+
+    /// <summary>Puts records made by <see cref="Formatter"/> into the arrays, in frame order, as <see cref="WriteFrame"/> does.</summary>
+    void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes)
     {
-        for (int k = 0; k < _nodes.Length; k++)
+        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes); // native doubles made in this process
+        int length = RecordLength;
+        int positions = 3 * _nodes.Length;
+        for (int r = 0; r + length <= records.Length; r += length)
         {
-            Vector3d p = _positions[_nodes[k]];
-            _positionRow[3 * k] = p.X;
-            _positionRow[(3 * k) + 1] = p.Y;
-            _positionRow[(3 * k) + 2] = p.Z;
+            ReadOnlySpan<double> record = records.Slice(r, length);
+            ReadOnlySpan<double> poses = record[(1 + positions)..]; // empty for the .npy
+            WriteRows(record[0], record.Slice(1, positions), Archive ? poses[..(4 * _joints.Length)] : default, Archive ? poses[(4 * _joints.Length)..] : default);
         }
     }
 
-    private void RotationRow(bool wxyz)
+    /// <summary>Writes one frame's rows: the same for <see cref="WriteFrame"/> and the formatted records.</summary>
+    private void WriteRows(double time, ReadOnlySpan<double> positionRow, ReadOnlySpan<double> rotationRow, ReadOnlySpan<double> translationRow)
     {
-        for (int k = 0; k < _joints.Length; k++)
+        if (_positionArray is not null)
         {
-            Quaterniond q = _rotations[_joints[k]];
-            Span<double> target = _rotationRow.AsSpan(4 * k, 4);
+            _positionArray.Write(positionRow);
+        }
+        else
+        {
+            _positionRows!.WriteRow(positionRow);
+        }
+
+        if (Archive)
+        {
+            _rotationRows!.WriteRow(rotationRow);
+            _takeRows!.WriteRow(time, translationRow);
+        }
+
+        FramesWritten++;
+    }
+
+    private static void PositionRow(int[] nodes, ReadOnlySpan<Vector3d> positions, Span<double> row)
+    {
+        for (int k = 0; k < nodes.Length; k++)
+        {
+            Vector3d p = positions[nodes[k]];
+            (row[3 * k], row[(3 * k) + 1], row[(3 * k) + 2]) = (p.X, p.Y, p.Z);
+        }
+    }
+
+    private static void RotationRow(int[] joints, ReadOnlySpan<Quaterniond> rotations, bool wxyz, Span<double> row)
+    {
+        for (int k = 0; k < joints.Length; k++)
+        {
+            Quaterniond q = rotations[joints[k]];
+            Span<double> target = row.Slice(4 * k, 4);
             (target[0], target[1], target[2], target[3]) = wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
+        }
+    }
+
+    private static void TranslationRow(int[] joints, ReadOnlySpan<Vector3d> translations, Span<double> row)
+    {
+        for (int k = 0; k < joints.Length; k++)
+        {
+            Vector3d t = translations[joints[k]];
+            (row[3 * k], row[(3 * k) + 1], row[(3 * k) + 2]) = (t.X, t.Y, t.Z);
+        }
+    }
+
+    /// <summary>One worker's forward kinematics and buffers: each frame evaluated into a record of doubles.</summary>
+    private sealed class Formatter(NumpyFrameSink sink) : IFrameFormatter
+    {
+        private readonly ForwardKinematics _kinematics = new(sink._kinematics!.Skeleton, sink._options.TranslationMode);
+        private readonly Vector3d[] _positions = new Vector3d[sink._positions.Length];
+        private readonly Quaterniond[] _rotations = new Quaterniond[sink._positions.Length];
+        private readonly Vector3d[] _translations = new Vector3d[sink._positions.Length];
+        private readonly double[] _record = new double[sink.RecordLength];
+
+        public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
+        {
+            BvhOverflowException.CheckTime(time, index);
+            _kinematics.ComputePositions(values, _positions);
+            int positions = 3 * sink._nodes.Length;
+            _record[0] = time;
+            PositionRow(sink._nodes, _positions, _record.AsSpan(1, positions));
+            if (sink.Archive)
+            {
+                _kinematics.ComputeLocalRotations(values, _rotations);
+                _kinematics.ComputeLocalTranslations(values, _translations);
+                RotationRow(sink._joints, _rotations, sink._options.QuaternionOrder == QuaternionOrder.Wxyz, _record.AsSpan(1 + positions, 4 * sink._joints.Length));
+                TranslationRow(sink._joints, _translations, _record.AsSpan(1 + positions + (4 * sink._joints.Length)));
+            }
+
+            output.Append(MemoryMarshal.AsBytes(_record.AsSpan()));
         }
     }
 }
