@@ -161,7 +161,7 @@ public sealed class FeaturesFrameSink : IFrameSink
         _frame = new FeatureFrame(n, _feet.Length);
         _writer = _options.Format == FeaturesFormat.Csv
             ? new FeaturesCsvWriter(_destination, skeleton, _feet, _options.Precision)
-            : new FeaturesNpzWriter(_destination, skeleton, frameTime, _feet, _options);
+            : new FeaturesNpzWriter(_destination, skeleton, frameTime, _feet, _options, frameCount);
     }
 
     /// <inheritdoc/>

@@ -30,12 +30,12 @@ public sealed class SafeFileOutput : IDisposable
     private SafeFileOutput(Stream file, string path, string target, string? temporary)
     {
         _file = file;
-        _stream = new OutputFileStream(file, path);
+        _stream = new OutputFileStream(file, path, seekable: temporary is not null && file.CanSeek);
         _target = target;
         _temporary = temporary;
     }
 
-    /// <summary>Where the bytes go until <see cref="Commit"/>.</summary>
+    /// <summary>Where the bytes go until <see cref="Commit"/>: seekable over a temporary file (so an archive can fill its entries in place), forward only when written in place.</summary>
     public Stream Stream => _stream;
 
     /// <summary>Whether an open file is a terminal (a tty), such as standard output when nothing redirects it; false off Unix.</summary>

@@ -59,6 +59,18 @@ public sealed class NpyWriter
     public static NpyWriter Create(Stream output, NpyDataType dataType, ReadOnlySpan<long> shape)
     {
         ArgumentNullException.ThrowIfNull(output);
+        long count = ElementCountOf(dataType, shape);
+        output.Write(NpyHeader.Create(dataType.Descr, shape));
+        return new NpyWriter(output, dataType, shape.ToArray(), count);
+    }
+
+    /// <summary>The bytes of the whole <c>.npy</c> stream of such an array: its header and its elements.</summary>
+    /// <exception cref="ArgumentOutOfRangeException">A dimension is negative, or the array would hold more than 2^62 bytes.</exception>
+    internal static long StreamLength(NpyDataType dataType, ReadOnlySpan<long> shape) =>
+        NpyHeader.Create(dataType.Descr, shape).Length + (ElementCountOf(dataType, shape) * dataType.ItemSize);
+
+    private static long ElementCountOf(NpyDataType dataType, ReadOnlySpan<long> shape)
+    {
         long count = 1;
         foreach (long dimension in shape)
         {
@@ -67,8 +79,7 @@ public sealed class NpyWriter
                 : throw new ArgumentOutOfRangeException(nameof(shape), "The array would hold more than 2^62 bytes.");
         }
 
-        output.Write(NpyHeader.Create(dataType.Descr, shape));
-        return new NpyWriter(output, dataType, shape.ToArray(), count);
+        return count;
     }
 
     /// <summary>Writes float64 elements, in C order.</summary>

@@ -6,22 +6,41 @@ namespace BvhAnimator.Numpy;
 
 /// <summary>
 /// A float64, int64 or uint8 array of an <see cref="NpzWriter"/> that grows along its first axis, one row at a time, and is
-/// written as an entry when the writer completes, with the number of rows it then holds.
+/// written as an entry of the archive.
 /// </summary>
 /// <remarks>
+/// <para>
 /// Several such arrays can grow together (positions and rotations, one row each per frame) although each must be one
-/// contiguous entry: the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>) and are copied into the
-/// archive at the end, so memory stays at a few buffers whatever the length, and the disk holds the rows once meanwhile.
-/// The file is removed when the array is written or its writer disposed (on Unix it never has a name).
-/// A row of an empty <see cref="RowShape"/> is one element: the array is then one-dimensional, <c>[rows]</c>.
+/// contiguous entry. When its number of rows is declared
+/// (<see cref="NpzWriter.AddStreamedArray(string, NpyDataType, ReadOnlySpan{long}, long)"/>) and the archive is stored on a
+/// seekable stream (a file), the array's place is reserved when it is added and each row goes straight there: every byte is
+/// written once. Otherwise the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>) and are copied into
+/// the archive when it completes, so memory stays at a few buffers whatever the length, and the disk holds the rows once
+/// meanwhile; the file is removed when the array is written or its writer disposed (on Unix it never has a name).
+/// </para>
+/// <para>A row of an empty <see cref="RowShape"/> is one element: the array is then one-dimensional, <c>[rows]</c>.</para>
 /// </remarks>
 public sealed class NpzStreamedArray : IDisposable
 {
     private readonly long[] _rowShape;
-    private readonly SpillFile _rows;
+    private readonly SpillFile? _rows;
+    private readonly Stream? _entry;
+    private readonly NpyWriter? _direct;
     private byte[] _scratch = [];
 
-    internal NpzStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape)
+    /// <summary>An array whose rows wait in a temporary file; <paramref name="rows"/>, when given, is checked.</summary>
+    internal NpzStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape, long? rows = null)
+        : this(name, dataType, rowShape, rows, null)
+    {
+    }
+
+    /// <summary>An array of exactly <paramref name="rows"/> rows written in place through <paramref name="entry"/> (its entry of the archive, this array's to dispose).</summary>
+    internal NpzStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape, long rows, Stream entry)
+        : this(name, dataType, rowShape, (long?)rows, entry)
+    {
+    }
+
+    private NpzStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape, long? rows, Stream? entry)
     {
         CheckDataType(dataType);
         Name = name;
@@ -35,7 +54,21 @@ public sealed class NpzStreamedArray : IDisposable
         }
 
         RowLength = length;
-        _rows = new SpillFile(); // last: nothing above may throw once the file exists
+        if (rows is long declared)
+        {
+            ArgumentOutOfRangeException.ThrowIfNegative(declared, nameof(rows));
+        }
+
+        DeclaredRows = rows;
+        if (entry is not null)
+        {
+            _entry = entry;
+            _direct = NpyWriter.Create(entry, dataType, [rows!.Value, .. _rowShape]);
+        }
+        else
+        {
+            _rows = new SpillFile(); // last: nothing above may throw once the file exists
+        }
     }
 
     /// <summary>The array's name in the archive (the entry is <c>Name.npy</c>).</summary>
@@ -53,40 +86,70 @@ public sealed class NpzStreamedArray : IDisposable
     /// <summary>Rows written so far: the array's first dimension.</summary>
     public long Rows { get; private set; }
 
+    /// <summary>The number of rows declared when the array was added (the array then holds exactly these), or null.</summary>
+    public long? DeclaredRows { get; }
+
+    /// <summary>Whether the rows go straight to their place in the archive (else they wait in a temporary file).</summary>
+    public bool WritesInPlace => _direct is not null;
+
     /// <summary>Appends one row of a float64 array, in C order.</summary>
     /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
-    /// <exception cref="InvalidOperationException">The array holds int64 elements.</exception>
+    /// <exception cref="InvalidOperationException">The array holds int64 elements, or all its declared rows are written.</exception>
     /// <exception cref="ArgumentException">The row has another length.</exception>
-    /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
+    /// <exception cref="IOException">The archive or the temporary file cannot be written (a full disk).</exception>
     /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
     public void WriteRow(ReadOnlySpan<double> row)
     {
         CheckRow(NpyElementKind.Float64, row.Length, nameof(row));
-        Append(MemoryMarshal.Cast<double, long>(row)); // the same 8 bytes, so the same little-endian order
+        if (_direct is not null)
+        {
+            _direct.Write(row);
+            Rows++;
+        }
+        else
+        {
+            Append(MemoryMarshal.Cast<double, long>(row)); // the same 8 bytes, so the same little-endian order
+        }
     }
 
     /// <summary>Appends one row of an int64 array, in C order.</summary>
     /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
-    /// <exception cref="InvalidOperationException">The array holds float64 elements.</exception>
+    /// <exception cref="InvalidOperationException">The array holds float64 elements, or all its declared rows are written.</exception>
     /// <exception cref="ArgumentException">The row has another length.</exception>
-    /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
+    /// <exception cref="IOException">The archive or the temporary file cannot be written (a full disk).</exception>
     /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
     public void WriteRow(ReadOnlySpan<long> row)
     {
         CheckRow(NpyElementKind.Int64, row.Length, nameof(row));
-        Append(row);
+        if (_direct is not null)
+        {
+            _direct.Write(row);
+            Rows++;
+        }
+        else
+        {
+            Append(row);
+        }
     }
 
     /// <summary>Appends one row of a uint8 array, in C order.</summary>
     /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
-    /// <exception cref="InvalidOperationException">The array holds other elements.</exception>
+    /// <exception cref="InvalidOperationException">The array holds other elements, or all its declared rows are written.</exception>
     /// <exception cref="ArgumentException">The row has another length.</exception>
-    /// <exception cref="IOException">The temporary file cannot be written (a full disk).</exception>
+    /// <exception cref="IOException">The archive or the temporary file cannot be written (a full disk).</exception>
     /// <exception cref="ObjectDisposedException">The array was written or discarded.</exception>
     public void WriteRow(ReadOnlySpan<byte> row)
     {
         CheckRow(NpyElementKind.UInt8, row.Length, nameof(row));
-        _rows.Write(row);
+        if (_direct is not null)
+        {
+            _direct.Write(row);
+        }
+        else
+        {
+            _rows!.Write(row);
+        }
+
         Rows++;
     }
 
@@ -95,7 +158,7 @@ public sealed class NpzStreamedArray : IDisposable
     {
         if (BitConverter.IsLittleEndian)
         {
-            _rows.Write(MemoryMarshal.AsBytes(row));
+            _rows!.Write(MemoryMarshal.AsBytes(row));
         }
         else
         {
@@ -105,7 +168,7 @@ public sealed class NpzStreamedArray : IDisposable
                 BinaryPrimitives.WriteInt64LittleEndian(bytes[(i * 8)..], row[i]);
             }
 
-            _rows.Write(bytes);
+            _rows!.Write(bytes);
         }
 
         Rows++;
@@ -120,16 +183,42 @@ public sealed class NpzStreamedArray : IDisposable
         }
     }
 
-    /// <summary>Discards the rows and removes the temporary file.</summary>
-    public void Dispose() => _rows.Dispose();
+    /// <summary>Discards the rows and removes the temporary file (an array written in place leaves its entry unfinished).</summary>
+    public void Dispose()
+    {
+        _rows?.Dispose();
+        _entry?.Dispose();
+    }
 
-    /// <summary>Writes the array as a <c>.npy</c> stream, shape <c>[Rows, RowShape...]</c>.</summary>
+    /// <summary>Writes the waiting rows as a <c>.npy</c> stream, shape <c>[Rows, RowShape...]</c>.</summary>
+    /// <exception cref="InvalidOperationException">Fewer rows came than were declared.</exception>
     internal void WriteTo(Stream output)
     {
+        CheckComplete();
         long[] shape = [Rows, .. _rowShape];
         var writer = NpyWriter.Create(output, DataType, shape);
-        _rows.CopyTo(writer);
+        _rows!.CopyTo(writer);
         writer.Complete();
+    }
+
+    /// <summary>The <c>.npy</c> stream's bytes: its header and the rows (declared, or written so far).</summary>
+    internal long StreamLength => NpyWriter.StreamLength(DataType, [DeclaredRows ?? Rows, .. _rowShape]);
+
+    /// <summary>Finishes an array written in place: its last rows go to their place.</summary>
+    /// <exception cref="InvalidOperationException">Fewer rows came than were declared.</exception>
+    internal void CompleteInPlace()
+    {
+        CheckComplete();
+        _direct!.Complete();
+        _entry!.Dispose();
+    }
+
+    private void CheckComplete()
+    {
+        if (DeclaredRows is long declared && Rows != declared)
+        {
+            throw new InvalidOperationException($"'{Name}' was declared with {declared} rows; {Rows} were written.");
+        }
     }
 
     private void CheckRow(NpyElementKind kind, int length, string parameter)
@@ -142,6 +231,11 @@ public sealed class NpzStreamedArray : IDisposable
         if (length != RowLength)
         {
             throw new ArgumentException($"A row of '{Name}' holds {RowLength} elements, not {length}.", parameter);
+        }
+
+        if (Rows == DeclaredRows)
+        {
+            throw new InvalidOperationException($"'{Name}' was declared with {DeclaredRows} rows; one more would be written.");
         }
     }
 

@@ -1,5 +1,6 @@
 using System.IO.Compression;
 using System.Text;
+using BvhAnimator.Internal;
 
 namespace BvhAnimator.Numpy;
 
@@ -9,16 +10,21 @@ namespace BvhAnimator.Numpy;
 /// The archive is a zip file with one entry <c>NAME.npy</c> per array (a <c>.npy</c> stream as <see cref="NpyWriter"/>
 /// writes it); <c>np.load(path)</c> gives a mapping from each NAME to its array. Entries are stored
 /// (<see cref="CompressionLevel.NoCompression"/>, the default, as <c>np.savez</c>) or deflated (as <c>np.savez_compressed</c>),
-/// in the order written, each dated 1980-01-01 so that the same arrays give the same bytes. Entries above 4 GiB use zip64.
+/// each dated 1980-01-01 so that the same arrays give the same bytes. Entries above 4 GiB use zip64.
 /// </para>
 /// <para>
 /// Arrays whose size is known are written at once (<see cref="WriteArray"/>, <see cref="WriteFloat64"/>, <see cref="WriteInt64"/>,
 /// <see cref="WriteScalar"/>, <see cref="WriteStrings"/>), streamed from the caller in any number of pieces. Arrays that
-/// grow together, a row each at a time, are <see cref="AddStreamedArray(string, NpyDataType, ReadOnlySpan{long})"/>s (float64 or int64): they are written, in the order added, by <see cref="Complete"/>.
+/// grow together, a row each at a time, are <see cref="NpzStreamedArray"/>s (float64, int64 or uint8). Entries come in the order
+/// written, except that a streamed array whose number of rows is not declared is written by <see cref="Complete"/>, after the rest.
 /// </para>
 /// <para>
-/// The output is written forward only (a pipe will do); it is flushed, not closed, by <see cref="Complete"/>. Without
-/// <see cref="Complete"/>, <see cref="Dispose"/> leaves an unfinished archive and discards the streamed arrays.
+/// Stored on a seekable stream (a file), with the number of rows declared
+/// (<see cref="AddStreamedArray(string, NpyDataType, ReadOnlySpan{long}, long)"/>), a streamed array's entry is reserved at once and
+/// its rows go straight to their place, so every byte is written once; the checksums are filled in by <see cref="Complete"/>.
+/// Otherwise (a pipe, or deflated entries) the output is written forward only and streamed arrays wait in temporary files until
+/// <see cref="Complete"/> copies them. Either way the output is flushed, not closed, by <see cref="Complete"/>; without it,
+/// <see cref="Dispose"/> leaves an unfinished archive and discards the streamed arrays.
 /// </para>
 /// </remarks>
 public sealed class NpzWriter : IDisposable
@@ -26,7 +32,8 @@ public sealed class NpzWriter : IDisposable
     private static readonly DateTimeOffset s_entryTime = new(1980, 1, 1, 0, 0, 0, TimeSpan.Zero);
 
     private readonly Stream _output;
-    private readonly ZipArchive _archive;
+    private readonly ZipArchive? _archive;
+    private readonly StoredZipWriter? _stored;
     private readonly CompressionLevel _compression;
     private readonly HashSet<string> _names = new(StringComparer.Ordinal);
     private readonly List<NpzStreamedArray> _streamed = [];
@@ -34,7 +41,7 @@ public sealed class NpzWriter : IDisposable
     private bool _disposed;
 
     /// <summary>Starts an archive on <paramref name="output"/>.</summary>
-    /// <param name="output">A writable stream, written from its current position; left open.</param>
+    /// <param name="output">A writable stream, written from its current position; left open. Seekable, with stored entries, it is written in place (see the remarks).</param>
     /// <param name="compression">How entries are compressed: stored by default.</param>
     /// <exception cref="ArgumentNullException"><paramref name="output"/> is null.</exception>
     /// <exception cref="ArgumentOutOfRangeException"><paramref name="compression"/> is not a defined level.</exception>
@@ -43,8 +50,18 @@ public sealed class NpzWriter : IDisposable
         ArgumentNullException.ThrowIfNull(output);
         _compression = Internal.Guard.Defined(compression);
         _output = output;
-        _archive = new ZipArchive(output, ZipArchiveMode.Create, leaveOpen: true, entryNameEncoding: Encoding.UTF8);
+        if (_compression == CompressionLevel.NoCompression && output.CanSeek)
+        {
+            _stored = new StoredZipWriter(output);
+        }
+        else
+        {
+            _archive = new ZipArchive(output, ZipArchiveMode.Create, leaveOpen: true, entryNameEncoding: Encoding.UTF8);
+        }
     }
+
+    /// <summary>Whether the archive is written in place (stored entries on a seekable stream; see the remarks).</summary>
+    public bool WritesInPlace => _stored is not null;
 
     /// <summary>Writes an array whose elements <paramref name="writeElements"/> writes.</summary>
     /// <param name="name">The array's name: <c>np.load</c>'s key; the entry is <c>name.npy</c>.</param>
@@ -70,7 +87,7 @@ public sealed class NpzWriter : IDisposable
     /// </summary>
     internal (Stream Entry, NpyWriter Writer) OpenArray(string name, NpyDataType dataType, ReadOnlySpan<long> shape)
     {
-        Stream entry = OpenEntry(name);
+        Stream entry = OpenEntry(name, NpyWriter.StreamLength(dataType, shape));
         try
         {
             return (entry, NpyWriter.Create(entry, dataType, shape));
@@ -89,7 +106,7 @@ public sealed class NpzWriter : IDisposable
     /// <exception cref="InvalidOperationException">The element count does not match the shape.</exception>
     public void WriteFloat64(string name, ReadOnlySpan<double> values, ReadOnlySpan<long> shape)
     {
-        using Stream entry = OpenEntry(name);
+        using Stream entry = OpenEntry(name, NpyWriter.StreamLength(NpyDataType.Float64, shape));
         var writer = NpyWriter.Create(entry, NpyDataType.Float64, shape);
         writer.Write(values);
         writer.Complete();
@@ -102,7 +119,7 @@ public sealed class NpzWriter : IDisposable
     /// <exception cref="InvalidOperationException">The element count does not match the shape.</exception>
     public void WriteInt64(string name, ReadOnlySpan<long> values, ReadOnlySpan<long> shape)
     {
-        using Stream entry = OpenEntry(name);
+        using Stream entry = OpenEntry(name, NpyWriter.StreamLength(NpyDataType.Int64, shape));
         var writer = NpyWriter.Create(entry, NpyDataType.Int64, shape);
         writer.Write(values);
         writer.Complete();
@@ -115,7 +132,7 @@ public sealed class NpzWriter : IDisposable
     /// <exception cref="InvalidOperationException">The element count does not match the shape.</exception>
     public void WriteUInt8(string name, ReadOnlySpan<byte> values, ReadOnlySpan<long> shape)
     {
-        using Stream entry = OpenEntry(name);
+        using Stream entry = OpenEntry(name, NpyWriter.StreamLength(NpyDataType.UInt8, shape));
         var writer = NpyWriter.Create(entry, NpyDataType.UInt8, shape);
         writer.Write(values);
         writer.Complete();
@@ -172,8 +189,42 @@ public sealed class NpzWriter : IDisposable
         return array;
     }
 
+    /// <summary>
+    /// Adds a float64, int64 or uint8 array of exactly <paramref name="rows"/> rows, written a row at a time: in place when the
+    /// archive is (<see cref="WritesInPlace"/>), its entry then coming here among the others; otherwise by <see cref="Complete"/>.
+    /// </summary>
+    /// <param name="name">The array's name (see <see cref="WriteArray"/>).</param>
+    /// <param name="dataType">The element type: <see cref="NpyDataType.Float64"/>, <see cref="NpyDataType.Int64"/> or <see cref="NpyDataType.UInt8"/>.</param>
+    /// <param name="rowShape">One row's shape: the array is <c>[rows, rowShape...]</c>; empty for one element per row (<c>[rows]</c>).</param>
+    /// <param name="rows">The number of rows that will be written: one more is refused, and <see cref="Complete"/> refuses fewer.</param>
+    /// <returns>The array, to write the rows into; this writer disposes it.</returns>
+    /// <exception cref="ArgumentException"><paramref name="dataType"/> is a string type, or the name is empty, holds '/' or '\', or was used before.</exception>
+    /// <exception cref="ArgumentOutOfRangeException"><paramref name="rows"/> is negative, or the array would hold more than 2^62 bytes.</exception>
+    /// <exception cref="IOException">The archive cannot be written, or (not in place) the temporary file cannot be created.</exception>
+    public NpzStreamedArray AddStreamedArray(string name, NpyDataType dataType, ReadOnlySpan<long> rowShape, long rows)
+    {
+        NpzStreamedArray.CheckDataType(dataType);
+        ArgumentOutOfRangeException.ThrowIfNegative(rows);
+        long[] shape = [rows, .. rowShape];
+        long length = NpyWriter.StreamLength(dataType, shape); // checks the shape before the name is taken
+        Reserve(name);
+        NpzStreamedArray array;
+        if (_stored is null)
+        {
+            array = new NpzStreamedArray(name, dataType, rowShape, rows);
+        }
+        else
+        {
+            Stream entry = _stored.AddEntry(name + ".npy", length);
+            array = new NpzStreamedArray(name, dataType, rowShape, rows, entry);
+        }
+
+        _streamed.Add(array);
+        return array;
+    }
+
     /// <summary>Writes the streamed arrays, then the zip's central directory, and flushes the output.</summary>
-    /// <exception cref="InvalidOperationException">Already complete.</exception>
+    /// <exception cref="InvalidOperationException">Already complete, or an array declared with more rows than it holds.</exception>
     public void Complete()
     {
         ObjectDisposedException.ThrowIf(_disposed, this);
@@ -184,7 +235,13 @@ public sealed class NpzWriter : IDisposable
 
         foreach (NpzStreamedArray array in _streamed)
         {
-            using (Stream entry = CreateEntry(array.Name))
+            if (array.WritesInPlace)
+            {
+                array.CompleteInPlace();
+                continue;
+            }
+
+            using (Stream entry = CreateEntry(array.Name, array.StreamLength))
             {
                 array.WriteTo(entry);
             }
@@ -193,7 +250,15 @@ public sealed class NpzWriter : IDisposable
         }
 
         _completed = true;
-        _archive.Dispose(); // writes the central directory
+        if (_stored is not null)
+        {
+            _stored.Complete();
+        }
+        else
+        {
+            _archive!.Dispose(); // writes the central directory
+        }
+
         _output.Flush();
     }
 
@@ -211,7 +276,7 @@ public sealed class NpzWriter : IDisposable
             array.Dispose();
         }
 
-        if (!_completed)
+        if (!_completed && _archive is not null)
         {
             try
             {
@@ -224,10 +289,10 @@ public sealed class NpzWriter : IDisposable
         }
     }
 
-    private Stream OpenEntry(string name)
+    private Stream OpenEntry(string name, long length)
     {
         Reserve(name);
-        return CreateEntry(name);
+        return CreateEntry(name, length);
     }
 
     private void Reserve(string name)
@@ -250,9 +315,15 @@ public sealed class NpzWriter : IDisposable
         }
     }
 
-    private Stream CreateEntry(string name)
+    /// <summary>The entry <c>name.npy</c> of <paramref name="length"/> bytes, to write them into and dispose.</summary>
+    private Stream CreateEntry(string name, long length)
     {
-        ZipArchiveEntry entry = _archive.CreateEntry(name + ".npy", _compression);
+        if (_stored is not null)
+        {
+            return _stored.AddEntry(name + ".npy", length);
+        }
+
+        ZipArchiveEntry entry = _archive!.CreateEntry(name + ".npy", _compression);
         entry.LastWriteTime = s_entryTime;
         return entry.Open();
     }

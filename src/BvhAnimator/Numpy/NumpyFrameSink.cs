@@ -38,19 +38,13 @@ namespace BvhAnimator.Numpy;
 /// parent's times its OFFSET. Values are float64, indices int64, flags uint8.
 /// </para>
 /// <para>
-/// Memory stays bounded whatever the take's length. The <c>.npy</c> header needs the frame count first: it is the declared
-/// count (clamped by the range), which a strict reader guarantees (a file that ends early is an error). A lenient reader's file
-/// may end early: then the rows go to a temporary file in the system's temporary folder (<c>TMPDIR</c>; see
-/// <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count. In the archive, where each array is one
-/// contiguous entry, <c>local_rotations</c> always waits in such a file while <c>positions</c> streams (both wait when the count is unsure).
-/// </para>
-/// <para>
 /// Memory stays bounded whatever the take's length. When <see cref="IFrameSink.Begin"/> is told the frame count (a strict reader's
 /// declared count, clamped by the range), the <c>.npy</c> (and the archive's <c>positions</c>) stream straight out; otherwise (a
 /// lenient reader's file may end early) their rows wait in temporary files in the system's temporary folder (<c>TMPDIR</c>; see
 /// <see cref="NpzStreamedArray"/>) and are copied behind a header with the true count. In the archive, where each array is one
-/// contiguous entry, <c>local_rotations</c> always waits in such a file. The output is written forward only (a pipe will do), then
-/// flushed, not closed; <see cref="Dispose"/> removes the temporary files.
+/// contiguous entry, the other growing arrays also go straight to their places when the count is told and the output is a file
+/// (<see cref="NpzWriter.WritesInPlace"/>); otherwise they wait in such files and the output is written forward only (a pipe will
+/// do). The output is flushed, not closed; <see cref="Dispose"/> removes the temporary files.
 /// </para>
 /// </remarks>
 public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFrameSink
@@ -143,19 +137,20 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFram
         _npz = new NpzWriter(_destination, _options.Compression);
         NpzSkeleton.Write(_npz, skeleton, selection, frameTime);
         _npz.WriteArray("quaternion_order", NpyDataType.Unicode(4), [], writer => writer.Write(_options.QuaternionOrder == QuaternionOrder.Wxyz ? "wxyz" : "xyzw"));
-        if (frameCount is null)
+        if (frameCount is not int rows)
         {
             _positionRows = _npz.AddStreamedArray("positions", [_nodes.Length, 3]);
             _rotationRows = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
         }
         else
         {
-            // Positions stream straight into their entry; only the rotations wait in a temporary file.
-            _rotationRows = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
+            // Positions stream straight into their entry; the other arrays go to their places too when the archive is written in
+            // place (a file), else they wait in temporary files.
             (_entry, _positionArray) = _npz.OpenArray("positions", NpyDataType.Float64, positionsShape);
+            _rotationRows = _npz.AddStreamedArray("local_rotations", NpyDataType.Float64, [_joints.Length, 4], rows);
         }
 
-        _takeRows = new NpzTakeRows(_npz, _joints);
+        _takeRows = new NpzTakeRows(_npz, _joints, frameCount);
     }
 
     /// <inheritdoc/>

@@ -64,6 +64,7 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly PoseSinkState<RotationWriter, Quaterniond> _state;
     private Vector3d[] _translations = [];
+    private int? _frameCount;
 
     /// <summary>Creates a sink that makes its writer when it begins, for the source's skeleton, frame time and name, and disposes it with itself.</summary>
     /// <param name="destination">The stream written to; flushed by <see cref="Complete"/>, never closed (the sink only borrows it).</param>
@@ -72,7 +73,7 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     public RotationFrameSink(Stream destination, RotationWriteOptions? options = null)
     {
         ArgumentNullException.ThrowIfNull(destination);
-        _state = new((skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options), BvhTranslationMode.Replace);
+        _state = new((skeleton, frameTime, sourceName) => new RotationWriter(destination, skeleton, frameTime, sourceName, options, rows: _frameCount), BvhTranslationMode.Replace);
     }
 
     /// <summary>The writer the rotations go to, made by <see cref="Begin"/>.</summary>
@@ -86,6 +87,7 @@ public sealed class RotationFrameSink : IFrameSink, IParallelFrameSink
     /// <exception cref="ArgumentNullException"><paramref name="skeleton"/> or <paramref name="sourceName"/> is null.</exception>
     public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
     {
+        _frameCount = frameCount;
         _state.Begin(skeleton, frameTime, sourceName);
         _translations = Writer.NeedsTranslations ? new Vector3d[_state.Kinematics.NodeCount] : [];
     }

@@ -181,6 +181,37 @@ public sealed class CliNumpyTests
         }
     }
 
+    [BashFact]
+    public void Archives_ToFilesWithAnUnusableTemporaryFolder_AreWrittenInPlace()
+    {
+        // Written to a file, every archive fills its entries in place: no row waits in TMPDIR. Through a pipe the same
+        // archives still need it (each entry must be written whole, one after another), and say so.
+        string folder = Directory.CreateTempSubdirectory("bvhanimator-inplace-").FullName;
+        try
+        {
+            File.Copy(TestPaths.DataFile("perfume_A_test.bvh"), Path.Combine(folder, "take.bvh"));
+            string[] commands = ["take.bvh -f npz", "rotations take.bvh --format npz --space both", "features take.bvh"];
+            string script = string.Join(" && ", commands.Select((command, i) => $"$CLI {command} -o - > piped{i}.npz && TMPDIR=missing/ $CLI {command} -o file{i}.npz"));
+            (int code, _, string stderr) = CliProcess.Bash($"cd '{folder}' && {script}");
+            Assert.True(code == 0, stderr);
+            for (int i = 0; i < commands.Length; i++)
+            {
+                Dictionary<string, NpyArray> inPlace = NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, $"file{i}.npz")));
+                Dictionary<string, NpyArray> piped = NpyReader.ReadArchive(File.ReadAllBytes(Path.Combine(folder, $"piped{i}.npz")));
+                Assert.Equal(piped.Keys, inPlace.Keys);
+                Assert.All(piped, pair => Assert.Equal(pair.Value.Data, inPlace[pair.Key].Data));
+            }
+
+            (code, _, stderr) = CliProcess.Bash($"cd '{folder}' && TMPDIR=missing/ $CLI {commands[0]} -o - | cat > /dev/null; exit ${{PIPESTATUS[0]}}");
+            Assert.Equal(1, code);
+            Assert.Contains("cannot create a temporary file in", stderr, StringComparison.Ordinal);
+        }
+        finally
+        {
+            Directory.Delete(folder, recursive: true);
+        }
+    }
+
     /// <summary>NumPy's view of an array (shape, dtype, a sum and end values, or the strings) against our reader's; np.save must give our very bytes.</summary>
     private static void CheckLoaded(JsonElement theirs, NpyArray ours, string what)
     {

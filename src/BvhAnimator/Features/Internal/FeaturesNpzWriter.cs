@@ -28,7 +28,7 @@ internal sealed class FeaturesNpzWriter : IFeatureWriter
     private readonly double[] _row;
     private readonly double[] _rotationRow;
 
-    public FeaturesNpzWriter(Stream destination, BvhSkeleton skeleton, double frameTime, int[] feet, FeaturesWriteOptions options)
+    public FeaturesNpzWriter(Stream destination, BvhSkeleton skeleton, double frameTime, int[] feet, FeaturesWriteOptions options, int? rows)
     {
         _destination = destination;
         _feet = feet;
@@ -48,14 +48,14 @@ internal sealed class FeaturesNpzWriter : IFeatureWriter
             long[] pairs = [.. all.Where(j => mirror.PartnerOf(j).Index > j.Index).SelectMany(j => new long[] { j.Index, mirror.PartnerOf(j).Index })];
             _npz.WriteInt64("mirror_pairs", pairs, [pairs.Length / 2, 2]);
             _npz.WriteStrings("contact_names", [.. feet.Select(f => all[f].UniqueName)]);
-            _positions = _npz.AddStreamedArray("positions", [n, 3]);
-            _relative = _npz.AddStreamedArray("root_relative_positions", [n, 3]);
-            _velocities = _npz.AddStreamedArray("velocities", [n, 3]);
-            _accelerations = _npz.AddStreamedArray("accelerations", [n, 3]);
-            _contacts = _npz.AddStreamedArray("contacts", NpyDataType.UInt8, [feet.Length]);
-            _trajectory = _npz.AddStreamedArray("root_trajectory", [4]);
-            _rotations = _npz.AddStreamedArray("local_rotations", [_joints.Length, 4]);
-            _takeRows = new NpzTakeRows(_npz, _joints);
+            _positions = NpzTakeRows.Add(_npz, "positions", [n, 3], rows);
+            _relative = NpzTakeRows.Add(_npz, "root_relative_positions", [n, 3], rows);
+            _velocities = NpzTakeRows.Add(_npz, "velocities", [n, 3], rows);
+            _accelerations = NpzTakeRows.Add(_npz, "accelerations", [n, 3], rows);
+            _contacts = NpzTakeRows.Add(_npz, "contacts", [feet.Length], rows, NpyDataType.UInt8);
+            _trajectory = NpzTakeRows.Add(_npz, "root_trajectory", [4], rows);
+            _rotations = NpzTakeRows.Add(_npz, "local_rotations", [_joints.Length, 4], rows);
+            _takeRows = new NpzTakeRows(_npz, _joints, rows);
         }
         catch
         {

@@ -6,8 +6,39 @@ namespace BvhAnimator.Internal;
 /// <c>ulimit -f</c>) as an <see cref="ArgumentOutOfRangeException"/>, which callers would take for a bug
 /// in their own arguments.
 /// </summary>
-internal sealed class OutputFileStream(Stream file, string name) : WriteOnlyStream
+internal sealed class OutputFileStream(Stream file, string name, bool seekable = false) : WriteOnlyStream
 {
+    /// <summary>Whether the writer may move within the file: only a temporary file of its own (never a device, a FIFO or a file written in place).</summary>
+    public override bool CanSeek => seekable;
+
+    public override long Position
+    {
+        get => seekable ? file.Position : throw new NotSupportedException();
+        set
+        {
+            if (!seekable)
+            {
+                throw new NotSupportedException();
+            }
+
+            Guard(() => file.Position = value);
+        }
+    }
+
+    public override long Length => seekable ? file.Length : throw new NotSupportedException();
+
+    public override long Seek(long offset, SeekOrigin origin)
+    {
+        if (!seekable)
+        {
+            throw new NotSupportedException();
+        }
+
+        long position = 0;
+        Guard(() => position = file.Seek(offset, origin));
+        return position;
+    }
+
     public override void Flush() => Guard(file.Flush);
 
     public override void Write(byte[] buffer, int offset, int count)

@@ -15,16 +15,21 @@ internal sealed class NpzTakeRows
     private readonly NpzStreamedArray _translations;
     private readonly double[] _row;
 
-    /// <summary>Adds <c>times</c> and <c>local_translations</c> to <paramref name="npz"/> (written when it completes, after the arrays added before them).</summary>
+    /// <summary>Adds <c>times</c> and <c>local_translations</c> to <paramref name="npz"/>, after the arrays added before them.</summary>
     /// <param name="npz">The archive.</param>
     /// <param name="joints">The joints of the per-joint arrays, as skeleton indices (<see cref="NpzSkeleton.Joints"/>).</param>
-    public NpzTakeRows(NpzWriter npz, int[] joints)
+    /// <param name="rows">The number of frames that will be written (then the arrays are declared with it), or null when not known.</param>
+    public NpzTakeRows(NpzWriter npz, int[] joints, int? rows)
     {
         _joints = joints;
-        _times = npz.AddStreamedArray("times", []);
-        _translations = npz.AddStreamedArray("local_translations", [joints.Length, 3]);
+        _times = Add(npz, "times", [], rows);
+        _translations = Add(npz, "local_translations", [joints.Length, 3], rows);
         _row = new double[joints.Length * 3];
     }
+
+    /// <summary>A float64 array that grows by rows, declared with <paramref name="rows"/> when known: the rule every archive's growing arrays follow.</summary>
+    public static NpzStreamedArray Add(NpzWriter npz, string name, ReadOnlySpan<long> rowShape, int? rows, NpyDataType? dataType = null) =>
+        rows is int count ? npz.AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape, count) : npz.AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape);
 
     /// <summary>Appends one frame: its time and the joints' translations already laid out as a row (<c>x, y, z</c> per joint, in the order given).</summary>
     public void WriteRow(double time, ReadOnlySpan<double> row)

@@ -41,9 +41,10 @@ internal sealed class RotationWriter : IDisposable
     /// <param name="sourceName">The source's name (written by JSON).</param>
     /// <param name="options">Format, space, representation, orders and decimals; text, local quaternions <c>wxyz</c> and 6 decimals when null.</param>
     /// <param name="nodes">The nodes written (<see cref="NodeSelection.Parse"/>), of <paramref name="skeleton"/>; <see cref="RotationWriteOptions.Nodes"/> (every node) when null. End Sites in it are left out of the rotations; the npz's skeleton keeps them.</param>
+    /// <param name="rows">Npz: the number of frames that will be written, when known: its growing arrays are declared with it (and written in place in a file).</param>
     /// <exception cref="ArgumentException"><paramref name="nodes"/> selects nodes of another skeleton, or only End Sites.</exception>
     /// <exception cref="IOException">Npz: a temporary file cannot be created.</exception>
-    public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null)
+    public RotationWriter(Stream output, BvhSkeleton skeleton, double frameTime, string sourceName, RotationWriteOptions? options = null, NodeSelection? nodes = null, int? rows = null)
     {
         ArgumentNullException.ThrowIfNull(output);
         ArgumentNullException.ThrowIfNull(skeleton);
@@ -76,14 +77,14 @@ internal sealed class RotationWriter : IDisposable
             try
             {
                 WriteNpzHead(_npz, selection, frameTime);
-                _frameRows = _npz.AddStreamedArray("frames", NpyDataType.Int64, []);
+                _frameRows = NpzTakeRows.Add(_npz, "frames", [], rows, NpyDataType.Int64);
                 long[] rowShape = _layout.Representation switch
                 {
                     RotationRepresentation.Matrix => [_joints.Length, 3, 3],
                     _ => [_joints.Length, _layout.ComponentCount],
                 };
-                _rotationRows = [.. _layout.Spaces.Select(space => _npz.AddStreamedArray(RotationLayout.SpaceName(space) + "_rotations", rowShape))];
-                _takeRows = new NpzTakeRows(_npz, _joints);
+                _rotationRows = [.. _layout.Spaces.Select(space => NpzTakeRows.Add(_npz, RotationLayout.SpaceName(space) + "_rotations", rowShape, rows))];
+                _takeRows = new NpzTakeRows(_npz, _joints, rows);
             }
             catch
             {
