@@ -41,33 +41,34 @@ public sealed class RootMotion
     /// <param name="frame">One frame's values (<see cref="BvhSkeleton.ChannelCount"/> of them).</param>
     /// <returns>The root's horizontal world coordinates and its unwrapped heading.</returns>
     /// <exception cref="ArgumentException"><paramref name="frame"/> holds too few values.</exception>
-    public RootMotionSample Measure(ReadOnlySpan<double> frame)
+    public RootMotionSample Measure(ReadOnlySpan<double> frame) => Unwrap(Sample(frame));
+
+    /// <summary>One frame's root coordinates and heading as measured (not unwrapped): it depends on that frame only (any thread, any order, one instance per thread).</summary>
+    internal RootMotionSample Sample(ReadOnlySpan<double> frame)
     {
         Matrix4d local = _kinematics.ComputeLocalMatrix(frame, _root);
         Vector3d position = local.Translation;
-        double heading;
-        double first;
-        double second;
         if (Up == UpAxis.Y)
         {
             // Forward = R * (0, 0, 1): the third column. Ry(θ) takes +Z to (sin θ, 0, cos θ).
-            (first, second) = (position.X, position.Z);
-            heading = Angle(local.M13, local.M33);
-        }
-        else
-        {
-            // Forward = R * (0, 1, 0): the second column. Rz(θ) takes +Y to (-sin θ, cos θ, 0).
-            (first, second) = (position.X, position.Y);
-            heading = Angle(-local.M12, local.M22);
+            return new RootMotionSample(position.X, position.Z, Angle(local.M13, local.M33));
         }
 
+        // Forward = R * (0, 1, 0): the second column. Rz(θ) takes +Y to (-sin θ, cos θ, 0).
+        return new RootMotionSample(position.X, position.Y, Angle(-local.M12, local.M22));
+    }
+
+    /// <summary>The next frame's <see cref="Sample"/>, its heading unwrapped within 180 degrees of the frame before: frames in order.</summary>
+    internal RootMotionSample Unwrap(RootMotionSample sample)
+    {
+        double heading = sample.HeadingDegrees;
         if (_previous is double before)
         {
             heading += 360.0 * Math.Round((before - heading) / 360.0, MidpointRounding.ToEven);
         }
 
         _previous = heading;
-        return new RootMotionSample(first, second, heading);
+        return sample with { HeadingDegrees = heading };
     }
 
     private static double Angle(double sine, double cosine) =>

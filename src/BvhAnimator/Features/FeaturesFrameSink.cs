@@ -1,5 +1,7 @@
+using System.Runtime.InteropServices;
 using BvhAnimator.Internal;
 using BvhAnimator.Numpy;
+using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Features;
 
@@ -39,8 +41,9 @@ namespace BvhAnimator.Features;
 /// first root's two horizontal coordinates and its unwrapped heading in degrees, as <see cref="RootMotion"/> measures them, and its
 /// planar speed: the length of the velocity of those two coordinates, by the differences above); <c>local_rotations</c> [F, J, 4]
 /// (unit quaternions in <see cref="FeaturesWriteOptions.QuaternionOrder"/>), <c>times</c> [F] and <c>local_translations</c> [F, J, 3],
-/// from which the positions rebuild. Every growing array waits in a temporary file (<see cref="NpzStreamedArray"/>) until
-/// <see cref="Complete"/>: memory stays bounded, and the disk holds the rows once meanwhile.
+/// from which the positions rebuild. Memory stays bounded: written to a file with the frame count known, every growing array is
+/// filled in place (<see cref="NpzWriter.WritesInPlace"/>); otherwise each waits in a temporary file (<see cref="NpzStreamedArray"/>)
+/// until <see cref="Complete"/>, and the disk holds the rows once meanwhile.
 /// </para>
 /// <para>
 /// <b>CSV</b> (<see cref="FeaturesFormat.Csv"/>): the header <c>frame,time,node,x,y,z,rel_x,rel_y,rel_z,vx,vy,vz,ax,ay,az,contact</c>,
@@ -48,17 +51,17 @@ namespace BvhAnimator.Features;
 /// above with <see cref="FeaturesWriteOptions.Precision"/> decimals; <c>contact</c> is 0 or 1 for a foot, empty for the other nodes.
 /// </para>
 /// </remarks>
-public sealed class FeaturesFrameSink : IFrameSink
+public sealed class FeaturesFrameSink : IFrameSink, IParallelFrameSink
 {
     private readonly Stream _destination;
     private readonly FeaturesWriteOptions _options;
     private readonly Slot[] _window = [new(), new(), new()];
-    private ForwardKinematics? _kinematics;
     private RootMotion? _rootMotion;
     private IFeatureWriter? _writer;
     private FeatureFrame? _frame;
-    private Quaterniond[] _rotations = [];
-    private Vector3d[] _translations = [];
+    private Evaluator? _evaluator;
+    private double[] _record = [];
+    private int[] _joints = [];
     private Vector3d[] _lastAcceleration = [];
     private (double X, double Y) _centralRoot;
     private int[] _feet = [];
@@ -148,10 +151,7 @@ public sealed class FeaturesFrameSink : IFrameSink
         RestHeight = RestHeightOf(skeleton, _options.Up);
         ContactHeight = _options.ContactHeight ?? (FeaturesWriteOptions.DefaultContactHeightFraction * RestHeight);
         ContactSpeed = _options.ContactSpeed ?? (FeaturesWriteOptions.DefaultContactSpeedFraction * RestHeight);
-        _kinematics = new ForwardKinematics(skeleton, _options.TranslationMode);
         _rootMotion = new RootMotion(skeleton, _options.Up, _options.TranslationMode);
-        _rotations = new Quaterniond[n];
-        _translations = new Vector3d[n];
         _lastAcceleration = new Vector3d[n];
         foreach (Slot slot in _window)
         {
@@ -162,6 +162,9 @@ public sealed class FeaturesFrameSink : IFrameSink
         _writer = _options.Format == FeaturesFormat.Csv
             ? new FeaturesCsvWriter(_destination, skeleton, _feet, _options.Precision)
             : new FeaturesNpzWriter(_destination, skeleton, frameTime, _feet, _options, frameCount);
+        _joints = _writer.WritesPoses ? NpzSkeleton.Joints(skeleton, NodeSelection.All(skeleton)) : [];
+        _evaluator = new Evaluator(this);
+        _record = new double[RecordLength];
     }
 
     /// <inheritdoc/>
@@ -175,30 +178,8 @@ public sealed class FeaturesFrameSink : IFrameSink
             throw new InvalidOperationException("Begin was not called.");
         }
 
-        BvhOverflowException.CheckTime(time, index);
-        Slot slot = _window[_received % 3];
-        slot.Index = index;
-        slot.Time = time;
-        _kinematics!.ComputePositions(values, slot.Positions);
-        slot.Root = _rootMotion!.Measure(values);
-        _kinematics.ComputeLocalRotations(values, _rotations);
-        _kinematics.ComputeLocalTranslations(values, _translations);
-        _writer!.WritePose(time, _rotations, _translations);
-        _received++;
-        if (_received >= 3)
-        {
-            // The frame before this one is interior: central differences; the first waits for the second's acceleration.
-            Slot before = At(_received - 3);
-            Slot middle = At(_received - 2);
-            if (_received == 3)
-            {
-                Central(before, middle, slot); // the second frame's acceleration is the first's
-                Emit(before, OneSided(before, middle), copyAcceleration: true);
-            }
-
-            Central(before, middle, slot);
-            Emit(middle, null, copyAcceleration: false);
-        }
+        _evaluator!.Evaluate(index, time, values, _record);
+        Step(_record);
     }
 
     /// <inheritdoc/>
@@ -236,7 +217,68 @@ public sealed class FeaturesFrameSink : IFrameSink
     /// <summary>Removes the temporary files; an archive not completed is left unfinished.</summary>
     public void Dispose() => _writer?.Dispose();
 
+    bool IParallelFrameSink.CanFormatFramesApart => _begun;
+
+    long IParallelFrameSink.FormattedFrameBytes => 8L * RecordLength;
+
+    /// <summary>
+    /// The doubles of one frame's record, what depends on that frame alone: its index and time, every node's world position
+    /// (3 per node), the root's <see cref="RootMotion"/> sample before unwrapping (3), then, when the writer writes poses, the
+    /// joints' rotation row (4 per joint) and translation row (3 per joint).
+    /// </summary>
+    private int RecordLength => 2 + (3 * _window[0].Positions.Length) + 3 + (7 * _joints.Length);
+
+    IFrameFormatter IParallelFrameSink.CreateFormatter() => new Evaluator(this);
+
+    /// <summary>Takes records made by <see cref="Evaluator"/> on the workers, in frame order, through <see cref="Step"/>, as <see cref="WriteFrame"/> does.</summary>
+    void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes)
+    {
+        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes); // native doubles made in this process
+        int length = RecordLength;
+        for (int r = 0; r + length <= records.Length; r += length)
+        {
+            Step(records.Slice(r, length));
+        }
+    }
+
     private Slot At(int received) => _window[received % 3];
+
+    /// <summary>
+    /// The sequential part of one frame, for both paths: its record (<see cref="RecordLength"/>) into the window, its pose to the
+    /// writer, the heading unwrapped, and the frames whose neighbours are now known written.
+    /// </summary>
+    private void Step(ReadOnlySpan<double> record)
+    {
+        int n = _window[0].Positions.Length;
+        Slot slot = _window[_received % 3];
+        slot.Index = (int)record[0];
+        slot.Time = record[1];
+        ReadOnlySpan<double> positions = record.Slice(2, 3 * n);
+        for (int i = 0; i < n; i++)
+        {
+            slot.Positions[i] = new Vector3d(positions[3 * i], positions[(3 * i) + 1], positions[(3 * i) + 2]);
+        }
+
+        ReadOnlySpan<double> root = record.Slice(2 + (3 * n), 3);
+        slot.Root = _rootMotion!.Unwrap(new RootMotionSample(root[0], root[1], root[2]));
+        ReadOnlySpan<double> pose = record[(5 + (3 * n))..];
+        _writer!.WritePose(slot.Time, pose[..(4 * _joints.Length)], pose[(4 * _joints.Length)..]);
+        _received++;
+        if (_received >= 3)
+        {
+            // The frame before this one is interior: central differences; the first waits for the second's acceleration.
+            Slot before = At(_received - 3);
+            Slot middle = At(_received - 2);
+            if (_received == 3)
+            {
+                Central(before, middle, slot); // the second frame's acceleration is the first's
+                Emit(before, OneSided(before, middle), copyAcceleration: true);
+            }
+
+            Central(before, middle, slot);
+            Emit(middle, null, copyAcceleration: false);
+        }
+    }
 
     /// <exception cref="ArgumentException">The options' feet are of another skeleton, or given twice.</exception>
     private NodeSelection ResolveFeet(BvhSkeleton skeleton)
@@ -325,6 +367,79 @@ public sealed class FeaturesFrameSink : IFrameSink
         frame.Trajectory[3] = Math.Sqrt((vx * vx) + (vy * vy));
         _writer!.WriteFeatures(frame);
         FramesWritten++;
+    }
+
+    /// <summary>
+    /// What one frame needs of forward kinematics, into its record of doubles (<see cref="RecordLength"/>): the sink's own for
+    /// <see cref="WriteFrame"/>, and one per worker of the block pipeline, each with its own kinematics and buffers.
+    /// </summary>
+    private sealed class Evaluator : IFrameFormatter
+    {
+        private readonly ForwardKinematics _kinematics;
+        private readonly RootMotion _rootMotion;
+        private readonly int[] _joints;
+        private readonly bool _wxyz;
+        private readonly Vector3d[] _positions;
+        private readonly Quaterniond[] _rotations;
+        private readonly Vector3d[] _translations;
+        private readonly double[] _record;
+
+        public Evaluator(FeaturesFrameSink sink)
+        {
+            BvhSkeleton skeleton = sink._skeleton!;
+            int n = skeleton.Joints.Count;
+            _kinematics = new ForwardKinematics(skeleton, sink._options.TranslationMode);
+            _rootMotion = new RootMotion(skeleton, sink._options.Up, sink._options.TranslationMode);
+            _joints = sink._joints;
+            _wxyz = sink._options.QuaternionOrder == QuaternionOrder.Wxyz;
+            _positions = new Vector3d[n];
+            _rotations = new Quaterniond[_joints.Length > 0 ? n : 0];
+            _translations = new Vector3d[_joints.Length > 0 ? n : 0];
+            _record = new double[sink.RecordLength];
+        }
+
+        public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
+        {
+            Evaluate(index, time, values, _record);
+            output.Append(MemoryMarshal.AsBytes(_record.AsSpan()));
+        }
+
+        /// <summary>Evaluates one frame into <paramref name="record"/>.</summary>
+        /// <exception cref="BvhOverflowException">The time or a position is not finite.</exception>
+        public void Evaluate(int index, double time, ReadOnlySpan<double> values, Span<double> record)
+        {
+            BvhOverflowException.CheckTime(time, index);
+            int n = _positions.Length;
+            record[0] = index;
+            record[1] = time;
+            _kinematics.ComputePositions(values, _positions);
+            Span<double> positions = record.Slice(2, 3 * n);
+            for (int i = 0; i < n; i++)
+            {
+                Vector3d p = _positions[i];
+                (positions[3 * i], positions[(3 * i) + 1], positions[(3 * i) + 2]) = (p.X, p.Y, p.Z);
+            }
+
+            RootMotionSample root = _rootMotion.Sample(values);
+            Span<double> rest = record[(2 + (3 * n))..];
+            (rest[0], rest[1], rest[2]) = (root.First, root.Second, root.HeadingDegrees);
+            if (_joints.Length == 0)
+            {
+                return;
+            }
+
+            _kinematics.ComputeLocalRotations(values, _rotations);
+            _kinematics.ComputeLocalTranslations(values, _translations);
+            Span<double> rotations = rest.Slice(3, 4 * _joints.Length);
+            Span<double> translations = rest[(3 + (4 * _joints.Length))..];
+            for (int k = 0; k < _joints.Length; k++)
+            {
+                Quaterniond q = _rotations[_joints[k]];
+                (rotations[4 * k], rotations[(4 * k) + 1], rotations[(4 * k) + 2], rotations[(4 * k) + 3]) = _wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
+                Vector3d t = _translations[_joints[k]];
+                (translations[3 * k], translations[(3 * k) + 1], translations[(3 * k) + 2]) = (t.X, t.Y, t.Z);
+            }
+        }
     }
 
     /// <summary>One frame of the window.</summary>

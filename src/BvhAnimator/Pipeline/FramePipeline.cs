@@ -165,7 +165,16 @@ public static class FramePipeline
         (int framesPerBlock, int window) = BlockShape(source.Reader.ChannelCount, sink.FormattedFrameBytes, workers);
         return RunBlocks(source, framesPerBlock, window, () => new Block(source, sink.CreateFormatter(), framesPerBlock), done =>
         {
-            sink.WriteFormatted(done.Output.Written);
+            try
+            {
+                sink.WriteFormatted(done.Output.Written);
+            }
+            catch (BvhOverflowException e)
+            {
+                // A sink's sequential step (the features' differences) knows the frame, not the file.
+                throw e.At(source.SourceName, done.FirstFrame);
+            }
+
             done.Failure?.Throw();
             return done.Done;
         });

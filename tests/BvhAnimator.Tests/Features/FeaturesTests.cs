@@ -346,6 +346,34 @@ public sealed class FeaturesTests
         Assert.Equal([frames], npz["times"].Shape);
     }
 
+    /// <summary>
+    /// On two threads the sink's frames are evaluated apart, on workers, and written in frame order: the archive and the CSV are
+    /// byte for byte those of one thread, and of the automatic thread count.
+    /// </summary>
+    [Theory]
+    [MemberData(nameof(Files))]
+    public void Run_EveryFileOnTwoThreads_FormatsApartAndWritesTheBytesOfOneThread(string path)
+    {
+        foreach (FeaturesFormat format in new[] { FeaturesFormat.Npz, FeaturesFormat.Csv })
+        {
+            byte[] Written(int threads)
+            {
+                using var reader = BvhReader.Open(path);
+                using var source = FrameSource.FromReader(reader);
+                using var output = new MemoryStream();
+                using IFrameSink sink = new FeaturesFrameSink(output, new FeaturesWriteOptions { Format = format });
+                Assert.Equal(reader.DeclaredFrameCount, FramePipeline.Run(source, sink, threads));
+                Assert.True(sink is Internal.IParallelFrameSink { CanFormatFramesApart: true }, $"{format}: the frames are not evaluated apart");
+                return output.ToArray();
+            }
+
+            byte[] one = Written(1);
+            Assert.True(one.Length > 0);
+            Assert.True(one.AsSpan().SequenceEqual(Written(2)), $"{Path.GetFileName(path)} {format}: two threads wrote other bytes than one");
+            Assert.True(one.AsSpan().SequenceEqual(Written(0)), $"{Path.GetFileName(path)} {format}: the automatic thread count wrote other bytes than one");
+        }
+    }
+
     [Theory]
     [MemberData(nameof(Files))]
     public void Write_EveryFile_PositionsRebuildFromTheArchive(string path)

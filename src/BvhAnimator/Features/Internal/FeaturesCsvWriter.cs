@@ -30,7 +30,9 @@ internal sealed class FeaturesCsvWriter : IFeatureWriter
         _buffer.Append("frame,time,node,x,y,z,rel_x,rel_y,rel_z,vx,vy,vz,ax,ay,az,contact\n"u8);
     }
 
-    public void WritePose(double time, ReadOnlySpan<Quaterniond> rotations, ReadOnlySpan<Vector3d> translations)
+    public bool WritesPoses => false;
+
+    public void WritePose(double time, ReadOnlySpan<double> rotationRow, ReadOnlySpan<double> translationRow)
     {
     }
 

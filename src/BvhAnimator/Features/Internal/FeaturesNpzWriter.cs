@@ -26,7 +26,6 @@ internal sealed class FeaturesNpzWriter : IFeatureWriter
     private readonly NpzStreamedArray _rotations;
     private readonly NpzTakeRows _takeRows;
     private readonly double[] _row;
-    private readonly double[] _rotationRow;
 
     public FeaturesNpzWriter(Stream destination, BvhSkeleton skeleton, double frameTime, int[] feet, FeaturesWriteOptions options, int? rows)
     {
@@ -64,20 +63,14 @@ internal sealed class FeaturesNpzWriter : IFeatureWriter
         }
 
         _row = new double[n * 3];
-        _rotationRow = new double[_joints.Length * 4];
     }
 
-    public void WritePose(double time, ReadOnlySpan<Quaterniond> rotations, ReadOnlySpan<Vector3d> translations)
-    {
-        for (int k = 0; k < _joints.Length; k++)
-        {
-            Quaterniond q = rotations[_joints[k]];
-            Span<double> target = _rotationRow.AsSpan(4 * k, 4);
-            (target[0], target[1], target[2], target[3]) = _wxyz ? (q.W, q.X, q.Y, q.Z) : (q.X, q.Y, q.Z, q.W);
-        }
+    public bool WritesPoses => true;
 
-        _rotations.WriteRow(_rotationRow);
-        _takeRows.Write(time, translations);
+    public void WritePose(double time, ReadOnlySpan<double> rotationRow, ReadOnlySpan<double> translationRow)
+    {
+        _rotations.WriteRow(rotationRow);
+        _takeRows.WriteRow(time, translationRow);
     }
 
     public void WriteFeatures(FeatureFrame frame)
