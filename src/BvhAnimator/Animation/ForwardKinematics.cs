@@ -42,6 +42,12 @@ public sealed partial class ForwardKinematics
     private readonly BvhChannel[][] _channels;
     private const int AffineSize = 12;
 
+    /// <summary>Node i's rotation channels are entries <c>_rotationStart[i]</c> to <c>_rotationStart[i + 1]</c> of <see cref="_rotationChannels"/>.</summary>
+    private readonly int[] _rotationStart;
+
+    /// <summary>Every node's rotation channels in listed order, each as its column in the frame times 4 plus its axis (0 to 2).</summary>
+    private readonly int[] _rotationChannels;
+
     private readonly double[] _world;
     private readonly bool _add;
 
@@ -73,6 +79,23 @@ public sealed partial class ForwardKinematics
         }
 
         _world = new double[count * AffineSize];
+        _rotationStart = new int[count + 1];
+        var rotationChannels = new List<int>();
+        for (int i = 0; i < count; i++)
+        {
+            BvhChannel[] channels = _channels[i];
+            for (int k = 0; k < channels.Length; k++)
+            {
+                if (channels[k].IsRotation())
+                {
+                    rotationChannels.Add(((_channelStart[i] + k) * 4) + channels[k].Axis());
+                }
+            }
+
+            _rotationStart[i + 1] = rotationChannels.Count;
+        }
+
+        _rotationChannels = [.. rotationChannels];
     }
 
     /// <summary>The skeleton evaluated.</summary>
@@ -333,19 +356,47 @@ public sealed partial class ForwardKinematics
     }
 
     /// <summary>The <c>R</c> of node <paramref name="index"/>'s <c>M = T * R</c> as the product of its rotation channels' quaternions in listed order.</summary>
+    /// <remarks>
+    /// Each step is <c>q * Quaterniond.AboutAxis(axis, angle)</c> written out for the axis: the same operations in the same order as
+    /// <see cref="Quaterniond"/>'s product, the products with the axis quaternion's zero components included (they decide the sign
+    /// of a zero result), so the bits are the product's.
+    /// </remarks>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal Quaterniond LocalRotation(ReadOnlySpan<double> frame, int index)
     {
-        Quaterniond q = Quaterniond.Identity;
-        BvhChannel[] channels = _channels[index];
-        int column = _channelStart[index];
-        for (int k = 0; k < channels.Length; k++)
+        double x = 0.0, y = 0.0, z = 0.0, w = 1.0;
+        int[] rotationChannels = _rotationChannels;
+        int end = _rotationStart[index + 1];
+        for (int k = _rotationStart[index]; k < end; k++)
         {
-            if (channels[k].IsRotation())
+            int channel = rotationChannels[k];
+            (double s, double c) = Angles.SinCosDegrees(frame[channel >> 2] * 0.5);
+            switch (channel & 3)
             {
-                q *= Quaterniond.AboutAxis(channels[k].Axis(), frame[column + k]);
+                case 0: // q * (s, 0, 0, c)
+                    (x, y, z, w) = (
+                        (w * s) + (x * c) + (y * 0.0) - (z * 0.0),
+                        (w * 0.0) - (x * 0.0) + (y * c) + (z * s),
+                        (w * 0.0) + (x * 0.0) - (y * s) + (z * c),
+                        (w * c) - (x * s) - (y * 0.0) - (z * 0.0));
+                    break;
+                case 1: // q * (0, s, 0, c)
+                    (x, y, z, w) = (
+                        (w * 0.0) + (x * c) + (y * 0.0) - (z * s),
+                        (w * s) - (x * 0.0) + (y * c) + (z * 0.0),
+                        (w * 0.0) + (x * s) - (y * 0.0) + (z * c),
+                        (w * c) - (x * 0.0) - (y * s) - (z * 0.0));
+                    break;
+                default: // q * (0, 0, s, c)
+                    (x, y, z, w) = (
+                        (w * 0.0) + (x * c) + (y * s) - (z * 0.0),
+                        (w * 0.0) - (x * s) + (y * c) + (z * 0.0),
+                        (w * s) + (x * 0.0) - (y * 0.0) + (z * c),
+                        (w * c) - (x * 0.0) - (y * 0.0) - (z * s));
+                    break;
             }
         }
 
-        return q;
+        return new Quaterniond(x, y, z, w);
     }
 }
