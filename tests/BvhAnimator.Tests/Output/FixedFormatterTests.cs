@@ -10,7 +10,7 @@ namespace BvhAnimator.Tests;
 /// <see cref="FixedFormatter"/> gives the bytes of the runtime's <c>"F" + decimals</c> (invariant culture),
 /// except that a value that rounds to zero has no minus sign, on millions of values: random ones of
 /// every magnitude, mocap-like ones, every kind of rounding tie and their neighbours, and the boundaries of
-/// its fast path.
+/// its fast path. <see cref="FixedFormatter.FormatInlined"/> is checked on every one of them too.
 /// </summary>
 /// <remarks>
 /// The random tests (every magnitude, mocap-like, binary and decimal ties) and the small ties check
@@ -198,6 +198,46 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     }
 
     [Fact]
+    public void FormatInlined_RotationComponentsAndRoundingEdges_MatchRuntime()
+    {
+        // What rotation outputs write: components in [-1, 1] (random ones, and every k / 10^5 at 5 decimals), the decimal
+        // ties that round away from or onto zero and roll over (0.000005, 0.999995, 9.999995, 99999.995, ...) at 1 to 7
+        // decimals, where the inlined path applies, and at 0, 8 and 15 decimals, where it gives way to Format; each with
+        // its neighbours up to 4 ulps away, both signs (a value that rounds to zero has no minus sign).
+        var centres = new List<(double Value, int Decimals)>();
+        for (int decimals = 0; decimals <= 15; decimals++)
+        {
+            double unit = Math.Pow(10.0, -decimals);
+            foreach (double centre in new[] { 0.0, unit, 0.5 * unit, 1.5 * unit, 1.0 - (0.5 * unit), 1.0, 1.0 + (0.5 * unit), 10.0 - (0.5 * unit), 0.25, 0.125, 0.75 })
+            {
+                centres.Add((centre, decimals));
+            }
+
+            // The one-block limit: a magnitude that rounds to 10^8 at these decimals, and the largest that does not.
+            centres.Add(((1e8 - 0.5) * unit, decimals));
+            centres.Add((99_999_999.0 * unit, decimals));
+        }
+
+        for (int k = 0; k <= 100_000; k++)
+        {
+            centres.Add((k / 1e5, 5));
+        }
+
+        var random = new Random(24);
+        for (int i = 0; i < 20_000; i++)
+        {
+            centres.Add(((2.0 * random.NextDouble()) - 1.0, 1 + (i % 7)));
+        }
+
+        (double Value, int Decimals)[] values = [.. centres.SelectMany(c => Enumerable.Range(-4, 9).Select(step => (Step(c.Value, step), c.Decimals)))];
+        Check(values.LongLength * 2, (_, index) =>
+        {
+            (double value, int decimals) = values[index / 2];
+            return (index % 2 == 0 ? value : -value, decimals);
+        });
+    }
+
+    [Fact]
     public void Format_DestinationShorterThanFastPathRoom_GivesSameText()
     {
         var random = new Random(7);
@@ -210,6 +250,8 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
             // Room for the text and the minus sign the runtime writes before a negative zero is tidied.
             byte[] tight = new byte[expected.Length + 1];
             int length = FixedFormatter.Format(value, decimals, tight);
+            Assert.Equal(expected, Encoding.ASCII.GetString(tight, 0, length));
+            length = FixedFormatter.FormatInlined(value, decimals, tight);
             Assert.Equal(expected, Encoding.ASCII.GetString(tight, 0, length));
         }
     }
@@ -229,6 +271,7 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
     {
         byte[] destination = new byte[FixedFormatter.MaxLength];
         Assert.Throws<ArgumentOutOfRangeException>(() => FixedFormatter.Format(1.0, decimals, destination));
+        Assert.Throws<ArgumentOutOfRangeException>(() => FixedFormatter.FormatInlined(1.0, decimals, destination));
     }
 
     [Fact]
@@ -252,19 +295,23 @@ public sealed class FixedFormatterTests(ITestOutputHelper output)
         {
             var random = new Random((int)chunk + 1);
             byte[] actual = new byte[FixedFormatter.MaxLength];
+            byte[] inlined = new byte[FixedFormatter.MaxLength];
             byte[] expected = new byte[FixedFormatter.MaxLength];
             long end = Math.Min(count, (chunk + 1) * ChunkSize);
             for (long index = chunk * ChunkSize; index < end; index++)
             {
                 (double value, int decimals) = generate(random, index);
                 int actualLength = FixedFormatter.Format(value, decimals, actual);
+                int inlinedLength = FixedFormatter.FormatInlined(value, decimals, inlined);
                 int expectedLength = ExpectedBytes(value, decimals, expected);
-                if (!actual.AsSpan(0, actualLength).SequenceEqual(expected.AsSpan(0, expectedLength))
+                ReadOnlySpan<byte> text = expected.AsSpan(0, expectedLength);
+                if ((!actual.AsSpan(0, actualLength).SequenceEqual(text) || !inlined.AsSpan(0, inlinedLength).SequenceEqual(text))
                     && Interlocked.Increment(ref failed) <= MaxReported)
                 {
                     failures.Enqueue(
                         $"{value.ToString("R", CultureInfo.InvariantCulture)} (bits 0x{BitConverter.DoubleToUInt64Bits(value):X16}) at {decimals} decimals: "
-                        + $"expected \"{Encoding.ASCII.GetString(expected, 0, expectedLength)}\", got \"{Encoding.ASCII.GetString(actual, 0, actualLength)}\"");
+                        + $"expected \"{Encoding.ASCII.GetString(expected, 0, expectedLength)}\", Format gave \"{Encoding.ASCII.GetString(actual, 0, actualLength)}\", "
+                        + $"FormatInlined \"{Encoding.ASCII.GetString(inlined, 0, inlinedLength)}\"");
                 }
             }
         });

@@ -116,6 +116,35 @@ internal static class FixedFormatter
         return Slow(value, decimals, destination);
     }
 
+    /// <summary>
+    /// <see cref="Format"/>, with its commonest case inlined where this is called: 1 to 7 decimals and a magnitude that rounds
+    /// below 10^8 at them (every rotation component, most coordinates). Anything else is <see cref="Format"/> itself.
+    /// </summary>
+    /// <remarks>
+    /// For loops that write many numbers (a CSV row's): the call, the check of <paramref name="decimals"/> and the argument
+    /// passing go from the common case. The test and the digits are <see cref="Format"/>'s, so are the bytes.
+    /// </remarks>
+    /// <returns>The number of bytes written to <paramref name="destination"/> (at least <see cref="MaxLength"/> long).</returns>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    public static int FormatInlined(double value, int decimals, Span<byte> destination)
+    {
+        if ((uint)(decimals - 1) < 7 && destination.Length >= FastRoom && BitConverter.IsLittleEndian)
+        {
+            double scaled = Math.Abs(value) * Unsafe.Add(ref MemoryMarshal.GetReference(Scales), decimals);
+            double shifted = scaled + TwoTo52;
+            ulong n = BitConverter.DoubleToUInt64Bits(shifted) & LowBits52;
+            if (scaled < FastLimit && n < TenTo8 && Math.Abs(scaled - (shifted - TwoTo52)) != 0.5)
+            {
+                ref byte start = ref MemoryMarshal.GetReference(destination);
+                start = (byte)'-';
+                int position = (int)((BitConverter.DoubleToUInt64Bits(value) & (n | (0 - n))) >> 63);
+                return WriteOneBlock((uint)n, decimals, ref start, position);
+            }
+        }
+
+        return Format(value, decimals, destination);
+    }
+
     /// <summary>Writes <paramref name="n"/> (below 10^8) / 10^<paramref name="decimals"/> (1 to 7) at <paramref name="position"/>.</summary>
     /// <returns>The position after the last digit.</returns>
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
