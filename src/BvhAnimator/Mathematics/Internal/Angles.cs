@@ -11,6 +11,9 @@ internal static class Angles
     /// <summary>Radians per degree.</summary>
     public const double RadiansPerDegree = Math.PI / 180.0;
 
+    /// <summary>1.5 * 2^52: a double of magnitude up to 2^51 plus this is rounded to an integer (the sum's ulp is 1).</summary>
+    private const double WholeShift = 6755399441055744.0;
+
     /// <summary>The sine and cosine of an angle in degrees, exact (0 and ±1) at multiples of 90 degrees.</summary>
     /// <param name="degrees">The angle in degrees.</param>
     /// <returns>The sine and the cosine.</returns>
@@ -19,7 +22,10 @@ internal static class Angles
     {
         // Reduce to [-180, 180] exactly (IEEERemainder is exact); most angles already are.
         double r = Math.Abs(degrees) <= 180.0 ? degrees : Math.IEEERemainder(degrees, 360.0);
-        if (r == Math.Floor(r))
+
+        // Whether r is a whole number, as r == Math.Floor(r) says but without a call: |r| <= 180 (or NaN), so r + 1.5 * 2^52
+        // lies in [2^52, 2^53), where doubles are the integers, and the sum minus 1.5 * 2^52 is r rounded to an integer.
+        if ((r + WholeShift) - WholeShift == r)
         {
             switch (r)
             {
