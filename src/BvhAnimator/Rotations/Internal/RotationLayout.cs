@@ -1,3 +1,4 @@
+using System.Runtime.CompilerServices;
 using BvhAnimator.Rotations;
 
 namespace BvhAnimator.Internal;
@@ -113,22 +114,32 @@ internal sealed class RotationLayout
     /// (X, Y, Z), in degrees, extracted in the joint's order; matrices row by row; 6D as the matrix's first two columns;
     /// axis-angle as <see cref="AxisAngle"/>.
     /// </remarks>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
     public void Fill(Quaterniond q, int k, Span<double> destination)
+    {
+        // Quaternions, the default, inline where they are written; the other representations take a call.
+        if (Representation != RotationRepresentation.Quaternion)
+        {
+            FillOther(q, k, destination);
+            return;
+        }
+
+        Quaterniond c = q.W < 0.0 ? -q : q;
+        if (QuaternionOrder == QuaternionOrder.Wxyz)
+        {
+            (destination[3], destination[0], destination[1], destination[2]) = (c.Z, c.W, c.X, c.Y);
+        }
+        else
+        {
+            (destination[3], destination[0], destination[1], destination[2]) = (c.W, c.X, c.Y, c.Z);
+        }
+    }
+
+    /// <summary><see cref="Fill"/> for Euler angles, matrices, 6D and axis-angle.</summary>
+    private void FillOther(Quaterniond q, int k, Span<double> destination)
     {
         switch (Representation)
         {
-            case RotationRepresentation.Quaternion:
-                Quaterniond c = q.W < 0.0 ? -q : q;
-                if (QuaternionOrder == QuaternionOrder.Wxyz)
-                {
-                    (destination[0], destination[1], destination[2], destination[3]) = (c.W, c.X, c.Y, c.Z);
-                }
-                else
-                {
-                    (destination[0], destination[1], destination[2], destination[3]) = (c.X, c.Y, c.Z, c.W);
-                }
-
-                break;
             case RotationRepresentation.Euler:
                 EulerOrder order = Orders[k];
                 (double first, double second, double third) = EulerAngles.FromQuaternion(q, order);

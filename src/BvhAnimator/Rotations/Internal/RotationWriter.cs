@@ -1,5 +1,7 @@
 using System.Globalization;
+using System.Runtime.CompilerServices;
 using System.Runtime.InteropServices;
+using System.Runtime.Intrinsics;
 using System.Text;
 using System.Text.Json;
 using BvhAnimator.Numpy;
@@ -24,6 +26,8 @@ internal sealed class RotationWriter : IDisposable
     private readonly int[] _joints;
     private readonly byte[][] _names;
     private readonly byte[][] _orders;
+    private readonly byte[][] _csvLabels = [];
+    private readonly int[] _csvLabelLengths = [];
     private readonly Quaterniond[] _world;
     private readonly double[] _values;
     private readonly Utf8Buffer? _buffer;
@@ -96,6 +100,14 @@ internal sealed class RotationWriter : IDisposable
 
         _buffer = new Utf8Buffer(output);
         _names = _format == RotationFormat.Csv ? CsvNames() : TextNames();
+        if (_format == RotationFormat.Csv)
+        {
+            byte[][] labels = [.. _names.SelectMany((name, k) => _layout.Spaces.Select(space => CsvLabel(name, space, k)))];
+            _csvLabelLengths = [.. labels.Select(label => label.Length)];
+
+            // Padded to whole blocks for CopyPadded.
+            _csvLabels = [.. labels.Select(label => (byte[])[.. label, .. new byte[CopyBlock - (label.Length % CopyBlock)]])];
+        }
     }
 
     /// <summary>The hierarchy written.</summary>
@@ -278,6 +290,10 @@ internal sealed class RotationWriter : IDisposable
         return [.. _joints.Select(i => Encoding.UTF8.GetBytes(CsvText.Quote(Skeleton.Joints[i].UniqueName)))];
     }
 
+    /// <summary>What a CSV row holds between <c>frame,time,</c> and its numbers: the joint's quoted name, <c>,local</c> or <c>,world</c>, and with Euler angles <c>,</c> and the order.</summary>
+    private byte[] CsvLabel(byte[] name, RotationSpace space, int k) =>
+        [.. name, .. space == RotationSpace.World ? ",world"u8 : ",local"u8, .. IsEuler ? [(byte)',', .. _orders[k]] : (ReadOnlySpan<byte>)[]];
+
     private byte[][] TextNames()
     {
         string[] names = [.. _joints.Select(i => BvhText.EscapeControls(Skeleton.Joints[i].UniqueName))];
@@ -393,33 +409,79 @@ internal sealed class RotationWriter : IDisposable
         JsonNumbers.FlushIfFull(json);
     }
 
+    /// <summary>The room a CSV row's number needs: its comma, <see cref="FixedFormatter.MaxLength"/>, and the row's newline.</summary>
+    private const int CsvNumberRoom = FixedFormatter.MaxLength + 2;
+
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     private void WriteCsvFrame(Utf8Buffer csv, int frame, double time, ReadOnlySpan<Quaterniond> local, ReadOnlySpan<Quaterniond> world, double[] values)
     {
-        Span<byte> prefix = stackalloc byte[CsvText.RowStartLength];
-        prefix = prefix[..CsvText.FormatRowStart(frame, time, _precision, prefix)];
-        for (int k = 0; k < _joints.Length; k++)
+        // The prefix's room is padded for CopyPadded, which reads whole blocks.
+        Span<byte> prefix = stackalloc byte[CsvText.RowStartLength + CopyBlock];
+        int prefixLength = CsvText.FormatRowStart(frame, time, _precision, prefix);
+        ref byte prefixBytes = ref MemoryMarshal.GetReference(prefix);
+        int precision = _precision;
+        RotationSpace[] spaces = _layout.Spaces;
+        byte[][] labels = _csvLabels;
+        int[] labelLengths = _csvLabelLengths;
+        int[] joints = _joints;
+        for (int k = 0, row = 0; k < joints.Length; k++)
         {
-            foreach (RotationSpace space in _layout.Spaces)
+            for (int s = 0; s < spaces.Length; s++, row++)
             {
-                csv.Append(prefix);
-                csv.Append(_names[k]);
-                csv.Append(space == RotationSpace.World ? ",world"u8 : ",local"u8);
-                if (IsEuler)
+                _layout.Fill(Rotation(spaces[s], local, world, joints[k]), k, values);
+
+                // One row: frame,time, then the joint's ",name,space[,order]" made once, then the numbers, written into the
+                // buffer's free room, which is asked for again only when a number might not fit what is left of it.
+                int labelLength = labelLengths[row];
+                Span<byte> free = csv.Free;
+                int n = prefixLength + labelLength;
+                if (n + (2 * CopyBlock) <= free.Length)
                 {
-                    csv.Append((byte)',');
-                    csv.Append(_orders[k]);
+                    ref byte start = ref MemoryMarshal.GetReference(free);
+                    CopyPadded(ref prefixBytes, prefixLength, ref start);
+                    CopyPadded(ref MemoryMarshal.GetArrayDataReference(labels[row]), labelLength, ref Unsafe.Add(ref start, prefixLength));
+                }
+                else
+                {
+                    csv.Append(prefix[..prefixLength]);
+                    csv.Append(labels[row].AsSpan(0, labelLength));
+                    free = csv.Free;
+                    n = 0;
                 }
 
-                _layout.Fill(Rotation(space, local, world, _joints[k]), k, values);
                 foreach (double value in values)
                 {
-                    Span<byte> free = csv.Free;
-                    free[0] = (byte)',';
-                    csv.Advance(1 + FixedFormatter.Format(value, _precision, free[1..]));
+                    if (free.Length - n < CsvNumberRoom)
+                    {
+                        csv.Advance(n);
+                        free = csv.Free;
+                        n = 0;
+                    }
+
+                    free[n] = (byte)',';
+                    n += 1 + FixedFormatter.FormatInlined(value, precision, free[(n + 1)..]);
                 }
 
-                csv.Append((byte)'\n');
+                free[n] = (byte)'\n';
+                csv.Advance(n + 1);
             }
+        }
+    }
+
+    /// <summary>The block <see cref="CopyPadded"/> copies at a time.</summary>
+    private const int CopyBlock = 16;
+
+    /// <summary>
+    /// Copies <paramref name="length"/> bytes a block of 16 at a time, with no call: <paramref name="source"/> must be readable and
+    /// <paramref name="destination"/> writable up to <paramref name="length"/> rounded up to a whole block (the bytes after the
+    /// copy's end are overwritten).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static void CopyPadded(ref byte source, int length, ref byte destination)
+    {
+        for (nuint i = 0; i < (nuint)length; i += CopyBlock)
+        {
+            Vector128.LoadUnsafe(ref source, i).StoreUnsafe(ref destination, i);
         }
     }
 
