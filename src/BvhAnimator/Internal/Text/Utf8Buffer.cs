@@ -66,6 +66,23 @@ internal sealed class Utf8Buffer(Stream? output)
 
     public void Clear() => _length = 0;
 
+    /// <summary>
+    /// <see cref="Append(ReadOnlySpan{byte})"/> for spans of the buffer's size or more (formatted blocks): what the buffer holds is
+    /// written, then <paramref name="bytes"/> straight to the stream, without a copy through the buffer. Smaller spans, and
+    /// memory mode, append.
+    /// </summary>
+    public void AppendLarge(ReadOnlySpan<byte> bytes)
+    {
+        if (output is null || bytes.Length < Size)
+        {
+            Append(bytes);
+            return;
+        }
+
+        Flush();
+        output.Write(bytes);
+    }
+
     private void AppendInParts(ReadOnlySpan<byte> bytes)
     {
         while (bytes.Length > 0)

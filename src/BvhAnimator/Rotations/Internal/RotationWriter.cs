@@ -233,7 +233,7 @@ internal sealed class RotationWriter : IDisposable
     {
         if (_npz is null)
         {
-            _buffer!.Append(bytes);
+            _buffer!.AppendLarge(bytes);
             return;
         }
 
