@@ -25,7 +25,6 @@ public sealed class NpzStreamedArray : IDisposable
     private readonly long[] _rowShape;
     private readonly SpillFile? _rows;
     private readonly Stream? _entry;
-    private readonly NpyWriter? _direct;
     private byte[] _scratch = [];
 
     /// <summary>An array whose rows wait in a temporary file; <paramref name="rows"/>, when given, is checked.</summary>
@@ -63,7 +62,7 @@ public sealed class NpzStreamedArray : IDisposable
         if (entry is not null)
         {
             _entry = entry;
-            _direct = NpyWriter.Create(entry, dataType, [rows!.Value, .. _rowShape]);
+            entry.Write(NpyHeader.Create(dataType.Descr, [rows!.Value, .. _rowShape])); // the rows follow it, counted here
         }
         else
         {
@@ -90,7 +89,7 @@ public sealed class NpzStreamedArray : IDisposable
     public long? DeclaredRows { get; }
 
     /// <summary>Whether the rows go straight to their place in the archive (else they wait in a temporary file).</summary>
-    public bool WritesInPlace => _direct is not null;
+    public bool WritesInPlace => _entry is not null;
 
     /// <summary>Appends one row of a float64 array, in C order.</summary>
     /// <param name="row">Exactly <see cref="RowLength"/> elements.</param>
@@ -101,15 +100,7 @@ public sealed class NpzStreamedArray : IDisposable
     public void WriteRow(ReadOnlySpan<double> row)
     {
         CheckRow(NpyElementKind.Float64, row.Length, nameof(row));
-        if (_direct is not null)
-        {
-            _direct.Write(row);
-            Rows++;
-        }
-        else
-        {
-            Append(MemoryMarshal.Cast<double, long>(row)); // the same 8 bytes, so the same little-endian order
-        }
+        Append(MemoryMarshal.Cast<double, long>(row)); // the same 8 bytes, so the same little-endian order
     }
 
     /// <summary>Appends one row of an int64 array, in C order.</summary>
@@ -121,15 +112,7 @@ public sealed class NpzStreamedArray : IDisposable
     public void WriteRow(ReadOnlySpan<long> row)
     {
         CheckRow(NpyElementKind.Int64, row.Length, nameof(row));
-        if (_direct is not null)
-        {
-            _direct.Write(row);
-            Rows++;
-        }
-        else
-        {
-            Append(row);
-        }
+        Append(row);
     }
 
     /// <summary>Appends one row of a uint8 array, in C order.</summary>
@@ -141,15 +124,7 @@ public sealed class NpzStreamedArray : IDisposable
     public void WriteRow(ReadOnlySpan<byte> row)
     {
         CheckRow(NpyElementKind.UInt8, row.Length, nameof(row));
-        if (_direct is not null)
-        {
-            _direct.Write(row);
-        }
-        else
-        {
-            _rows!.Write(row);
-        }
-
+        Out(row);
         Rows++;
     }
 
@@ -158,7 +133,7 @@ public sealed class NpzStreamedArray : IDisposable
     {
         if (BitConverter.IsLittleEndian)
         {
-            _rows!.Write(MemoryMarshal.AsBytes(row));
+            Out(MemoryMarshal.AsBytes(row));
         }
         else
         {
@@ -168,10 +143,23 @@ public sealed class NpzStreamedArray : IDisposable
                 BinaryPrimitives.WriteInt64LittleEndian(bytes[(i * 8)..], row[i]);
             }
 
-            _rows!.Write(bytes);
+            Out(bytes);
         }
 
         Rows++;
+    }
+
+    /// <summary>A row's bytes to their place in the archive, or to the temporary file.</summary>
+    private void Out(ReadOnlySpan<byte> bytes)
+    {
+        if (_entry is not null)
+        {
+            _entry.Write(bytes);
+        }
+        else
+        {
+            _rows!.Write(bytes);
+        }
     }
 
     /// <exception cref="ArgumentException">The type is not float64, int64 or uint8.</exception>
@@ -209,7 +197,6 @@ public sealed class NpzStreamedArray : IDisposable
     internal void CompleteInPlace()
     {
         CheckComplete();
-        _direct!.Complete();
         _entry!.Dispose();
     }
 
