@@ -11,8 +11,9 @@ namespace BvhAnimator.Internal;
 /// </summary>
 /// <remarks>
 /// On x86 with carry-less multiplication it folds 64 bytes per step (Gopal, Ozturk et al., "Fast CRC Computation for Generic
-/// Polynomials Using PCLMULQDQ Instruction", Intel, 2009), so that an archive's checksum costs little beside writing it; elsewhere,
-/// and for the last few bytes, it reads eight bytes per step through eight tables.
+/// Polynomials Using PCLMULQDQ Instruction", Intel, 2009), and 256 bytes per step with the 512-bit form (VPCLMULQDQ, .NET 10),
+/// so that an archive's checksum costs little beside writing it; elsewhere, and for the last few bytes, it reads eight bytes
+/// per step through eight tables.
 /// </remarks>
 internal static class ZipCrc32
 {
@@ -102,6 +103,29 @@ internal static class ZipCrc32
         x1 ^= Vector128.CreateScalar(state).AsUInt64();
         var k1k2 = Vector128.Create(0x0154442bd4UL, 0x01c6e41596UL);
         int offset = 64;
+#if NET10_0_OR_GREATER
+        if (Pclmulqdq.V512.IsSupported && length >= 256)
+        {
+            // Four 512-bit accumulators, each folded 256 bytes ahead (constants x^(2048+32) and x^(2048-32) mod P, reflected,
+            // as the 128-bit ones below are for 64 bytes), then folded into one and split into the four 128-bit lanes below.
+            var k2048 = Vector512.Create(Vector256.Create(Vector128.Create(0x011542778aUL, 0x01322d1430UL), Vector128.Create(0x011542778aUL, 0x01322d1430UL)),
+                Vector256.Create(Vector128.Create(0x011542778aUL, 0x01322d1430UL), Vector128.Create(0x011542778aUL, 0x01322d1430UL)));
+            var k512 = Vector512.Create(Vector256.Create(k1k2, k1k2), Vector256.Create(k1k2, k1k2));
+            var a = Vector512.Create(Vector256.Create(x1, x2), Vector256.Create(x3, x4));
+            Vector512<ulong> b = Load512(ref start, 64), c = Load512(ref start, 128), d = Load512(ref start, 192);
+            for (offset = 256; length - offset >= 256; offset += 256)
+            {
+                a = Fold512(a, k2048) ^ Load512(ref start, offset);
+                b = Fold512(b, k2048) ^ Load512(ref start, offset + 64);
+                c = Fold512(c, k2048) ^ Load512(ref start, offset + 128);
+                d = Fold512(d, k2048) ^ Load512(ref start, offset + 192);
+            }
+
+            a = Fold512(Fold512(Fold512(a, k512) ^ b, k512) ^ c, k512) ^ d;
+            (x1, x2, x3, x4) = (a.GetLower().GetLower(), a.GetLower().GetUpper(), a.GetUpper().GetLower(), a.GetUpper().GetUpper());
+        }
+#endif
+
         for (; length - offset >= 64; offset += 64)
         {
             x1 = Pclmulqdq.CarrylessMultiply(x1, k1k2, 0x00) ^ Pclmulqdq.CarrylessMultiply(x1, k1k2, 0x11) ^ Load(ref start, offset);
@@ -130,6 +154,16 @@ internal static class ZipCrc32
         x2 = Pclmulqdq.CarrylessMultiply(x2 & low32, poly, 0x00);
         return (x1 ^ x2).AsUInt32().GetElement(1);
     }
+
+#if NET10_0_OR_GREATER
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector512<ulong> Fold512(Vector512<ulong> x, Vector512<ulong> k) =>
+        Pclmulqdq.V512.CarrylessMultiply(x, k, 0x00) ^ Pclmulqdq.V512.CarrylessMultiply(x, k, 0x11);
+
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Vector512<ulong> Load512(ref byte start, int offset) =>
+        Vector512.LoadUnsafe(ref Unsafe.Add(ref start, offset)).AsUInt64();
+#endif
 
     [MethodImpl(MethodImplOptions.AggressiveInlining)]
     private static Vector128<ulong> Load(ref byte start, int offset) =>
