@@ -156,3 +156,10 @@ public sealed class ZshTerminalFactAttribute : FactAttribute
     public ZshTerminalFactAttribute([CallerMemberName] string? member = null) =>
         ConditionalFacts.SkipIf(this, ProcessSupport.WhyNoBash ?? ConditionalFacts.WhyNoScript ?? ConditionalFacts.WhyNoZsh, member);
 }
+
+/// <summary>A fact about the C library's fused <c>sincos</c>; skipped, with the reason, where the library does not use it (not glibc on x64, or it disagreed with <see cref="Math.Sin"/>).</summary>
+public sealed class FusedSinCosFactAttribute : FactAttribute
+{
+    public FusedSinCosFactAttribute([CallerMemberName] string? member = null) =>
+        ConditionalFacts.SkipIf(this, BvhAnimator.Internal.FusedSinCos.IsAvailable ? null : "no glibc sincos on x64 here (or it disagreed with Math.Sin and Math.Cos, so it is not used)", member);
+}

@@ -40,6 +40,7 @@ internal static class Angles
             }
         }
 
-        return Math.SinCos(r * RadiansPerDegree);
+        double radians = r * RadiansPerDegree;
+        return FusedSinCos.IsAvailable ? FusedSinCos.SinCos(radians) : Math.SinCos(radians);
     }
 }
