@@ -223,6 +223,10 @@ public sealed class NpzWriter : IDisposable
         return array;
     }
 
+    /// <summary>A growing array declared with <paramref name="rows"/> when the frame count is known, else undeclared: the rule every archive sink follows.</summary>
+    internal NpzStreamedArray AddGrowingArray(string name, ReadOnlySpan<long> rowShape, int? rows, NpyDataType? dataType = null) =>
+        rows is int count ? AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape, count) : AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape);
+
     /// <summary>Writes the streamed arrays, then the zip's central directory, and flushes the output.</summary>
     /// <exception cref="InvalidOperationException">Already complete, or an array declared with more rows than it holds.</exception>
     public void Complete()

@@ -177,7 +177,7 @@ public sealed class NpzInPlaceTests
     }
 
     [Fact]
-    public void Complete_DeflatedOnAFile_WritesForwardOnlyAsBefore()
+    public void Complete_Deflated_WritesForwardOnlyAsBefore()
     {
         using var output = new MemoryStream();
         using (var npz = new NpzWriter(output, CompressionLevel.Optimal))

@@ -47,13 +47,13 @@ internal sealed class FeaturesNpzWriter : IFeatureWriter
             long[] pairs = [.. all.Where(j => mirror.PartnerOf(j).Index > j.Index).SelectMany(j => new long[] { j.Index, mirror.PartnerOf(j).Index })];
             _npz.WriteInt64("mirror_pairs", pairs, [pairs.Length / 2, 2]);
             _npz.WriteStrings("contact_names", [.. feet.Select(f => all[f].UniqueName)]);
-            _positions = NpzTakeRows.Add(_npz, "positions", [n, 3], rows);
-            _relative = NpzTakeRows.Add(_npz, "root_relative_positions", [n, 3], rows);
-            _velocities = NpzTakeRows.Add(_npz, "velocities", [n, 3], rows);
-            _accelerations = NpzTakeRows.Add(_npz, "accelerations", [n, 3], rows);
-            _contacts = NpzTakeRows.Add(_npz, "contacts", [feet.Length], rows, NpyDataType.UInt8);
-            _trajectory = NpzTakeRows.Add(_npz, "root_trajectory", [4], rows);
-            _rotations = NpzTakeRows.Add(_npz, "local_rotations", [_joints.Length, 4], rows);
+            _positions = _npz.AddGrowingArray("positions", [n, 3], rows);
+            _relative = _npz.AddGrowingArray("root_relative_positions", [n, 3], rows);
+            _velocities = _npz.AddGrowingArray("velocities", [n, 3], rows);
+            _accelerations = _npz.AddGrowingArray("accelerations", [n, 3], rows);
+            _contacts = _npz.AddGrowingArray("contacts", [feet.Length], rows, NpyDataType.UInt8);
+            _trajectory = _npz.AddGrowingArray("root_trajectory", [4], rows);
+            _rotations = _npz.AddGrowingArray("local_rotations", [_joints.Length, 4], rows);
             _takeRows = new NpzTakeRows(_npz, _joints, rows);
         }
         catch

@@ -22,14 +22,10 @@ internal sealed class NpzTakeRows
     public NpzTakeRows(NpzWriter npz, int[] joints, int? rows)
     {
         _joints = joints;
-        _times = Add(npz, "times", [], rows);
-        _translations = Add(npz, "local_translations", [joints.Length, 3], rows);
+        _times = npz.AddGrowingArray("times", [], rows);
+        _translations = npz.AddGrowingArray("local_translations", [joints.Length, 3], rows);
         _row = new double[joints.Length * 3];
     }
-
-    /// <summary>A float64 array that grows by rows, declared with <paramref name="rows"/> when known: the rule every archive's growing arrays follow.</summary>
-    public static NpzStreamedArray Add(NpzWriter npz, string name, ReadOnlySpan<long> rowShape, int? rows, NpyDataType? dataType = null) =>
-        rows is int count ? npz.AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape, count) : npz.AddStreamedArray(name, dataType ?? NpyDataType.Float64, rowShape);
 
     /// <summary>Appends one frame: its time and the joints' translations already laid out as a row (<c>x, y, z</c> per joint, in the order given).</summary>
     public void WriteRow(double time, ReadOnlySpan<double> row)

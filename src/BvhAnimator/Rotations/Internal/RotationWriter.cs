@@ -81,13 +81,13 @@ internal sealed class RotationWriter : IDisposable
             try
             {
                 WriteNpzHead(_npz, selection, frameTime);
-                _frameRows = NpzTakeRows.Add(_npz, "frames", [], rows, NpyDataType.Int64);
+                _frameRows = _npz.AddGrowingArray("frames", [], rows, NpyDataType.Int64);
                 long[] rowShape = _layout.Representation switch
                 {
                     RotationRepresentation.Matrix => [_joints.Length, 3, 3],
                     _ => [_joints.Length, _layout.ComponentCount],
                 };
-                _rotationRows = [.. _layout.Spaces.Select(space => NpzTakeRows.Add(_npz, RotationLayout.SpaceName(space) + "_rotations", rowShape, rows))];
+                _rotationRows = [.. _layout.Spaces.Select(space => _npz.AddGrowingArray(RotationLayout.SpaceName(space) + "_rotations", rowShape, rows))];
                 _takeRows = new NpzTakeRows(_npz, _joints, rows);
             }
             catch
