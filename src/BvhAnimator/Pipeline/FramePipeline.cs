@@ -1,3 +1,4 @@
+using System.Collections.Concurrent;
 using System.Runtime.ExceptionServices;
 using BvhAnimator.Internal;
 
@@ -138,7 +139,7 @@ public static class FramePipeline
     {
         int channels = source.Reader.ChannelCount;
         int framesPerBlock = (int)Math.Clamp(BlockBytes / Math.Max(1L, channels * 16L), 1L, MaxFramesPerBlock);
-        return RunBlocks(source, framesPerBlock, Math.Max(2, 2 * parsers), () => new Block(source, formatter: null, framesPerBlock), done =>
+        return RunBlocks(source, parsers, framesPerBlock, Math.Max(2, 2 * parsers), () => new Block(source, formatter: null, framesPerBlock), done =>
         {
             for (int i = 0; i < done.Done; i++)
             {
@@ -166,7 +167,7 @@ public static class FramePipeline
     private static int RunParallel(ReaderFrameSource source, IParallelFrameSink sink, int workers)
     {
         (int framesPerBlock, int window) = BlockShape(source.Reader.ChannelCount, sink.FormattedFrameBytes, workers);
-        return RunBlocks(source, framesPerBlock, window, () => new Block(source, sink.CreateFormatter(), framesPerBlock), done =>
+        return RunBlocks(source, workers, framesPerBlock, window, () => new Block(source, sink.CreateFormatter(), framesPerBlock), done =>
         {
             try
             {
@@ -180,20 +181,33 @@ public static class FramePipeline
 
             done.Failure?.Throw();
             return done.Done;
-        });
+        }, consumeOnWorkers: true);
     }
 
     /// <summary>
     /// The one block loop of both parallel paths: the calling thread fills blocks with frame lines (a few per worker in flight),
-    /// workers run <see cref="Block.Work"/> on them, and the calling thread hands each finished block, in frame order, to
-    /// <paramref name="consume"/>, which returns its frames and throws the block's failure after them. A bad line met while
-    /// reading is thrown once the frames before it are consumed, as the sequential path does.
+    /// exactly <paramref name="workers"/> threads of its own run <see cref="Block.Work"/> on them in the order filled, and each
+    /// finished block goes, in frame order, to <paramref name="consume"/>, which returns its frames and throws the block's failure
+    /// after them. A bad line met while reading is thrown once the frames before it are consumed, as the sequential path does.
     /// </summary>
-    private static int RunBlocks(ReaderFrameSource source, int framesPerBlock, int window, Func<Block> make, Func<Block, int> consume)
+    /// <remarks>
+    /// <para>
+    /// The workers are as many threads as asked for, not thread-pool work items: the pool may run more items at once than there
+    /// are cores, and a preempted item holding the oldest block stalls the whole window behind it.
+    /// </para>
+    /// <para>
+    /// With <paramref name="consumeOnWorkers"/> (the pipeline's own sinks), the worker that finishes the oldest block consumes
+    /// it, and any after it that are ready, one worker at a time: the sink's sequential step (writing) then shares the workers'
+    /// cores instead of being a third busy thread that the scheduler gives only its fair share. Otherwise (a caller's sink) the
+    /// calling thread consumes.
+    /// </para>
+    /// </remarks>
+    private static int RunBlocks(ReaderFrameSource source, int workers, int framesPerBlock, int window, Func<Block> make, Func<Block, int> consume, bool consumeOnWorkers = false)
     {
         BvhReader reader = source.Reader;
-        var pending = new Queue<Task<Block>>();
+        var pending = new Queue<Block>();
         var free = new Stack<Block>();
+        using var crew = new BlockWorkers(workers, consumeOnWorkers ? consume : null);
         double[] skipped = new double[reader.ChannelCount];
         ExceptionDispatchInfo? readFailure = null;
         int written = 0;
@@ -203,10 +217,10 @@ public static class FramePipeline
         {
             while (more || pending.Count > 0)
             {
-                // Keep a few blocks per worker in flight; consume the oldest when the window is full or input is done.
+                // Keep a few blocks per worker in flight; take back the oldest when the window is full or input is done.
                 if (more && pending.Count < window)
                 {
-                    Block block = free.Count > 0 ? free.Pop() : make();
+                    Block block = free.Count > 0 ? free.Pop() : crew.Keep(make());
                     try
                     {
                         more = Fill(block, reader, skipped, framesPerBlock, source.Start, source.End, ref frame) && frame < source.End;
@@ -220,7 +234,8 @@ public static class FramePipeline
 
                     if (block.Count > 0)
                     {
-                        pending.Enqueue(Task.Run(block.Work));
+                        pending.Enqueue(block);
+                        crew.Give(block);
                     }
                     else
                     {
@@ -231,23 +246,164 @@ public static class FramePipeline
                     continue;
                 }
 
-                Block done = pending.Dequeue().GetAwaiter().GetResult();
-                written += consume(done);
+                Block done = pending.Dequeue();
+                done.Finished.Wait();
+                done.Unexpected?.Throw();
+                written += consumeOnWorkers ? done.Consumed : consume(done);
                 free.Push(done);
             }
         }
-        finally
+        catch
         {
-            // On failure let the workers finish before their buffers are dropped.
-            foreach (Task<Block> task in pending)
-            {
-                task.ContinueWith(static _ => { }, TaskScheduler.Default).Wait();
-            }
+            // Blocks not yet begun are skipped, not worked for nothing.
+            crew.Abandon();
+            throw;
         }
 
         readFailure?.Throw();
         source.Ended();
         return written;
+    }
+
+    /// <summary>
+    /// The block pipeline's worker threads: each takes the next block given, in order, and works it; with an in-order consumer,
+    /// the worker that finds the oldest block worked consumes it and those after it that are ready. Disposing waits for them to
+    /// end, so no buffer is dropped while in use.
+    /// </summary>
+    private sealed class BlockWorkers : IDisposable
+    {
+        private readonly BlockingCollection<Block> _queue = new(new ConcurrentQueue<Block>());
+        private readonly Queue<Block> _order = new(); // given, not yet consumed, in frame order; guarded by itself
+        private readonly List<Block> _kept = [];
+        private readonly Func<Block, int>? _consume;
+        private readonly Task[] _threads;
+        private bool _consuming; // a worker is consuming; guarded by _order
+        private volatile bool _abandoned;
+
+        public BlockWorkers(int workers, Func<Block, int>? consume)
+        {
+            _consume = consume;
+            _threads = new Task[workers];
+            for (int i = 0; i < workers; i++)
+            {
+                _threads[i] = Task.Factory.StartNew(Run, CancellationToken.None, TaskCreationOptions.LongRunning, TaskScheduler.Default);
+            }
+        }
+
+        /// <summary>Keeps a new block, to dispose of it at the end.</summary>
+        public Block Keep(Block block)
+        {
+            _kept.Add(block);
+            return block;
+        }
+
+        /// <summary>Gives a filled block to the workers; its <see cref="Block.Finished"/> is set once worked (and consumed, with an in-order consumer).</summary>
+        public void Give(Block block)
+        {
+            block.Finished.Reset();
+            block.Unexpected = null;
+            block.Worked = false;
+            block.Consumed = 0;
+            if (_consume is not null)
+            {
+                lock (_order)
+                {
+                    _order.Enqueue(block);
+                }
+            }
+
+            _queue.Add(block);
+        }
+
+        /// <summary>Blocks not yet begun are skipped (and still marked finished).</summary>
+        public void Abandon() => _abandoned = true;
+
+        public void Dispose()
+        {
+            _queue.CompleteAdding();
+            Task.WaitAll(_threads);
+            _queue.Dispose();
+            foreach (Block block in _kept)
+            {
+                block.Finished.Dispose();
+            }
+        }
+
+        private void Run()
+        {
+            foreach (Block block in _queue.GetConsumingEnumerable())
+            {
+                try
+                {
+                    if (!_abandoned)
+                    {
+                        block.Work();
+                    }
+                }
+                catch (Exception e)
+                {
+                    // Not a bad frame (those are the block's Failure): a fault, rethrown on the calling thread.
+                    block.Unexpected = ExceptionDispatchInfo.Capture(e);
+                }
+
+                if (_consume is null)
+                {
+                    block.Finished.Set();
+                }
+                else
+                {
+                    ConsumeReady(block);
+                }
+            }
+        }
+
+        /// <summary>Marks <paramref name="worked"/> worked; unless another worker is consuming, consumes every worked block at the head of the order.</summary>
+        private void ConsumeReady(Block worked)
+        {
+            lock (_order)
+            {
+                worked.Worked = true;
+                if (_consuming)
+                {
+                    return; // the consuming worker will find it worked
+                }
+
+                _consuming = true;
+            }
+
+            while (true)
+            {
+                Block next;
+                lock (_order)
+                {
+                    if (_order.Count == 0 || !_order.Peek().Worked)
+                    {
+                        _consuming = false;
+                        return;
+                    }
+
+                    next = _order.Dequeue();
+                }
+
+                try
+                {
+                    if (!_abandoned && next.Unexpected is null)
+                    {
+                        next.Consumed = _consume!(next);
+                    }
+                }
+                catch (Exception e)
+                {
+                    // The block's own failure (thrown after its frames) or the sink's: nothing after it is consumed.
+                    next.Unexpected = ExceptionDispatchInfo.Capture(e);
+                    _abandoned = true;
+                }
+                finally
+                {
+                    next.Finished.Set();
+                }
+            }
+        }
     }
 
     /// <summary>Reads frames into <paramref name="block"/> until it holds <paramref name="capacity"/> frames of <c>[start, end)</c>, or about <see cref="BlockBytes"/> of text.</summary>
@@ -326,6 +482,18 @@ public static class FramePipeline
 
         /// <summary>The error at frame <c>FirstFrame + Done</c>, if any.</summary>
         public ExceptionDispatchInfo? Failure { get; private set; }
+
+        /// <summary>A fault that is not a bad frame, thrown by <see cref="Work"/>, if any.</summary>
+        public ExceptionDispatchInfo? Unexpected { get; set; }
+
+        /// <summary>Set when the block is worked (and consumed, when the workers consume); reset when it is given again.</summary>
+        public ManualResetEventSlim Finished { get; } = new(initialState: false, spinCount: 20);
+
+        /// <summary>Whether <see cref="Work"/> has ended; guarded by the workers' order.</summary>
+        public bool Worked { get; set; }
+
+        /// <summary>The frames consumed, when the workers consume.</summary>
+        public int Consumed { get; set; }
 
         public void Clear()
         {

@@ -33,7 +33,7 @@ internal abstract class FrameFormattingWriter : BvhPositionWriter
 
     internal override bool CanFormatFramesApart => true;
 
-    internal override void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);
+    internal override void WriteFormatted(ReadOnlySpan<byte> bytes) => _buffer.AppendLarge(bytes);
 
     /// <summary>Writes text before the first frame (a header).</summary>
     private protected void WriteHeader(ReadOnlySpan<byte> bytes) => _buffer.Append(bytes);

@@ -112,7 +112,7 @@ internal sealed class WorldMatrixWriter
     internal void FormatFrame(int frame, double time, ReadOnlySpan<Matrix4d> world, Utf8Buffer sink) => WriteCsvFrame(sink, frame, time, world);
 
     /// <summary>Writes bytes <see cref="FormatFrame"/> made, in frame order.</summary>
-    internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _csv!.Append(bytes);
+    internal void WriteFormatted(ReadOnlySpan<byte> bytes) => _csv!.AppendLarge(bytes);
 
     private void WriteJsonFrame(Utf8JsonWriter json, int frame, double time, ReadOnlySpan<Matrix4d> world)
     {
