@@ -387,7 +387,11 @@ public static class FramePipeline
 
                 try
                 {
-                    if (!_abandoned && next.Unexpected is null)
+                    if (next.Unexpected is not null)
+                    {
+                        _abandoned = true;
+                    }
+                    else if (!_abandoned)
                     {
                         next.Consumed = _consume!(next);
                     }
@@ -510,6 +514,7 @@ public static class FramePipeline
             for (int i = 0; i < Count; i++)
             {
                 int frame = FirstFrame + i;
+                int written = Output.Written.Length;
                 try
                 {
                     Span<double> values = _apart && formatter is not null ? Values : Values.AsSpan(i * _channels, _channels);
@@ -520,14 +525,11 @@ public static class FramePipeline
 
                     formatter?.Format(frame, frame * _frameTime, values, Output);
                 }
-                catch (BvhOverflowException e)
+                catch (Exception e)
                 {
-                    Failure = ExceptionDispatchInfo.Capture(e.At(_sourceName, frame));
-                    break;
-                }
-                catch (BvhFormatException e)
-                {
-                    Failure = ExceptionDispatchInfo.Capture(e);
+                    // A bad frame, or a fault of the sink's formatting: thrown after the frames before it, as one thread throws it.
+                    Output.Truncate(written);
+                    Failure = ExceptionDispatchInfo.Capture(e is BvhOverflowException overflow ? overflow.At(_sourceName, frame) : e);
                     break;
                 }
 

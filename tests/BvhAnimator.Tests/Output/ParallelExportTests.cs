@@ -196,6 +196,144 @@ public sealed class ParallelExportTests
         Assert.Equal(ahead, sink.ReadWhenFirstGiven > 1);
     }
 
+    /// <summary>The output fails mid-take (a full disk): on two threads, where a worker writes, the same error reaches the caller after the same bytes, and nothing hangs.</summary>
+    [Fact]
+    public void Run_OutputFailsMidTake_ParallelThrowsAsSequentialAfterTheSameBytes()
+    {
+        string text = Take(-1, "", "\n");
+        (string Message, byte[] Written) Run(int threads)
+        {
+            using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(text)), "take.bvh");
+            using var output = new FullDiskStream(capacity: 100_000);
+            using var source = FrameSource.FromReader(reader);
+            using var sink = new PositionFrameSink(output, new PositionWriteOptions { Format = PositionFormat.Csv, Precision = 5 });
+            Task<int> run = Task.Run(() => FramePipeline.Run(source, sink, threads));
+            Assert.True(((IAsyncResult)run).AsyncWaitHandle.WaitOne(TimeSpan.FromMinutes(1)), $"{threads} threads: the run did not end");
+            IOException error = Assert.IsType<IOException>(run.Exception?.InnerException);
+            return (error.Message, output.ToArray());
+        }
+
+        (string sequential, byte[] sequentialBytes) = Run(1);
+        (string parallel, byte[] parallelBytes) = Run(2);
+        Assert.Equal("No space left on the test stream.", parallel);
+        Assert.Equal(sequential, parallel);
+        Assert.Equal(100_000, parallelBytes.Length);
+        Assert.Equal(sequentialBytes, parallelBytes);
+    }
+
+    /// <summary>A fault in a worker's formatting (not a bad frame) is rethrown to the caller as it is, as one thread throws it.</summary>
+    [Theory]
+    [InlineData(1)]
+    [InlineData(2)]
+    [InlineData(3)]
+    public void Run_FormatterFaults_CallerGetsTheFault(int threads)
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take(-1, "", "\n"))), "take.bvh");
+        using var source = FrameSource.FromReader(reader);
+        var sink = new FaultingSink(faultAt: 2345);
+
+        InvalidOperationException error = Assert.Throws<InvalidOperationException>(() => FramePipeline.Run(source, sink, threads));
+
+        Assert.Equal("fault at frame 2345", error.Message);
+        Assert.Equal(threads > 1, sink.FormattedApart);
+        Assert.Equal(2345, sink.Written); // every frame before the fault, none after it
+    }
+
+    /// <summary>A stream that takes <c>capacity</c> bytes, then fails as a full disk does.</summary>
+    private sealed class FullDiskStream(int capacity) : Stream
+    {
+        private readonly MemoryStream _taken = new();
+
+        public override bool CanRead => false;
+
+        public override bool CanSeek => false;
+
+        public override bool CanWrite => true;
+
+        public override long Length => throw new NotSupportedException();
+
+        public override long Position { get => throw new NotSupportedException(); set => throw new NotSupportedException(); }
+
+        public byte[] ToArray() => _taken.ToArray();
+
+        public override void Write(ReadOnlySpan<byte> buffer)
+        {
+            int room = capacity - (int)_taken.Length;
+            _taken.Write(buffer[..Math.Min(room, buffer.Length)]);
+            if (buffer.Length > room)
+            {
+                throw new IOException("No space left on the test stream.");
+            }
+        }
+
+        public override void Write(byte[] buffer, int offset, int count) => Write(buffer.AsSpan(offset, count));
+
+        public override void Flush()
+        {
+        }
+
+        public override int Read(byte[] buffer, int offset, int count) => throw new NotSupportedException();
+
+        public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
+
+        public override void SetLength(long value) => throw new NotSupportedException();
+    }
+
+    /// <summary>A sink of the block pipeline whose formatting faults at one frame; it counts the frames written in order.</summary>
+    private sealed class FaultingSink(int faultAt) : IFrameSink, IParallelFrameSink
+    {
+        public int Written { get; private set; }
+
+        public bool FormattedApart { get; private set; }
+
+        public bool CanFormatFramesApart => true;
+
+        public long FormattedFrameBytes => 4;
+
+        public void Begin(BvhSkeleton skeleton, double frameTime, string sourceName, int? frameCount)
+        {
+        }
+
+        public void WriteFrame(int index, double time, ReadOnlySpan<double> values)
+        {
+            Fault(index);
+            Written++;
+        }
+
+        public IFrameFormatter CreateFormatter()
+        {
+            FormattedApart = true;
+            return new Formatter(this);
+        }
+
+        public void WriteFormatted(ReadOnlySpan<byte> bytes) => Written += bytes.Length / 4;
+
+        public void Complete()
+        {
+        }
+
+        public void Dispose()
+        {
+        }
+
+        private void Fault(int index)
+        {
+            if (index == faultAt)
+            {
+                throw new InvalidOperationException($"fault at frame {index}");
+            }
+        }
+
+        private sealed class Formatter(FaultingSink sink) : IFrameFormatter
+        {
+            public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
+            {
+                sink.Fault(index);
+                output.Append([1, 2, 3, 4]);
+            }
+        }
+    }
+
     /// <summary>A sink that takes frames one at a time (no block formatting) and records their numbers and first values.</summary>
     private sealed class RecordingSink : IFrameSink
     {

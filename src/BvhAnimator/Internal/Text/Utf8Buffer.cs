@@ -66,6 +66,9 @@ internal sealed class Utf8Buffer(Stream? output)
 
     public void Clear() => _length = 0;
 
+    /// <summary>Drops what was held after the first <paramref name="length"/> bytes (in memory mode, a frame that failed midway).</summary>
+    public void Truncate(int length) => _length = Math.Min(_length, length);
+
     /// <summary>
     /// <see cref="Append(ReadOnlySpan{byte})"/> for spans of the buffer's size or more (formatted blocks): what the buffer holds is
     /// written, then <paramref name="bytes"/> straight to the stream, without a copy through the buffer. Smaller spans, and
