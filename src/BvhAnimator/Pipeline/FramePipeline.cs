@@ -1,4 +1,3 @@
-using System.Collections.Concurrent;
 using System.Runtime.ExceptionServices;
 using BvhAnimator.Internal;
 
@@ -272,12 +271,13 @@ public static class FramePipeline
     /// </summary>
     private sealed class BlockWorkers : IDisposable
     {
-        private readonly BlockingCollection<Block> _queue = new(new ConcurrentQueue<Block>());
+        private readonly Queue<Block> _given = new(); // given, not yet begun; guarded by itself, waited on without spinning
         private readonly Queue<Block> _order = new(); // given, not yet consumed, in frame order; guarded by itself
         private readonly List<Block> _kept = [];
         private readonly Func<Block, int>? _consume;
         private readonly Task[] _threads;
         private bool _consuming; // a worker is consuming; guarded by _order
+        private bool _ended; // no more blocks; guarded by _given
         private volatile bool _abandoned;
 
         public BlockWorkers(int workers, Func<Block, int>? consume)
@@ -312,7 +312,11 @@ public static class FramePipeline
                 }
             }
 
-            _queue.Add(block);
+            lock (_given)
+            {
+                _given.Enqueue(block);
+                Monitor.Pulse(_given);
+            }
         }
 
         /// <summary>Blocks not yet begun are skipped (and still marked finished).</summary>
@@ -320,18 +324,37 @@ public static class FramePipeline
 
         public void Dispose()
         {
-            _queue.CompleteAdding();
+            lock (_given)
+            {
+                _ended = true;
+                Monitor.PulseAll(_given);
+            }
+
             Task.WaitAll(_threads);
-            _queue.Dispose();
             foreach (Block block in _kept)
             {
                 block.Finished.Dispose();
             }
         }
 
+        /// <summary>The next block given, in order, or null once there are no more.</summary>
+        private Block? Next()
+        {
+            lock (_given)
+            {
+                // Monitor.Wait blocks at once: spinning here would take the core from the thread that has work.
+                while (_given.Count == 0 && !_ended)
+                {
+                    Monitor.Wait(_given);
+                }
+
+                return _given.Count > 0 ? _given.Dequeue() : null;
+            }
+        }
+
         private void Run()
         {
-            foreach (Block block in _queue.GetConsumingEnumerable())
+            while (Next() is Block block)
             {
                 try
                 {
@@ -491,7 +514,7 @@ public static class FramePipeline
         public ExceptionDispatchInfo? Unexpected { get; set; }
 
         /// <summary>Set when the block is worked (and consumed, when the workers consume); reset when it is given again.</summary>
-        public ManualResetEventSlim Finished { get; } = new(initialState: false, spinCount: 20);
+        public ManualResetEventSlim Finished { get; } = new(initialState: false, spinCount: 1);
 
         /// <summary>Whether <see cref="Work"/> has ended; guarded by the workers' order.</summary>
         public bool Worked { get; set; }
