@@ -61,6 +61,10 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string scrat
         {
             string output = Path.Combine(scratch, "out-native.csv");
             variants.Add(Child("native", "native `csv --stream --fmt fixed5` (one row per frame)", new Command(native, NativeReference.CsvArguments(input.Path, output), output), null));
+            if (input.Frames == ShapeFrames && OperatingSystem.IsLinux())
+            {
+                variants.Add(Child(NativePairKey, "native, two at once (what two cores give here)", NativePair(native, input.Path), "native", 2 * nodes));
+            }
         }
 
         foreach ((string prefix, string name, string file, string[] head) in CliBuilds(programs))
@@ -167,6 +171,22 @@ internal sealed class Groups(Programs programs, ChildRunner runner, string scrat
 
         string title = Inv($"folder of {FolderFiles} files of {input.Frames:N0} frames, whole process");
         return new PairedGroup(GroupKind.Folder, title, input.Frames * FolderFiles, input.Bytes * FolderFiles, variants) { BaselineLabel = "-j 1" };
+    }
+
+    /// <summary>The key of the row that runs two native references at once.</summary>
+    public const string NativePairKey = "native-pair";
+
+    /// <summary>
+    /// Two native references on the same input at once, under one shell: its wall time against one's shows how much of a second
+    /// core this machine gives right now (2x when the cores are its own), the ceiling of any "2 threads over 1".
+    /// </summary>
+    private Command NativePair(string native, string input)
+    {
+        string folder = Path.Combine(scratch, "out-native-pair");
+        string[] csv = NativeReference.CsvArguments("\"$2\"", "\"$3/a.csv\"");
+        string one = string.Join(' ', csv), other = one.Replace("/a.csv", "/b.csv", StringComparison.Ordinal);
+        string script = $"mkdir -p \"$3\" && {{ \"$1\" {one} & a=$!; \"$1\" {other}; b=$?; wait $a && exit $b; }}";
+        return new Command("/bin/sh", ["-c", script, "sh", native, input, folder], folder);
     }
 
     private Variant Child(string key, string name, Command command, string? baseline, long valuesPerFrame = 0) => Child(key, name, command, baseline, nodes, valuesPerFrame: valuesPerFrame);

@@ -9,6 +9,9 @@ internal static class Targets
 {
     private const int Large = 100_000;
 
+    /// <summary>The goal of a row that is there for context, not a target.</summary>
+    private const string Context = "—";
+
     /// <summary>The targets table: every target of the speed issue, per input shape, for the installed tool's build (Native AOT; the JIT's when there is none).</summary>
     public static string Render(IReadOnlyList<PairedGroup> groups)
     {
@@ -23,7 +26,7 @@ internal static class Targets
         {
             string measured = result.Value is not double v ? Inv($"n/a ({result.Missing})")
                 : result.Unit == "x" ? Inv($"{v:F2}x") : Inv($"{v:F1}{result.Unit}");
-            string met = result.Value is double m ? Meets(m, goal) ? "met" : "**not met**" : "n/a";
+            string met = goal == Context ? "context" : result.Value is double m ? Meets(m, goal) ? "met" : "**not met**" : "n/a";
             text.AppendLine(Inv($"| {target} | {name} | {goal} | {measured} | {met} |"));
         }
 
@@ -40,6 +43,7 @@ internal static class Targets
         }
 
         yield return (Inv($"{large?.Shape ?? "first shape"}: 2 threads over 1 (csv wide, wall)"), "≥ 1.90", Speedup(large, build));
+        yield return (Inv($"{large?.Shape ?? "first shape"}: two native references at once, throughput over one (the machine's own two-core scaling in these rounds, the ceiling of the line above)"), Context, Ceiling(large));
         yield return ("start-up: 1,000 frames, csv wide: wall / native wall", "≤ 1.25", Ratio(small, Groups.StartupFrames, $"{build}-wide2", cpu: false));
         PairedGroup? outputs = groups.FirstOrDefault(g => g.Kind == GroupKind.Outputs);
         foreach ((string key, string name, _, _, _, int perNode, _) in Groups.OutputRows.Skip(1))
@@ -76,6 +80,17 @@ internal static class Targets
         return peaks.Length == 0 ? new Result(null, "", "no CLI row measured")
             : peaks.All(p => p is not null) ? new Result(peaks.Max()!.Value / 1048576.0, " MiB", "")
             : new Result(null, "", "peak memory is measured on Linux only");
+    }
+
+    /// <summary>Twice the native reference's wall over the wall of two of them at once, median over the rounds: 2x when this machine's two cores are wholly its own.</summary>
+    private static Result Ceiling(PairedGroup? group)
+    {
+        if (Missing(group, Large, ["native", Groups.NativePairKey]) is string why)
+        {
+            return new Result(null, "", why);
+        }
+
+        return new Result(2.0 / Stats.PairedRatio(group!.Find(Groups.NativePairKey)!.Wall, group.Find("native")!.Wall), "x", "");
     }
 
     /// <summary>Median over the rounds of wall(--threads 1) / wall(2 threads).</summary>

@@ -17,10 +17,13 @@ namespace BvhAnimator;
 /// started) and a sink whose frames format apart (the text and CSV positions of <see cref="Positions.PositionFrameSink"/>, the
 /// <see cref="Numpy.NumpyFrameSink"/>, the CSV of <see cref="Rotations.WorldMatrixFrameSink"/>, every format of
 /// <see cref="Rotations.RotationFrameSink"/> but JSON, and <see cref="Features.FeaturesFrameSink"/>), frames are parsed, evaluated
-/// and formatted (as text, or as records of numbers) in blocks on worker threads while the calling thread reads the next blocks
-/// and writes finished ones in frame order: the output is byte-identical to one thread's, and memory stays bounded (about 64 MiB
-/// of blocks in flight, whatever the thread count). Other sinks given a strict reader's frames (glTF, BVH) have the lines parsed
-/// ahead on workers and take the frames in order on the calling thread.
+/// and formatted (as text, or as records of numbers) in blocks on as many worker threads of its own as asked for
+/// while the calling thread reads the next blocks; the worker that finishes the oldest block writes it, in frame order, through
+/// the sink's sequential step, one worker at a time (so the sink's stream is written from those threads, never two at once,
+/// and never after <see cref="Run"/> returns or throws). The output is byte-identical to one thread's, an error is the same error
+/// after the same frames, and memory stays bounded (about 64 MiB of blocks in flight, whatever the thread count). Other sinks
+/// given a strict reader's frames (glTF, BVH, a sink of the caller's) have the lines parsed ahead on workers and take the frames
+/// in order on the calling thread.
 /// </para>
 /// <para>
 /// From a <see cref="SampledFrameSource"/>, the sinks that write poses (positions and NumPy) write the sampler's poses
