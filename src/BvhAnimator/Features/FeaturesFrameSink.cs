@@ -233,11 +233,9 @@ public sealed class FeaturesFrameSink : IFrameSink, IParallelFrameSink
     /// <summary>Takes records made by <see cref="Evaluator"/> on the workers, in frame order, through <see cref="Step"/>, as <see cref="WriteFrame"/> does.</summary>
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes)
     {
-        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes); // native doubles made in this process
-        int length = RecordLength;
-        for (int r = 0; r + length <= records.Length; r += length)
+        foreach (ReadOnlySpan<double> record in new FrameRecords(bytes, RecordLength))
         {
-            Step(records.Slice(r, length));
+            Step(record);
         }
     }
 

@@ -244,12 +244,9 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFram
     /// <summary>Puts records made by <see cref="Formatter"/> into the arrays, in frame order, as <see cref="WriteFrame"/> does.</summary>
     void IParallelFrameSink.WriteFormatted(ReadOnlySpan<byte> bytes)
     {
-        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes); // native doubles made in this process
-        int length = RecordLength;
         int positions = 3 * _nodes.Length;
-        for (int r = 0; r + length <= records.Length; r += length)
+        foreach (ReadOnlySpan<double> record in new FrameRecords(bytes, RecordLength))
         {
-            ReadOnlySpan<double> record = records.Slice(r, length);
             ReadOnlySpan<double> poses = record[(1 + positions)..]; // empty for the .npy
             WriteRows(record[0], record.Slice(1, positions), Archive ? poses[..(4 * _joints.Length)] : default, Archive ? poses[(4 * _joints.Length)..] : default);
         }

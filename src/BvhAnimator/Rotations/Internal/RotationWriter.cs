@@ -239,11 +239,9 @@ internal sealed class RotationWriter : IDisposable
         }
 
         // Records of native doubles made in this process: frame, time, each space's rotation row, the translations' row.
-        ReadOnlySpan<double> records = MemoryMarshal.Cast<byte, double>(bytes);
         int rotationRow = _joints.Length * _layout.ComponentCount;
-        for (int r = 0; r + NpzRecordLength <= records.Length; r += NpzRecordLength)
+        foreach (ReadOnlySpan<double> record in new FrameRecords(bytes, NpzRecordLength))
         {
-            ReadOnlySpan<double> record = records.Slice(r, NpzRecordLength);
             _frameRows!.WriteRow([(long)record[0]]);
             for (int s = 0; s < _rotationRows.Length; s++)
             {
