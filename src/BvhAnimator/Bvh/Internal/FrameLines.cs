@@ -3,7 +3,7 @@ namespace BvhAnimator.Internal;
 /// <summary>Frame lines of a file, copied out as bytes with their places in the file, to be parsed later.</summary>
 internal sealed class FrameLines
 {
-    private byte[] _bytes = GC.AllocateUninitializedArray<byte>(1 << 16); // never read past what was added: no need to zero it
+    private byte[] _bytes = ByteArrays.Create(1 << 16);
     private int[] _starts = new int[257];
     private (int Line, int Column)[] _positions = new (int, int)[256];
 
@@ -25,9 +25,7 @@ internal sealed class FrameLines
 
         if (start + text.Length > _bytes.Length)
         {
-            byte[] larger = GC.AllocateUninitializedArray<byte>(Math.Max(_bytes.Length * 2, start + text.Length));
-            _bytes.AsSpan(0, start).CopyTo(larger);
-            _bytes = larger;
+            _bytes = ByteArrays.Grow(_bytes, start, Math.Max(_bytes.Length * 2, start + text.Length));
         }
 
         text.CopyTo(_bytes.AsSpan(start));

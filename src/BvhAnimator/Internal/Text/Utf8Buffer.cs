@@ -7,7 +7,7 @@ internal sealed class Utf8Buffer(Stream? output)
     public const int Reserve = 2048;
 
     private const int Size = 1 << 16;
-    private byte[] _bytes = GC.AllocateUninitializedArray<byte>(Size); // never read past what was written: no need to zero it
+    private byte[] _bytes = ByteArrays.Create(Size);
     private int _length;
 
     /// <summary>Room for at least <see cref="Reserve"/> bytes more.</summary>
@@ -19,9 +19,7 @@ internal sealed class Utf8Buffer(Stream? output)
             {
                 if (output is null)
                 {
-                    byte[] larger = GC.AllocateUninitializedArray<byte>(_bytes.Length * 2);
-                    _bytes.AsSpan(0, _length).CopyTo(larger);
-                    _bytes = larger;
+                    _bytes = ByteArrays.Grow(_bytes, _length, _bytes.Length * 2);
                 }
                 else
                 {
