@@ -104,6 +104,12 @@ internal static class CliApp
             return ExitCode.Success;
         }
 
+        // sample always interpolates (between frames); every other command that takes --interpolate does only when it resamples
+        if (parsed.Has("--interpolate") && !parsed.Has("--fps") && command.Name != OptionTable.Sample)
+        {
+            throw new UsageException($"--interpolate goes with --fps: {command.Name} interpolates only when it resamples");
+        }
+
         if (command.RunAll is not null)
         {
             return command.RunAll(parsed, stdin, stdout, stderr);

@@ -6,5 +6,5 @@ namespace BvhAnimator.Cli;
 internal static class ChannelsCommand
 {
     public static void Run(ParsedArgs args, FileJob job) =>
-        StreamedExport.Run(args, job, bvh => output => new ChannelTableFrameSink(new ChannelTableWriter(output, bvh.Skeleton, bvh.FrameTime)));
+        StreamedExport.Run(args, job, source => output => new ChannelTableFrameSink(new ChannelTableWriter(output, source.Skeleton, source.FrameTime)));
 }

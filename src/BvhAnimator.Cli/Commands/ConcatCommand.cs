@@ -20,11 +20,6 @@ internal static class ConcatCommand
             throw new UsageException("standard input ('-') can be only one of concat's inputs");
         }
 
-        if (args.Has("--interpolate") && !args.Has("--fps"))
-        {
-            throw new UsageException("--interpolate goes with --fps");
-        }
-
         if (output is not ("-" or "") && inputs.FirstOrDefault(i => i != "-" && File.Exists(i) && SafeFileOutput.IsSameFile(i, output)) is string same)
         {
             throw new UsageException($"the output '{output}' is the input '{same}'; write to another file");

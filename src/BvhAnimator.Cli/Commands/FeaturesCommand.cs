@@ -16,10 +16,10 @@ internal static class FeaturesCommand
         NumpyOutput.Validate(args);
     }
 
-    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, reader =>
+    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, source =>
     {
         UpAxis up = OptionValues.Up(args);
-        NodeSelection feet = Feet(args, reader.Skeleton, up);
+        NodeSelection feet = Feet(args, source.Skeleton, up);
         if (feet.Indices.Count == 0)
         {
             string text = $"{job.Input}: warning: no feet found (no End Site of a joint named *toe*, *foot* or *ankle* on a left or right side): contacts is empty; name them with --feet";

@@ -5,9 +5,9 @@ namespace BvhAnimator.Cli;
 /// <summary><c>bvhanimator matrices FILE [options]</c>: every node's world 4x4 matrix per frame.</summary>
 internal static class MatricesCommand
 {
-    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, bvh =>
+    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, source =>
     {
-        NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
+        NodeSelection? nodes = OptionValues.Nodes(args, source.Skeleton);
         MatrixFormat format = args.Choice("--format") == "json" ? MatrixFormat.Json : MatrixFormat.Csv;
         var options = new WorldMatrixWriteOptions { Format = format, Precision = args.Int("--precision"), Nodes = nodes, TranslationMode = OptionValues.Translation(args) };
         return output => new WorldMatrixFrameSink(output, options);

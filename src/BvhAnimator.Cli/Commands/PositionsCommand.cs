@@ -16,11 +16,6 @@ internal static class PositionsCommand
             throw new UsageException("--layout wide goes with --format csv");
         }
 
-        if (args.Has("--interpolate") && !args.Has("--fps"))
-        {
-            throw new UsageException($"--interpolate goes with --fps: {args.Command} interpolates only when it resamples");
-        }
-
         ValidateNumpy(args);
     }
 

@@ -20,10 +20,10 @@ internal static class RotationsCommand
         NumpyOutput.Validate(args);
     }
 
-    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, bvh =>
+    public static void Run(ParsedArgs args, FileJob job) => StreamedExport.Run(args, job, source =>
     {
-        NodeSelection? nodes = OptionValues.Nodes(args, bvh.Skeleton);
-        if (nodes is not null && nodes.Indices.All(i => bvh.Skeleton.Joints[i].IsEndSite))
+        NodeSelection? nodes = OptionValues.Nodes(args, source.Skeleton);
+        if (nodes is not null && nodes.Indices.All(i => source.Skeleton.Joints[i].IsEndSite))
         {
             throw new UsageException($"--joints {BvhText.Quote(args.Text("--joints"))} selects only End Sites, which have no rotation; name joints");
         }

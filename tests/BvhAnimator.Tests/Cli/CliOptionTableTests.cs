@@ -44,7 +44,7 @@ public sealed class CliOptionTableTests
     [InlineData("matrices", "--speed", "2", "'--speed' is an option of sample; matrices does not take it")]
     [InlineData("channels", "--precision", "2", "'--precision' is an option of positions, sample, matrices, rotations, convert, concat, retarget and features; channels does not take it")]
     [InlineData("sample", "--frames", "80", "'--frames' is an option of positions, matrices, rotations, channels, convert and features; sample does not take it")]
-    [InlineData("matrices", "--interpolate", "nearest", "'--interpolate' is an option of positions, sample, convert and concat; matrices does not take it")]
+    [InlineData("channels", "--interpolate", "nearest", "'--interpolate' is an option of positions, sample, matrices, rotations, features, convert and concat; channels does not take it")]
     public void Run_OptionOfAnotherCommand_IsAUsageErrorNamingTheCommandsThatTakeIt(string command, string option, string value, string message)
     {
         CliResult result = CliRunner.Run(command, s_kneel, option, value, "-o", "-");

@@ -6,8 +6,8 @@ namespace BvhAnimator.Tests;
 /// <summary>The docs, one per audience: every README exists, the root one stays short, their links lead somewhere, and no example block goes untested.</summary>
 public sealed partial class DocsTests
 {
-    /// <summary>How many example blocks the READMEs hold: 16 when the root README was split into the five guides, then the rotations guide's 6d and axis-angle examples and the machine-learning session.</summary>
-    private const int ExampleBlockCount = 20;
+    /// <summary>How many example blocks the READMEs hold: 16 when the root README was split into the five guides, then the rotations guide's 6d and axis-angle examples, the machine-learning session and resampled rotations.</summary>
+    private const int ExampleBlockCount = 21;
 
     public static TheoryData<string> ReadmePaths => [.. Readmes.Paths];
 

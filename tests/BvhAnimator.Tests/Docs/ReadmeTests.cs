@@ -8,7 +8,7 @@ public sealed partial class ReadmeTests
 {
     private const string CommandPrefix = "$ dotnet run --project src/BvhAnimator.Cli -- ";
 
-    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "rotations-6d", "rotations-axis-angle", "channels", "root-relative", "remove-joints"];
+    private static readonly string[] s_commandBlocks = ["text", "csv", "info", "sample", "matrices", "rotations", "rotations-euler", "rotations-6d", "rotations-axis-angle", "channels", "root-relative", "remove-joints", "rotations-fps"];
 
     /// <summary>The blocks whose command <see cref="Readme_CommandExample_PrintsWhatTheReadmeShows"/> runs.</summary>
     public static TheoryData<string> CommandBlocks => [.. s_commandBlocks];
@@ -75,7 +75,7 @@ public sealed partial class ReadmeTests
 
     [NumpyFact]
     public void Readme_MachineLearningSnippet_PrintsWhatTheReadmeShows() =>
-        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- features data/bvh/opencollar_kneel.bvh data/bvh/opencollar_foot-top.bvh -o feats", "ml");
+        RunNumpySnippet("$ dotnet run --project src/BvhAnimator.Cli -- features data/bvh/opencollar_kneel.bvh data/bvh/opencollar_foot-top.bvh --fps 30 -o feats", "ml");
 
     [Fact]
     public void Readme_TestCommand_IsWhatCiRuns()
