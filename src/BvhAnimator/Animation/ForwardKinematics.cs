@@ -117,7 +117,7 @@ public sealed partial class ForwardKinematics
         ArgumentOutOfRangeException.ThrowIfNegative(index);
         ArgumentOutOfRangeException.ThrowIfGreaterThanOrEqual(index, NodeCount);
         Span<double> local = stackalloc double[AffineSize];
-        Local(frame, index, local);
+        Local<MatrixOnly>(frame, index, local, default);
         return ToMatrix(local);
     }
 
@@ -169,6 +169,25 @@ public sealed partial class ForwardKinematics
         }
     }
 
+    /// <summary>
+    /// Every node's world position and local rotation for one frame, from one sine and cosine per rotation channel: the positions
+    /// are <see cref="ComputePositions(ReadOnlySpan{double}, Span{Vector3d})"/>'s and the rotations
+    /// <see cref="ComputeLocalRotations(ReadOnlySpan{double}, Span{Quaterniond})"/>'s, bit for bit.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveOptimization)]
+    internal void ComputePositionsAndLocalRotations(ReadOnlySpan<double> frame, Span<Vector3d> positions, Span<Quaterniond> rotations)
+    {
+        CheckBuffer(positions.Length, nameof(positions));
+        CheckBuffer(rotations.Length, nameof(rotations));
+
+        Evaluate<WithRotations>(frame, rotations);
+        double[] world = _world;
+        for (int i = 0, w = 0; i < NodeCount; i++, w += AffineSize)
+        {
+            positions[i] = new Vector3d(world[w + 3], world[w + 7], world[w + 11]);
+        }
+    }
+
     private static Matrix4d ToMatrix(ReadOnlySpan<double> a) => new(
         a[0], a[1], a[2], a[3],
         a[4], a[5], a[6], a[7],
@@ -184,8 +203,16 @@ public sealed partial class ForwardKinematics
     }
 
     /// <summary>World transforms of every node into <see cref="_world"/>, as 3x4 affine rows.</summary>
+    private void Evaluate(ReadOnlySpan<double> frame) => Evaluate<MatrixOnly>(frame, default);
+
+    /// <summary>
+    /// World transforms of every node into <see cref="_world"/>, as 3x4 affine rows, and with <typeparamref name="T"/>
+    /// <see cref="WithRotations"/> every node's local rotation into <paramref name="rotations"/>, the bits of
+    /// <see cref="LocalRotation"/>'s, from the same sines and cosines (<see cref="Angles.FromHalf"/>).
+    /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    private void Evaluate(ReadOnlySpan<double> frame)
+    private void Evaluate<T>(ReadOnlySpan<double> frame, Span<Quaterniond> rotations)
+        where T : struct
     {
         CheckFrame(frame);
         int[] parents = _parents;
@@ -198,12 +225,12 @@ public sealed partial class ForwardKinematics
             int parent = parents[i];
             if (parent < 0)
             {
-                Local(frame, i, w);
+                Local<T>(frame, i, w, rotations);
                 sum += w[3] + w[7] + w[11];
                 continue;
             }
 
-            Local(frame, i, local);
+            Local<T>(frame, i, local, rotations);
             ReadOnlySpan<double> p = world.Slice(parent * AffineSize, AffineSize);
             for (int row = 0; row < 12; row += 4)
             {
@@ -268,14 +295,19 @@ public sealed partial class ForwardKinematics
         }
     }
 
-    /// <summary>The local transform <c>[R | t]</c> of node <paramref name="index"/> as 3x4 affine rows.</summary>
+    /// <summary>
+    /// The local transform <c>[R | t]</c> of node <paramref name="index"/> as 3x4 affine rows, and with <typeparamref name="T"/>
+    /// <see cref="WithRotations"/> its rotation as <see cref="LocalRotation"/> gives it into <c>rotations[index]</c>.
+    /// </summary>
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
-    private void Local(ReadOnlySpan<double> frame, int index, Span<double> m)
+    private void Local<T>(ReadOnlySpan<double> frame, int index, Span<double> m, Span<Quaterniond> rotations)
+        where T : struct
     {
-        // R accumulates as R = R * R_axis in listed order; starts as the identity.
+        // R accumulates as R = R * R_axis in listed order; starts as the identity. So does q, with the half angles.
         double r11 = 1.0, r12 = 0.0, r13 = 0.0;
         double r21 = 0.0, r22 = 1.0, r23 = 0.0;
         double r31 = 0.0, r32 = 0.0, r33 = 1.0;
+        Quaterniond q = new(0.0, 0.0, 0.0, 1.0);
 
         BvhChannel[] channels = _channels[index];
         int column = _channelStart[index];
@@ -289,7 +321,7 @@ public sealed partial class ForwardKinematics
                 case BvhChannel.XRotation:
                 {
                     // R * Rx: columns 2 and 3 mix.
-                    (double s, double c) = Angles.SinCosDegrees(v);
+                    (double s, double c) = SinCos<T>(v, ref q, 0);
                     (r12, r13) = ((r12 * c) + (r13 * s), (r13 * c) - (r12 * s));
                     (r22, r23) = ((r22 * c) + (r23 * s), (r23 * c) - (r22 * s));
                     (r32, r33) = ((r32 * c) + (r33 * s), (r33 * c) - (r32 * s));
@@ -299,7 +331,7 @@ public sealed partial class ForwardKinematics
                 case BvhChannel.YRotation:
                 {
                     // R * Ry: columns 1 and 3 mix.
-                    (double s, double c) = Angles.SinCosDegrees(v);
+                    (double s, double c) = SinCos<T>(v, ref q, 1);
                     (r11, r13) = ((r11 * c) - (r13 * s), (r11 * s) + (r13 * c));
                     (r21, r23) = ((r21 * c) - (r23 * s), (r21 * s) + (r23 * c));
                     (r31, r33) = ((r31 * c) - (r33 * s), (r31 * s) + (r33 * c));
@@ -309,7 +341,7 @@ public sealed partial class ForwardKinematics
                 default:
                 {
                     // R * Rz: columns 1 and 2 mix.
-                    (double s, double c) = Angles.SinCosDegrees(v);
+                    (double s, double c) = SinCos<T>(v, ref q, 2);
                     (r11, r12) = ((r11 * c) + (r12 * s), (r12 * c) - (r11 * s));
                     (r21, r22) = ((r21 * c) + (r22 * s), (r22 * c) - (r21 * s));
                     (r31, r32) = ((r31 * c) + (r32 * s), (r32 * c) - (r31 * s));
@@ -322,7 +354,35 @@ public sealed partial class ForwardKinematics
         m[0] = r11; m[1] = r12; m[2] = r13; m[3] = t.X;
         m[4] = r21; m[5] = r22; m[6] = r23; m[7] = t.Y;
         m[8] = r31; m[9] = r32; m[10] = r33; m[11] = t.Z;
+        if (typeof(T) == typeof(WithRotations))
+        {
+            rotations[index] = q;
+        }
     }
+
+    /// <summary>
+    /// The sine and cosine of a rotation channel's angle for the matrix; with <see cref="WithRotations"/> from its half angle's,
+    /// which also turn <paramref name="q"/> by the channel (<c>q * q_axis</c>, as <see cref="LocalRotation"/> does).
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static (double Sin, double Cos) SinCos<T>(double degrees, ref Quaterniond q, int axis)
+        where T : struct
+    {
+        if (typeof(T) != typeof(WithRotations))
+        {
+            return Angles.SinCosDegrees(degrees);
+        }
+
+        (double sh, double ch) = Angles.SinCosHalfDegrees(degrees);
+        q = Turn(q, axis, sh, ch);
+        return Angles.FromHalf(degrees, sh, ch);
+    }
+
+    /// <summary>Evaluates world transforms only.</summary>
+    private struct MatrixOnly;
+
+    /// <summary>Evaluates world transforms and local rotations together.</summary>
+    private struct WithRotations;
 
     /// <summary>The <c>T</c> of node <paramref name="index"/>'s <c>M = T * R</c>: the OFFSET with position channels replacing or adding to their axes.</summary>
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
@@ -364,39 +424,45 @@ public sealed partial class ForwardKinematics
     [MethodImpl(MethodImplOptions.AggressiveOptimization)]
     internal Quaterniond LocalRotation(ReadOnlySpan<double> frame, int index)
     {
-        double x = 0.0, y = 0.0, z = 0.0, w = 1.0;
+        Quaterniond q = new(0.0, 0.0, 0.0, 1.0);
         int[] rotationChannels = _rotationChannels;
         int end = _rotationStart[index + 1];
         for (int k = _rotationStart[index]; k < end; k++)
         {
             int channel = rotationChannels[k];
-            (double s, double c) = Angles.SinCosDegrees(frame[channel >> 2] * 0.5);
-            switch (channel & 3)
-            {
-                case 0: // q * (s, 0, 0, c)
-                    (x, y, z, w) = (
-                        (w * s) + (x * c) + (y * 0.0) - (z * 0.0),
-                        (w * 0.0) - (x * 0.0) + (y * c) + (z * s),
-                        (w * 0.0) + (x * 0.0) - (y * s) + (z * c),
-                        (w * c) - (x * s) - (y * 0.0) - (z * 0.0));
-                    break;
-                case 1: // q * (0, s, 0, c)
-                    (x, y, z, w) = (
-                        (w * 0.0) + (x * c) + (y * 0.0) - (z * s),
-                        (w * s) - (x * 0.0) + (y * c) + (z * 0.0),
-                        (w * 0.0) + (x * s) - (y * 0.0) + (z * c),
-                        (w * c) - (x * 0.0) - (y * s) - (z * 0.0));
-                    break;
-                default: // q * (0, 0, s, c)
-                    (x, y, z, w) = (
-                        (w * 0.0) + (x * c) + (y * s) - (z * 0.0),
-                        (w * 0.0) - (x * s) + (y * c) + (z * 0.0),
-                        (w * s) + (x * 0.0) - (y * 0.0) + (z * c),
-                        (w * c) - (x * 0.0) - (y * 0.0) - (z * s));
-                    break;
-            }
+            (double s, double c) = Angles.SinCosHalfDegrees(frame[channel >> 2]);
+            q = Turn(q, channel & 3, s, c);
         }
 
-        return new Quaterniond(x, y, z, w);
+        return q;
+    }
+
+    /// <summary>
+    /// <c>q * (axis quaternion)</c> for the half angle's sine <paramref name="s"/> and cosine <paramref name="c"/> about axis
+    /// <paramref name="axis"/> (0 X, 1 Y, 2 Z): <see cref="Quaterniond"/>'s product written out for the axis, the products with the axis
+    /// quaternion's zero components included (they decide the sign of a zero result), so the bits are the product's.
+    /// </summary>
+    [MethodImpl(MethodImplOptions.AggressiveInlining)]
+    private static Quaterniond Turn(Quaterniond q, int axis, double s, double c)
+    {
+        (double x, double y, double z, double w) = (q.X, q.Y, q.Z, q.W);
+        return axis switch
+        {
+            0 => new Quaterniond( // q * (s, 0, 0, c)
+                (w * s) + (x * c) + (y * 0.0) - (z * 0.0),
+                (w * 0.0) - (x * 0.0) + (y * c) + (z * s),
+                (w * 0.0) + (x * 0.0) - (y * s) + (z * c),
+                (w * c) - (x * s) - (y * 0.0) - (z * 0.0)),
+            1 => new Quaterniond( // q * (0, s, 0, c)
+                (w * 0.0) + (x * c) + (y * 0.0) - (z * s),
+                (w * s) - (x * 0.0) + (y * c) + (z * 0.0),
+                (w * 0.0) + (x * s) - (y * 0.0) + (z * c),
+                (w * c) - (x * 0.0) - (y * s) - (z * 0.0)),
+            _ => new Quaterniond( // q * (0, 0, s, c)
+                (w * 0.0) + (x * c) + (y * s) - (z * 0.0),
+                (w * 0.0) - (x * s) + (y * c) + (z * 0.0),
+                (w * s) + (x * 0.0) - (y * 0.0) + (z * c),
+                (w * c) - (x * 0.0) - (y * 0.0) - (z * s)),
+        };
     }
 }

@@ -410,7 +410,15 @@ public sealed class FeaturesFrameSink : IFrameSink, IParallelFrameSink
             int n = _positions.Length;
             record[0] = index;
             record[1] = time;
-            _kinematics.ComputePositions(values, _positions);
+            if (_joints.Length == 0)
+            {
+                _kinematics.ComputePositions(values, _positions);
+            }
+            else
+            {
+                _kinematics.ComputePositionsAndLocalRotations(values, _positions, _rotations);
+            }
+
             Span<double> positions = record.Slice(2, 3 * n);
             for (int i = 0; i < n; i++)
             {
@@ -426,7 +434,6 @@ public sealed class FeaturesFrameSink : IFrameSink, IParallelFrameSink
                 return;
             }
 
-            _kinematics.ComputeLocalRotations(values, _rotations);
             _kinematics.ComputeLocalTranslations(values, _translations);
             Span<double> rotations = rest.Slice(3, 4 * _joints.Length);
             Span<double> translations = rest[(3 + (4 * _joints.Length))..];

@@ -290,7 +290,7 @@ public readonly struct Quaterniond(double x, double y, double z, double w) : IEq
     /// <summary>The rotation by <paramref name="degrees"/> about coordinate axis <paramref name="axis"/> (0 X, 1 Y, 2 Z), exact at multiples of 90 degrees.</summary>
     internal static Quaterniond AboutAxis(int axis, double degrees)
     {
-        (double s, double c) = Angles.SinCosDegrees(degrees * 0.5);
+        (double s, double c) = Angles.SinCosHalfDegrees(degrees);
         return axis switch
         {
             0 => new Quaterniond(s, 0.0, 0.0, c),

@@ -176,11 +176,14 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFram
         }
         else
         {
-            _kinematics!.ComputePositions(values, _positions);
             if (Archive)
             {
-                _kinematics.ComputeLocalRotations(values, _rotations);
+                _kinematics!.ComputePositionsAndLocalRotations(values, _positions, _rotations);
                 _kinematics.ComputeLocalTranslations(values, _translations);
+            }
+            else
+            {
+                _kinematics!.ComputePositions(values, _positions);
             }
         }
 
@@ -313,13 +316,20 @@ public sealed class NumpyFrameSink : IFrameSink, ISampledPoseSink, IParallelFram
         public void Format(int index, double time, ReadOnlySpan<double> values, Utf8Buffer output)
         {
             BvhOverflowException.CheckTime(time, index);
-            _kinematics.ComputePositions(values, _positions);
+            if (sink.Archive)
+            {
+                _kinematics.ComputePositionsAndLocalRotations(values, _positions, _rotations);
+            }
+            else
+            {
+                _kinematics.ComputePositions(values, _positions);
+            }
+
             int positions = 3 * sink._nodes.Length;
             _record[0] = time;
             PositionRow(sink._nodes, _positions, _record.AsSpan(1, positions));
             if (sink.Archive)
             {
-                _kinematics.ComputeLocalRotations(values, _rotations);
                 _kinematics.ComputeLocalTranslations(values, _translations);
                 RotationRow(sink._joints, _rotations, sink._options.QuaternionOrder == QuaternionOrder.Wxyz, _record.AsSpan(1 + positions, 4 * sink._joints.Length));
                 TranslationRow(sink._joints, _translations, _record.AsSpan(1 + positions + (4 * sink._joints.Length)));

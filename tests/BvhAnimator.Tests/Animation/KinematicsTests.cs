@@ -255,4 +255,33 @@ public sealed class KinematicsTests
 
         return MatrixUtils.Translate(t[0], t[1], t[2]) * r;
     }
+
+    public static TheoryData<string> RepositoryFiles => [.. Directory.EnumerateFiles(Path.Combine(TestPaths.DataDir, "bvh"), "*.bvh").Order(StringComparer.Ordinal)];
+
+    [Theory]
+    [MemberData(nameof(RepositoryFiles))]
+    public void ComputePositionsAndLocalRotations_EveryFrame_AreTheBitsOfEachAlone(string path)
+    {
+        // Both from one sine and cosine per rotation channel (the half angle's), where each alone takes its own.
+        BvhData data = BvhParser.ParseFile(path);
+        foreach (BvhTranslationMode mode in new[] { BvhTranslationMode.Replace, BvhTranslationMode.Add })
+        {
+            var both = new ForwardKinematics(data.Skeleton, mode);
+            var alone = new ForwardKinematics(data.Skeleton, mode);
+            var positions = new Vector3d[both.NodeCount];
+            var rotations = new Quaterniond[both.NodeCount];
+            var expectedPositions = new Vector3d[both.NodeCount];
+            var expectedRotations = new Quaterniond[both.NodeCount];
+            for (int f = 0; f < data.FrameCount; f++)
+            {
+                both.ComputePositionsAndLocalRotations(data.GetFrame(f), positions, rotations);
+                alone.ComputePositions(data.GetFrame(f), expectedPositions);
+                alone.ComputeLocalRotations(data.GetFrame(f), expectedRotations);
+                Assert.Equal(Bits(expectedPositions.SelectMany(p => new[] { p.X, p.Y, p.Z })), Bits(positions.SelectMany(p => new[] { p.X, p.Y, p.Z })));
+                Assert.Equal(Bits(expectedRotations.SelectMany(q => new[] { q.X, q.Y, q.Z, q.W })), Bits(rotations.SelectMany(q => new[] { q.X, q.Y, q.Z, q.W })));
+            }
+        }
+
+        static long[] Bits(IEnumerable<double> values) => [.. values.Select(BitConverter.DoubleToInt64Bits)];
+    }
 }
