@@ -17,10 +17,10 @@ internal sealed class FrameLines
     public void Add(ReadOnlySpan<byte> text, int line, int column)
     {
         int start = _starts[Count];
-        if (Count + 1 == _starts.Length)
+        if (Count == _positions.Length)
         {
-            Array.Resize(ref _starts, _starts.Length * 2);
             Array.Resize(ref _positions, _positions.Length * 2);
+            Array.Resize(ref _starts, _positions.Length + 1);
         }
 
         if (start + text.Length > _bytes.Length)

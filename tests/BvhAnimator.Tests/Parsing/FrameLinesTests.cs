@@ -1,0 +1,34 @@
+using System.Text;
+using BvhAnimator.Internal;
+
+namespace BvhAnimator.Tests;
+
+/// <summary>The frame lines a block of the pipeline holds: every line and its position kept as the block grows past its first sizes.</summary>
+public sealed class FrameLinesTests
+{
+    [Theory]
+    [InlineData(1)]
+    [InlineData(256)]
+    [InlineData(257)]
+    [InlineData(513)]
+    [InlineData(5000)]
+    public void Add_ManyLines_KeepsEveryLineAndPosition(int count)
+    {
+        var lines = new FrameLines();
+        for (int round = 0; round < 2; round++)
+        {
+            lines.Clear();
+            for (int i = 0; i < count; i++)
+            {
+                lines.Add(Encoding.ASCII.GetBytes(new string('7', i % 97) + i), i + 10, (i % 5) + 1);
+            }
+
+            Assert.Equal(count, lines.Count);
+            for (int i = 0; i < count; i++)
+            {
+                Assert.Equal(new string('7', i % 97) + i, Encoding.ASCII.GetString(lines.Text(i)));
+                Assert.Equal((i + 10, (i % 5) + 1), lines.Position(i));
+            }
+        }
+    }
+}
