@@ -1,4 +1,3 @@
-using System.Globalization;
 using BvhAnimator.Numpy;
 using BvhAnimator.Positions;
 using BvhAnimator.Rotations;
@@ -67,13 +66,8 @@ internal static class PositionsCommand
             throw new CliErrorException($"{job.Input}: error: the file has no frames to resample");
         }
 
-        long frames = BvhEdit.ResampledFrameCount(data, fps);
-        if (frames > int.MaxValue)
-        {
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{job.Input}', more than {int.MaxValue}"));
-        }
-
-        (int start, int end) = args.Frames.Resolve((int)frames);
+        int frames = OptionValues.ResampledFrames(fps, BvhEdit.ResampledFrameCount(data, fps), job.Input);
+        (int start, int end) = args.Frames.Resolve(frames);
         var sampler = new PoseSampler(data, OptionValues.Translation(args)) { Interpolation = OptionValues.Interpolation(args) };
         using FrameSource source = RootRelative(args, SampledFrameSource.AtRate(sampler, fps, start, end));
         NodeSelection? nodes = OptionValues.Nodes(args, source.Skeleton);

@@ -1,3 +1,4 @@
+using System.Globalization;
 using BvhAnimator.Positions;
 using BvhAnimator.Rendering;
 
@@ -45,6 +46,12 @@ internal static class OptionValues
     public static UpAxis Up(ParsedArgs args) => args.Choice("--up") == "z" ? UpAxis.Z : UpAxis.Y;
 
     public static InterpolationMode Interpolation(ParsedArgs args) => args.Choice("--interpolate") == "nearest" ? InterpolationMode.Nearest : InterpolationMode.Slerp;
+
+    /// <summary>The frames --fps <paramref name="fps"/> makes of <paramref name="input"/> (<paramref name="frames"/>, as <see cref="BvhEdit.ResampledFrameCount(int, double, double)"/> counts them), when one source can count them.</summary>
+    /// <exception cref="UsageException">More than <see cref="int.MaxValue"/>.</exception>
+    public static int ResampledFrames(double fps, long frames, string input) => frames <= int.MaxValue
+        ? (int)frames
+        : throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(frames == long.MaxValue ? "more" : frames)} frames of '{input}', more than {int.MaxValue}"));
 
     public static PlaybackEnd End(ParsedArgs args) => args.Choice("--end") switch
     {

@@ -1,5 +1,3 @@
-using System.Globalization;
-
 namespace BvhAnimator.Cli;
 
 /// <summary>
@@ -61,11 +59,14 @@ internal static class StreamedExport
             return frames;
         }
 
-        long count = BvhEdit.ResampledFrameCount(frames.FrameCount ?? 0, frames.FrameTime, fps);
-        if (count > int.MaxValue)
+        try
+        {
+            OptionValues.ResampledFrames(fps, BvhEdit.ResampledFrameCount(frames.FrameCount ?? 0, frames.FrameTime, fps), job.Input);
+        }
+        catch
         {
             frames.Dispose();
-            throw new UsageException(string.Create(CultureInfo.InvariantCulture, $"--fps {fps:R} would make {(count == long.MaxValue ? "more" : count)} frames of '{job.Input}', more than {int.MaxValue}"));
+            throw;
         }
 
         return frames.Resample(fps, OptionValues.Interpolation(args));

@@ -76,7 +76,8 @@ public sealed class CliResampledExportTests : IDisposable
         Assert.Equal(60, frames);
         string[] lines = result.Stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries);
         string[][] rows = [.. lines.Skip(1).Select(l => l.Split(','))];
-        int perFrame = rows.Length / frames;
+        int perFrame = CliRunner.Run(command, input, "-f", format, "--frames", "100:101").Stdout.Split('\n', StringSplitOptions.RemoveEmptyEntries).Length - 1;
+        Assert.True(perFrame > 0);
         Assert.Equal(frames * perFrame, rows.Length);
         for (int f = 0; f < frames; f++)
         {
@@ -125,6 +126,22 @@ public sealed class CliResampledExportTests : IDisposable
             Vector3d[] expected = kinematics.ComputePositions(data.GetFrame(4 * f));
             Assert.Equal([.. expected.SelectMany(p => new[] { p.X, p.Y, p.Z })], positions.AsSpan(f * row, row).ToArray());
         }
+    }
+
+    [Theory]
+    [InlineData("positions")]
+    [InlineData("features")]
+    [InlineData("rotations")]
+    [InlineData("matrices")]
+    public void Command_FpsBeyondWhatASourceCounts_IsAUsageErrorBeforeAnyOutput(string command)
+    {
+        // Two frames 30,000 s apart at 100,000 fps: 3,000,000,001 frames, more than int.MaxValue.
+        string input = TestBvh.OneBone().FrameTime(30_000).Frames([0, 0, 0], [1, 0, 0]).WriteTo(Path.Combine(_root, "long.bvh"));
+        string output = Path.Combine(_root, "out.txt");
+        CliResult result = CliRunner.Run(command, input, "--fps", "100000", "-o", output);
+        Assert.Equal(2, result.ExitCode);
+        Assert.Contains($"--fps 100000 would make 3000000001 frames of '{input}', more than 2147483647", result.Stderr, StringComparison.Ordinal);
+        Assert.False(File.Exists(output));
     }
 
     [Theory]
