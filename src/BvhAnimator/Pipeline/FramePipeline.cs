@@ -17,13 +17,13 @@ namespace BvhAnimator;
 /// started) and a sink whose frames format apart (the text and CSV positions of <see cref="Positions.PositionFrameSink"/>, the
 /// <see cref="Numpy.NumpyFrameSink"/>, the CSV of <see cref="Rotations.WorldMatrixFrameSink"/>, every format of
 /// <see cref="Rotations.RotationFrameSink"/> but JSON, and <see cref="Features.FeaturesFrameSink"/>), frames are parsed, evaluated
-/// and formatted (as text, or as records of numbers) in blocks on as many worker threads of its own as asked for
-/// while the calling thread reads the next blocks; the worker that finishes the oldest block writes it, in frame order, through
+/// and formatted (as text, or as records of numbers) in blocks on as many worker threads of its own as asked for, which take
+/// turns reading the next block's lines; the worker that finishes the oldest block writes it, in frame order, through
 /// the sink's sequential step, one worker at a time (so the sink's stream is written from those threads, never two at once,
 /// and never after <see cref="Run"/> returns or throws). The output is byte-identical to one thread's, an error is the same error
 /// after the same frames, and memory stays bounded (about 64 MiB of blocks in flight, whatever the thread count). Other sinks
-/// given a strict reader's frames (glTF, BVH, a sink of the caller's) have the lines parsed ahead on workers and take the frames
-/// in order on the calling thread.
+/// given a strict reader's frames (glTF, BVH, a sink of the caller's) have the lines read and parsed ahead on workers and take the
+/// frames in order on the calling thread. On either path the source's progress is told from those workers, one call at a time.
 /// </para>
 /// <para>
 /// From a <see cref="SampledFrameSource"/>, the sinks that write poses (positions and NumPy) write the sampler's poses
@@ -187,10 +187,11 @@ public static class FramePipeline
     }
 
     /// <summary>
-    /// The one block loop of both parallel paths: the calling thread fills blocks with frame lines (a few per worker in flight),
-    /// exactly <paramref name="workers"/> threads of its own run <see cref="Block.Work"/> on them in the order filled, and each
-    /// finished block goes, in frame order, to <paramref name="consume"/>, which returns its frames and throws the block's failure
-    /// after them. A bad line met while reading is thrown once the frames before it are consumed, as the sequential path does.
+    /// The one block loop of both parallel paths: exactly <paramref name="workers"/> threads of its own each take the next
+    /// block's frame lines from the reader, in turn (a few blocks per worker in flight), then run <see cref="Block.Work"/> on
+    /// it; each worked block goes, in frame order, to <paramref name="consume"/>, which returns its frames and throws the
+    /// block's failure after them. A bad line met while reading is thrown once the frames before it are consumed, as the
+    /// sequential path does.
     /// </summary>
     /// <remarks>
     /// <para>
@@ -198,62 +199,37 @@ public static class FramePipeline
     /// are cores, and a preempted item holding the oldest block stalls the whole window behind it.
     /// </para>
     /// <para>
-    /// With <paramref name="consumeOnWorkers"/> (the pipeline's own sinks), the worker that finishes the oldest block consumes
-    /// it, and any after it that are ready, one worker at a time: the sink's sequential step (writing) then shares the workers'
-    /// cores instead of being a third busy thread that the scheduler gives only its fair share. Otherwise (a caller's sink) the
-    /// calling thread consumes.
+    /// The reading is done by the workers, one at a time, not by a thread of its own: a reading thread beside them would be one
+    /// busy thread more than there are cores, taking turns with a worker on one core, and the lines it copies would be in the
+    /// other core's cache. With <paramref name="consumeOnWorkers"/> (the pipeline's own sinks), the worker that finishes the
+    /// oldest block consumes it, and any after it that are ready, one worker at a time, and the calling thread only waits.
+    /// Otherwise (a caller's sink) the calling thread consumes.
     /// </para>
     /// </remarks>
     private static int RunBlocks(ReaderFrameSource source, int workers, int framesPerBlock, int window, Func<Block> make, Func<Block, int> consume, bool consumeOnWorkers = false)
     {
-        BvhReader reader = source.Reader;
-        var pending = new Queue<Block>();
-        var free = new Stack<Block>();
-        using var crew = new BlockWorkers(workers, consumeOnWorkers ? consume : null);
-        double[] skipped = new double[reader.ChannelCount];
-        ExceptionDispatchInfo? readFailure = null;
+        using var crew = new BlockCrew(source, framesPerBlock, window, make, consumeOnWorkers ? consume : null);
+        crew.Start(workers);
         int written = 0;
-        int frame = reader.FramesRead;
-        bool more = true;
         try
         {
-            while (more || pending.Count > 0)
+            if (consumeOnWorkers)
             {
-                // Keep a few blocks per worker in flight; take back the oldest when the window is full or input is done.
-                if (more && pending.Count < window)
-                {
-                    Block block = free.Count > 0 ? free.Pop() : crew.Keep(make());
-                    try
-                    {
-                        more = Fill(block, reader, skipped, framesPerBlock, source.Start, source.End, ref frame) && frame < source.End;
-                    }
-                    catch (BvhFormatException e)
-                    {
-                        // Frames before the bad place are still written, as the sequential path writes them.
-                        readFailure = ExceptionDispatchInfo.Capture(e);
-                        more = false;
-                    }
-
-                    if (block.Count > 0)
-                    {
-                        pending.Enqueue(block);
-                        crew.Give(block);
-                    }
-                    else
-                    {
-                        free.Push(block);
-                    }
-
-                    source.Progress?.Report(reader.FramesRead);
-                    continue;
-                }
-
-                Block done = pending.Dequeue();
-                done.Finished.Wait();
-                done.Unexpected?.Throw();
-                written += consumeOnWorkers ? done.Consumed : consume(done);
-                free.Push(done);
+                crew.WaitForWorkers();
+                written = crew.Consumed;
             }
+            else
+            {
+                while (crew.NextInOrder() is Block done)
+                {
+                    done.Finished.Wait();
+                    done.Unexpected?.Throw();
+                    written += consume(done);
+                    crew.Release(done);
+                }
+            }
+
+            crew.Failure?.Throw();
         }
         catch
         {
@@ -262,30 +238,43 @@ public static class FramePipeline
             throw;
         }
 
-        readFailure?.Throw();
+        crew.ReadFailure?.Throw();
         source.Ended();
         return written;
     }
 
     /// <summary>
-    /// The block pipeline's worker threads: each takes the next block given, in order, and works it; with an in-order consumer,
-    /// the worker that finds the oldest block worked consumes it and those after it that are ready. Disposing waits for them to
-    /// end, so no buffer is dropped while in use.
+    /// The block pipeline's worker threads and the blocks they share. Each worker takes a free block, fills it with the next frame
+    /// lines under the read lock (so blocks are filled in frame order, and the order queue takes them in that order), works it,
+    /// and, with an in-order consumer, consumes every worked block at the head of the order unless another worker is doing so.
+    /// Disposing abandons what is not begun and waits for the workers to end, so no buffer is dropped while in use.
     /// </summary>
-    private sealed class BlockWorkers : IDisposable
+    private sealed class BlockCrew(ReaderFrameSource source, int framesPerBlock, int window, Func<Block> make, Func<Block, int>? consume) : IDisposable
     {
-        private readonly Queue<Block> _given = new(); // given, not yet begun; guarded by itself, waited on without spinning
-        private readonly Queue<Block> _order = new(); // given, not yet consumed, in frame order; guarded by itself
+        private readonly object _read = new(); // guards the reader, _skipped, _frame, _more, ReadFailure; taken before _order
+        private readonly double[] _skipped = new double[source.Reader.ChannelCount];
+        private readonly Stack<Block> _free = new(); // guarded by itself, with _made; waited on for a block to be released
+        private readonly Queue<Block> _order = new(); // filled, not yet consumed, in frame order; guarded by itself
         private readonly List<Block> _kept = [];
-        private readonly Func<Block, int>? _consume;
-        private readonly Task[] _threads;
+        private Task[] _threads = [];
+        private int _frame = source.Reader.FramesRead;
+        private bool _more = true;
+        private int _made; // guarded by _free
         private bool _consuming; // a worker is consuming; guarded by _order
-        private bool _ended; // no more blocks; guarded by _given
+        private bool _filled; // no block will join the order; guarded by _order
         private volatile bool _abandoned;
 
-        public BlockWorkers(int workers, Func<Block, int>? consume)
+        /// <summary>The frames consumed by the workers; read once they have ended.</summary>
+        public int Consumed { get; private set; }
+
+        /// <summary>The first failure in frame order of working or consuming a block (not a bad line read); read once the workers have ended.</summary>
+        public ExceptionDispatchInfo? Failure { get; private set; }
+
+        /// <summary>What ended the reading before the last frame (a bad line, or the stream's fault); read once the workers have ended.</summary>
+        public ExceptionDispatchInfo? ReadFailure { get; private set; }
+
+        public void Start(int workers)
         {
-            _consume = consume;
             _threads = new Task[workers];
             for (int i = 0; i < workers; i++)
             {
@@ -293,93 +282,183 @@ public static class FramePipeline
             }
         }
 
-        /// <summary>Keeps a new block, to dispose of it at the end.</summary>
-        public Block Keep(Block block)
-        {
-            _kept.Add(block);
-            return block;
-        }
+        /// <summary>Waits for every worker to end; a fault of the loop itself (not of a block) is thrown here.</summary>
+        public void WaitForWorkers() => Task.WaitAll(_threads);
 
-        /// <summary>Gives a filled block to the workers; its <see cref="Block.Finished"/> is set once worked (and consumed, with an in-order consumer).</summary>
-        public void Give(Block block)
+        /// <summary>For the calling thread as consumer: the oldest block not consumed (maybe still being worked), or null once there are no more.</summary>
+        public Block? NextInOrder()
         {
-            block.Finished.Reset();
-            block.Unexpected = null;
-            block.Worked = false;
-            block.Consumed = 0;
-            if (_consume is not null)
+            lock (_order)
             {
-                lock (_order)
+                while (_order.Count == 0 && !_filled)
                 {
-                    _order.Enqueue(block);
+                    Monitor.Wait(_order);
                 }
-            }
 
-            lock (_given)
-            {
-                _given.Enqueue(block);
-                Monitor.Pulse(_given);
+                return _order.Count > 0 ? _order.Peek() : null;
             }
         }
 
-        /// <summary>Blocks not yet begun are skipped (and still marked finished).</summary>
-        public void Abandon() => _abandoned = true;
+        /// <summary>For the calling thread as consumer: the oldest block is consumed; it goes back to be filled again.</summary>
+        public void Release(Block block)
+        {
+            lock (_order)
+            {
+                _order.Dequeue();
+            }
+
+            Free(block);
+        }
+
+        /// <summary>Blocks not yet begun are skipped (and still marked finished), and no more are filled.</summary>
+        public void Abandon()
+        {
+            _abandoned = true;
+            lock (_free)
+            {
+                Monitor.PulseAll(_free);
+            }
+        }
 
         public void Dispose()
         {
-            lock (_given)
+            Abandon();
+            try
             {
-                _ended = true;
-                Monitor.PulseAll(_given);
+                Task.WaitAll(_threads);
+            }
+            catch (AggregateException)
+            {
+                // A fault of the loop itself was thrown by WaitForWorkers already, or a failure is being thrown.
             }
 
-            Task.WaitAll(_threads);
             foreach (Block block in _kept)
             {
                 block.Finished.Dispose();
             }
         }
 
-        /// <summary>The next block given, in order, or null once there are no more.</summary>
-        private Block? Next()
+        private void Run()
         {
-            lock (_given)
+            try
             {
-                // Monitor.Wait blocks at once: spinning here would take the core from the thread that has work.
-                while (_given.Count == 0 && !_ended)
+                while (Fill() is Block block)
                 {
-                    Monitor.Wait(_given);
-                }
+                    try
+                    {
+                        if (!_abandoned)
+                        {
+                            block.Work();
+                        }
+                    }
+                    catch (Exception e)
+                    {
+                        // Not a bad frame (those are the block's Failure): a fault, rethrown on the calling thread.
+                        block.Unexpected = ExceptionDispatchInfo.Capture(e);
+                    }
 
-                return _given.Count > 0 ? _given.Dequeue() : null;
+                    if (consume is null)
+                    {
+                        block.Finished.Set();
+                    }
+                    else
+                    {
+                        ConsumeReady(block);
+                    }
+                }
+            }
+            finally
+            {
+                // No block joins the order once any worker stops filling: the reading has ended or is abandoned.
+                lock (_order)
+                {
+                    _filled = true;
+                    Monitor.PulseAll(_order);
+                }
             }
         }
 
-        private void Run()
+        /// <summary>A free block filled with the next frames and put in the order; null once the frames are read or abandoned.</summary>
+        private Block? Fill()
         {
-            while (Next() is Block block)
+            if (Take() is not Block block)
             {
+                return null;
+            }
+
+            lock (_read)
+            {
+                if (!_more || _abandoned)
+                {
+                    Free(block);
+                    return null;
+                }
+
                 try
                 {
-                    if (!_abandoned)
-                    {
-                        block.Work();
-                    }
+                    _more = FillBlock(block, source.Reader, _skipped, framesPerBlock, source.Start, source.End, ref _frame) && _frame < source.End;
                 }
                 catch (Exception e)
                 {
-                    // Not a bad frame (those are the block's Failure): a fault, rethrown on the calling thread.
-                    block.Unexpected = ExceptionDispatchInfo.Capture(e);
+                    // Frames before the bad place are still written, as the sequential path writes them.
+                    ReadFailure = ExceptionDispatchInfo.Capture(e);
+                    _more = false;
                 }
 
-                if (_consume is null)
+                source.Progress?.Report(source.Reader.FramesRead);
+                if (block.Count == 0)
                 {
-                    block.Finished.Set();
+                    Free(block);
+                    return null;
                 }
-                else
+
+                block.Finished.Reset();
+                block.Unexpected = null;
+                block.Worked = false;
+                lock (_order)
                 {
-                    ConsumeReady(block);
+                    _order.Enqueue(block);
+                    Monitor.PulseAll(_order);
                 }
+
+                return block;
+            }
+        }
+
+        /// <summary>A free block, made while fewer than the window are; waits for one to be released otherwise. Null once abandoned.</summary>
+        private Block? Take()
+        {
+            lock (_free)
+            {
+                while (!_abandoned)
+                {
+                    if (_free.Count > 0)
+                    {
+                        return _free.Pop();
+                    }
+
+                    if (_made < window)
+                    {
+                        _made++;
+                        Block block = make();
+                        _kept.Add(block);
+                        return block;
+                    }
+
+                    // Monitor.Wait blocks at once: spinning here would take the core from the thread that has work.
+                    Monitor.Wait(_free);
+                }
+
+                return null;
+            }
+        }
+
+        private void Free(Block block)
+        {
+            lock (_free)
+            {
+                _free.Push(block);
+                Monitor.Pulse(_free);
             }
         }
 
@@ -415,22 +494,24 @@ public static class FramePipeline
                 {
                     if (next.Unexpected is not null)
                     {
-                        _abandoned = true;
+                        Failure ??= next.Unexpected;
+                        Abandon();
                     }
                     else if (!_abandoned)
                     {
-                        next.Consumed = _consume!(next);
+                        Consumed += consume!(next);
                     }
                 }
                 catch (Exception e)
                 {
                     // The block's own failure (thrown after its frames) or the sink's: nothing after it is consumed.
-                    next.Unexpected = ExceptionDispatchInfo.Capture(e);
-                    _abandoned = true;
+                    Failure ??= ExceptionDispatchInfo.Capture(e);
+                    Abandon();
                 }
                 finally
                 {
                     next.Finished.Set();
+                    Free(next);
                 }
             }
         }
@@ -442,7 +523,7 @@ public static class FramePipeline
     /// In strict mode the frames' lines are only copied here and parsed by the worker; frames before
     /// <paramref name="start"/> are parsed here, into <paramref name="skipped"/>, to be checked.
     /// </remarks>
-    private static bool Fill(Block block, BvhReader reader, double[] skipped, int capacity, int start, int end, ref int frame)
+    private static bool FillBlock(Block block, BvhReader reader, double[] skipped, int capacity, int start, int end, ref int frame)
     {
         int channels = reader.ChannelCount;
         bool apart = reader.CanReadFrameLines;
@@ -521,9 +602,6 @@ public static class FramePipeline
 
         /// <summary>Whether <see cref="Work"/> has ended; guarded by the workers' order.</summary>
         public bool Worked { get; set; }
-
-        /// <summary>The frames consumed, when the workers consume.</summary>
-        public int Consumed { get; set; }
 
         public void Clear()
         {

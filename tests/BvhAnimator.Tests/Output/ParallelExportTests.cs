@@ -221,6 +221,58 @@ public sealed class ParallelExportTests
         Assert.Equal(sequentialBytes, parallelBytes);
     }
 
+    /// <summary>
+    /// The input stream fails mid-take (a dropped network share): on more threads, where the workers read, every frame read
+    /// before the fault is still written, as one thread writes them, and then the fault reaches the caller as it is.
+    /// </summary>
+    [Theory]
+    [InlineData(2, true)]
+    [InlineData(3, true)]
+    [InlineData(2, false)]
+    public void Run_InputFailsMidTake_ParallelWritesTheSameFramesThenThrowsTheFault(int threads, bool formatsApart)
+    {
+        byte[] text = Encoding.UTF8.GetBytes(Take(-1, "", "\n"));
+        (string Message, int Written) Run(int threads)
+        {
+            using var reader = BvhReader.Create(new FailingReadStream(text, failAt: text.Length * 2 / 3), "take.bvh");
+            using var source = FrameSource.FromReader(reader);
+            var apart = new FaultingSink(faultAt: int.MaxValue);
+            var oneAtATime = new RecordingSink();
+            IOException error = Assert.Throws<IOException>(() => FramePipeline.Run(source, formatsApart ? apart : oneAtATime, threads));
+            Assert.Equal(formatsApart && threads > 1, apart.FormattedApart);
+            Assert.Equal(Enumerable.Range(0, oneAtATime.Frames.Count), oneAtATime.Frames);
+            return (error.Message, formatsApart ? apart.Written : oneAtATime.Frames.Count);
+        }
+
+        (string sequential, int sequentialFrames) = Run(1);
+        (string parallel, int parallelFrames) = Run(threads);
+
+        Assert.Equal("The test stream failed.", parallel);
+        Assert.Equal(sequential, parallel);
+        Assert.InRange(sequentialFrames, Frames / 2, Frames * 2 / 3);
+        Assert.Equal(sequentialFrames, parallelFrames);
+    }
+
+    /// <summary>The workers tell the progress, one call at a time: the frames read never go back, and the last call gives them all.</summary>
+    [Theory]
+    [InlineData(2)]
+    [InlineData(3)]
+    public void Run_ProgressOnMoreThreads_ToldInOrderUpToTheLastFrame(int threads)
+    {
+        using var reader = BvhReader.Create(new MemoryStream(Encoding.UTF8.GetBytes(Take(-1, "", "\n"))), "take.bvh");
+        var told = new List<int>();
+        var progress = new RecordingProgress(told);
+        using var source = FrameSource.FromReader(reader, progress: progress);
+        using var sink = new PositionFrameSink(Stream.Null, new PositionWriteOptions { Format = PositionFormat.Csv });
+
+        Assert.Equal(Frames, FramePipeline.Run(source, sink, threads));
+
+        Assert.True(told.Count > 2, $"told {told.Count} times");
+        Assert.Equal(told.Order(), told);
+        Assert.Equal(Frames, told[^1]);
+        Assert.Equal(0, progress.AtOnce);
+    }
+
     /// <summary>A fault in a worker's formatting (not a bad frame) is rethrown to the caller as it is, as one thread throws it.</summary>
     [Theory]
     [InlineData(1)]
@@ -237,6 +289,67 @@ public sealed class ParallelExportTests
         Assert.Equal("fault at frame 2345", error.Message);
         Assert.Equal(threads > 1, sink.FormattedApart);
         Assert.Equal(2345, sink.Written); // every frame before the fault, none after it
+    }
+
+    /// <summary>A stream that gives its bytes up to <c>failAt</c>, then fails.</summary>
+    private sealed class FailingReadStream(byte[] bytes, int failAt) : Stream
+    {
+        private int _position;
+
+        public override bool CanRead => true;
+
+        public override bool CanSeek => false;
+
+        public override bool CanWrite => false;
+
+        public override long Length => throw new NotSupportedException();
+
+        public override long Position { get => throw new NotSupportedException(); set => throw new NotSupportedException(); }
+
+        public override int Read(Span<byte> buffer)
+        {
+            if (_position >= failAt)
+            {
+                throw new IOException("The test stream failed.");
+            }
+
+            int count = Math.Min(buffer.Length, failAt - _position);
+            bytes.AsSpan(_position, count).CopyTo(buffer);
+            _position += count;
+            return count;
+        }
+
+        public override int Read(byte[] buffer, int offset, int count) => Read(buffer.AsSpan(offset, count));
+
+        public override void Flush()
+        {
+        }
+
+        public override long Seek(long offset, SeekOrigin origin) => throw new NotSupportedException();
+
+        public override void SetLength(long value) => throw new NotSupportedException();
+
+        public override void Write(byte[] buffer, int offset, int count) => throw new NotSupportedException();
+    }
+
+    /// <summary>Records every value told, and counts calls that overlapped another.</summary>
+    private sealed class RecordingProgress(List<int> told) : IProgress<int>
+    {
+        private int _inside;
+
+        public int AtOnce { get; private set; }
+
+        public void Report(int value)
+        {
+            if (Interlocked.Increment(ref _inside) > 1)
+            {
+                AtOnce++;
+            }
+
+            told.Add(value);
+            Thread.Sleep(0);
+            Interlocked.Decrement(ref _inside);
+        }
     }
 
     /// <summary>A stream that takes <c>capacity</c> bytes, then fails as a full disk does.</summary>
