@@ -577,12 +577,14 @@ public static class FramePipeline
         private readonly int _channels = source.Reader.ChannelCount;
 
         /// <summary>The frames' values (one frame's, reused, when lines are parsed and formatted here; every frame's otherwise).</summary>
-        public double[] Values { get; } = new double[(source.Reader.CanReadFrameLines && formatter is not null ? 1 : capacity) * source.Reader.ChannelCount];
+        public double[] Values { get; } = GC.AllocateUninitializedArray<double>((source.Reader.CanReadFrameLines && formatter is not null ? 1 : capacity) * source.Reader.ChannelCount);
 
         /// <summary>The frames' lines, when they are parsed here.</summary>
-        public FrameLines Lines { get; } = new();
+        // Both buffers hold a whole block from the start, not zeroed: growing them by doubling would touch about twice the
+        // memory, and on a VM each page's first touch is a costly fault (about 10 µs here), paid before the first block.
+        public FrameLines Lines { get; } = new((int)BlockBytes + (1 << 16));
 
-        public Utf8Buffer Output { get; } = new(output: null);
+        public Utf8Buffer Output { get; } = new(output: null, formatter is null ? 0 : (int)BlockBytes + Utf8Buffer.Reserve);
 
         public int FirstFrame { get; set; }
 

@@ -43,4 +43,34 @@ public sealed class Utf8BufferTests
 
         Assert.Equal([(byte)'a', (byte)'b', .. block], buffer.Written.ToArray());
     }
+
+    /// <summary>A buffer made larger or smaller than the default keeps every byte as it grows, in memory, or as it flushes, to a stream.</summary>
+    [Theory]
+    [InlineData(0, false)]
+    [InlineData(5000, false)]
+    [InlineData(1 << 20, false)]
+    [InlineData(0, true)]
+    [InlineData(5000, true)]
+    [InlineData(1 << 20, true)]
+    public void Append_GivenCapacity_KeepsEveryByte(int capacity, bool toStream)
+    {
+        byte[] bytes = new byte[(1 << 18) + 11];
+        new Random(7).NextBytes(bytes);
+        using var stream = new MemoryStream();
+        var buffer = new Utf8Buffer(toStream ? stream : null, capacity);
+
+        for (int at = 0; at < bytes.Length; at += 1000)
+        {
+            buffer.Append(bytes.AsSpan(at, Math.Min(1000, bytes.Length - at)));
+        }
+
+        buffer.AppendLarge(bytes);
+        if (toStream)
+        {
+            buffer.Flush();
+        }
+
+        byte[] expected = [.. bytes, .. bytes];
+        Assert.Equal(expected, toStream ? stream.ToArray() : buffer.Written.ToArray());
+    }
 }

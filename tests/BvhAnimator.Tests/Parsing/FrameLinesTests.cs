@@ -7,14 +7,16 @@ namespace BvhAnimator.Tests;
 public sealed class FrameLinesTests
 {
     [Theory]
-    [InlineData(1)]
-    [InlineData(256)]
-    [InlineData(257)]
-    [InlineData(513)]
-    [InlineData(5000)]
-    public void Add_ManyLines_KeepsEveryLineAndPosition(int count)
+    [InlineData(1, 1 << 16)]
+    [InlineData(256, 1 << 16)]
+    [InlineData(257, 1 << 16)]
+    [InlineData(513, 1 << 16)]
+    [InlineData(5000, 1 << 16)]
+    [InlineData(300, 1)]
+    [InlineData(300, 1 << 21)]
+    public void Add_ManyLines_KeepsEveryLineAndPosition(int count, int byteCapacity)
     {
-        var lines = new FrameLines();
+        var lines = new FrameLines(byteCapacity);
         for (int round = 0; round < 2; round++)
         {
             lines.Clear();

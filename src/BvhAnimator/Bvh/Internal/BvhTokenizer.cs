@@ -23,7 +23,7 @@ internal sealed partial class BvhTokenizer : IDisposable
 
     private readonly Stream _stream;
     private readonly bool _leaveOpen;
-    private byte[] _buffer = new byte[BlockSize];
+    private byte[] _buffer = ByteArrays.Create(BlockSize);
     private int _pos;
     private int _end;
     private bool _eof;

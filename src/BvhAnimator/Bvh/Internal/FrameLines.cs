@@ -1,9 +1,10 @@
 namespace BvhAnimator.Internal;
 
 /// <summary>Frame lines of a file, copied out as bytes with their places in the file, to be parsed later.</summary>
-internal sealed class FrameLines
+/// <param name="byteCapacity">The bytes of lines held before the first growth. The buffer is not zeroed, so room never written costs no memory.</param>
+internal sealed class FrameLines(int byteCapacity = 1 << 16)
 {
-    private byte[] _bytes = ByteArrays.Create(1 << 16);
+    private byte[] _bytes = ByteArrays.Create(Math.Max(byteCapacity, 1));
     private int[] _starts = new int[257];
     private (int Line, int Column)[] _positions = new (int, int)[256];
 

@@ -1,13 +1,14 @@
 namespace BvhAnimator.Internal;
 
 /// <summary>Collects UTF-8 output: written to a stream in large blocks, or kept in memory when there is no stream.</summary>
-internal sealed class Utf8Buffer(Stream? output)
+/// <param name="output">The stream written to, or null to keep everything in memory.</param>
+/// <param name="capacity">The bytes held before the first flush or growth. The buffer is not zeroed, so room never written costs no memory.</param>
+internal sealed class Utf8Buffer(Stream? output, int capacity = 1 << 16)
 {
     /// <summary>The room <see cref="Free"/> always has.</summary>
     public const int Reserve = 2048;
 
-    private const int Size = 1 << 16;
-    private byte[] _bytes = ByteArrays.Create(Size);
+    private byte[] _bytes = ByteArrays.Create(Math.Max(capacity, 2 * Reserve));
     private int _length;
 
     /// <summary>Room for at least <see cref="Reserve"/> bytes more.</summary>
@@ -76,7 +77,7 @@ internal sealed class Utf8Buffer(Stream? output)
     /// </summary>
     public void AppendLarge(ReadOnlySpan<byte> bytes)
     {
-        if (output is null || bytes.Length < Size)
+        if (output is null || bytes.Length < _bytes.Length)
         {
             Append(bytes);
             return;
