@@ -251,11 +251,10 @@ public static class FramePipeline
     /// </summary>
     private sealed class BlockCrew(ReaderFrameSource source, int framesPerBlock, int window, Func<Block> make, Func<Block, int>? consume) : IDisposable
     {
-        private readonly object _read = new(); // guards the reader, _skipped, _frame, _more, ReadFailure; taken before _ahead, _order, _free
+        private readonly object _read = new(); // guards the reader, _skipped, _frame, _more, ReadFailure; taken before _order
         private readonly double[] _skipped = new double[source.Reader.ChannelCount];
         private readonly Stack<Block> _free = new(); // guarded by itself, with _made; waited on for a block to be released
         private readonly Queue<Block> _order = new(); // filled, not yet consumed, in frame order; guarded by itself
-        private readonly Queue<Block> _ahead = new(); // filled, not yet begun, oldest first; guarded by itself, filled under _read
         private readonly List<Block> _kept = [];
         private Task[] _threads = [];
         private int _frame = source.Reader.FramesRead;
@@ -343,7 +342,7 @@ public static class FramePipeline
         {
             try
             {
-                while (Next() is Block block)
+                while (Fill() is Block block)
                 {
                     try
                     {
@@ -379,34 +378,9 @@ public static class FramePipeline
             }
         }
 
-        /// <summary>
-        /// The next block to work: one another worker filled ahead, if there is one, else one filled now; null once the frames are
-        /// read and none is left ahead, or once abandoned.
-        /// </summary>
-        /// <remarks>
-        /// Workers that each filled their own block when done with the last one would run in step and meet at the read lock, one
-        /// waiting for the other's reading. So whoever reads fills one block more ahead, when a block is free, and a worker that
-        /// finds one ahead takes it at once, and fills the next ahead only if the lock is free.
-        /// </remarks>
-        private Block? Next()
+        /// <summary>A free block filled with the next frames and put in the order; null once the frames are read or abandoned.</summary>
+        private Block? Fill()
         {
-            if (TakeAhead() is Block ahead)
-            {
-                if (Monitor.TryEnter(_read))
-                {
-                    try
-                    {
-                        FillAhead();
-                    }
-                    finally
-                    {
-                        Monitor.Exit(_read);
-                    }
-                }
-
-                return ahead;
-            }
-
             if (Take() is not Block block)
             {
                 return null;
@@ -414,104 +388,40 @@ public static class FramePipeline
 
             lock (_read)
             {
-                if (!FillLocked(block))
+                if (!_more || _abandoned)
                 {
-                    // The frames are read, unless another worker filled one ahead since this one looked.
-                    return TakeAhead();
+                    Free(block);
+                    return null;
                 }
 
-                FillAhead();
+                try
+                {
+                    _more = FillBlock(block, source.Reader, _skipped, framesPerBlock, source.Start, source.End, ref _frame) && _frame < source.End;
+                }
+                catch (Exception e)
+                {
+                    // Frames before the bad place are still written, as the sequential path writes them.
+                    ReadFailure = ExceptionDispatchInfo.Capture(e);
+                    _more = false;
+                }
+
+                source.Progress?.Report(source.Reader.FramesRead);
+                if (block.Count == 0)
+                {
+                    Free(block);
+                    return null;
+                }
+
+                block.Finished.Reset();
+                block.Unexpected = null;
+                block.Worked = false;
+                lock (_order)
+                {
+                    _order.Enqueue(block);
+                    Monitor.PulseAll(_order);
+                }
+
                 return block;
-            }
-        }
-
-        /// <summary>A block filled ahead, the oldest, or null.</summary>
-        private Block? TakeAhead()
-        {
-            lock (_ahead)
-            {
-                return _ahead.Count > 0 ? _ahead.Dequeue() : null;
-            }
-        }
-
-        /// <summary>Under the read lock: fills one block ahead, if none is and a block is free now.</summary>
-        private void FillAhead()
-        {
-            lock (_ahead)
-            {
-                if (_ahead.Count > 0)
-                {
-                    return;
-                }
-            }
-
-            if (_more && TryTake() is Block block && FillLocked(block))
-            {
-                lock (_ahead)
-                {
-                    _ahead.Enqueue(block);
-                }
-            }
-        }
-
-        /// <summary>Under the read lock: fills <paramref name="block"/> with the next frames and puts it in the order; false (and the block freed) when there were none.</summary>
-        private bool FillLocked(Block block)
-        {
-            if (!_more || _abandoned)
-            {
-                Free(block);
-                return false;
-            }
-
-            try
-            {
-                _more = FillBlock(block, source.Reader, _skipped, framesPerBlock, source.Start, source.End, ref _frame) && _frame < source.End;
-            }
-            catch (Exception e)
-            {
-                // Frames before the bad place are still written, as the sequential path writes them.
-                ReadFailure = ExceptionDispatchInfo.Capture(e);
-                _more = false;
-            }
-
-            source.Progress?.Report(source.Reader.FramesRead);
-            if (block.Count == 0)
-            {
-                Free(block);
-                return false;
-            }
-
-            block.Finished.Reset();
-            block.Unexpected = null;
-            block.Worked = false;
-            lock (_order)
-            {
-                _order.Enqueue(block);
-                Monitor.PulseAll(_order);
-            }
-
-            return true;
-        }
-
-        /// <summary>A free block if one is free or may be made now, without waiting; null otherwise.</summary>
-        private Block? TryTake()
-        {
-            lock (_free)
-            {
-                if (_free.Count > 0)
-                {
-                    return _free.Pop();
-                }
-
-                if (_made < window && !_abandoned)
-                {
-                    _made++;
-                    Block block = make();
-                    _kept.Add(block);
-                    return block;
-                }
-
-                return null;
             }
         }
 
@@ -522,8 +432,16 @@ public static class FramePipeline
             {
                 while (!_abandoned)
                 {
-                    if (TryTake() is Block block)
+                    if (_free.Count > 0)
                     {
+                        return _free.Pop();
+                    }
+
+                    if (_made < window)
+                    {
+                        _made++;
+                        Block block = make();
+                        _kept.Add(block);
                         return block;
                     }
 
