@@ -44,6 +44,8 @@ internal static class Targets
 
         yield return (Inv($"{large?.Shape ?? "first shape"}: 2 threads over 1 (csv wide, wall)"), "≥ 1.90", Speedup(large, build));
         yield return (Inv($"{large?.Shape ?? "first shape"}: two native references at once, throughput over one (the machine's own two-core scaling in these rounds, the ceiling of the line above)"), Context, Ceiling(large));
+        yield return (Inv($"{large?.Shape ?? "first shape"}: CPU of 2 threads over CPU of 1 (csv wide; what the second busy core cost the CLI in these rounds)"), Context, CpuOver(large, $"{build}-wide2", $"{build}-wide1", 1));
+        yield return (Inv($"{large?.Shape ?? "first shape"}: CPU of each of two native references at once over CPU of one (what the second busy core cost the native program)"), Context, CpuOver(large, Groups.NativePairKey, "native", 2));
         yield return ("start-up: 1,000 frames, csv wide: wall / native wall", "≤ 1.25", Ratio(small, Groups.StartupFrames, $"{build}-wide2", cpu: false));
         PairedGroup? outputs = groups.FirstOrDefault(g => g.Kind == GroupKind.Outputs);
         foreach ((string key, string name, _, _, _, int perNode, _) in Groups.OutputRows.Skip(1))
@@ -91,6 +93,20 @@ internal static class Targets
         }
 
         return new Result(2.0 / Stats.PairedRatio(group!.Find(Groups.NativePairKey)!.Wall, group.Find("native")!.Wall), "x", "");
+    }
+
+    /// <summary>Median over the rounds of CPU(<paramref name="key"/>) / (<paramref name="share"/> x CPU(<paramref name="baseline"/>)).</summary>
+    private static Result CpuOver(PairedGroup? group, string key, string baseline, int share)
+    {
+        if (Missing(group, Large, [key, baseline]) is string why)
+        {
+            return new Result(null, "", why);
+        }
+
+        IReadOnlyList<double>? cpu = group!.Find(key)!.Cpu, baseCpu = group.Find(baseline)!.Cpu;
+        return cpu is null || baseCpu is null
+            ? new Result(null, "", "CPU time is measured on Linux only")
+            : new Result(Stats.PairedRatio(cpu, baseCpu) / share, "x", "");
     }
 
     /// <summary>Median over the rounds of wall(--threads 1) / wall(2 threads).</summary>
