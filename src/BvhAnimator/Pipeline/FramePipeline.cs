@@ -253,13 +253,12 @@ public static class FramePipeline
     {
         private readonly object _read = new(); // guards the reader, _skipped, _frame, _more, ReadFailure; taken before _order
         private readonly double[] _skipped = new double[source.Reader.ChannelCount];
-        private readonly Stack<Block> _free = new(); // guarded by itself, with _made; waited on for a block to be released
+        private readonly Stack<Block> _free = new(); // guarded by itself, with _kept; waited on for a block to be released
         private readonly Queue<Block> _order = new(); // filled, not yet consumed, in frame order; guarded by itself
-        private readonly List<Block> _kept = [];
+        private readonly List<Block> _kept = []; // every block made, at most the window
         private Task[] _threads = [];
         private int _frame = source.Reader.FramesRead;
         private bool _more = true;
-        private int _made; // guarded by _free
         private bool _consuming; // a worker is consuming; guarded by _order
         private bool _filled; // no block will join the order; guarded by _order
         private volatile bool _abandoned;
@@ -437,9 +436,8 @@ public static class FramePipeline
                         return _free.Pop();
                     }
 
-                    if (_made < window)
+                    if (_kept.Count < window)
                     {
-                        _made++;
                         Block block = make();
                         _kept.Add(block);
                         return block;
@@ -581,7 +579,7 @@ public static class FramePipeline
 
         /// <summary>The frames' lines, when they are parsed here.</summary>
         // Both buffers hold a whole block from the start, not zeroed: growing them by doubling would touch about twice the
-        // memory, and on a VM each page's first touch is a costly fault (about 10 µs here), paid before the first block.
+        // memory, and on a VM each page's first touch is a costly fault, paid before the first block.
         public FrameLines Lines { get; } = new((int)BlockBytes + (1 << 16));
 
         public Utf8Buffer Output { get; } = new(output: null, formatter is null ? 0 : (int)BlockBytes + Utf8Buffer.Reserve);
